@@ -1,0 +1,48 @@
+# brake-judder: thermo-mechanical disc-brake judder simulation.
+#
+# The folders are the data's path: mesher -> fe_thermal -> judder -> pipeline. Each stage is a
+# library of the same name; `common` holds only what two stages exchange (file formats, mesh ids,
+# error types, parameter helpers). Dependencies point one way: pipeline uses the stages, no stage
+# includes another stage's headers.
+cmake_minimum_required(VERSION 3.18)
+
+find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+project(brake_judder VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+# Helper: a stage library made of every .cc in <dir>/src, public headers in <dir>/include.
+function(brake_add_stage_library name)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+  add_library(${name} STATIC ${_src})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  deal_ii_setup_target(${name})
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(mesher)
+add_subdirectory(fe_thermal)
+add_subdirectory(judder)
+add_subdirectory(pipeline)
+
+enable_testing()
+add_subdirectory(tests)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,37 @@
+#pragma once
+// A minimal command-line parser for the subcommands of `brake-judder`.
+//
+//   brake-judder judder case.prm --output out/ --set "Stop/Initial speed=1000" --print-parameters
+//
+// Positional arguments, options that take one value (may repeat: the values are collected) and
+// flags. An option the subcommand did not declare is an InputError naming it.
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace common {
+
+class CommandLine {
+public:
+  /// value_options and flags include the leading dashes, e.g. {"--output", "--set"}.
+  CommandLine(const std::vector<std::string>& args, const std::set<std::string>& value_options,
+              const std::set<std::string>& flags);
+
+  const std::vector<std::string>& positional() const { return positional_; }
+  bool flag(const std::string& name) const { return flags_.count(name) > 0; }
+  bool has(const std::string& option) const { return values_.count(option) > 0; }
+  /// Last value given for option, or fallback.
+  std::string value(const std::string& option, const std::string& fallback = "") const;
+  /// All values given for a repeatable option (in order).
+  std::vector<std::string> values(const std::string& option) const;
+  /// InputError unless at most n positional arguments were given.
+  void require_at_most_positional(std::size_t n, const std::string& usage) const;
+
+private:
+  std::vector<std::string> positional_;
+  std::map<std::string, std::vector<std::string>> values_;
+  std::set<std::string> flags_;
+};
+
+} // namespace common

@@ -1,0 +1,36 @@
+#pragma once
+// Helpers around dealii::ParameterHandler, the one way parameters enter the program.
+//
+// Each stage declares its entries once (declare_entry with a Patterns:: range and a help text
+// that starts with the unit in brackets, e.g. "[bar] Applied line pressure ..."), parses them
+// from a .prm or .json file (chosen by extension) and writes what it actually used next to its
+// results. Typos and out-of-range values are errors naming file, line and entry: we never call
+// parse_input with skip_undefined = true.
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace common {
+
+/// Parses a .prm or .json parameter file into prm. Throws InputError naming the file, the line
+/// (for .prm) and the offending entry or value.
+void parse_parameter_file(dealii::ParameterHandler& prm, const std::filesystem::path& file);
+
+/// Applies "Subsection/Sub/Entry=value" overrides (command line --set). Throws InputError if the
+/// entry does not exist or the value does not match its pattern.
+void apply_overrides(dealii::ParameterHandler& prm, const std::vector<std::string>& overrides);
+
+/// Writes prm as <stem>.prm and <stem>.json into folder (atomically): the parameters a run
+/// actually used, so that the run can be reproduced from its output folder.
+void write_used_parameters(const dealii::ParameterHandler& prm,
+                           const std::filesystem::path& folder, const std::string& stem);
+
+/// Prints the documented default parameter file (every entry with help text) to out.
+void print_default_parameters(const dealii::ParameterHandler& prm, std::ostream& out);
+
+/// Splits "a, b, c" into doubles; InputError naming `what` if an element is not a number.
+std::vector<double> parse_double_list(const std::string& text, const std::string& what);
+
+} // namespace common

@@ -1,0 +1,62 @@
+#include "common/command_line.h"
+
+#include "common/errors.h"
+
+#include <cctype>
+
+namespace common {
+
+CommandLine::CommandLine(const std::vector<std::string>& args,
+                         const std::set<std::string>& value_options,
+                         const std::set<std::string>& flags) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string a = args[i];
+    if (a.size() > 1 && a[0] == '-' && !(a.size() > 1 && (std::isdigit(a[1]) || a[1] == '.'))) {
+      std::string value;
+      bool inline_value = false;
+      if (const auto eq = a.find('='); eq != std::string::npos && a.rfind("--", 0) == 0) {
+        value = a.substr(eq + 1);
+        a = a.substr(0, eq);
+        inline_value = true;
+      }
+      if (flags.count(a)) {
+        if (inline_value)
+          throw InputError("option '" + a + "' takes no value");
+        flags_.insert(a);
+      } else if (value_options.count(a)) {
+        if (!inline_value) {
+          if (i + 1 >= args.size())
+            throw InputError("option '" + a + "' needs a value");
+          value = args[++i];
+        }
+        values_[a].push_back(value);
+      } else {
+        std::string known;
+        for (const auto& o : value_options)
+          known += " " + o;
+        for (const auto& o : flags)
+          known += " " + o;
+        throw InputError("unknown option '" + a + "' (this command knows:" + known + ")");
+      }
+    } else {
+      positional_.push_back(a);
+    }
+  }
+}
+
+std::string CommandLine::value(const std::string& option, const std::string& fallback) const {
+  const auto it = values_.find(option);
+  return it == values_.end() ? fallback : it->second.back();
+}
+
+std::vector<std::string> CommandLine::values(const std::string& option) const {
+  const auto it = values_.find(option);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+void CommandLine::require_at_most_positional(std::size_t n, const std::string& usage) const {
+  if (positional_.size() > n)
+    throw InputError("too many arguments ('" + positional_[n] + "'); usage: " + usage);
+}
+
+} // namespace common

@@ -1,0 +1,249 @@
+#include "common/face_runout.h"
+
+#include "common/csv_table.h"
+#include "common/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace common {
+
+namespace {
+constexpr double deg = M_PI / 180.0;
+}
+
+double wrap_degrees(double phi_deg) {
+  double w = std::fmod(phi_deg, 360.0);
+  if (w < 0)
+    w += 360.0;
+  if (w >= 360.0)
+    w -= 360.0;
+  return w;
+}
+
+double Harmonic::value(double phi_deg) const {
+  return amplitude_um * std::cos((order * phi_deg - phase_deg) * deg);
+}
+
+std::vector<Harmonic> parse_harmonics(const std::string& text, const std::string& what) {
+  std::vector<Harmonic> out;
+  std::istringstream is(text);
+  for (std::string item; std::getline(is, item, ';');) {
+    item = trim(item);
+    if (item.empty())
+      continue;
+    std::vector<std::string> parts;
+    std::istringstream ps(item);
+    for (std::string p; std::getline(ps, p, ':');)
+      parts.push_back(trim(p));
+    if (parts.size() != 3)
+      throw InputError(what + ": harmonic '" + item +
+                       "' is not of the form order:amplitude_um:phase_deg");
+    Harmonic h;
+    try {
+      std::size_t used = 0;
+      h.order = std::stoi(parts[0], &used);
+      if (used != parts[0].size())
+        throw std::invalid_argument("order");
+      h.amplitude_um = std::stod(parts[1], &used);
+      if (used != parts[1].size())
+        throw std::invalid_argument("amplitude");
+      h.phase_deg = std::stod(parts[2], &used);
+      if (used != parts[2].size())
+        throw std::invalid_argument("phase");
+    } catch (const std::exception&) {
+      throw InputError(what + ": harmonic '" + item + "' has a non-numeric field");
+    }
+    if (h.order < 1 || h.order > 200)
+      throw InputError(what + ": harmonic '" + item + "': order " + std::to_string(h.order) +
+                       " outside [1, 200]");
+    if (!std::isfinite(h.amplitude_um) || std::abs(h.amplitude_um) > 5000.0)
+      throw InputError(what + ": harmonic '" + item + "': amplitude outside [-5000, 5000] um");
+    if (!std::isfinite(h.phase_deg))
+      throw InputError(what + ": harmonic '" + item + "': phase is not finite");
+    out.push_back(h);
+  }
+  return out;
+}
+
+double FaceRunout::Ring::value(const std::vector<double>& v, double phi_deg) const {
+  const double p = wrap_degrees(phi_deg);
+  const std::size_t n = angle_deg.size();
+  // First angle strictly greater than p; the interval is [k-1, k] with periodic closure.
+  const auto it = std::upper_bound(angle_deg.begin(), angle_deg.end(), p);
+  const std::size_t k = static_cast<std::size_t>(it - angle_deg.begin());
+  std::size_t i0, i1;
+  double a0, a1;
+  if (k == 0) { // p before the first angle: between the last (shifted by -360) and the first
+    i0 = n - 1, i1 = 0, a0 = angle_deg[n - 1] - 360.0, a1 = angle_deg[0];
+  } else if (k == n) { // after the last: between the last and the first (+360)
+    i0 = n - 1, i1 = 0, a0 = angle_deg[n - 1], a1 = angle_deg[0] + 360.0;
+  } else {
+    i0 = k - 1, i1 = k, a0 = angle_deg[k - 1], a1 = angle_deg[k];
+  }
+  const double w = (p - a0) / (a1 - a0);
+  return (1 - w) * v[i0] + w * v[i1];
+}
+
+double FaceRunout::Ring::mean(const std::vector<double>& v) const {
+  // Exact mean of the periodic piecewise-linear interpolant (trapezoids, closing interval).
+  const std::size_t n = angle_deg.size();
+  double s = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const double da = (j == 0 ? angle_deg[0] + 360.0 : angle_deg[j]) - angle_deg[i];
+    s += 0.5 * (v[i] + v[j]) * da;
+  }
+  return s / 360.0;
+}
+
+template <typename F>
+double FaceRunout::across_radius(double r_mm, F&& f) const {
+  if (measured_.size() == 1 || r_mm <= measured_.front().radius_mm)
+    return f(measured_.front());
+  if (r_mm >= measured_.back().radius_mm)
+    return f(measured_.back());
+  std::size_t k = 1;
+  while (measured_[k].radius_mm < r_mm)
+    ++k;
+  const auto& a = measured_[k - 1];
+  const auto& b = measured_[k];
+  const double w = (r_mm - a.radius_mm) / (b.radius_mm - a.radius_mm);
+  return (1 - w) * f(a) + w * f(b);
+}
+
+FaceRunout FaceRunout::read_csv(const std::filesystem::path& file) {
+  const CsvTable t = common::read_csv(file, CsvReadOptions{false, 1});
+  const std::size_t ca = t.column("angle_deg"), cr = t.column("radius_mm"),
+                    ci = t.column("inner_um"), co = t.column("outer_um");
+  for (const auto& h : t.header)
+    if (h != "angle_deg" && h != "radius_mm" && h != "inner_um" && h != "outer_um")
+      std::cerr << "warning: " << t.file << ": column '" << h << "' is not used\n";
+
+  FaceRunout out;
+  for (std::size_t i = 0; i < t.n_rows(); ++i) {
+    const auto& row = t.rows[i];
+    const std::size_t line = t.line_of_row[i];
+    const double a = row[ca], r = row[cr];
+    if (!(a >= 0.0 && a < 360.0))
+      throw InputError(location(t.file, line, "angle_deg") + ": angle " + cat(a) +
+                       " outside [0, 360)");
+    if (!(r > 0.0 && r < 10000.0))
+      throw InputError(location(t.file, line, "radius_mm") + ": radius " + cat(r) +
+                       " mm is not in (0, 10000)");
+    for (std::size_t c : {ci, co})
+      if (std::abs(row[c]) > 5000.0)
+        throw InputError(location(t.file, line, t.header[c]) + ": run-out " + cat(row[c]) +
+                         " um is implausible (|value| > 5000 um)");
+    auto ring = std::find_if(out.measured_.begin(), out.measured_.end(),
+                             [&](const Ring& g) { return std::abs(g.radius_mm - r) < 1e-6; });
+    if (ring == out.measured_.end()) {
+      out.measured_.push_back(Ring{r, {}, {}, {}});
+      ring = out.measured_.end() - 1;
+    }
+    for (double existing : ring->angle_deg)
+      if (std::abs(existing - a) < 1e-9)
+        throw InputError(location(t.file, line, "angle_deg") + ": angle " + cat(a) +
+                         " appears twice at radius " + cat(r) + " mm");
+    ring->angle_deg.push_back(a);
+    ring->inner_um.push_back(row[ci]);
+    ring->outer_um.push_back(row[co]);
+  }
+  for (auto& ring : out.measured_) {
+    if (ring.angle_deg.size() < 8)
+      throw InputError(t.file + ": radius " + cat(ring.radius_mm) + " mm has " +
+                       std::to_string(ring.angle_deg.size()) +
+                       " angles, at least 8 are required");
+    std::vector<std::size_t> idx(ring.angle_deg.size());
+    for (std::size_t i = 0; i < idx.size(); ++i)
+      idx[i] = i;
+    std::sort(idx.begin(), idx.end(),
+              [&](auto x, auto y) { return ring.angle_deg[x] < ring.angle_deg[y]; });
+    Ring sorted{ring.radius_mm, {}, {}, {}};
+    for (auto i : idx) {
+      sorted.angle_deg.push_back(ring.angle_deg[i]);
+      sorted.inner_um.push_back(ring.inner_um[i]);
+      sorted.outer_um.push_back(ring.outer_um[i]);
+    }
+    ring = std::move(sorted);
+  }
+  std::sort(out.measured_.begin(), out.measured_.end(),
+            [](const Ring& a, const Ring& b) { return a.radius_mm < b.radius_mm; });
+  out.description_ = file.string() + " (" + std::to_string(out.measured_.size()) + " radii, " +
+                     std::to_string(out.measured_.front().angle_deg.size()) + " angles)";
+  return out;
+}
+
+FaceRunout FaceRunout::from_harmonics(std::vector<Harmonic> inner, std::vector<Harmonic> outer) {
+  FaceRunout out;
+  out.inner_h_ = std::move(inner);
+  out.outer_h_ = std::move(outer);
+  std::ostringstream d;
+  d << "harmonics (inner:";
+  for (const auto& h : out.inner_h_)
+    d << " " << h.order << ":" << h.amplitude_um << ":" << h.phase_deg;
+  d << "; outer:";
+  for (const auto& h : out.outer_h_)
+    d << " " << h.order << ":" << h.amplitude_um << ":" << h.phase_deg;
+  d << ")";
+  out.description_ = d.str();
+  return out;
+}
+
+FaceRunout FaceRunout::from_dtv_harmonics(const std::vector<Harmonic>& dtv) {
+  std::vector<Harmonic> half = dtv;
+  for (auto& h : half)
+    h.amplitude_um *= 0.5;
+  auto out = from_harmonics(half, half);
+  std::ostringstream d;
+  d << "DTV0 harmonics";
+  for (const auto& h : dtv)
+    d << " " << h.order << ":" << h.amplitude_um << ":" << h.phase_deg;
+  d << " (split evenly between the faces)";
+  out.description_ = d.str();
+  return out;
+}
+
+double FaceRunout::inner_um(double phi_deg, double r_mm) const {
+  if (!measured_.empty())
+    return across_radius(r_mm, [&](const Ring& g) { return g.value(g.inner_um, phi_deg); });
+  double s = 0;
+  for (const auto& h : inner_h_)
+    s += h.value(phi_deg);
+  return s;
+}
+
+double FaceRunout::outer_um(double phi_deg, double r_mm) const {
+  if (!measured_.empty())
+    return across_radius(r_mm, [&](const Ring& g) { return g.value(g.outer_um, phi_deg); });
+  double s = 0;
+  for (const auto& h : outer_h_)
+    s += h.value(phi_deg);
+  return s;
+}
+
+double FaceRunout::thickness_um(double phi_deg, double r_mm) const {
+  return inner_um(phi_deg, r_mm) + outer_um(phi_deg, r_mm);
+}
+
+double FaceRunout::mean_thickness_um(double r_mm) const {
+  if (measured_.empty())
+    return 0.0; // harmonics of order >= 1 have zero mean
+  return across_radius(r_mm,
+                       [&](const Ring& g) { return g.mean(g.inner_um) + g.mean(g.outer_um); });
+}
+
+double FaceRunout::dtv_um(double phi_deg, double r_mm) const {
+  return thickness_um(phi_deg, r_mm) - mean_thickness_um(r_mm);
+}
+
+std::vector<double> FaceRunout::radii_mm() const {
+  std::vector<double> r;
+  for (const auto& g : measured_)
+    r.push_back(g.radius_mm);
+  return r;
+}
+
+} // namespace common

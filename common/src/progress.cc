@@ -1,0 +1,41 @@
+#include "common/progress.h"
+
+#include <cstdio>
+
+namespace common {
+
+Progress::Progress(std::string label, double t_end, double interval_s, bool quiet)
+    : label_(std::move(label))
+    , t_end_(t_end)
+    , interval_s_(interval_s)
+    , quiet_(quiet)
+    , start_(std::chrono::steady_clock::now())
+    , last_(start_) {}
+
+double Progress::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void Progress::update(std::size_t step, double t, const std::string& extra) {
+  if (quiet_)
+    return;
+  const auto now = std::chrono::steady_clock::now();
+  const bool last_step = t >= t_end_ * (1 - 1e-12);
+  if (printed_ && !last_step && std::chrono::duration<double>(now - last_).count() < interval_s_)
+    return;
+  last_ = now;
+  printed_ = true;
+  const double wall = elapsed_s();
+  const double frac = t_end_ > 0 ? t / t_end_ : 1.0;
+  const double left = frac > 1e-9 ? wall * (1.0 - frac) / frac : 0.0;
+  std::fprintf(stderr, "[%s] step %zu  t = %.3f / %.3f s  %s  (elapsed %.1f s, left ~%.1f s)\n",
+               label_.c_str(), step, t, t_end_, extra.c_str(), wall, left);
+}
+
+void Progress::finish(const std::string& extra) {
+  if (quiet_)
+    return;
+  std::fprintf(stderr, "[%s] done in %.2f s  %s\n", label_.c_str(), elapsed_s(), extra.c_str());
+}
+
+} // namespace common

@@ -1,0 +1,4 @@
+// brake-judder: one executable, one subcommand per stage (see pipeline/commands.h).
+#include "pipeline/commands.h"
+
+int main(int argc, char** argv) { return pipeline::main_dispatch(argc, argv); }

@@ -1,0 +1,81 @@
+#include "pipeline/commands.h"
+
+#include "common/errors.h"
+#include "fe_thermal/thermal_command.h"
+#include "judder/judder_command.h"
+#include "mesher/mesh_command.h"
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <iostream>
+
+namespace pipeline {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"mesh", "build the ventilated-disc hex mesh with measured LRO/DTV (Gmsh MSH 4.1 + VTU)",
+       mesher::mesh_command},
+      {"thermal", "transient thermo-mechanical FE of the stop; writes DTV_T(t, phi)",
+       fe_thermal::thermal_command},
+      {"judder", "8-DOF caliper/pad model driven by DTV0 (+ DTV_T): pressure, torque, BPV, BTV",
+       judder::judder_command},
+  };
+  return list;
+}
+
+namespace {
+void print_help(std::ostream& out) {
+  out << "brake-judder: disc-brake judder with thermo-mechanical coupling\n\n"
+         "usage: brake-judder <command> [parameters.prm|.json] [options]\n"
+         "       brake-judder <command> --help\n"
+         "       brake-judder <command> --print-parameters   (documented default parameters)\n\n"
+         "commands:\n";
+  for (const auto& c : commands())
+    out << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ')
+        << c.summary << "\n";
+}
+} // namespace
+
+int main_dispatch(int argc, char** argv) {
+  // deal.II prints a long banner for uncaught deal.II exceptions; our messages go through
+  // common::InputError instead, so silence deal.II's own stack traces for users.
+  dealii::deal_II_exceptions::disable_abort_on_exception();
+  dealii::deal_II_exceptions::suppress_stacktrace_in_exceptions();
+
+  // MPI for the stages that can run on several ranks (`mpirun -np N brake-judder thermal ...`);
+  // one thread per rank keeps runs reproducible.
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    print_help(std::cout);
+    return args.empty() ? 2 : 0;
+  }
+  const std::string name = args[0];
+  args.erase(args.begin());
+  for (const auto& c : commands()) {
+    if (c.name != name)
+      continue;
+    try {
+      return c.run(args);
+    } catch (const common::InputError& e) {
+      std::cerr << "brake-judder " << name << ": error: " << e.what() << "\n";
+      return 2;
+    } catch (const common::NumericalError& e) {
+      std::cerr << "brake-judder " << name << ": numerical failure: " << e.what() << "\n";
+      return 1;
+    } catch (const std::exception& e) {
+      std::cerr << "brake-judder " << name << ": internal error: " << e.what() << "\n";
+      return 1;
+    } catch (...) {
+      std::cerr << "brake-judder " << name << ": internal error (unknown exception)\n";
+      return 1;
+    }
+  }
+  std::cerr << "brake-judder: unknown command '" << name << "'\n\n";
+  print_help(std::cerr);
+  return 2;
+}
+
+} // namespace pipeline

@@ -1,0 +1,29 @@
+# One GoogleTest executable per stage: every *_test.cc in tests/<stage>/ (globbed, so that a new
+# test file needs no CMake edit). Tests find shared inputs through BRAKE_SOURCE_DIR and the
+# executable through BRAKE_JUDDER_EXE.
+include(GoogleTest)
+
+function(brake_add_test_suite name)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+  if(NOT _src)
+    return()
+  endif()
+  add_executable(${name} ${_src})
+  deal_ii_setup_target(${name})
+  target_link_libraries(${name} ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    BRAKE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BRAKE_JUDDER_EXE="$<TARGET_FILE:brake-judder>"
+    BRAKE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(${name} brake-judder)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(mesher)
+add_subdirectory(fe_thermal)
+add_subdirectory(judder)
+add_subdirectory(pipeline)

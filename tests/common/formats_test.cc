@@ -1,0 +1,188 @@
+// Tests of the shared file formats: CSV reader, dtv0.csv (FaceRunout), DTV_T table, mesh ids.
+#include "common/atomic_file.h"
+#include "common/csv_table.h"
+#include "common/errors.h"
+#include "common/face_runout.h"
+#include "common/mesh_ids.h"
+#include "common/thermal_dtv_table.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tmp_dir(const std::string& name) {
+  const fs::path d = fs::path(BRAKE_TEST_TMP) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+// Expects an InputError whose message contains every fragment.
+template <typename F>
+void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
+  try {
+    f();
+    FAIL() << "no InputError thrown";
+  } catch (const common::InputError& e) {
+    const std::string msg = e.what();
+    for (const auto& frag : fragments)
+      EXPECT_NE(msg.find(frag), std::string::npos) << "message '" << msg << "' lacks '" << frag << "'";
+  }
+}
+
+std::string ring_csv(double radius, int n, double amp_inner, double amp_outer, int order = 2) {
+  std::string s = "# angle_deg, radius_mm, inner_um, outer_um\nangle_deg,radius_mm,inner_um,outer_um\n";
+  for (int k = 0; k < n; ++k) {
+    const double a = 360.0 * k / n;
+    s += common::cat(a, ",", radius, ",", amp_inner * std::cos(order * a * M_PI / 180), ",",
+                     amp_outer * std::cos(order * a * M_PI / 180), "\n");
+  }
+  return s;
+}
+
+} // namespace
+
+TEST(Csv, ReadsCommentsHeaderMissingValues) {
+  const auto t = common::parse_csv("# c1\na,b\n1,2\n\n3,nan\n4,\n", "x.csv", {true, 1});
+  ASSERT_EQ(t.n_rows(), 3u);
+  EXPECT_EQ(t.comments.front(), "c1");
+  EXPECT_DOUBLE_EQ(t.rows[0][1], 2.0);
+  EXPECT_TRUE(std::isnan(t.rows[1][1]));
+  EXPECT_TRUE(std::isnan(t.rows[2][1]));
+  EXPECT_EQ(t.line_of_row[1], 5u);
+}
+
+TEST(Csv, NonNumericValueNamesFileLineAndColumn) {
+  expect_input_error([] { common::parse_csv("a,b\n1,2\n3,x\n", "f.csv"); },
+                     {"f.csv:3", "column 'b'", "'x'"});
+}
+
+TEST(Csv, DuplicateColumnAndFieldCountAreErrors) {
+  expect_input_error([] { common::parse_csv("a,a\n1,2\n", "f.csv"); }, {"duplicate column 'a'"});
+  expect_input_error([] { common::parse_csv("a,b\n1\n", "f.csv"); }, {"f.csv:2", "1 fields"});
+}
+
+TEST(Csv, MissingValueIsAnErrorUnlessAllowed) {
+  expect_input_error([] { common::parse_csv("a,b\n1,nan\n", "f.csv"); }, {"f.csv:2", "missing"});
+}
+
+TEST(AtomicFile, FailedWriteLeavesTheOldFileIntact) {
+  const auto d = tmp_dir("atomic");
+  const auto p = d / "out.csv";
+  write_text(p, "old\n");
+  EXPECT_THROW(common::write_file_atomically(p,
+                                             [](std::ostream& o) {
+                                               o << "half";
+                                               throw std::runtime_error("interrupted");
+                                             }),
+               std::runtime_error);
+  std::ifstream in(p);
+  std::string s;
+  std::getline(in, s);
+  EXPECT_EQ(s, "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+}
+
+TEST(FaceRunout, HarmonicDtvSplitsEvenlyAndHasThePeakToPeakAsked) {
+  const auto f = common::FaceRunout::from_dtv_harmonics({{2, 45.0, 0.0}});
+  EXPECT_NEAR(f.inner_um(0, 95.7), 22.5, 1e-12);
+  EXPECT_NEAR(f.outer_um(0, 95.7), 22.5, 1e-12);
+  EXPECT_NEAR(f.dtv_um(0, 95.7) - f.dtv_um(90, 95.7), 90.0, 1e-9);
+  EXPECT_NEAR(f.dtv_um(45, 95.7), 0.0, 1e-9);
+}
+
+TEST(FaceRunout, ReadsMeasuredRingsAndInterpolatesPeriodicallyAndInRadius) {
+  const auto d = tmp_dir("runout");
+  std::string a = ring_csv(80.0, 36, 10.0, 10.0);
+  std::string b = ring_csv(110.0, 36, 30.0, 30.0);
+  b = b.substr(b.find('\n', b.find('\n') + 1) + 1); // drop comment + header of the second ring
+  write_text(d / "dtv0.csv", a + b);
+  const auto f = common::FaceRunout::read_csv(d / "dtv0.csv");
+  ASSERT_EQ(f.radii_mm().size(), 2u);
+  EXPECT_NEAR(f.inner_um(0, 80), 10.0, 1e-9);
+  EXPECT_NEAR(f.inner_um(360, 80), 10.0, 1e-9);
+  EXPECT_NEAR(f.inner_um(0, 95), 20.0, 1e-9);  // halfway in radius
+  EXPECT_NEAR(f.inner_um(0, 150), 30.0, 1e-9); // held outside
+  EXPECT_NEAR(f.mean_thickness_um(80), 0.0, 1e-9);
+  // Between tabulated angles the interpolant is linear: 5 deg lies between 0 and 10 deg.
+  const double expect = 0.5 * (10.0 + 10.0 * std::cos(20 * M_PI / 180));
+  EXPECT_NEAR(f.inner_um(5, 80), expect, 1e-9);
+  EXPECT_NEAR(f.inner_um(-355, 80), expect, 1e-9);
+}
+
+TEST(FaceRunout, BadFilesAreRejectedWithFileLineAndColumn) {
+  const auto d = tmp_dir("runout_bad");
+  write_text(d / "few.csv", ring_csv(95.7, 7, 1, 1));
+  expect_input_error([&] { common::FaceRunout::read_csv(d / "few.csv"); }, {"7 angles", "at least 8"});
+  std::string rows = ring_csv(95.7, 8, 1, 1);
+  rows = rows.substr(rows.find('\n', rows.find('\n') + 1) + 1); // data rows only
+  write_text(d / "angle.csv", "angle_deg,radius_mm,inner_um,outer_um\n360,95.7,1,1\n" + rows);
+  expect_input_error([&] { common::FaceRunout::read_csv(d / "angle.csv"); },
+                     {"angle.csv:2", "angle_deg", "outside [0, 360)"});
+  write_text(d / "nan.csv", "angle_deg,radius_mm,inner_um,outer_um\n0,95.7,NaN,1\n");
+  expect_input_error([&] { common::FaceRunout::read_csv(d / "nan.csv"); }, {"nan.csv:2", "inner_um"});
+  write_text(d / "nocol.csv", "angle_deg,radius_mm,inner_um\n0,95.7,1\n");
+  expect_input_error([&] { common::FaceRunout::read_csv(d / "nocol.csv"); }, {"outer_um"});
+  expect_input_error([&] { common::FaceRunout::read_csv(d / "absent.csv"); }, {"absent.csv"});
+}
+
+TEST(ThermalDtvTable, RoundTripsAndInterpolatesBilinearlyAndPeriodically) {
+  std::vector<double> angles;
+  for (int j = 0; j <= 36; ++j)
+    angles.push_back(10.0 * j);
+  std::vector<double> times = {0.0, 1.0, 2.0};
+  std::vector<std::vector<double>> v;
+  for (double t : times) {
+    std::vector<double> row;
+    for (double a : angles)
+      row.push_back(t * (1.0 + std::cos(2 * a * M_PI / 180)));
+    v.push_back(row);
+  }
+  const common::ThermalDtvTable table(95.7, times, angles, v);
+  const auto d = tmp_dir("dtvT");
+  table.write(d / "dtvT.csv");
+  const auto back = common::ThermalDtvTable::read(d / "dtvT.csv");
+  EXPECT_EQ(back.n_times(), 3u);
+  EXPECT_EQ(back.n_angles(), 37u);
+  EXPECT_NEAR(back.value_um(1.5, 0.0), 3.0, 1e-8);
+  EXPECT_NEAR(back.value_um(1.5, 720.0), 3.0, 1e-8);
+  EXPECT_NEAR(back.value_um(5.0, 90.0), 0.0, 1e-8); // held after the last time
+  EXPECT_NEAR(back.mean_um(2.0), 2.0, 2e-2);        // trapezoid mean of 1 + cos(2 phi)
+}
+
+TEST(ThermalDtvTable, WrongDimensionsOrNonIncreasingTimesAreRejected) {
+  std::vector<double> angles;
+  for (int j = 0; j <= 12; ++j)
+    angles.push_back(30.0 * j);
+  std::vector<double> row(angles.size(), 0.0);
+  expect_input_error([&] { common::ThermalDtvTable(95.7, {0.0, 1.0, 1.0}, angles, {row, row, row}); },
+                     {"not strictly increasing", "row 3"});
+  expect_input_error([&] { common::ThermalDtvTable(95.7, {0.0}, angles, {std::vector<double>(5, 0.0)}); },
+                     {"row 1 has 5 values"});
+  auto open = angles;
+  open.back() = 350.0;
+  expect_input_error([&] { common::ThermalDtvTable(95.7, {0.0}, open, {row}); }, {"close the circle"});
+  const auto d = tmp_dir("dtvT_bad");
+  write_text(d / "t.csv", "# format = brake-judder-dtvT/1\ntime_s,0,180,360\n0,0,0,0\n");
+  expect_input_error([&] { common::ThermalDtvTable::read(d / "t.csv"); }, {"radius_mm"});
+}
+
+TEST(MeshIds, AreUniqueAcrossMaterialsAndBoundaries) {
+  std::set<int> ids;
+  for (const auto& m : mesh_ids::materials)
+    EXPECT_TRUE(ids.insert(m.id).second) << m.name;
+  for (const auto& b : mesh_ids::boundaries)
+    EXPECT_TRUE(ids.insert(b.id).second) << b.name;
+  EXPECT_EQ(ids.count(0), 0u); // 0 is deal.II's default id: never a meaningful one
+}

@@ -1,0 +1,1 @@
+brake_add_test_suite(fe_thermal_tests fe_thermal)
