@@ -28,7 +28,7 @@ find_package(benchmark QUIET)
 
 # Helper: a stage library made of every .cc in <dir>/src, public headers in <dir>/include.
 function(brake_add_stage_library name)
-  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+  file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
   add_library(${name} STATIC ${_src})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   deal_ii_setup_target(${name})
