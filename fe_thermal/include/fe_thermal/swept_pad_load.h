@@ -1,0 +1,132 @@
+#pragma once
+// The pad pressure as the disc material sees it: the pad (fixed in the rig) swept around one
+// friction face, solved at N_pos positions, and averaged over a revolution in the disc frame.
+//
+// With the pad centre line at disc-frame angle a_k, the disc point (r, phi) lies at pad angle
+// psi = a_k - phi (pad_contact_model.h), so the instantaneous disc-frame pressure is
+// p_k(r, phi) = p_pad,k(r, a_k - phi) and the revolution average is
+//   pbar(r, phi) = sum_k w_k p_k(r, phi),   sum_k w_k = 1,
+// w_k = the fraction of a revolution represented by position k (half the gaps to its
+// neighbours over 2 pi: 1/N_pos for uniform positions; the mesh's 3/3.5/3.5 degree angles get
+// their own weights). Conservation: every p_k carries the clamp force, int p_k dA = F, so
+//   int_face pbar dA = sum_k w_k F = F,
+// i.e. the time-averaged normal load on the face is the clamp force (not F times the pad's
+// angular fraction: pbar is spread over the whole annulus, its level is F/A_pad * A_pad/A_swept).
+// The discrete pbar (pointwise values on a polar grid, bilinear in between) satisfies this only
+// up to the sampling error of the pad edges; "Conserve clamp force" rescales pbar so that the
+// exact integral of its bilinear interpolant equals F, and the factor is reported
+// (Result::force_correction -> 1 as the grid and N_pos are refined).
+//
+// Validity of the revolution average: the heat input of a pad swept over a point at speed v is
+// felt as a steady source when the Peclet number Pe = v L / (2 kappa) (L the pad's
+// circumferential length) is large (docs/fe_thermal-physics.md: Pe ~ 1e5 at 1200 rpm, still
+// ~ 1e2 at 1 rpm), because the heat penetrates only sqrt(kappa / omega) per revolution.
+#include "fe_thermal/pad_contact_model.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace fe_thermal {
+
+/// A polar grid on a friction face in the disc frame.
+struct PolarGrid {
+  std::vector<double> radii_m;    ///< strictly ascending, at least 2
+  std::vector<double> angles_rad; ///< strictly ascending in [0, 2 pi), at least 3 (periodic)
+
+  std::size_t n_radii() const { return radii_m.size(); }
+  std::size_t n_angles() const { return angles_rad.size(); }
+  /// n_radii radii from r_min to r_max (inclusive) and n_angles angles 2 pi j / n_angles.
+  static PolarGrid
+  uniform(double r_min_m, double r_max_m, std::size_t n_radii, std::size_t n_angles);
+  /// InputError naming `what` unless the rules above hold.
+  void check(const std::string& what) const;
+};
+
+/// Values on a PolarGrid (rows: radii, columns: angles), evaluated bilinearly: linear in r,
+/// periodic linear in phi; zero outside [r_0, r_last] (the face beyond the grid is unloaded).
+class PolarField {
+public:
+  PolarField() = default;
+  PolarField(PolarGrid grid, Eigen::MatrixXd values);
+  /// A field sampled from f(r, phi) at the grid nodes.
+  template <typename F>
+  static PolarField sample(const PolarGrid& grid, F&& f) {
+    Eigen::MatrixXd v(grid.n_radii(), grid.n_angles());
+    for (std::size_t i = 0; i < grid.n_radii(); ++i)
+      for (std::size_t j = 0; j < grid.n_angles(); ++j)
+        v(i, j) = f(grid.radii_m[i], grid.angles_rad[j]);
+    return PolarField(grid, std::move(v));
+  }
+
+  const PolarGrid& grid() const { return grid_; }
+  const Eigen::MatrixXd& values() const { return values_; }
+  Eigen::MatrixXd& values() { return values_; }
+  /// Bilinear value at (r [m], phi [rad, any real]).
+  double operator()(double r_m, double phi_rad) const;
+  /// Exact integral of the bilinear interpolant over the annulus, int f r dr dphi.
+  double integral() const;
+
+private:
+  PolarGrid grid_;
+  Eigen::MatrixXd values_;
+};
+
+class SweptPadLoad {
+public:
+  struct Options {
+    /// 0: one pad position at every grid angle (weights from the grid spacing); otherwise
+    /// n_positions uniformly spaced positions a_k = 2 pi k / n.
+    unsigned n_positions = 0;
+    bool conserve_force = true;
+    bool keep_instantaneous = false;
+  };
+
+  struct Result {
+    PolarField mean_pressure;      ///< pbar [Pa] on the protrusion's grid
+    double force_correction = 1.0; ///< factor applied for conservation (1 if not conserving)
+    double min_contact_fraction = 1.0;
+    double mean_contact_fraction = 1.0;
+    std::vector<double> centre_angles_rad; ///< a_k
+    std::vector<double> weights;           ///< w_k
+    /// per position (only with keep_instantaneous): the pad solution at a_k.
+    std::vector<PadContactSolution> instantaneous;
+  };
+
+  SweptPadLoad(const PadContactModel& pad, const Options& options);
+
+  /// protrusion: the face position on a disc-frame polar grid [m], positive towards the pad
+  /// (cold run-out plus the current thermal displacement of that face). The pad sees it by
+  /// bilinear interpolation; pbar is evaluated at the grid nodes. clamp force F [N] > 0.
+  Result compute(const PolarField& protrusion, double clamp_force_N) const;
+
+  /// The disc-frame pressure field at one instant with the pad centre at disc angle a [rad]:
+  /// zero off the pad, k_f max(0, compression) on it (for a resolved moving source).
+  double instantaneous_pressure(const PolarField& protrusion,
+                                const PadContactSolution& solution,
+                                double centre_angle_rad,
+                                double r_m,
+                                double phi_rad) const;
+  /// Solves the pad at one centre angle a [rad].
+  PadContactSolution
+  solve_at(const PolarField& protrusion, double clamp_force_N, double centre_angle_rad) const;
+
+  /// Uniform mode (thermo-mechanical coupling "none"): pbar = F / A_pad * A_pad / A_swept on
+  /// the pad's radial band [r_i, r_o] (all angles), zero outside. Exactly int pbar dA = F.
+  static PolarField
+  uniform(const PadContactModel& pad, double clamp_force_N, std::size_t n_angles = 8);
+
+  const PadContactModel& pad() const { return pad_; }
+
+  /// Declares subsection "Pad sweep" (positions, conservation).
+  static void declare_parameters(dealii::ParameterHandler& prm);
+  static Options options_from_parameters(dealii::ParameterHandler& prm);
+
+private:
+  const PadContactModel& pad_;
+  Options options_;
+};
+
+} // namespace fe_thermal

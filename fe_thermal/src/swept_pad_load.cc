@@ -1,0 +1,238 @@
+#include "fe_thermal/swept_pad_load.h"
+
+#include "common/errors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fe_thermal {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+constexpr double two_pi = 2.0 * pi;
+
+double wrap_0_2pi(double phi) {
+  double w = std::fmod(phi, two_pi);
+  if (w < 0.0)
+    w += two_pi;
+  return w >= two_pi ? 0.0 : w;
+}
+
+/// Angle in (-pi, pi].
+double wrap_pm_pi(double psi) {
+  const double w = wrap_0_2pi(psi);
+  return w > pi ? w - two_pi : w;
+}
+} // namespace
+
+PolarGrid
+PolarGrid::uniform(double r_min_m, double r_max_m, std::size_t n_radii, std::size_t n_angles) {
+  common::require(n_radii >= 2 && n_angles >= 3 && r_max_m > r_min_m,
+                  common::cat("PolarGrid::uniform: ", n_radii, " radii in [", r_min_m, ", ",
+                              r_max_m, "] m and ", n_angles,
+                              " angles: expected >= 2 radii, r_max > r_min, >= 3 angles"));
+  PolarGrid g;
+  for (std::size_t i = 0; i < n_radii; ++i)
+    g.radii_m.push_back(r_min_m + (r_max_m - r_min_m) * double(i) / double(n_radii - 1));
+  for (std::size_t j = 0; j < n_angles; ++j)
+    g.angles_rad.push_back(two_pi * double(j) / double(n_angles));
+  return g;
+}
+
+void PolarGrid::check(const std::string& what) const {
+  common::require(radii_m.size() >= 2 && angles_rad.size() >= 3,
+                  common::cat(what, ": polar grid with ", radii_m.size(), " radii and ",
+                              angles_rad.size(), " angles; expected at least 2 and 3"));
+  for (std::size_t i = 0; i < radii_m.size(); ++i)
+    common::require(std::isfinite(radii_m[i]) && radii_m[i] >= 0.0 &&
+                        (i == 0 || radii_m[i] > radii_m[i - 1]),
+                    common::cat(what, ": radius ", i, " = ", radii_m[i],
+                                " m; radii must be >= 0 and strictly ascending"));
+  for (std::size_t j = 0; j < angles_rad.size(); ++j)
+    common::require(std::isfinite(angles_rad[j]) && angles_rad[j] >= 0.0 &&
+                        angles_rad[j] < two_pi && (j == 0 || angles_rad[j] > angles_rad[j - 1]),
+                    common::cat(what, ": angle ", j, " = ", angles_rad[j],
+                                " rad; angles must be strictly ascending in [0, 2 pi)"));
+}
+
+PolarField::PolarField(PolarGrid grid, Eigen::MatrixXd values)
+    : grid_(std::move(grid))
+    , values_(std::move(values)) {
+  grid_.check("PolarField");
+  common::require(std::size_t(values_.rows()) == grid_.n_radii() &&
+                      std::size_t(values_.cols()) == grid_.n_angles(),
+                  common::cat("PolarField: ", values_.rows(), " x ", values_.cols(),
+                              " values for a grid of ", grid_.n_radii(), " radii x ",
+                              grid_.n_angles(), " angles"));
+  common::require(values_.allFinite(), "PolarField: non-finite value");
+}
+
+double PolarField::operator()(double r, double phi) const {
+  const auto& rr = grid_.radii_m;
+  const auto& aa = grid_.angles_rad;
+  if (!(r >= rr.front() && r <= rr.back()))
+    return 0.0;
+  std::size_t i = std::upper_bound(rr.begin(), rr.end(), r) - rr.begin();
+  i = std::min<std::size_t>(std::max<std::size_t>(i, 1), rr.size() - 1) - 1;
+  const double tr = (r - rr[i]) / (rr[i + 1] - rr[i]);
+
+  const double p = wrap_0_2pi(phi);
+  const std::size_t n = aa.size();
+  std::size_t j0, j1;
+  double ta;
+  if (p < aa.front() || p >= aa.back()) {
+    // The periodic interval from the last angle to the first + 2 pi.
+    j0 = n - 1;
+    j1 = 0;
+    const double span = aa.front() + two_pi - aa.back();
+    const double x = p >= aa.back() ? p - aa.back() : p + two_pi - aa.back();
+    ta = x / span;
+  } else {
+    j1 = std::upper_bound(aa.begin(), aa.end(), p) - aa.begin();
+    j0 = j1 - 1;
+    ta = (p - aa[j0]) / (aa[j1] - aa[j0]);
+  }
+  return (1.0 - tr) * ((1.0 - ta) * values_(i, j0) + ta * values_(i, j1)) +
+         tr * ((1.0 - ta) * values_(i + 1, j0) + ta * values_(i + 1, j1));
+}
+
+double PolarField::integral() const {
+  // Per cell [r0, r1] x [phi0, phi1]: int N_a(r) N_b(phi) r dr dphi with the linear hats gives
+  // radial weights h (2 r0 + r1)/6 and h (r0 + 2 r1)/6, angular weights dphi/2 each.
+  const auto& rr = grid_.radii_m;
+  const auto& aa = grid_.angles_rad;
+  const std::size_t n = aa.size();
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < rr.size(); ++i) {
+    const double h = rr[i + 1] - rr[i];
+    const double w0 = h * (2.0 * rr[i] + rr[i + 1]) / 6.0;
+    const double w1 = h * (rr[i] + 2.0 * rr[i + 1]) / 6.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t jn = (j + 1) % n;
+      const double dphi = j + 1 < n ? aa[j + 1] - aa[j] : aa[0] + two_pi - aa[j];
+      sum +=
+          0.5 * dphi *
+          (w0 * (values_(i, j) + values_(i, jn)) + w1 * (values_(i + 1, j) + values_(i + 1, jn)));
+    }
+  }
+  return sum;
+}
+
+SweptPadLoad::SweptPadLoad(const PadContactModel& pad, const Options& options)
+    : pad_(pad)
+    , options_(options) {}
+
+PadContactSolution
+SweptPadLoad::solve_at(const PolarField& protrusion, double clamp_force_N, double a) const {
+  std::vector<double> s(pad_.n_stations());
+  for (std::size_t j = 0; j < s.size(); ++j)
+    s[j] = protrusion(pad_.station_radius(j), a - pad_.station_angle(j));
+  return pad_.solve(s, clamp_force_N);
+}
+
+double SweptPadLoad::instantaneous_pressure(const PolarField& protrusion,
+                                            const PadContactSolution& solution,
+                                            double a,
+                                            double r_m,
+                                            double phi_rad) const {
+  const double psi = wrap_pm_pi(a - phi_rad);
+  if (!pad_.contains(r_m, psi))
+    return 0.0;
+  return pad_.pressure_at(solution, protrusion(r_m, phi_rad), r_m, psi);
+}
+
+SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
+                                           double clamp_force_N) const {
+  const PolarGrid& grid = protrusion.grid();
+  const auto& g = pad_.geometry();
+  common::require(grid.radii_m.front() <= g.inner_radius_m * (1.0 + 1e-12) &&
+                      grid.radii_m.back() >= g.outer_radius_m * (1.0 - 1e-12),
+                  common::cat("SweptPadLoad: the face grid's radii [", grid.radii_m.front() * 1e3,
+                              ", ", grid.radii_m.back() * 1e3,
+                              "] mm do not cover the pad's radial band [", g.inner_radius_m * 1e3,
+                              ", ", g.outer_radius_m * 1e3, "] mm"));
+  Result res;
+  const std::size_t n_a = grid.n_angles();
+  if (options_.n_positions == 0) {
+    res.centre_angles_rad = grid.angles_rad;
+    for (std::size_t k = 0; k < n_a; ++k) {
+      const double next = k + 1 < n_a ? grid.angles_rad[k + 1] : grid.angles_rad[0] + two_pi;
+      const double prev = k > 0 ? grid.angles_rad[k - 1] : grid.angles_rad[n_a - 1] - two_pi;
+      res.weights.push_back(0.5 * (next - prev) / two_pi);
+    }
+  } else {
+    for (unsigned k = 0; k < options_.n_positions; ++k) {
+      res.centre_angles_rad.push_back(two_pi * k / options_.n_positions);
+      res.weights.push_back(1.0 / options_.n_positions);
+    }
+  }
+
+  Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(grid.n_radii(), n_a);
+  res.min_contact_fraction = 1.0;
+  res.mean_contact_fraction = 0.0;
+  for (std::size_t k = 0; k < res.centre_angles_rad.size(); ++k) {
+    const double a = res.centre_angles_rad[k];
+    PadContactSolution sol = solve_at(protrusion, clamp_force_N, a);
+    res.min_contact_fraction = std::min(res.min_contact_fraction, sol.contact_fraction);
+    res.mean_contact_fraction += res.weights[k] * sol.contact_fraction;
+    for (std::size_t j = 0; j < n_a; ++j) {
+      const double psi = wrap_pm_pi(a - grid.angles_rad[j]);
+      for (std::size_t i = 0; i < grid.n_radii(); ++i)
+        if (pad_.contains(grid.radii_m[i], psi))
+          mean(i, j) += res.weights[k] *
+                        pad_.pressure_at(sol, protrusion.values()(i, j), grid.radii_m[i], psi);
+    }
+    if (options_.keep_instantaneous)
+      res.instantaneous.push_back(std::move(sol));
+  }
+  res.mean_pressure = PolarField(grid, std::move(mean));
+  const double total = res.mean_pressure.integral();
+  if (!(total > 0.0))
+    throw common::NumericalError(
+        common::cat("SweptPadLoad: the revolution-averaged pressure on the face grid integrates "
+                    "to ",
+                    total, " N; the grid is too coarse to see the pad"));
+  res.force_correction = clamp_force_N / total;
+  if (options_.conserve_force)
+    res.mean_pressure.values() *= res.force_correction;
+  else
+    res.force_correction = 1.0;
+  return res;
+}
+
+PolarField
+SweptPadLoad::uniform(const PadContactModel& pad, double clamp_force_N, std::size_t n_angles) {
+  common::require(std::isfinite(clamp_force_N) && clamp_force_N >= 0.0,
+                  common::cat("SweptPadLoad::uniform: clamp force ", clamp_force_N,
+                              " N: expected a finite value >= 0"));
+  PolarGrid grid = PolarGrid::uniform(pad.geometry().inner_radius_m, pad.geometry().outer_radius_m,
+                                      2, std::max<std::size_t>(n_angles, 3));
+  const double ri = grid.radii_m.front(), ro = grid.radii_m.back();
+  // F / A_pad * (A_pad / A_swept) = F / (pi (ro^2 - ri^2)).
+  const double level = clamp_force_N / (pi * (ro * ro - ri * ri));
+  return PolarField(grid, Eigen::MatrixXd::Constant(2, grid.n_angles(), level));
+}
+
+void SweptPadLoad::declare_parameters(dealii::ParameterHandler& prm) {
+  prm.enter_subsection("Pad sweep");
+  prm.declare_entry("Pad positions per revolution", "0", dealii::Patterns::Integer(0, 100000),
+                    "[-] Pad positions solved per revolution for the revolution-averaged "
+                    "pressure; 0 = one at every angle of the face grid (weighted by its "
+                    "spacing).");
+  prm.declare_entry("Conserve clamp force", "true", dealii::Patterns::Bool(),
+                    "[-] Rescale the averaged pressure so that its integral over the face is "
+                    "exactly the clamp force (removes the sampling error of the pad edges; the "
+                    "factor is reported).");
+  prm.leave_subsection();
+}
+
+SweptPadLoad::Options SweptPadLoad::options_from_parameters(dealii::ParameterHandler& prm) {
+  Options o;
+  prm.enter_subsection("Pad sweep");
+  o.n_positions = prm.get_integer("Pad positions per revolution");
+  o.conserve_force = prm.get_bool("Conserve clamp force");
+  prm.leave_subsection();
+  return o;
+}
+
+} // namespace fe_thermal
