@@ -1,0 +1,56 @@
+#pragma once
+// The stop as the FE stage needs it: disc speed, brake pressure and friction coefficient over
+// time, and the disc-frame angle at the pad centre line (for the rig-frame virtual sensors).
+//
+// Sources: the judder stage's timeseries.csv (columns by name: time_s, speed_rpm, pressure_bar,
+// mu; optional angle_deg [+ revolutions]) or a constant-deceleration stop built from parameters
+// (tests and the stand-alone default). Values are piecewise linear between samples.
+// The judder series carries the 2nd-order pressure variation at 40 Hz; the FE step (10 ms) is
+// longer than its sampling interval, so the heat input of a step uses the exact integral of the
+// piecewise-linear samples over the step (mean_friction_power_factor), never a point value.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fe_thermal {
+
+class StopHistory {
+public:
+  /// Reads a timeseries.csv. InputError naming file and column if a required column is missing,
+  /// a value is non-finite or negative (speed, pressure, mu), time is not strictly increasing,
+  /// or the series does not cover [0, t_end_s] (t_end_s: the simulated time needed).
+  static StopHistory read_csv(const std::filesystem::path& file, double t_end_s);
+
+  /// omega(t) = omega0 (1 - t / t_stop) (0 after), constant pressure and mu, a(0) = angle0.
+  /// InputError for non-positive speed/duration/pressure or mu outside (0, 2).
+  static StopHistory constant_deceleration(double initial_speed_rpm,
+                                           double stop_time_s,
+                                           double pressure_bar,
+                                           double mu,
+                                           double angle0_deg);
+
+  double omega(double t_s) const;        ///< disc speed [rad/s]
+  double pressure_bar(double t_s) const; ///< brake pressure P_b [bar]
+  double mu(double t_s) const;           ///< friction coefficient [-]
+  /// Disc-frame angle at the pad centre line [deg], unwrapped (increasing with time).
+  double angle_deg(double t_s) const;
+
+  /// (1 / (t1 - t0)) int_{t0}^{t1} mu P_b omega dt [bar rad/s], exact for the piecewise-linear
+  /// product of samples (trapezoidal on the merged sample grid).
+  double mean_friction_power_factor(double t0_s, double t1_s) const;
+  /// (1 / (t1 - t0)) int_{t0}^{t1} P_b dt [bar].
+  double mean_pressure_bar(double t0_s, double t1_s) const;
+
+  double start_time() const { return time_.front(); }
+  double end_time() const { return time_.back(); }
+  const std::string& description() const { return description_; }
+
+private:
+  double interpolate(const std::vector<double>& v, double t_s) const;
+  double mean_of(const std::vector<double>& v, double t0_s, double t1_s) const;
+
+  std::vector<double> time_, omega_, pressure_, mu_, angle_, power_;
+  std::string description_;
+};
+
+} // namespace fe_thermal

@@ -1,0 +1,169 @@
+#pragma once
+// Transient heat conduction in the disc: the FE discretisation and the time stepping.
+//
+// Strong form (paper Section 4.1; Table 2 properties, temperature independent):
+//   rho c dT/dt = div(k grad T)                       in the disc Omega
+//   -k dT/dn    = -q(x, t)                            on the friction faces (heat into the disc)
+//   -k dT/dn    = h_b(t) (T - T_amb) + q_rad(T)       on every air-exposed boundary b
+//   T           = g(x, t)                             on Dirichlet boundaries (verification only)
+// Weak form: find T in V with, for all v,
+//   (rho c dT/dt, v) + (k grad T, grad v) + sum_b h_b <T, v>_b
+//       = <q, v>_friction + sum_b h_b T_amb <1, v>_b - <q_rad(T), v>_rad.
+// With the matrices M = (rho c phi_j, phi_i), K = (k grad phi_j, grad phi_i),
+// R_b = <phi_j, phi_i>_b, the theta scheme (theta = 1/2: Crank-Nicolson, second order) reads
+//   [M + theta dt A^{n+1}] T^{n+1} = [M - (1-theta) dt A^n] T^n
+//       + dt [theta g^{n+1} + (1-theta) g^n] + dt F^{n+theta} - dt Q_rad^{n+theta},
+//   A^n = K + sum_b h_b(t_n) R_b,   g^n = sum_b h_b(t_n) T_amb R_b 1,
+// F^{n+theta} the frictional flux at t_n + theta dt (midpoint rule: second order) and Q_rad the
+// radiation loss at the temperature extrapolated to t_n + theta dt (second order, explicit in the
+// nonlinearity). The first n_startup_steps steps use implicit Euler (theta = 1): it damps the
+// non-smooth start of the frictional heating, which Crank-Nicolson would carry as an undamped
+// oscillation; a fixed number of first-order steps keeps the global error O(dt^2).
+//
+// Parallel: deal.II's MPI-capable classes (a parallel::shared or serial Triangulation, Trilinos
+// matrices and vectors, CG + ML AMG). With one rank it is the serial solver.
+//
+// Energy bookkeeping uses the discrete operators, so heat in = stored + lost holds to solver
+// tolerance for the scheme itself (1^T K = 0); it is reported per step (EnergyBalance).
+#include <deal.II/base/function.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/types.h>
+#include <deal.II/distributed/shared_tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <vector>
+
+namespace fe_thermal {
+
+/// Thermal properties of one material (one deal.II material id).
+struct ThermalMaterial {
+  double conductivity = 52.0;   ///< k [W/(m K)]
+  double density = 7200.0;      ///< rho [kg/m^3]
+  double specific_heat = 535.0; ///< c [J/(kg K)]
+};
+
+/// Cumulative energies since the start [J]. heat_in = stored + convected + radiated + residual,
+/// where residual is the discretisation's and the linear solver's imbalance (should be ~1e-9).
+struct EnergyBalance {
+  double heat_in = 0.0;   ///< frictional heat that entered the disc [J]
+  double stored = 0.0;    ///< int rho c (T - T0) dV [J]
+  double convected = 0.0; ///< convective loss to ambient [J]
+  double radiated = 0.0;  ///< radiative loss [J]
+  double residual() const { return heat_in - stored - convected - radiated; }
+};
+
+class ThermalSolver {
+public:
+  struct Settings {
+    unsigned int degree = 1;           ///< polynomial degree of the Lagrange elements
+    double theta = 0.5;                ///< 0.5 = Crank-Nicolson, 1 = implicit Euler
+    unsigned int n_startup_steps = 2;  ///< implicit-Euler steps before switching to theta
+    double relative_tolerance = 1e-11; ///< CG residual relative to the right-hand side
+  };
+
+  /// Boundary data of one step, evaluated by the solver at the times it needs.
+  struct Loads {
+    /// Frictional heat flux into the disc [W/m^2] at point x of boundary b, time t [s].
+    std::function<double(const dealii::Point<3>& x, dealii::types::boundary_id b, double t)> flux;
+    /// Convection coefficient [W/(m^2 K)] of boundary b at time t.
+    std::function<double(dealii::types::boundary_id b, double t)> convection;
+    double ambient_C = 25.0; ///< ambient temperature [C]
+    /// Radiative loss out of the disc [W/m^2] at surface temperature T [C] (may be empty).
+    std::function<double(double T_C, dealii::types::boundary_id b)> radiation;
+    /// Prescribed temperature [C] on the Dirichlet boundaries (verification problems).
+    std::function<double(const dealii::Point<3>& x, dealii::types::boundary_id b, double t)>
+        dirichlet;
+  };
+
+  /// Which boundary ids carry which condition. A boundary id may carry flux and convection (the
+  /// friction faces are air-exposed outside the pads); Dirichlet excludes the others.
+  struct Boundaries {
+    std::set<dealii::types::boundary_id> flux;
+    std::set<dealii::types::boundary_id> convection;
+    std::set<dealii::types::boundary_id> radiation;
+    std::set<dealii::types::boundary_id> dirichlet;
+  };
+
+  /// tria must outlive the solver. materials: one entry per material id present in the mesh
+  /// (InputError naming the id otherwise).
+  ThermalSolver(const dealii::Triangulation<3>& tria,
+                MPI_Comm comm,
+                std::map<dealii::types::material_id, ThermalMaterial> materials,
+                Boundaries boundaries,
+                const Settings& settings);
+  ~ThermalSolver();
+
+  /// Distributes dofs and assembles the constant matrices M, K, R_b.
+  void setup_system();
+  /// T = T0 everywhere; resets the energy balance and the step counter.
+  void set_initial_temperature(double T0_C);
+  /// T = T0(x) (interpolated); the stored energy is counted from T0's mean value.
+  void set_initial_temperature(const dealii::Function<3>& T0_C);
+  /// Advances from t to t + dt [s] (dt > 0). Throws common::NumericalError if CG fails.
+  void advance(double t, double dt, const Loads& loads);
+
+  const dealii::DoFHandler<3>& dof_handler() const { return dof_handler_; }
+  /// Temperature [C], ghosted (locally relevant entries readable on every rank).
+  const dealii::TrilinosWrappers::MPI::Vector& temperature() const { return ghosted_; }
+  /// Non-ghosted (owned) temperature, for matrix-vector products.
+  const dealii::TrilinosWrappers::MPI::Vector& owned_temperature() const { return solution_; }
+  const EnergyBalance& energy() const { return energy_; }
+  /// Current frictional heat input rate [W] (at the midpoint of the last step).
+  double heat_input_rate() const { return last_heat_rate_; }
+  double max_temperature() const;
+  /// Area-mean temperature of a convection boundary [C] (for film-temperature air properties).
+  double mean_boundary_temperature(dealii::types::boundary_id b) const;
+  double min_temperature() const;
+  const std::map<dealii::types::material_id, ThermalMaterial>& materials() const {
+    return materials_;
+  }
+  MPI_Comm communicator() const { return comm_; }
+  unsigned int n_linear_iterations() const { return last_iterations_; }
+
+private:
+  void assemble_flux(const Loads& loads, double t, dealii::TrilinosWrappers::MPI::Vector& F) const;
+  void assemble_radiation(const Loads& loads,
+                          const dealii::TrilinosWrappers::MPI::Vector& T_star,
+                          dealii::TrilinosWrappers::MPI::Vector& Q) const;
+  double convection_loss_rate(const Loads& loads,
+                              double t,
+                              const dealii::TrilinosWrappers::MPI::Vector& T) const;
+
+  MPI_Comm comm_;
+  const dealii::Triangulation<3>& tria_;
+  std::map<dealii::types::material_id, ThermalMaterial> materials_;
+  Boundaries boundaries_;
+  Settings settings_;
+
+  dealii::FE_Q<3> fe_;
+  dealii::DoFHandler<3> dof_handler_;
+  dealii::IndexSet owned_, relevant_;
+
+  dealii::TrilinosWrappers::SparseMatrix mass_, stiffness_, system_;
+  std::map<dealii::types::boundary_id, dealii::TrilinosWrappers::SparseMatrix> robin_;
+  std::map<dealii::types::boundary_id, dealii::TrilinosWrappers::MPI::Vector> robin_load_;
+  std::map<dealii::types::boundary_id, double> robin_area_;
+  dealii::TrilinosWrappers::MPI::Vector lumped_mass_; // M 1, for the stored energy
+
+  dealii::TrilinosWrappers::MPI::Vector solution_, old_solution_, ghosted_;
+  std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> preconditioner_;
+  double preconditioner_theta_dt_ = -1.0;
+
+  double T0_ = 0.0;
+  double previous_dt_ = 0.0;
+  unsigned int step_ = 0;
+  unsigned int last_iterations_ = 0;
+  double last_heat_rate_ = 0.0;
+  EnergyBalance energy_;
+};
+
+} // namespace fe_thermal

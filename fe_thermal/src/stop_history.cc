@@ -1,0 +1,156 @@
+#include "fe_thermal/stop_history.h"
+
+#include "common/csv_table.h"
+#include "common/errors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fe_thermal {
+
+namespace {
+constexpr double rpm_to_rad_s = 2.0 * M_PI / 60.0;
+}
+
+StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_end_s) {
+  const common::CsvTable table = common::read_csv(file);
+  const std::string f = file.string();
+  StopHistory h;
+  const auto t = table.column_values("time_s");
+  const auto n = table.column_values("speed_rpm");
+  const auto p = table.column_values("pressure_bar");
+  const auto m = table.column_values("mu");
+  common::require(
+      table.n_rows() >= 2,
+      common::cat(f, ": the stop history needs at least 2 rows, found ", table.n_rows()));
+  for (std::size_t i = 0; i < table.n_rows(); ++i) {
+    const std::string where = common::location(f, table.line_of_row[i]);
+    common::require(std::isfinite(t[i]) && std::isfinite(n[i]) && std::isfinite(p[i]) &&
+                        std::isfinite(m[i]),
+                    where + ": time_s, speed_rpm, pressure_bar and mu must be finite");
+    common::require(i == 0 || t[i] > t[i - 1],
+                    common::cat(where, ", column 'time_s': ", t[i],
+                                " s is not after the previous row's ", t[i - 1], " s"));
+    common::require(n[i] >= 0,
+                    common::cat(where, ", column 'speed_rpm': ", n[i], " rpm; expected >= 0"));
+    common::require(p[i] >= 0,
+                    common::cat(where, ", column 'pressure_bar': ", p[i], " bar; expected >= 0"));
+    common::require(m[i] >= 0 && m[i] < 2,
+                    common::cat(where, ", column 'mu': ", m[i], "; expected in [0, 2)"));
+  }
+  common::require(t.front() <= 1e-12 && t.back() >= t_end_s - 1e-9,
+                  common::cat(f, ": the history covers t = ", t.front(), " ... ", t.back(),
+                              " s, but the thermal run needs 0 ... ", t_end_s,
+                              " s (shorten 'Time stepping/End time' or give a longer history)"));
+  h.time_ = t;
+  h.pressure_ = p;
+  h.mu_ = m;
+  h.omega_.resize(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i)
+    h.omega_[i] = n[i] * rpm_to_rad_s;
+
+  if (table.has_column("angle_deg")) {
+    // Unwrap: the angle increases with time (docs/formats.md); jumps down by ~360 are wraps.
+    const auto a = table.column_values("angle_deg");
+    h.angle_.resize(a.size());
+    double turns = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      common::require(std::isfinite(a[i]),
+                      common::location(f, table.line_of_row[i], "angle_deg") + ": not finite");
+      if (i > 0 && a[i] + turns * 360.0 < h.angle_[i - 1] - 180.0)
+        turns += 1;
+      h.angle_[i] = a[i] + turns * 360.0;
+    }
+  } else {
+    h.angle_.assign(t.size(), 0.0);
+    for (std::size_t i = 1; i < t.size(); ++i)
+      h.angle_[i] = h.angle_[i - 1] +
+                    0.5 * (h.omega_[i] + h.omega_[i - 1]) * (t[i] - t[i - 1]) * 180.0 / M_PI;
+  }
+  h.power_.resize(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    h.power_[i] = h.mu_[i] * h.pressure_[i] * h.omega_[i];
+  h.description_ =
+      common::cat(f, " (", t.size(), " samples, ", t.front(), " ... ", t.back(), " s)");
+  return h;
+}
+
+StopHistory StopHistory::constant_deceleration(
+    double speed_rpm, double stop_time_s, double pressure_bar, double mu, double angle0_deg) {
+  common::require(speed_rpm > 0,
+                  common::cat("Stop/Initial speed = ", speed_rpm, " rpm: expected > 0"));
+  common::require(stop_time_s > 0,
+                  common::cat("Stop/Stop duration = ", stop_time_s, " s: expected > 0"));
+  common::require(pressure_bar > 0,
+                  common::cat("Stop/Line pressure = ", pressure_bar, " bar: expected > 0"));
+  common::require(mu > 0 && mu < 2,
+                  common::cat("Stop/Friction coefficient = ", mu, ": expected in (0, 2)"));
+  StopHistory h;
+  // omega is linear, the angle quadratic: sample finely enough for the angle's interpolation
+  // error to be far below a degree (the speed and power are exact at any sampling).
+  const unsigned n = 4001;
+  const double w0 = speed_rpm * rpm_to_rad_s;
+  for (unsigned i = 0; i < n; ++i) {
+    const double t = stop_time_s * i / (n - 1);
+    h.time_.push_back(t);
+    h.omega_.push_back(w0 * (1 - t / stop_time_s));
+    h.pressure_.push_back(pressure_bar);
+    h.mu_.push_back(mu);
+    h.angle_.push_back(angle0_deg + (w0 * t - 0.5 * w0 * t * t / stop_time_s) * 180.0 / M_PI);
+    h.power_.push_back(mu * pressure_bar * h.omega_.back());
+  }
+  h.description_ = common::cat("constant deceleration from ", speed_rpm, " rpm to rest in ",
+                               stop_time_s, " s at ", pressure_bar, " bar, mu = ", mu);
+  return h;
+}
+
+double StopHistory::interpolate(const std::vector<double>& v, double t) const {
+  if (t <= time_.front())
+    return v.front();
+  if (t >= time_.back())
+    return v.back();
+  const auto it = std::upper_bound(time_.begin(), time_.end(), t);
+  const std::size_t i = static_cast<std::size_t>(it - time_.begin());
+  const double w = (t - time_[i - 1]) / (time_[i] - time_[i - 1]);
+  return (1 - w) * v[i - 1] + w * v[i];
+}
+
+double StopHistory::mean_of(const std::vector<double>& v, double t0, double t1) const {
+  if (t1 <= t0)
+    return interpolate(v, t0);
+  // Trapezoid over the samples inside (t0, t1) plus the interpolated end points: exact for the
+  // piecewise-linear interpolant of v.
+  double integral = 0.0, ta = t0, va = interpolate(v, t0);
+  auto it = std::upper_bound(time_.begin(), time_.end(), t0);
+  for (; it != time_.end() && *it < t1; ++it) {
+    const double vb = v[static_cast<std::size_t>(it - time_.begin())];
+    integral += 0.5 * (va + vb) * (*it - ta);
+    ta = *it;
+    va = vb;
+  }
+  integral += 0.5 * (va + interpolate(v, t1)) * (t1 - ta);
+  return integral / (t1 - t0);
+}
+
+double StopHistory::omega(double t) const {
+  return interpolate(omega_, t);
+}
+double StopHistory::pressure_bar(double t) const {
+  return interpolate(pressure_, t);
+}
+double StopHistory::mu(double t) const {
+  return interpolate(mu_, t);
+}
+double StopHistory::angle_deg(double t) const {
+  if (t > time_.back()) // the disc has stopped (or keeps its last speed)
+    return angle_.back() + omega_.back() * (t - time_.back()) * 180.0 / M_PI;
+  return interpolate(angle_, t);
+}
+double StopHistory::mean_friction_power_factor(double t0, double t1) const {
+  return mean_of(power_, t0, t1);
+}
+double StopHistory::mean_pressure_bar(double t0, double t1) const {
+  return mean_of(pressure_, t0, t1);
+}
+
+} // namespace fe_thermal

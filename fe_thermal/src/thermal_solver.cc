@@ -1,0 +1,372 @@
+#include "fe_thermal/thermal_solver.h"
+
+#include "common/errors.h"
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/numerics/matrix_tools.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+
+namespace fe_thermal {
+
+using namespace dealii;
+
+ThermalSolver::ThermalSolver(const Triangulation<3>& tria,
+                             MPI_Comm comm,
+                             std::map<types::material_id, ThermalMaterial> materials,
+                             Boundaries boundaries,
+                             const Settings& settings)
+    : comm_(comm)
+    , tria_(tria)
+    , materials_(std::move(materials))
+    , boundaries_(std::move(boundaries))
+    , settings_(settings)
+    , fe_(settings.degree)
+    , dof_handler_(tria) {
+  common::require(settings_.theta >= 0.5 && settings_.theta <= 1.0,
+                  common::cat("thermal time scheme theta = ", settings_.theta,
+                              ": expected 0.5 (Crank-Nicolson) ... 1 (implicit Euler); theta < 1/2 "
+                              "is only conditionally stable"));
+  for (const auto& [id, m] : materials_)
+    common::require(m.conductivity > 0 && m.density > 0 && m.specific_heat > 0,
+                    common::cat("thermal properties of material id ", int(id),
+                                ": k = ", m.conductivity, " W/(m K), rho = ", m.density,
+                                " kg/m^3, c = ", m.specific_heat, " J/(kg K); all must be > 0"));
+  for (const auto& cell : tria_.active_cell_iterators())
+    common::require(materials_.count(cell->material_id()) > 0,
+                    common::cat("mesh cell with material id ", int(cell->material_id()),
+                                " has no thermal properties (known ids: ", materials_.size(), ")"));
+  for (const auto b : boundaries_.dirichlet)
+    common::require(!boundaries_.flux.count(b) && !boundaries_.convection.count(b),
+                    common::cat("boundary id ", int(b), " is Dirichlet and Neumann at once"));
+}
+
+ThermalSolver::~ThermalSolver() {
+  dof_handler_.clear();
+}
+
+void ThermalSolver::setup_system() {
+  dof_handler_.distribute_dofs(fe_);
+  owned_ = dof_handler_.locally_owned_dofs();
+  DoFTools::extract_locally_relevant_dofs(dof_handler_, relevant_);
+
+  DynamicSparsityPattern dsp(relevant_);
+  DoFTools::make_sparsity_pattern(dof_handler_, dsp);
+  SparsityTools::distribute_sparsity_pattern(dsp, owned_, comm_, relevant_);
+
+  mass_.reinit(owned_, owned_, dsp, comm_);
+  stiffness_.reinit(owned_, owned_, dsp, comm_);
+  system_.reinit(owned_, owned_, dsp, comm_);
+  for (const auto b : boundaries_.convection) {
+    robin_[b].reinit(owned_, owned_, dsp, comm_);
+    robin_load_[b].reinit(owned_, comm_);
+  }
+  lumped_mass_.reinit(owned_, comm_);
+  solution_.reinit(owned_, comm_);
+  old_solution_.reinit(owned_, comm_);
+  ghosted_.reinit(owned_, relevant_, comm_);
+
+  // Cell terms: M_ij = (rho c phi_j, phi_i), K_ij = (k grad phi_j, grad phi_i);
+  // face terms R_b,ij = <phi_j, phi_i>_b and r_b,i = <1, phi_i>_b.
+  const QGauss<3> quadrature(fe_.degree + 1);
+  const QGauss<2> face_quadrature(fe_.degree + 1);
+  FEValues<3> fe_values(fe_, quadrature, update_values | update_gradients | update_JxW_values);
+  FEFaceValues<3> fe_face_values(fe_, face_quadrature, update_values | update_JxW_values);
+  const unsigned int n = fe_.n_dofs_per_cell();
+  FullMatrix<double> cell_mass(n, n), cell_stiffness(n, n), face_mass(n, n);
+  Vector<double> face_load(n);
+  std::vector<types::global_dof_index> dofs(n);
+  std::map<types::boundary_id, double> area;
+
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    if (!cell->is_locally_owned())
+      continue;
+    const ThermalMaterial& m = materials_.at(cell->material_id());
+    fe_values.reinit(cell);
+    cell_mass = 0;
+    cell_stiffness = 0;
+    for (unsigned int q = 0; q < quadrature.size(); ++q)
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < n; ++j) {
+          cell_mass(i, j) += m.density * m.specific_heat * fe_values.shape_value(i, q) *
+                             fe_values.shape_value(j, q) * fe_values.JxW(q);
+          cell_stiffness(i, j) += m.conductivity * fe_values.shape_grad(i, q) *
+                                  fe_values.shape_grad(j, q) * fe_values.JxW(q);
+        }
+    cell->get_dof_indices(dofs);
+    mass_.add(dofs, cell_mass);
+    stiffness_.add(dofs, cell_stiffness);
+
+    for (const auto f : cell->face_indices()) {
+      if (!cell->face(f)->at_boundary())
+        continue;
+      const types::boundary_id b = cell->face(f)->boundary_id();
+      if (!boundaries_.convection.count(b))
+        continue;
+      fe_face_values.reinit(cell, f);
+      face_mass = 0;
+      face_load = 0;
+      for (unsigned int q = 0; q < face_quadrature.size(); ++q) {
+        area[b] += fe_face_values.JxW(q);
+        for (unsigned int i = 0; i < n; ++i) {
+          face_load(i) += fe_face_values.shape_value(i, q) * fe_face_values.JxW(q);
+          for (unsigned int j = 0; j < n; ++j)
+            face_mass(i, j) += fe_face_values.shape_value(i, q) * fe_face_values.shape_value(j, q) *
+                               fe_face_values.JxW(q);
+        }
+      }
+      robin_[b].add(dofs, face_mass);
+      for (unsigned int i = 0; i < n; ++i)
+        robin_load_[b](dofs[i]) += face_load(i);
+    }
+  }
+  mass_.compress(VectorOperation::add);
+  stiffness_.compress(VectorOperation::add);
+  for (auto& [b, R] : robin_) {
+    R.compress(VectorOperation::add);
+    robin_load_[b].compress(VectorOperation::add);
+    robin_area_[b] = Utilities::MPI::sum(area[b], comm_);
+  }
+  TrilinosWrappers::MPI::Vector ones(owned_, comm_);
+  ones = 1.0;
+  mass_.vmult(lumped_mass_, ones);
+  preconditioner_.reset();
+  preconditioner_theta_dt_ = -1.0;
+}
+
+void ThermalSolver::set_initial_temperature(double T0_C) {
+  T0_ = T0_C;
+  solution_ = T0_C;
+  old_solution_ = T0_C;
+  ghosted_ = solution_;
+  step_ = 0;
+  previous_dt_ = 0.0;
+  energy_ = EnergyBalance();
+}
+
+void ThermalSolver::set_initial_temperature(const Function<3>& T0_C) {
+  VectorTools::interpolate(dof_handler_, T0_C, solution_);
+  old_solution_ = solution_;
+  ghosted_ = solution_;
+  step_ = 0;
+  previous_dt_ = 0.0;
+  energy_ = EnergyBalance();
+  // Stored energy relative to the initial field: 1^T M (T - T_init) = m . T - m . T_init.
+  T0_ = (lumped_mass_ * solution_) / (lumped_mass_.mean_value() * lumped_mass_.size());
+}
+
+double ThermalSolver::mean_boundary_temperature(types::boundary_id b) const {
+  const auto it = robin_load_.find(b);
+  if (it == robin_load_.end() || robin_area_.at(b) <= 0)
+    return solution_.mean_value();
+  return (it->second * solution_) / robin_area_.at(b);
+}
+
+void ThermalSolver::assemble_flux(const Loads& loads,
+                                  double t,
+                                  TrilinosWrappers::MPI::Vector& F) const {
+  F = 0;
+  if (!loads.flux || boundaries_.flux.empty())
+    return;
+  const QGauss<2> face_quadrature(fe_.degree + 1);
+  FEFaceValues<3> fe_face_values(fe_, face_quadrature,
+                                 update_values | update_quadrature_points | update_JxW_values);
+  const unsigned int n = fe_.n_dofs_per_cell();
+  std::vector<types::global_dof_index> dofs(n);
+  Vector<double> load(n);
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    if (!cell->is_locally_owned() || !cell->at_boundary())
+      continue;
+    for (const auto f : cell->face_indices()) {
+      if (!cell->face(f)->at_boundary() || !boundaries_.flux.count(cell->face(f)->boundary_id()))
+        continue;
+      const types::boundary_id b = cell->face(f)->boundary_id();
+      fe_face_values.reinit(cell, f);
+      load = 0;
+      for (unsigned int q = 0; q < face_quadrature.size(); ++q) {
+        const double qf = loads.flux(fe_face_values.quadrature_point(q), b, t);
+        for (unsigned int i = 0; i < n; ++i)
+          load(i) += qf * fe_face_values.shape_value(i, q) * fe_face_values.JxW(q);
+      }
+      cell->get_dof_indices(dofs);
+      for (unsigned int i = 0; i < n; ++i)
+        F(dofs[i]) += load(i);
+    }
+  }
+  F.compress(VectorOperation::add);
+}
+
+void ThermalSolver::assemble_radiation(const Loads& loads,
+                                       const TrilinosWrappers::MPI::Vector& T,
+                                       TrilinosWrappers::MPI::Vector& Q) const {
+  Q = 0;
+  if (!loads.radiation || boundaries_.radiation.empty())
+    return;
+  const QGauss<2> face_quadrature(fe_.degree + 1);
+  FEFaceValues<3> fe_face_values(fe_, face_quadrature, update_values | update_JxW_values);
+  const unsigned int n = fe_.n_dofs_per_cell();
+  std::vector<types::global_dof_index> dofs(n);
+  std::vector<double> T_q(face_quadrature.size());
+  Vector<double> load(n);
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    if (!cell->is_locally_owned() || !cell->at_boundary())
+      continue;
+    for (const auto f : cell->face_indices()) {
+      if (!cell->face(f)->at_boundary() ||
+          !boundaries_.radiation.count(cell->face(f)->boundary_id()))
+        continue;
+      const types::boundary_id b = cell->face(f)->boundary_id();
+      fe_face_values.reinit(cell, f);
+      fe_face_values.get_function_values(T, T_q);
+      load = 0;
+      for (unsigned int q = 0; q < face_quadrature.size(); ++q) {
+        const double qr = loads.radiation(T_q[q], b);
+        for (unsigned int i = 0; i < n; ++i)
+          load(i) += qr * fe_face_values.shape_value(i, q) * fe_face_values.JxW(q);
+      }
+      cell->get_dof_indices(dofs);
+      for (unsigned int i = 0; i < n; ++i)
+        Q(dofs[i]) += load(i);
+    }
+  }
+  Q.compress(VectorOperation::add);
+}
+
+double ThermalSolver::convection_loss_rate(const Loads& loads,
+                                           double t,
+                                           const TrilinosWrappers::MPI::Vector& T) const {
+  // sum_b h_b (r_b . T - T_amb A_b): the discrete int_b h (T - T_amb) ds.
+  double rate = 0.0;
+  for (const auto& [b, r] : robin_load_)
+    rate += loads.convection(b, t) * ((r * T) - loads.ambient_C * robin_area_.at(b));
+  return rate;
+}
+
+void ThermalSolver::advance(double t, double dt, const Loads& loads) {
+  common::require(dt > 0 && std::isfinite(dt),
+                  common::cat("thermal time step dt = ", dt, " s: expected > 0"));
+  common::require(boundaries_.convection.empty() || bool(loads.convection),
+                  "thermal solver: convection boundaries given but no convection coefficient");
+  const double theta = step_ < settings_.n_startup_steps ? 1.0 : settings_.theta;
+  const double t_new = t + dt;
+
+  // System matrix [M + theta dt A^{n+1}] and right-hand side.
+  system_.copy_from(mass_);
+  system_.add(theta * dt, stiffness_);
+  TrilinosWrappers::MPI::Vector rhs(owned_, comm_), tmp(owned_, comm_);
+  mass_.vmult(rhs, solution_);
+  if (theta < 1.0) {
+    stiffness_.vmult(tmp, solution_);
+    rhs.add(-(1.0 - theta) * dt, tmp);
+  }
+  for (auto& [b, R] : robin_) {
+    const double h_old = loads.convection(b, t);
+    const double h_new = loads.convection(b, t_new);
+    common::require(h_old >= 0 && h_new >= 0 && std::isfinite(h_old) && std::isfinite(h_new),
+                    common::cat("convection coefficient on boundary id ", int(b), " = ", h_new,
+                                " W/(m^2 K) at t = ", t_new, " s: expected >= 0"));
+    system_.add(theta * dt * h_new, R);
+    if (theta < 1.0) {
+      R.vmult(tmp, solution_);
+      rhs.add(-(1.0 - theta) * dt * h_old, tmp);
+    }
+    rhs.add(dt * loads.ambient_C * (theta * h_new + (1.0 - theta) * h_old), robin_load_[b]);
+  }
+
+  TrilinosWrappers::MPI::Vector F(owned_, comm_), Q(owned_, comm_);
+  assemble_flux(loads, t + theta * dt, F);
+  rhs.add(dt, F);
+  last_heat_rate_ = F.mean_value() * F.size();
+
+  if (!boundaries_.radiation.empty() && loads.radiation) {
+    // Temperature extrapolated to t + theta dt from the last two levels.
+    TrilinosWrappers::MPI::Vector T_star(solution_);
+    if (step_ > 0 && previous_dt_ > 0)
+      T_star.add(theta * dt / previous_dt_, solution_, -theta * dt / previous_dt_, old_solution_);
+    TrilinosWrappers::MPI::Vector T_star_ghosted(owned_, relevant_, comm_);
+    T_star_ghosted = T_star;
+    assemble_radiation(loads, T_star_ghosted, Q);
+    rhs.add(-dt, Q);
+  }
+
+  const double loss_old =
+      boundaries_.convection.empty() ? 0.0 : convection_loss_rate(loads, t, solution_);
+  old_solution_ = solution_;
+
+  std::map<types::global_dof_index, double> boundary_values;
+  if (!boundaries_.dirichlet.empty()) {
+    common::require(bool(loads.dirichlet),
+                    "thermal solver: Dirichlet boundaries given but no prescribed temperature");
+    for (const auto b : boundaries_.dirichlet) {
+      const auto g = [&](const Point<3>& x) { return loads.dirichlet(x, b, t_new); };
+      VectorTools::interpolate_boundary_values(
+          dof_handler_, b, ScalarFunctionFromFunctionObject<3>(g), boundary_values);
+    }
+    MatrixTools::apply_boundary_values(boundary_values, system_, solution_, rhs, false);
+  }
+
+  if (!preconditioner_ || std::abs(preconditioner_theta_dt_ - theta * dt) > 1e-12 * theta * dt) {
+    // The AMG hierarchy is built for [M + theta dt K] (+ the current Robin terms); the slow
+    // change of h with the speed does not make it a worse preconditioner in any way that
+    // matters, so it is rebuilt only when theta dt changes.
+    TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+    amg.elliptic = true;
+    amg.higher_order_elements = fe_.degree > 1;
+    amg.smoother_sweeps = 2;
+    amg.aggregation_threshold = 0.02;
+    preconditioner_ = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+    preconditioner_->initialize(system_, amg);
+    preconditioner_theta_dt_ = theta * dt;
+  }
+
+  const double rhs_norm = rhs.l2_norm();
+  SolverControl control(2000, std::max(settings_.relative_tolerance * rhs_norm, 1e-300));
+  try {
+    if (boundaries_.dirichlet.empty()) {
+      SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+      cg.solve(system_, solution_, rhs, *preconditioner_);
+    } else {
+      // Rows of Dirichlet dofs are replaced by the identity without eliminating the columns
+      // (Trilinos matrices): the system is no longer symmetric, hence GMRES.
+      SolverGMRES<TrilinosWrappers::MPI::Vector> gmres(control);
+      gmres.solve(system_, solution_, rhs, *preconditioner_);
+    }
+  } catch (const SolverControl::NoConvergence& e) {
+    throw common::NumericalError(
+        common::cat("heat equation: linear solver did not converge at t = ", t_new, " s (",
+                    e.last_step, " iterations, residual ", e.last_residual, ")"));
+  }
+  last_iterations_ = control.last_step();
+  ghosted_ = solution_;
+
+  // Energy bookkeeping with the same discrete operators and weights as the scheme.
+  const double loss_new =
+      boundaries_.convection.empty() ? 0.0 : convection_loss_rate(loads, t_new, solution_);
+  energy_.heat_in += dt * last_heat_rate_;
+  energy_.convected += dt * (theta * loss_new + (1.0 - theta) * loss_old);
+  energy_.radiated += dt * Q.mean_value() * Q.size();
+  TrilinosWrappers::MPI::Vector dT(solution_);
+  dT.add(-T0_);
+  energy_.stored = lumped_mass_ * dT;
+
+  previous_dt_ = dt;
+  ++step_;
+}
+
+double ThermalSolver::max_temperature() const {
+  return solution_.max();
+}
+double ThermalSolver::min_temperature() const {
+  return solution_.min();
+}
+
+} // namespace fe_thermal
