@@ -1,0 +1,99 @@
+#pragma once
+// The parametric ventilated disc: every dimension and every mesh resolution parameter.
+//
+// Cross-section in the global cylindrical frame (r, phi, z), z along the axis of rotation, the
+// friction ring's mid-plane at z = 0. Drawn for the default hat side (outboard, +z):
+//
+//   z ^        flange (hat, material 1)
+//     |  b5 +--------------------+
+//     |     | mounting |         |          the mounting face (id 16) is the flange face that
+//     |  b4 +----------+----+----+          faces the ring, r in [r_bore, r_mount]
+//     |                     |hat |          hat wall (material 1)
+//     |                     |wall|
+//     |  b3                 +----+------+-----------------------------+ outboard friction face
+//     |                     |   neck    |  outboard plate (4)         |
+//     |  b2                 +-----------+-----------------------------+
+//     |                                 |  vanes (5) / vent channels  |
+//     |  b1                             +-----------------------------+
+//     |                                 |  inboard plate (3)          |
+//     |  b0                             +-----------------------------+ inboard friction face
+//     +---------------------------------------------------------------------------> r
+//       r_bore   r_mount   r_hat_in r_hat_out r_ring_in    R_e          r_outer
+//
+// b0 = -h/2, b1 = b0 + t_inboard, b2 = h/2 - t_outboard, b3 = h/2, b4 = b3 + hat height - flange
+// thickness, b5 = b3 + hat height. With the hat on the inboard side the picture is mirrored in
+// z (the neck joins the inboard plate and the hat protrudes towards -z).
+//
+// Circumferentially the disc has n_vanes pitches of 360/n_vanes degrees; pitch k starts with the
+// vane, phi in [k p, k p + w_vane], followed by the vent channel. Units: the struct stores SI
+// (metres, radians); parameter files use millimetres and degrees (the engineer's units).
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace mesher {
+
+enum class HatSide { outboard, inboard };
+
+struct DiscGeometry {
+  // ---- dimensions [m]
+  double outer_radius = 0.128;      ///< friction ring outer radius (rim)
+  double ring_inner_radius = 0.064; ///< inner radius of both plates and of the vanes
+  double effective_radius = 0.0957; ///< R_e: a node line of the mesh (sensors, DTV_T output)
+  double thickness = 0.022;         ///< h: disc thickness between the friction faces
+  double inboard_plate_thickness = 0.0065;
+  double outboard_plate_thickness = 0.0065;
+  int n_vanes = 36;
+  double vane_angle = 3.0 * M_PI / 180.0; ///< angular width of one vane [rad]
+  HatSide hat_side = HatSide::outboard;
+  double hat_outer_radius = 0.060;   ///< outer radius of the hat wall; the neck spans to r_ring_in
+  double hat_wall_thickness = 0.005; ///< radial thickness of the hat wall
+  double hat_height = 0.026;         ///< axial distance hat-side friction face -> flange top
+  double flange_thickness = 0.006;   ///< axial thickness of the hat's mounting flange
+  double bore_radius = 0.0325;       ///< centre bore
+  double mounting_radius = 0.052;    ///< outer radius of the mounting (hub contact) face
+
+  // ---- resolution (divisions before the global refinement factor)
+  int n_circ_vane = 1;        ///< circumferential divisions across one vane
+  int n_circ_channel = 2;     ///< circumferential divisions across one vent channel
+  int n_rad_ring_inside = 3;  ///< radial divisions of the ring between r_ring_in and R_e
+  int n_rad_ring_outside = 3; ///< radial divisions of the ring between R_e and r_outer
+  int n_rad_neck = 2;
+  int n_rad_hat_wall = 2;
+  int n_rad_flange = 2;   ///< between the mounting face and the hat wall
+  int n_rad_mounting = 3; ///< across the mounting face
+  int n_ax_plate = 1;     ///< axial divisions of each plate (and of the neck)
+  int n_ax_vane = 2;
+  int n_ax_hat_wall = 2;
+  int n_ax_flange = 1;
+  int refinement = 1; ///< multiplies every division count above
+
+  // ---- report only
+  double density = 7200.0; ///< [kg/m^3] grey cast iron, paper Table 2 (for the mass report)
+
+  /// Declares every entry (mm, deg in the files) in subsections "Disc geometry" and
+  /// "Mesh resolution", with the defaults above.
+  static void declare_parameters(dealii::ParameterHandler& prm);
+  /// Reads the entries declared above and validates them (validate()).
+  static DiscGeometry from_parameters(dealii::ParameterHandler& prm);
+
+  /// Checks consistency (plates thinner than the disc, bore < mounting < hat < ring < R_e < rim,
+  /// vane narrower than its pitch, ...). Throws common::InputError naming the parameter(s).
+  void validate() const;
+
+  double pitch_angle() const { return 2.0 * M_PI / n_vanes; }
+  double vane_height() const {
+    return thickness - inboard_plate_thickness - outboard_plate_thickness;
+  }
+  double hat_side_plate_thickness() const {
+    return hat_side == HatSide::outboard ? outboard_plate_thickness : inboard_plate_thickness;
+  }
+  int n_circumferential() const { return n_vanes * (n_circ_vane + n_circ_channel) * refinement; }
+
+  /// Exact volume of the parametric solid (flat faces) [m^3], per material id 1..5 (index = id).
+  std::vector<double> analytic_volume_by_material() const;
+  double analytic_volume() const;
+};
+
+} // namespace mesher
