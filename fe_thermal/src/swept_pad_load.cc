@@ -167,20 +167,45 @@ SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
     }
   }
 
+  // Position k stands for the arc of positions [a_k - g_k^-, a_k + g_k^+] (half the gaps to
+  // its neighbours; w_k = (g^- + g^+) / 2 pi). Over that arc the pad solution is held, but
+  // whether a node is under the pad is integrated exactly: the node gets w_k times the
+  // fraction of the arc during which its pad angle psi = a - phi lies on the face, with the
+  // pressure evaluated at the middle of that overlap. This removes the jitter of point-sampled
+  // pad edges (the flat face then gives exactly the uniform level at every node).
+  const std::size_t n_pos = res.centre_angles_rad.size();
+  std::vector<double> gap_minus(n_pos), gap_plus(n_pos);
+  for (std::size_t k = 0; k < n_pos; ++k) {
+    const double a = res.centre_angles_rad[k];
+    const double next =
+        k + 1 < n_pos ? res.centre_angles_rad[k + 1] : res.centre_angles_rad[0] + two_pi;
+    const double prev =
+        k > 0 ? res.centre_angles_rad[k - 1] : res.centre_angles_rad[n_pos - 1] - two_pi;
+    gap_minus[k] = 0.5 * (a - prev);
+    gap_plus[k] = 0.5 * (next - a);
+  }
+  const double psi_lo = -g.leading_angle_rad, psi_hi = g.trailing_angle_rad;
+
   Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(grid.n_radii(), n_a);
   res.min_contact_fraction = 1.0;
   res.mean_contact_fraction = 0.0;
-  for (std::size_t k = 0; k < res.centre_angles_rad.size(); ++k) {
+  for (std::size_t k = 0; k < n_pos; ++k) {
     const double a = res.centre_angles_rad[k];
     PadContactSolution sol = solve_at(protrusion, clamp_force_N, a);
     res.min_contact_fraction = std::min(res.min_contact_fraction, sol.contact_fraction);
     res.mean_contact_fraction += res.weights[k] * sol.contact_fraction;
     for (std::size_t j = 0; j < n_a; ++j) {
       const double psi = wrap_pm_pi(a - grid.angles_rad[j]);
+      const double lo = std::max(psi - gap_minus[k], psi_lo);
+      const double hi = std::min(psi + gap_plus[k], psi_hi);
+      if (hi <= lo)
+        continue;
+      const double share = (hi - lo) / (two_pi);
+      const double psi_eval = 0.5 * (lo + hi);
       for (std::size_t i = 0; i < grid.n_radii(); ++i)
-        if (pad_.contains(grid.radii_m[i], psi))
-          mean(i, j) += res.weights[k] *
-                        pad_.pressure_at(sol, protrusion.values()(i, j), grid.radii_m[i], psi);
+        if (pad_.contains(grid.radii_m[i], psi_eval))
+          mean(i, j) +=
+              share * pad_.pressure_at(sol, protrusion.values()(i, j), grid.radii_m[i], psi_eval);
     }
     if (options_.keep_instantaneous)
       res.instantaneous.push_back(std::move(sol));

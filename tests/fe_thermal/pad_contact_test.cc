@@ -1,0 +1,266 @@
+// Pad contact: rigid backplate on a unilateral Winkler lining. Exact solutions (flat face,
+// rigid-body shapes, full-contact least-squares solution, off-centre load), equilibrium to
+// round-off, contact opening, termination and bad input.
+#include "fe_thermal/material_properties.h"
+#include "fe_thermal/pad_contact_model.h"
+
+#include "common/errors.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+using namespace fe_thermal;
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+// The paper's clamp force at 45 bar on a 1.96e-3 m^2 piston.
+constexpr double clamp_force = 45e5 * 1.96e-3;
+
+PadContactModel default_pad(PadContactModel::Options o = {}) {
+  return PadContactModel(o, MaterialProperties::paper_table2().lining);
+}
+
+template <typename F>
+std::vector<double> protrusion(const PadContactModel& pad, F&& f) {
+  std::vector<double> s(pad.n_stations());
+  for (std::size_t j = 0; j < s.size(); ++j)
+    s[j] = f(pad.station_radius(j), pad.station_angle(j));
+  return s;
+}
+
+void expect_equilibrium(const PadContactModel& pad, const PadContactSolution& sol, double f) {
+  const Eigen::Vector3d r = pad.resultant(sol);
+  EXPECT_NEAR(r(0), f, 1e-10 * f);
+  EXPECT_NEAR(r(1), 0.0, 1e-10 * f * 0.06);
+  EXPECT_NEAR(r(2), 0.0, 1e-10 * f * 0.06);
+  for (double p : sol.pressure_Pa)
+    EXPECT_GE(p, 0.0);
+}
+} // namespace
+
+TEST(PadContactModel, DefaultGeometryIsConsistentWithThePapersFrictionRadius) {
+  const PadContactModel pad = default_pad();
+  const double ri = 0.066, ro = 0.120, theta = 2.0 * 0.064 / 0.0957;
+  EXPECT_NEAR(pad.area(), 0.5 * theta * (ro * ro - ri * ri), 1e-15);
+  const double re = 2.0 / 3.0 * (ro * ro * ro - ri * ri * ri) / (ro * ro - ri * ri);
+  EXPECT_NEAR(re, 0.0957, 0.0002);
+  EXPECT_NEAR(pad.swept_area_fraction(), theta / (2.0 * pi), 1e-15);
+  // NOTES §3: E = 0.5 GPa over 10 mm is a 5e10 N/m^3 foundation.
+  EXPECT_DOUBLE_EQ(pad.foundation_modulus(), 5e10);
+  PadContactModel::Options o;
+  o.foundation = PadContactModel::Foundation::constrained;
+  EXPECT_NEAR(default_pad(o).foundation_modulus(), 6e10, 1.0);
+}
+
+TEST(PadContactModel, FlatDiscGivesUniformPressureEqualToClampForceOverArea) {
+  const PadContactModel pad = default_pad();
+  const PadContactSolution sol = pad.solve(std::vector<double>(pad.n_stations(), 0.0), clamp_force);
+  const double expected = clamp_force / pad.area();
+  for (double p : sol.pressure_Pa)
+    EXPECT_NEAR(p, expected, 1e-10 * expected);
+  EXPECT_DOUBLE_EQ(sol.contact_fraction, 1.0);
+  EXPECT_NEAR(sol.approach_m, expected / pad.foundation_modulus(), 1e-18);
+  expect_equilibrium(pad, sol, clamp_force);
+}
+
+TEST(PadContactModel, RigidBodyTranslationAndTiltOfTheFaceAreAbsorbedByThePad) {
+  // A face that is shifted and tilted (mean and linear part) loads the lining uniformly: the
+  // backplate follows it.
+  const PadContactModel pad = default_pad();
+  const auto s = protrusion(pad, [](double r, double psi) {
+    const PadPoint x = PadContactModel::to_pad_point(r, psi);
+    return 30e-6 + 2e-4 * x.tangential_m - 1.5e-4 * (x.radial_m - 0.09);
+  });
+  const PadContactSolution sol = pad.solve(s, clamp_force);
+  const double expected = clamp_force / pad.area();
+  for (double p : sol.pressure_Pa)
+    EXPECT_NEAR(p, expected, 1e-9 * expected);
+  EXPECT_NEAR(sol.tilt_tangential, -2e-4, 1e-12);
+  EXPECT_NEAR(sol.tilt_radial, 1.5e-4, 1e-12);
+}
+
+TEST(PadContactModel, FullContactSolutionIsTheFaceMinusItsLeastSquaresAffineFit) {
+  // Independent derivation: with all stations in contact and the load at the centroid,
+  // p = F/A + k_f (s - Pi s), Pi s the area-weighted least-squares affine fit of s over the face.
+  const PadContactModel pad = default_pad();
+  const auto s = protrusion(pad, [](double r, double psi) {
+    return 4e-6 * std::cos(2.0 * (0.3 - psi)) + 2e-6 * std::sin(40.0 * (r - 0.066));
+  });
+  const PadContactSolution sol = pad.solve(s, clamp_force);
+  ASSERT_DOUBLE_EQ(sol.contact_fraction, 1.0);
+  const std::size_t n = pad.n_stations();
+  Eigen::MatrixXd a(n, 3);
+  Eigen::VectorXd y(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double w = std::sqrt(pad.station_area(j));
+    a.row(j) << w, w * pad.station(j).tangential_m, w * pad.station(j).radial_m;
+    y(j) = w * s[j];
+  }
+  const Eigen::Vector3d c = a.colPivHouseholderQr().solve(y);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double fit = c(0) + c(1) * pad.station(j).tangential_m + c(2) * pad.station(j).radial_m;
+    const double expected = clamp_force / pad.area() + pad.foundation_modulus() * (s[j] - fit);
+    EXPECT_NEAR(sol.pressure_Pa[j], expected, 1e-8 * clamp_force / pad.area());
+  }
+}
+
+TEST(PadContactModel, ThicknessBumpRaisesPressureOverItAndIntegratesToClampForce) {
+  const PadContactModel pad = default_pad();
+  const double r0 = 0.093, psi0 = 0.1, width = 0.012, height = 10e-6;
+  const auto bump = [&](double r, double psi) {
+    const PadPoint x = PadContactModel::to_pad_point(r, psi);
+    const PadPoint c = PadContactModel::to_pad_point(r0, psi0);
+    const double d2 =
+        std::pow(x.tangential_m - c.tangential_m, 2) + std::pow(x.radial_m - c.radial_m, 2);
+    return height * std::exp(-d2 / (width * width));
+  };
+  const auto s = protrusion(pad, bump);
+  const PadContactSolution sol = pad.solve(s, clamp_force);
+  expect_equilibrium(pad, sol, clamp_force);
+  const double mean = clamp_force / pad.area();
+  // The station nearest the bump's top carries the highest pressure, well above the mean.
+  std::size_t top = 0, peak = 0;
+  for (std::size_t j = 0; j < pad.n_stations(); ++j) {
+    if (s[j] > s[top])
+      top = j;
+    if (sol.pressure_Pa[j] > sol.pressure_Pa[peak])
+      peak = j;
+  }
+  EXPECT_EQ(peak, top);
+  EXPECT_GT(sol.pressure_Pa[top], 1.2 * mean);
+  // Far from the bump the lining is relieved below the flat-disc value.
+  EXPECT_LT(sol.pressure_Pa[0], mean);
+}
+
+TEST(PadContactModel, LargeEnoughDipOpensTheContact) {
+  // A 60 um deep trough across the middle of the pad, which the rigid backplate can neither
+  // translate nor tilt into: closing it would need k_f * 60 um = 3 MPa of extra compression,
+  // far above the mean 1.3 MPa, so the contact opens there.
+  const PadContactModel pad = default_pad();
+  const auto s =
+      protrusion(pad, [](double, double psi) { return std::abs(psi) < 0.2 ? -60e-6 : 0.0; });
+  const PadContactSolution sol = pad.solve(s, clamp_force);
+  expect_equilibrium(pad, sol, clamp_force);
+  EXPECT_LT(sol.contact_fraction, 1.0);
+  EXPECT_GT(sol.contact_fraction, 0.3);
+  std::size_t n_open = 0;
+  for (std::size_t j = 0; j < pad.n_stations(); ++j) {
+    const double d = sol.compression(s[j], pad.station(j));
+    if (std::abs(pad.station_angle(j)) < 0.2) {
+      EXPECT_EQ(sol.pressure_Pa[j], 0.0) << "station " << j;
+      EXPECT_LE(d, 0.0);
+      ++n_open;
+    }
+    // Complementarity: p = k_f max(0, compression).
+    EXPECT_NEAR(sol.pressure_Pa[j], pad.foundation_modulus() * std::max(0.0, d), 1e-6);
+  }
+  EXPECT_GT(n_open, 0u);
+}
+
+TEST(PadContactModel, OffCentreLoadGivesTheLinearPressureOfBeamTheory) {
+  // Flat face, load point e = 10 mm towards the trailing edge: p = F/A + F e dx_t / I_t
+  // (I_t = sum A dx_t^2; the symmetric pad has no product of inertia), as long as p > 0.
+  PadContactModel::Options o;
+  o.load_offset_tangential_m = 0.010;
+  const PadContactModel pad = default_pad(o);
+  const PadContactSolution sol = pad.solve(std::vector<double>(pad.n_stations(), 0.0), clamp_force);
+  expect_equilibrium(pad, sol, clamp_force);
+  const PadPoint c = pad.centroid();
+  double it = 0.0;
+  for (std::size_t j = 0; j < pad.n_stations(); ++j)
+    it += pad.station_area(j) * std::pow(pad.station(j).tangential_m - c.tangential_m, 2);
+  for (std::size_t j = 0; j < pad.n_stations(); ++j) {
+    const double expected =
+        clamp_force / pad.area() +
+        clamp_force * 0.010 * (pad.station(j).tangential_m - c.tangential_m) / it;
+    EXPECT_NEAR(sol.pressure_Pa[j], expected, 1e-8 * clamp_force / pad.area());
+  }
+}
+
+TEST(PadContactModel, LoadNearTheTrailingEdgeLiftsTheLeadingEdgeAndStaysInEquilibrium) {
+  PadContactModel::Options o;
+  o.load_offset_tangential_m = 0.045;
+  const PadContactModel pad = default_pad(o);
+  const PadContactSolution sol = pad.solve(std::vector<double>(pad.n_stations(), 0.0), clamp_force);
+  expect_equilibrium(pad, sol, clamp_force);
+  EXPECT_LT(sol.contact_fraction, 0.9);
+  EXPECT_EQ(sol.pressure_Pa[0], 0.0); // first station: leading edge, inner radius
+}
+
+TEST(PadContactModel, SolutionDoesNotDependOnTheFacesAbsolutePosition) {
+  const PadContactModel pad = default_pad();
+  auto s = protrusion(pad, [](double, double psi) { return psi < 0.0 ? -40e-6 : 5e-6 * psi; });
+  const PadContactSolution a = pad.solve(s, clamp_force);
+  for (double& v : s)
+    v += 1e-3; // a millimetre of axial run-out of the whole face
+  const PadContactSolution b = pad.solve(s, clamp_force);
+  for (std::size_t j = 0; j < pad.n_stations(); ++j)
+    EXPECT_NEAR(a.pressure_Pa[j], b.pressure_Pa[j], 1e-6 * clamp_force / pad.area());
+}
+
+TEST(PadContactModel, NewtonIterationTerminatesWithNumericalErrorWhenBoundTooTight) {
+  PadContactModel::Options o;
+  o.max_iterations = 1;
+  const PadContactModel pad = default_pad(o);
+  const auto s =
+      protrusion(pad, [](double, double psi) { return std::abs(psi) < 0.2 ? -60e-6 : 0.0; });
+  EXPECT_THROW(pad.solve(s, clamp_force), common::NumericalError);
+}
+
+TEST(PadContactModel, StrongWavinessConvergesInFewIterations) {
+  // Many active-set changes: a 10th-order wave of 40 um on the face.
+  const PadContactModel pad = default_pad();
+  const auto s = protrusion(pad, [](double r, double psi) {
+    return 40e-6 * std::cos(10.0 * psi) * (1.0 + 5.0 * (r - 0.066));
+  });
+  const PadContactSolution sol = pad.solve(s, clamp_force);
+  expect_equilibrium(pad, sol, clamp_force);
+  EXPECT_LT(sol.contact_fraction, 1.0);
+  EXPECT_LE(sol.n_iterations, 30u);
+}
+
+TEST(PadContactModel, LoadPointOutsideThePadIsRejectedNamingIt) {
+  PadContactModel::Options o;
+  o.load_offset_tangential_m = 0.2;
+  try {
+    default_pad(o);
+    FAIL() << "expected InputError";
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("load point"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PadContactModel, NonPositiveClampForceIsRejectedNamingIt) {
+  const PadContactModel pad = default_pad();
+  try {
+    pad.solve(std::vector<double>(pad.n_stations(), 0.0), -5.0);
+    FAIL() << "expected InputError";
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("clamp force -5"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(pad.solve(std::vector<double>(3, 0.0), clamp_force), common::InputError);
+  std::vector<double> bad(pad.n_stations(), 0.0);
+  bad[5] = std::nan("");
+  EXPECT_THROW(pad.solve(bad, clamp_force), common::InputError);
+}
+
+TEST(PadContactModel, ParametersGiveEachPadItsLoadPoint) {
+  dealii::ParameterHandler prm;
+  MaterialProperties::declare_parameters(prm);
+  PadContactModel::declare_parameters(prm);
+  prm.enter_subsection("Pad contact");
+  prm.set("Outer pad load point", "5, -3");
+  prm.set("Lining thickness", "12.5");
+  prm.leave_subsection();
+  const MaterialProperties m = MaterialProperties::from_parameters(prm);
+  const PadContactModel inner = PadContactModel::from_parameters(prm, m.lining, PadSide::inner);
+  const PadContactModel outer = PadContactModel::from_parameters(prm, m.lining, PadSide::outer);
+  EXPECT_NEAR(inner.load_point().tangential_m, inner.centroid().tangential_m, 1e-15);
+  EXPECT_NEAR(outer.load_point().tangential_m - outer.centroid().tangential_m, 0.005, 1e-15);
+  EXPECT_NEAR(outer.load_point().radial_m - outer.centroid().radial_m, -0.003, 1e-15);
+  EXPECT_DOUBLE_EQ(inner.foundation_modulus(), 0.5e9 / 0.0125);
+  EXPECT_EQ(inner.n_stations(), 8u * 32u);
+}
