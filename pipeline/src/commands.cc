@@ -1,9 +1,13 @@
 #include "pipeline/commands.h"
 
+#include "closeloop/synth_command.h"
 #include "common/errors.h"
 #include "fe_thermal/thermal_command.h"
+#include "judder/analysis/compare_command.h"
 #include "judder/judder_command.h"
 #include "mesher/mesh_command.h"
+#include "pipeline/case_run.h"
+#include "pipeline/sweep_command.h"
 
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
@@ -20,6 +24,14 @@ const std::vector<Command>& commands() {
        fe_thermal::thermal_command},
       {"judder", "8-DOF caliper/pad model driven by DTV0 (+ DTV_T): pressure, torque, BPV, BTV",
        judder::judder_command},
+      {"compare", "envelopes and T-M contributions C_u, C_l, C_a of two runs (without/with T-M)",
+       judder::analysis::compare_command},
+      {"run", "the whole chain on one case: mesh, judder without/with T-M, thermal FE, report",
+       run_command},
+      {"sweep", "run cases over line pressure, DTV0 amplitude or initial speed; summary table",
+       sweep_command},
+      {"synth", "synthetic measured run (brake-dyno-run/1) from the judder model with artefacts",
+       closeloop::synth_command},
   };
   return list;
 }

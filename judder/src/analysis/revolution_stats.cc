@@ -10,6 +10,35 @@ namespace judder::analysis {
 
 using detail::time_at_revolution;
 
+namespace {
+// Mean over r in [k, k+1] of the piecewise-linear interpolant of the finite samples: the pieces
+// that straddle the revolution's ends (from the neighbouring revolutions' samples) are clipped,
+// so the average sees the whole revolution and not only its inner samples. `i` is the first
+// sample with r >= k.
+double
+angle_average(const std::vector<double>& r, const std::vector<double>& y, std::size_t i, double k) {
+  std::size_t a = i;
+  while (a > 0 && (a == i || !std::isfinite(y[a])) && r[a] > k)
+    --a; // the last finite sample at or before k (or the first one if none)
+  while (a < r.size() && !std::isfinite(y[a]))
+    ++a;
+  double integral = 0.0, covered = 0.0, y_last = a < r.size() ? y[a] : 0.0;
+  for (std::size_t b = a + 1; a < r.size() && b < r.size() && r[a] < k + 1; ++b) {
+    if (!std::isfinite(y[b]))
+      continue;
+    const double lo = std::max(r[a], k), hi = std::min(r[b], k + 1);
+    if (hi > lo && r[b] > r[a]) {
+      const auto at = [&](double x) { return y[a] + (y[b] - y[a]) * (x - r[a]) / (r[b] - r[a]); };
+      integral += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+      covered += hi - lo;
+    }
+    y_last = y[b];
+    a = b;
+  }
+  return covered > 0 ? integral / covered : y_last;
+}
+} // namespace
+
 std::vector<RevolutionStat> revolution_stats(const std::vector<double>& time_s,
                                              const std::vector<double>& revolutions,
                                              const std::vector<double>& signal,
@@ -39,7 +68,6 @@ std::vector<RevolutionStat> revolution_stats(const std::vector<double>& time_s,
       ++i;
     double r_prev = static_cast<double>(k), y_prev = 0.0;
     bool have_prev = false;
-    double integral = 0.0, covered = 0.0;
     s.min = std::numeric_limits<double>::infinity();
     s.max = -std::numeric_limits<double>::infinity();
     for (std::size_t j = i; j < time_s.size() && revolutions[j] < static_cast<double>(k + 1); ++j) {
@@ -47,12 +75,14 @@ std::vector<RevolutionStat> revolution_stats(const std::vector<double>& time_s,
         continue;
       const double r = revolutions[j], y = signal[j];
       s.max_gap_rev = std::max(s.max_gap_rev, r - r_prev);
-      if (have_prev) {
-        integral += 0.5 * (y + y_prev) * (r - r_prev);
-        covered += r - r_prev;
+      if (y < s.min) {
+        s.min = y;
+        s.t_at_min_s = time_s[j];
       }
-      s.min = std::min(s.min, y);
-      s.max = std::max(s.max, y);
+      if (y > s.max) {
+        s.max = y;
+        s.t_at_max_s = time_s[j];
+      }
       r_prev = r;
       y_prev = y;
       have_prev = true;
@@ -61,8 +91,9 @@ std::vector<RevolutionStat> revolution_stats(const std::vector<double>& time_s,
     s.max_gap_rev = std::max(s.max_gap_rev, static_cast<double>(k + 1) - r_prev);
     if (s.n_samples == 0) {
       s.min = s.max = s.mean = s.peak_to_peak = 0.0;
+      s.t_at_min_s = s.t_at_max_s = s.t_mid_s;
     } else {
-      s.mean = covered > 0 ? integral / covered : y_prev;
+      s.mean = angle_average(revolutions, signal, i, static_cast<double>(k));
       s.peak_to_peak = s.max - s.min;
     }
     s.complete = s.n_samples >= 2 && s.max_gap_rev <= options.max_gap_rev;

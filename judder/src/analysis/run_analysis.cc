@@ -62,7 +62,7 @@ double max_of(const std::vector<double>& v) {
 struct RunData {
   RunFigures figures;
   std::vector<double> revolutions;
-  std::vector<RevolutionStat> pressure_revs, torque_revs, caliper_revs;
+  std::vector<RevolutionStat> pressure_revs, torque_revs, btv_revs, caliper_revs;
   OrderMap bpv_orders, btv_orders, caliper_orders;
   Waterfall bpv_waterfall, btv_waterfall, caliper_waterfall;
   bool has_caliper = false;
@@ -81,14 +81,7 @@ RunData analyse(const JudderSeries& s, const AnalysisOptions& o) {
 
   RunData d;
   RunFigures& f = d.figures;
-  // Revolutions: the column if complete, else integrated from the speed (measured runs).
-  if (s.revolutions.size() == n && std::all_of(s.revolutions.begin(), s.revolutions.end(),
-                                               [](double x) { return std::isfinite(x); })) {
-    detail::require_non_decreasing(s.revolutions, "revolutions");
-    d.revolutions = s.revolutions;
-  } else {
-    d.revolutions = revolutions_from_speed(s.time_s, s.speed_rpm);
-  }
+  d.revolutions = revolutions_of(s);
   d.has_caliper = s.caliper_accel_ms2.size() == n && has_finite(s.caliper_accel_ms2);
 
   f.t_begin_s = std::max(o.t_begin_s, s.time_s.front());
@@ -118,6 +111,11 @@ RunData analyse(const JudderSeries& s, const AnalysisOptions& o) {
   ro.max_gap_rev = o.max_gap_rev;
   d.pressure_revs = revolution_stats(s.time_s, d.revolutions, s.pressure_bar, ro);
   d.torque_revs = revolution_stats(s.time_s, d.revolutions, s.torque_Nm, ro);
+  // BPV and BTV: the variation columns when present (P_b - P0; M_b - 2 mu P0 s R_e, which removes
+  // the friction-driven torque trend that would otherwise enter a slow revolution's p2p).
+  const std::vector<double>& bpv = variation_or(s.bpv_bar, s.pressure_bar);
+  const std::vector<double>& btv = variation_or(s.btv_Nm, s.torque_Nm);
+  d.btv_revs = revolution_stats(s.time_s, d.revolutions, btv, ro);
   for (std::size_t k = 0; k < d.pressure_revs.size(); ++k) {
     if (d.pressure_revs[k].complete && d.torque_revs[k].complete)
       ++f.n_revolutions;
@@ -150,15 +148,17 @@ RunData analyse(const JudderSeries& s, const AnalysisOptions& o) {
   f.pressure_min_bar = p.min;
   f.pressure_max_bar = p.max;
   f.pressure_mean_bar = p.mean;
-  f.bpv_range_bar = p.max - p.min;
   per_rev(d.pressure_revs, f.max_bpv_bar, f.mean_bpv_bar, f.max_bpv_time_s, f.max_bpv_speed_rpm);
 
+  const Extremes bpv_x = extremes(s.time_s, bpv, f.t_begin_s, f.t_end_s);
+  f.bpv_range_bar = bpv_x.max - bpv_x.min;
   const Extremes m = extremes(s.time_s, s.torque_Nm, f.t_begin_s, f.t_end_s);
+  const Extremes btv_x = extremes(s.time_s, btv, f.t_begin_s, f.t_end_s);
+  f.btv_range_Nm = btv_x.max - btv_x.min;
   f.torque_min_Nm = m.min;
   f.torque_max_Nm = m.max;
   f.torque_mean_Nm = m.mean;
-  f.btv_range_Nm = m.max - m.min;
-  per_rev(d.torque_revs, f.max_btv_Nm, f.mean_btv_Nm, f.max_btv_time_s, f.max_btv_speed_rpm);
+  per_rev(d.btv_revs, f.max_btv_Nm, f.mean_btv_Nm, f.max_btv_time_s, f.max_btv_speed_rpm);
 
   OrderMapOptions oo = o.order_map_options();
   oo.t_begin_s = f.t_begin_s;
@@ -173,8 +173,6 @@ RunData analyse(const JudderSeries& s, const AnalysisOptions& o) {
     max_amplitude = std::isfinite(dominant) ? max_of(map.track(dominant)) : nan;
     fraction = std::isfinite(dominant) ? map.power_fraction_near(dominant) : nan;
   };
-  const std::vector<double>& bpv = variation_or(s.bpv_bar, s.pressure_bar);
-  const std::vector<double>& btv = variation_or(s.btv_Nm, s.torque_Nm);
   d.bpv_orders = compute_order_map(s.time_s, d.revolutions, bpv, oo);
   d.btv_orders = compute_order_map(s.time_s, d.revolutions, btv, oo);
   orders(d.bpv_orders, f.bpv_dominant_order, f.bpv_dominant_order_max_amplitude_bar,
@@ -246,7 +244,7 @@ void write_revolutions(const std::filesystem::path& file, const RunData& d) {
                                m.min,
                                m.max,
                                m.mean,
-                               m.peak_to_peak};
+                               d.btv_revs[k].peak_to_peak};
     if (d.has_caliper) {
       const RevolutionStat& c = d.caliper_revs[k];
       row.insert(row.end(), {c.min, c.max, c.peak_to_peak});
@@ -304,6 +302,16 @@ void write_signals(const std::filesystem::path& file, const JudderSeries& s, con
                     rows, {"the analysed window of the run; nan = missing sample"}, 10);
 }
 } // namespace
+
+std::vector<double> revolutions_of(const JudderSeries& s) {
+  detail::require_strictly_increasing(s.time_s, "time_s");
+  if (s.revolutions.size() == s.size() && std::all_of(s.revolutions.begin(), s.revolutions.end(),
+                                                      [](double x) { return std::isfinite(x); })) {
+    detail::require_non_decreasing(s.revolutions, "revolutions");
+    return s.revolutions;
+  }
+  return revolutions_from_speed(s.time_s, s.speed_rpm);
+}
 
 std::string to_string(ContributionDefinition d) {
   switch (d) {

@@ -20,8 +20,10 @@ struct RevolutionStat {
   double mean_speed_rpm = 0; ///< 60 / (t_end - t_begin) [rpm]: exact mean over the revolution
   double min = 0.0;          ///< smallest finite sample (unit of the signal)
   double max = 0.0;          ///< largest finite sample
-  double mean = 0.0;         ///< angle-average (trapezoidal in r over the finite samples)
+  double mean = 0.0;         ///< mean over r in [k, k+1] of the linear interpolant
   double peak_to_peak = 0.0; ///< max - min
+  double t_at_min_s = 0.0;   ///< time of the smallest sample [s]
+  double t_at_max_s = 0.0;   ///< time of the largest sample [s]
   std::size_t n_samples = 0; ///< finite samples with r in [k, k+1)
   double max_gap_rev = 0.0;  ///< largest gap in r between finite samples, ends included [rev]
   bool complete = false;     ///< n_samples >= 2 and max_gap_rev <= the allowed gap

@@ -6,7 +6,11 @@
 // Definitions (docs/judder-analysis.md):
 //  - max BPV / max BTV: the largest peak-to-peak of P_b / M_b within one complete revolution
 //    (revolution_stats.h) in [t_begin, t_end]: the paper's "maximum values of BPV";
-//  - BPV / BTV range: global max - min of P_b / M_b in the window (the paper's "42.1-48.9 bar").
+//    BTV uses the btv_Nm column (M_b - 2 mu P0 s R_e) when it has data: the friction-driven
+//    trend of M_b would otherwise enter the p2p of slow revolutions; without it (measured runs),
+//    M_b itself, trend included (say so when comparing);
+//  - BPV / BTV range: global max - min of bpv_bar / btv_Nm in the window (for the pressure the
+//    same as max - min of P_b: the paper's "42.1-48.9 bar"); torque_min/max_Nm are M_b's own.
 //  - dominant order: largest mean amplitude of the order map (order_map.h), orders >= 0.5.
 #include "judder/analysis/order_map.h"
 #include "judder/analysis/waterfall.h"
@@ -85,7 +89,8 @@ struct RunFigures {
   double bpv_order_power_fraction = 0;             ///< power share within one bin of it [-]
 
   double torque_min_Nm = 0, torque_max_Nm = 0, torque_mean_Nm = 0;
-  double max_btv_Nm = 0, mean_btv_Nm = 0, btv_range_Nm = 0;
+  double max_btv_Nm = 0, mean_btv_Nm = 0; ///< per-revolution p2p of btv_Nm (else M_b) [N m]
+  double btv_range_Nm = 0;                ///< global max - min of btv_Nm (else M_b) [N m]
   double max_btv_time_s = 0, max_btv_speed_rpm = 0;
   double btv_dominant_order = 0, btv_dominant_order_max_amplitude_Nm = 0;
   double btv_order_power_fraction = 0;
@@ -102,6 +107,14 @@ struct RunFigures {
   /// Key names carry the units ("max_bpv_bar"); non-finite values become null.
   nlohmann::json to_json() const;
 };
+
+/// The cumulative revolutions of a run: its `revolutions` column when complete and finite (checked
+/// non-decreasing), else integrated from speed_rpm (measured runs without encoder).
+std::vector<double> revolutions_of(const JudderSeries& series);
+
+/// The cumulative revolutions of a run: its `revolutions` column when complete and finite (checked
+/// non-decreasing), else integrated from speed_rpm (measured runs without encoder).
+std::vector<double> revolutions_of(const JudderSeries& series);
 
 /// Computes the figures of a run, writes nothing. InputError if the series is malformed (column
 /// lengths, time not increasing, revolutions decreasing) or the window holds no complete

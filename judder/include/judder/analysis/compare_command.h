@@ -1,0 +1,46 @@
+#pragma once
+// `brake-judder compare`: two runs of the same stop, without and with thermo-mechanical coupling,
+// side by side; their envelopes and the T-M contributions C_u, C_l, C_a (paper Section 5.2,
+// Fig. 14).
+//
+//   brake-judder compare [analysis.prm] --without A/timeseries.csv --with B/timeseries.csv
+//                        [--output DIR] [--set "Analysis/Entry=value"] [--print-parameters]
+//
+// DIR (default "compare") receives: without/ and with/ (each run's analysis, run_analysis.h),
+// envelopes_pressure.csv, envelopes_torque.csv, contribution_pressure.csv,
+// contribution_torque.csv, comparison.json (both runs' figures and the contributions under every
+// definition), parameters.prm/.json, and the PNGs of judder/scripts/plot_judder.py.
+#include "judder/analysis/tm_contribution.h"
+#include "judder/judder_series.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace judder::analysis {
+
+struct Comparison {
+  RunFigures without, with;
+  double judder_order = 0;
+  Envelope pressure_without, pressure_with, torque_without, torque_with;
+  ContributionCurves pressure, torque; ///< under options.contribution
+  nlohmann::json json;                 ///< what comparison.json holds
+};
+
+/// Computes the comparison (no files). InputError for malformed series, a window without complete
+/// revolutions or judder cycles, or an undeterminable judder order.
+Comparison
+compare_runs(const JudderSeries& without, const JudderSeries& with, const AnalysisOptions& options);
+
+/// compare_runs() and all files listed above into out_dir.
+Comparison write_comparison(const JudderSeries& without,
+                            const JudderSeries& with,
+                            const AnalysisOptions& options,
+                            const std::filesystem::path& out_dir);
+
+/// The subcommand; returns the exit status, throws common::InputError for bad input.
+int compare_command(const std::vector<std::string>& args);
+
+} // namespace judder::analysis

@@ -1,0 +1,192 @@
+#!/usr/bin/env python3
+"""Figures of the judder analysis, drawn from the CSVs the C++ code writes (no numbers computed
+here beyond reshaping for the plots).
+
+  plot_judder.py run DIR       DIR from analyse_run(): signals.csv, revolutions.csv,
+                               order_map_*.csv, waterfall_*.csv  ->  fig12_time.png,
+                               fig13_waterfall.png, order_map.png
+  plot_judder.py compare DIR   DIR from `brake-judder compare`: with/, without/,
+                               envelopes_*.csv, contribution_*.csv  ->  compare_time.png,
+                               envelopes.png, fig14_contribution.png
+
+Exit status: 0 ok, 2 usage or missing file, 3 matplotlib/numpy not installed.
+"""
+import os
+import sys
+
+try:
+    import numpy as np
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:  # the CSVs are the results; the caller turns this into a warning
+    sys.stderr.write("plot_judder.py: %s (install python3-matplotlib)\n" % e)
+    sys.exit(3)
+
+
+def read(path):
+    if not os.path.isfile(path):
+        sys.stderr.write("plot_judder.py: missing %s\n" % path)
+        sys.exit(2)
+    data = np.genfromtxt(path, delimiter=",", comments="#", names=True, missing_values="nan")
+    return np.atleast_1d(data)
+
+
+def grid(path, x_name):
+    """Long-format map (time_s, speed_rpm, <x>, amplitude_*) -> x, time, speed, A[frame, x]."""
+    d = read(path)
+    amp_name = [n for n in d.dtype.names if n.startswith("amplitude")][0]
+    if d.size == 0 or np.ndim(d) == 0:
+        return None
+    t = d["time_s"]
+    starts = np.flatnonzero(np.r_[True, np.diff(t) != 0])
+    n_x = starts[1] - starts[0] if len(starts) > 1 else len(t)
+    n_f = len(t) // n_x
+    x = d[x_name][:n_x]
+    a = d[amp_name][: n_f * n_x].reshape(n_f, n_x)
+    return x, t[starts][:n_f], d["speed_rpm"][starts][:n_f], a, amp_name.replace("amplitude_", "")
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print("[plot] wrote %s" % path)
+
+
+def time_panels(axes, s, label, style):
+    a = axes.ravel()
+    a[0].plot(s["time_s"], s["speed_rpm"], style, label=label)
+    a[0].set_ylabel("speed [rpm]")
+    a[1].plot(s["time_s"], s["caliper_accel_ms2"], style, lw=0.5, label=label)
+    a[1].set_ylabel("caliper acceleration [m/s²]")
+    a[2].plot(s["time_s"], s["pressure_bar"], style, lw=0.6, label=label)
+    a[2].set_ylabel("brake pressure P_b [bar]")
+    a[3].plot(s["time_s"], s["bpv_bar"], style, lw=0.6, label=label)
+    a[3].set_ylabel("BPV = P_b − P0 [bar]")
+    a[4].plot(s["time_s"], s["torque_Nm"], style, lw=0.6, label=label)
+    a[4].set_ylabel("brake torque M_b [N·m]")
+    a[5].plot(s["time_s"], s["btv_Nm"], style, lw=0.6, label=label)
+    a[5].set_ylabel("BTV [N·m]")
+    for ax in a:
+        ax.set_xlabel("time [s]")
+        ax.grid(alpha=0.3)
+
+
+def plot_run(d):
+    s = read(os.path.join(d, "signals.csv"))
+    r = read(os.path.join(d, "revolutions.csv"))
+    fig, axes = plt.subplots(3, 2, figsize=(12, 9), sharex=True)
+    time_panels(axes, s, "signal", "-")
+    ok = r["complete"] > 0.5
+    ax = axes.ravel()
+    ax[3].plot(r["t_mid_s"][ok], r["bpv_p2p_bar"][ok], "o-", ms=3, color="C3",
+               label="peak-to-peak per revolution")
+    ax[5].plot(r["t_mid_s"][ok], r["btv_p2p_Nm"][ok], "o-", ms=3, color="C3",
+               label="peak-to-peak per revolution")
+    ax[3].legend(fontsize=8)
+    ax[5].legend(fontsize=8)
+    fig.suptitle("Judder run in the time domain (cf. paper Fig. 12)")
+    save(fig, os.path.join(d, "fig12_time.png"))
+
+    names = [("btv", "BTV"), ("bpv", "BPV"), ("caliper_accel", "caliper acceleration")]
+    names = [(n, l) for n, l in names if os.path.isfile(os.path.join(d, "waterfall_%s.csv" % n))]
+    fig, axes = plt.subplots(1, len(names), figsize=(5 * len(names), 5), squeeze=False)
+    for ax, (n, label) in zip(axes[0], names):
+        g = grid(os.path.join(d, "waterfall_%s.csv" % n), "frequency_Hz")
+        if g is None:
+            continue
+        f, t, v, a, unit = g
+        m = ax.pcolormesh(f, v, a, shading="nearest", cmap="viridis")
+        fig.colorbar(m, ax=ax, label="amplitude [%s]" % unit)
+        vv = np.linspace(0, max(v.max(), 1), 50)
+        for order in (1, 2, 4):
+            ax.plot(order * vv / 60, vv, "w--", lw=0.8)
+            ax.text(order * vv[-1] / 60, vv[-1], " %d." % order, color="w", fontsize=8,
+                    va="top")
+        ax.set_xlim(f[0], f[-1])
+        ax.set_ylim(v.min(), v.max())
+        ax.set_xlabel("frequency [Hz]")
+        ax.set_ylabel("speed [rpm]")
+        ax.set_title("STFT waterfall: %s" % label)
+    fig.suptitle("Frequency vs speed (cf. paper Fig. 13); dashed: 1st, 2nd, 4th order")
+    save(fig, os.path.join(d, "fig13_waterfall.png"))
+
+    names = [(n, l) for n, l in [("btv", "BTV"), ("bpv", "BPV"),
+                                 ("caliper_accel", "caliper acceleration")]
+             if os.path.isfile(os.path.join(d, "order_map_%s.csv" % n))]
+    fig, axes = plt.subplots(1, len(names), figsize=(5 * len(names), 4.5), squeeze=False)
+    for ax, (n, label) in zip(axes[0], names):
+        g = grid(os.path.join(d, "order_map_%s.csv" % n), "order")
+        if g is None:
+            continue
+        o, t, v, a, unit = g
+        m = ax.pcolormesh(o, t, a, shading="nearest", cmap="magma")
+        fig.colorbar(m, ax=ax, label="amplitude [%s]" % unit)
+        ax.set_xlabel("order [cycles/rev]")
+        ax.set_ylabel("time [s]")
+        ax.set_title("order map: %s" % label)
+    save(fig, os.path.join(d, "order_map.png"))
+
+
+def plot_compare(d):
+    wo = read(os.path.join(d, "without", "signals.csv"))
+    w = read(os.path.join(d, "with", "signals.csv"))
+    fig, axes = plt.subplots(3, 2, figsize=(12, 9), sharex=True)
+    time_panels(axes, wo, "without T-M", "-")
+    time_panels(axes, w, "with T-M", "-")
+    axes.ravel()[0].legend(fontsize=8)
+    fig.suptitle("Without and with T-M coupling (cf. paper Fig. 12)")
+    save(fig, os.path.join(d, "compare_time.png"))
+
+    fig, axes = plt.subplots(2, 1, figsize=(11, 8), sharex=True)
+    for ax, (name, col, unit) in zip(axes, [("pressure", "pressure_bar", "bar"),
+                                            ("torque", "torque_Nm", "Nm")]):
+        e = read(os.path.join(d, "envelopes_%s.csv" % name))
+        for flag, s, label, c in [(0, wo, "without T-M", "C0"), (1, w, "with T-M", "C1")]:
+            k = e["with_tm"] == flag
+            ax.plot(s["time_s"], s[col], color=c, lw=0.3, alpha=0.5)
+            ax.plot(e["upper_time_s"][k], e["upper_" + unit][k], color=c, lw=1.2,
+                    label="%s: E_u, E_l" % label)
+            ax.plot(e["lower_time_s"][k], e["lower_" + unit][k], color=c, lw=1.2)
+            ax.plot(e["trend_time_s"][k], e["trend_" + unit][k], color=c, lw=0.8, ls="--")
+        ax.set_ylabel("%s [%s]" % (name, unit.replace("Nm", "N·m")))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle("Envelopes: one max and one min per judder cycle (dashed: cycle mean)")
+    save(fig, os.path.join(d, "envelopes.png"))
+
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
+    for ax, name in zip(axes, ["pressure", "torque"]):
+        c = read(os.path.join(d, "contribution_%s.csv" % name))
+        ax.plot(c["time_s"], c["c_upper_pct"], lw=0.6, alpha=0.7, label="C_u")
+        ax.plot(c["time_s"], c["c_lower_pct"], lw=0.6, alpha=0.7, label="C_l")
+        ax.plot(c["time_s"], c["c_average_pct"], lw=0.8, label="C_a")
+        ax.plot(c["time_s"], c["c_average_smoothed_pct"], "k", lw=2, label="C_a smoothed")
+        ax.set_title("T-M contribution on brake %s" % name)
+        ax.set_xlabel("time [s]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("contribution [%]")
+    with open(os.path.join(d, "contribution_pressure.csv")) as f:
+        definition = [l for l in f if "definition" in l]
+    fig.suptitle("Contribution of T-M coupling (cf. paper Fig. 14)" +
+                 (" — " + definition[0].split("definition")[1].split("(")[0].strip()
+                  if definition else ""))
+    save(fig, os.path.join(d, "fig14_contribution.png"))
+
+
+def main(argv):
+    if len(argv) != 3 or argv[1] not in ("run", "compare"):
+        sys.stderr.write(__doc__)
+        return 2
+    if argv[1] == "run":
+        plot_run(argv[2])
+    else:
+        plot_compare(argv[2])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

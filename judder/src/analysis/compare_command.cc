@@ -1,0 +1,228 @@
+#include "judder/analysis/compare_command.h"
+
+#include "common/atomic_file.h"
+#include "common/command_line.h"
+#include "common/csv_table.h"
+#include "common/errors.h"
+#include "common/parameters.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace judder::analysis {
+
+namespace {
+constexpr ContributionDefinition all_definitions[] = {ContributionDefinition::share_of_with,
+                                                      ContributionDefinition::literal,
+                                                      ContributionDefinition::relative_to_without};
+
+nlohmann::json number(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+nlohmann::json summary(const ContributionCurves& c) {
+  return {{"max_c_average_pct", number(c.max_average_pct())},
+          {"mean_c_average_pct", number(c.mean_average_pct())},
+          {"max_c_average_smoothed_pct", number(c.max_smoothed_pct())},
+          {"final_c_average_smoothed_pct", number(c.final_smoothed_pct())},
+          {"n_points", c.size()}};
+}
+
+nlohmann::json values(const ContributionValues& v) {
+  return {{"c_upper_pct", number(v.upper_pct)},
+          {"c_lower_pct", number(v.lower_pct)},
+          {"c_average_pct", number(v.average_pct)}};
+}
+
+ContributionOptions contribution_options(const AnalysisOptions& o, ContributionDefinition d) {
+  ContributionOptions c;
+  c.definition = d;
+  c.t_begin_s = o.t_begin_s;
+  c.t_end_s = o.t_end_s;
+  c.grid_s = o.contribution_grid_s;
+  c.smoothing_s = o.contribution_smoothing_s;
+  return c;
+}
+
+void write_envelopes(const std::filesystem::path& file,
+                     const Envelope& without,
+                     const Envelope& with,
+                     const std::string& unit) {
+  std::vector<std::vector<double>> rows;
+  for (const auto* e : {&without, &with})
+    for (std::size_t k = 0; k < e->n_cycles(); ++k)
+      rows.push_back({e == &with ? 1.0 : 0.0, e->upper_time_s[k], e->upper[k], e->lower_time_s[k],
+                      e->lower[k], e->trend_time_s[k], e->trend[k]});
+  common::write_csv(file,
+                    {"with_tm", "upper_time_s", "upper_" + unit, "lower_time_s", "lower_" + unit,
+                     "trend_time_s", "trend_" + unit},
+                    rows,
+                    {common::cat("envelopes: one point per judder cycle of 1/", with.order,
+                                 " revolution (max, min, angle-average); with_tm = 0 without "
+                                 "T-M, 1 with")});
+}
+
+void write_contribution(const std::filesystem::path& file,
+                        const ContributionCurves& c,
+                        const std::string& unit) {
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    rows.push_back({c.time_s[i], c.upper_with[i], c.lower_with[i], c.trend_with[i],
+                    c.upper_without[i], c.lower_without[i], c.trend_without[i], c.upper_pct[i],
+                    c.lower_pct[i], c.average_pct[i], c.average_smoothed_pct[i]});
+  common::write_csv(file,
+                    {"time_s", "upper_with_" + unit, "lower_with_" + unit, "trend_with_" + unit,
+                     "upper_without_" + unit, "lower_without_" + unit, "trend_without_" + unit,
+                     "c_upper_pct", "c_lower_pct", "c_average_pct", "c_average_smoothed_pct"},
+                    rows,
+                    {"T-M contribution (paper Section 5.2), definition '" +
+                     to_string(c.definition) + "' (docs/judder-analysis.md)"});
+}
+} // namespace
+
+Comparison
+compare_runs(const JudderSeries& without, const JudderSeries& with, const AnalysisOptions& o) {
+  Comparison c;
+  try {
+    c.without = compute_figures(without, o);
+  } catch (const common::InputError& e) {
+    throw common::InputError(std::string("run without T-M: ") + e.what());
+  }
+  try {
+    c.with = compute_figures(with, o);
+  } catch (const common::InputError& e) {
+    throw common::InputError(std::string("run with T-M: ") + e.what());
+  }
+  c.judder_order = o.judder_order;
+  if (c.judder_order == 0)
+    c.judder_order = std::isfinite(c.with.btv_dominant_order) ? c.with.btv_dominant_order
+                                                              : c.without.btv_dominant_order;
+  common::require(std::isfinite(c.judder_order) && c.judder_order > 0,
+                  "compare: the judder order could not be determined from the BTV order maps "
+                  "(no window faster than Analysis/Order min speed?); set Analysis/Judder order");
+
+  EnvelopeOptions eo;
+  eo.t_begin_s = o.t_begin_s;
+  eo.t_end_s = o.t_end_s;
+  eo.max_gap_rev = o.max_gap_rev;
+  const std::vector<double> r_wo = revolutions_of(without), r_w = revolutions_of(with);
+  c.pressure_without =
+      compute_envelope(without.time_s, r_wo, without.pressure_bar, c.judder_order, eo);
+  c.pressure_with = compute_envelope(with.time_s, r_w, with.pressure_bar, c.judder_order, eo);
+  c.torque_without = compute_envelope(without.time_s, r_wo, without.torque_Nm, c.judder_order, eo);
+  c.torque_with = compute_envelope(with.time_s, r_w, with.torque_Nm, c.judder_order, eo);
+
+  nlohmann::json pressure_defs, torque_defs, global;
+  for (ContributionDefinition d : all_definitions) {
+    const ContributionCurves p =
+        compute_contribution(c.pressure_with, c.pressure_without, contribution_options(o, d));
+    const ContributionCurves m =
+        compute_contribution(c.torque_with, c.torque_without, contribution_options(o, d));
+    pressure_defs[to_string(d)] = summary(p);
+    torque_defs[to_string(d)] = summary(m);
+    if (d == o.contribution) {
+      c.pressure = p;
+      c.torque = m;
+    }
+    // The paper's way of quoting one number per run: global extremes about the window mean.
+    global[to_string(d)]["pressure"] = values(contribution(
+        c.with.pressure_max_bar, c.with.pressure_min_bar, c.with.pressure_mean_bar,
+        c.without.pressure_max_bar, c.without.pressure_min_bar, c.without.pressure_mean_bar, d));
+    global[to_string(d)]["torque"] = values(contribution(
+        c.with.torque_max_Nm, c.with.torque_min_Nm, c.with.torque_mean_Nm, c.without.torque_max_Nm,
+        c.without.torque_min_Nm, c.without.torque_mean_Nm, d));
+  }
+  const auto share = [](double w, double wo) { return number(100.0 * (w - wo) / w); };
+  c.json = {{"without_tm", c.without.to_json()},
+            {"with_tm", c.with.to_json()},
+            {"judder_order", c.judder_order},
+            {"contribution_definition", to_string(o.contribution)},
+            {"contribution_pressure", pressure_defs},
+            {"contribution_torque", torque_defs},
+            {"contribution_from_global_extremes", global},
+            {"max_bpv_increase_share_pct", share(c.with.max_bpv_bar, c.without.max_bpv_bar)},
+            {"max_btv_increase_share_pct", share(c.with.max_btv_Nm, c.without.max_btv_Nm)}};
+  return c;
+}
+
+Comparison write_comparison(const JudderSeries& without,
+                            const JudderSeries& with,
+                            const AnalysisOptions& o,
+                            const std::filesystem::path& out) {
+  Comparison c = compare_runs(without, with, o);
+  AnalysisOptions quiet = o;
+  quiet.write_png = false; // the compare figures below include both runs' panels
+  analyse_run(without, quiet, out / "without");
+  analyse_run(with, quiet, out / "with");
+  write_envelopes(out / "envelopes_pressure.csv", c.pressure_without, c.pressure_with, "bar");
+  write_envelopes(out / "envelopes_torque.csv", c.torque_without, c.torque_with, "Nm");
+  write_contribution(out / "contribution_pressure.csv", c.pressure, "bar");
+  write_contribution(out / "contribution_torque.csv", c.torque, "Nm");
+  common::write_file_atomically(out / "comparison.json",
+                                [&](std::ostream& s) { s << c.json.dump(2) << "\n"; });
+  if (o.write_png) {
+    run_plot_script("run", out / "without");
+    run_plot_script("run", out / "with");
+    run_plot_script("compare", out);
+  }
+  return c;
+}
+
+int compare_command(const std::vector<std::string>& args) {
+  const std::string usage =
+      "usage: brake-judder compare [analysis.prm|.json] --without A/timeseries.csv "
+      "--with B/timeseries.csv [--output DIR] [--set \"Analysis/Entry=value\"] "
+      "[--print-parameters]";
+  const common::CommandLine cl(args, {"--without", "--with", "--output", "--set"},
+                               {"--print-parameters", "--help"});
+  dealii::ParameterHandler prm;
+  AnalysisOptions::declare_parameters(prm);
+  if (cl.flag("--help")) {
+    std::cout << usage << "\n";
+    return 0;
+  }
+  if (cl.flag("--print-parameters")) {
+    common::print_default_parameters(prm, std::cout);
+    return 0;
+  }
+  cl.require_at_most_positional(1, usage);
+  if (!cl.positional().empty())
+    common::parse_parameter_file(prm, cl.positional().front());
+  common::apply_overrides(prm, cl.values("--set"));
+  const AnalysisOptions options = AnalysisOptions::from_parameters(prm);
+
+  const auto input = [&](const std::string& option) {
+    common::require(cl.has(option), "missing " + option + " <timeseries.csv>; " + usage);
+    const std::filesystem::path file = cl.value(option);
+    std::error_code ec;
+    common::require(std::filesystem::is_regular_file(file, ec),
+                    option + ": file '" + file.string() + "' not found");
+    try {
+      return JudderSeries::read_csv(file);
+    } catch (const common::InputError& e) {
+      throw common::InputError(option + ": " + e.what());
+    }
+  };
+  const JudderSeries without = input("--without");
+  const JudderSeries with = input("--with");
+  const std::filesystem::path out = cl.value("--output", "compare");
+
+  const Comparison c = write_comparison(without, with, options, out);
+  common::write_used_parameters(prm, out, "parameters");
+
+  std::cout << common::cat(
+      "[compare] window ", c.with.t_begin_s, "-", c.with.t_end_s, " s, judder order ",
+      c.judder_order, "\n", "  pressure range without/with T-M: ", c.without.pressure_min_bar, "-",
+      c.without.pressure_max_bar, " / ", c.with.pressure_min_bar, "-", c.with.pressure_max_bar,
+      " bar;  max BPV ", c.without.max_bpv_bar, " / ", c.with.max_bpv_bar, " bar\n",
+      "  torque range without/with T-M: ", c.without.torque_min_Nm, "-", c.without.torque_max_Nm,
+      " / ", c.with.torque_min_Nm, "-", c.with.torque_max_Nm, " N m;  max BTV ",
+      c.without.max_btv_Nm, " / ", c.with.max_btv_Nm, " N m\n", "  T-M contribution (",
+      to_string(options.contribution), "): pressure C_a max ", c.pressure.max_average_pct(),
+      " % (smoothed max ", c.pressure.max_smoothed_pct(), " %), torque C_a max ",
+      c.torque.max_average_pct(), " % (smoothed max ", c.torque.max_smoothed_pct(), " %)\n",
+      "  results in ", out.string(), "\n");
+  return 0;
+}
+
+} // namespace judder::analysis
