@@ -39,6 +39,7 @@ add_subdirectory(common)
 add_subdirectory(mesher)
 add_subdirectory(fe_thermal)
 add_subdirectory(judder)
+add_subdirectory(closeloop)
 add_subdirectory(pipeline)
 
 enable_testing()

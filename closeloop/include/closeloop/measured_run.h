@@ -1,0 +1,123 @@
+#pragma once
+// A measured brake-dynamometer run in the exchange format `brake-dyno-run/1`
+// (../shared/spec/measured-run-format.md; as implemented: docs/closeloop.md):
+//
+//   <run>/run.json       conditions, sensor layout (required keys: format, initial_speed_rpm,
+//                        line_pressure_bar, initial_disc_temperature_C)
+//   <run>/channels.csv   time series (required columns time_s, speed_rpm, pressure_bar, torque_Nm)
+//   <run>/dtv0.csv       cold face run-out (common::FaceRunout rules)
+//
+//   const MeasuredRun run = MeasuredRun::read("runs/stop-45bar");
+//   run.warnings();        // unknown keys, undeclared or missing channels, ...
+//   run.filled_defaults(); // optional keys taken from the paper's rig
+//   run.disc_angle_deg();  // a(t), unwrapped, and run.angle_source() says where it came from
+//
+// Reading validates every rule of the spec; a violation is a common::InputError whose message
+// names the file, the line (CSV) and the column or key. Warnings never stop the reading.
+// Units are those of the names: rpm, bar, N m, C, um, mm, deg, s.
+#include "closeloop/channel_table.h"
+#include "common/face_runout.h"
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace closeloop {
+
+/// A thermocouple or displacement sensor fixed in the rig frame (run.json).
+struct SensorPosition {
+  std::string channel;     ///< column name in channels.csv, e.g. "disp_inner_2_um"
+  std::string face;        ///< "inner" (piston side) or "outer" (finger side)
+  double radius_mm = 95.7; ///< radius on the disc [mm]
+  double angle_deg = 0.0;  ///< rig angle from the pad centre line, positive with the surface [deg]
+};
+
+/// The contents of run.json, with optional keys filled from the paper's rig.
+struct RunConditions {
+  std::string format = "brake-dyno-run/1";
+  std::string name;
+  std::string description;
+  double initial_speed_rpm = 1200;
+  double line_pressure_bar = 45;
+  double initial_disc_temperature_C = 50;
+  double ambient_temperature_C = 25;
+  double inertia_kgm2 = 34;
+  double sample_rate_Hz = 2000;
+  std::optional<double> disc_angle_at_t0_deg; ///< a(0) [deg], for runs without angle_deg
+  std::vector<SensorPosition> thermocouples;
+  std::vector<SensorPosition> displacement_sensors;
+};
+
+/// Where the disc angle a(t) comes from.
+enum class AngleSource {
+  encoder,       ///< the angle_deg channel, unwrapped
+  initial_angle, ///< disc_angle_at_t0_deg + integral of speed_rpm
+  unknown        ///< neither: a(0) = 0 assumed, the phase to dtv0.csv must be estimated
+};
+std::string to_string(AngleSource s);
+
+class MeasuredRun {
+public:
+  /// The required channels, in the order the writer puts them.
+  static const std::array<const char*, 4> required_channels;
+  static constexpr const char* format_id = "brake-dyno-run/1";
+
+  MeasuredRun() = default;
+  /// Builds a run from parts (the writer's side): the channel table must contain the required
+  /// channels; dtv0_rows are (angle_deg, radius_mm, inner_um, outer_um). Only that is checked
+  /// here: the full validation is read(), and the synth reads every folder it writes back.
+  MeasuredRun(RunConditions conditions,
+              ChannelTable channels,
+              std::vector<std::array<double, 4>> dtv0_rows);
+
+  /// Reads and validates a run folder. Throws common::InputError naming file, line, column/key.
+  static MeasuredRun read(const std::filesystem::path& folder);
+
+  /// Writes run.json (every key, optional ones included; disc_angle_at_t0_deg only if set),
+  /// channels.csv (`digits` significant digits, NaN as "nan") and dtv0.csv, each file
+  /// atomically (common::write_file_atomically). Creates the folder.
+  void write(const std::filesystem::path& folder, int digits = 8) const;
+
+  const RunConditions& conditions() const { return conditions_; }
+  const ChannelTable& channels() const { return channels_; }
+  const common::FaceRunout& dtv0() const { return dtv0_; }
+  const std::vector<std::array<double, 4>>& dtv0_rows() const { return dtv0_rows_; }
+
+  /// Non-fatal findings (unknown keys, channels named in run.json but absent, ...).
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Optional run.json keys that were absent and got the paper-rig default ("inertia_kgm2 = 34").
+  const std::vector<std::string>& filled_defaults() const { return filled_; }
+  /// What the run cannot be used for ("no thermocouple channels: temperatures not compared").
+  std::vector<std::string> missing_information() const;
+
+  bool has_temperatures() const { return !conditions_.thermocouples.empty(); }
+  bool has_displacements() const { return !conditions_.displacement_sensors.empty(); }
+
+  /// a(t) at every sample [deg], unwrapped (increases while the disc turns forward).
+  const std::vector<double>& disc_angle_deg() const { return disc_angle_deg_; }
+  AngleSource angle_source() const { return angle_source_; }
+  /// The disc-frame angle seen by a sensor at rig angle theta: a(t) - theta [deg], unwrapped.
+  std::vector<double> disc_angle_seen_by(double rig_angle_deg) const;
+
+private:
+  void validate_channels(const std::string& file, const std::vector<std::size_t>& line_of_row);
+  void reconcile_sensors(const std::string& file);
+  void compute_disc_angle(const std::string& file);
+
+  RunConditions conditions_;
+  ChannelTable channels_;
+  common::FaceRunout dtv0_;
+  std::vector<std::array<double, 4>> dtv0_rows_;
+  std::vector<std::string> warnings_, filled_;
+  std::vector<double> disc_angle_deg_;
+  AngleSource angle_source_ = AngleSource::unknown;
+};
+
+/// The paper rig's sensor layout (NOTES 4; spec example): thermocouples temp_inner_C /
+/// temp_outer_C at R_e = 95.7 mm, rig angle 0; displacement sensors disp_<face>_<k>_um at
+/// 80, 95.7, 115 mm, rig angle 90 deg. Used to place channels that run.json does not describe.
+std::optional<SensorPosition> default_sensor_position(const std::string& channel);
+
+} // namespace closeloop

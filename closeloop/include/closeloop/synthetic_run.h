@@ -1,0 +1,88 @@
+#pragma once
+// A synthetic measured run: the judder model's stop, put through a measurement chain, as a
+// `brake-dyno-run/1` folder (`brake-judder synth`; docs/closeloop.md, "Synthetic runs").
+//
+//   SyntheticRun synth(judder_params, options, chain_options, effects);
+//   synth.set_virtual_sensors(common::read_csv("thermal/sensors.csv"));   // optional
+//   const SyntheticRun::Result r = synth.generate();   // r.run.write(folder)
+//
+// The data's path: effects modify the model inputs -> JudderSimulation::run() -> true signals at
+// the model's output rate (+ the data tail after standstill, + temperatures and displacements
+// from the thermal stage's virtual sensors and the cold run-out) -> effects on the true signals
+// -> MeasurementChain (sampling with jitter, instrument effects, noise, dropouts, omissions).
+#include "closeloop/effect.h"
+#include "closeloop/measured_run.h"
+#include "closeloop/measurement_chain.h"
+#include "common/csv_table.h"
+#include "judder/judder_parameters.h"
+#include "judder/judder_simulation.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace closeloop {
+
+class SyntheticRun {
+public:
+  enum class AngleChannel { encoder, initial_angle, none };
+
+  struct Options {
+    std::string name = "synthetic-stop";
+    std::string description;
+    double ambient_temperature_C = 25;
+    double model_output_rate_Hz = 10000; ///< [Hz] rate of the true signals (judder output)
+    double tail_s = 0.5;                 ///< [s] recording after standstill
+    AngleChannel angle = AngleChannel::encoder;
+    int runout_angles = 360;                               ///< angles per radius in dtv0.csv
+    std::vector<double> runout_radii_mm = {80, 95.7, 115}; ///< radii of dtv0.csv (harmonics)
+    std::vector<common::Harmonic> midplane_runout;         ///< LRO of the mid-plane [um]
+    bool cold_displacement_channels = false; ///< disp_* from the cold run-out alone (no sensors)
+    bool add_cold_runout_to_sensors = true;  ///< virtual-sensor disp_* + cold run-out
+    bool declare_omitted_channels = true;    ///< run.json still lists omitted sensors
+    unsigned long seed = 1;
+    int digits = 8;
+
+    static void declare_parameters(dealii::ParameterHandler& prm);
+    static Options from_parameters(dealii::ParameterHandler& prm);
+  };
+
+  struct Result {
+    MeasuredRun run;         ///< what goes into the run folder
+    ChannelTable truth;      ///< true signals at the run's sampling instants
+    judder::JudderRun model; ///< the model's own output
+    nlohmann::json record;   ///< ground truth: effects, artefacts, stop time, ...
+  };
+
+  SyntheticRun(judder::JudderRunParameters judder_params,
+               Options options,
+               MeasurementChain::Options chain,
+               std::vector<std::shared_ptr<Effect>> effects);
+
+  /// The thermal stage's virtual sensors (fe_thermal sensors.csv: time_s, temp_*_C,
+  /// disp_*_um in the rig frame). Columns other than those are ignored; a sensor channel
+  /// whose position is not the paper rig's layout is an InputError naming it.
+  void set_virtual_sensors(common::CsvTable sensors);
+
+  Result generate() const;
+
+  /// The cold face run-out the run's dtv0.csv holds (DTV0 of the judder parameters plus the
+  /// mid-plane run-out), as rows (angle_deg, radius_mm, inner_um, outer_um).
+  std::vector<std::array<double, 4>> dtv0_rows() const;
+
+private:
+  ChannelTable true_signals(const judder::JudderRun& run, const common::FaceRunout& cold) const;
+
+  judder::JudderRunParameters judder_;
+  Options options_;
+  MeasurementChain chain_;
+  std::vector<std::shared_ptr<Effect>> effects_;
+  std::optional<common::CsvTable> sensors_;
+};
+
+} // namespace closeloop

@@ -1,0 +1,602 @@
+#include "closeloop/measured_run.h"
+
+#include "common/atomic_file.h"
+#include "common/csv_table.h"
+#include "common/errors.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace closeloop {
+
+using common::cat;
+using common::InputError;
+using nlohmann::json;
+
+const std::array<const char*, 4> MeasuredRun::required_channels = {
+    {"time_s", "speed_rpm", "pressure_bar", "torque_Nm"}};
+
+std::string to_string(AngleSource s) {
+  switch (s) {
+  case AngleSource::encoder:
+    return "angle_deg channel (encoder), unwrapped";
+  case AngleSource::initial_angle:
+    return "disc_angle_at_t0_deg + integral of speed_rpm";
+  case AngleSource::unknown:
+    break;
+  }
+  return "unknown (no angle_deg channel, no disc_angle_at_t0_deg): a(0) = 0 assumed, the phase "
+         "between dtv0.csv and the time series must be estimated";
+}
+
+std::optional<SensorPosition> default_sensor_position(const std::string& channel) {
+  // The spec's example layout, which is the paper's rig (NOTES 4: thermocouples and the middle
+  // displacement sensor at R_e).
+  static const std::map<std::string, SensorPosition> layout = {
+      {"temp_inner_C", {"temp_inner_C", "inner", 95.7, 0.0}},
+      {"temp_outer_C", {"temp_outer_C", "outer", 95.7, 0.0}},
+      {"disp_inner_1_um", {"disp_inner_1_um", "inner", 80.0, 90.0}},
+      {"disp_inner_2_um", {"disp_inner_2_um", "inner", 95.7, 90.0}},
+      {"disp_inner_3_um", {"disp_inner_3_um", "inner", 115.0, 90.0}},
+      {"disp_outer_1_um", {"disp_outer_1_um", "outer", 80.0, 90.0}},
+      {"disp_outer_2_um", {"disp_outer_2_um", "outer", 95.7, 90.0}},
+      {"disp_outer_3_um", {"disp_outer_3_um", "outer", 115.0, 90.0}}};
+  const auto it = layout.find(channel);
+  if (it == layout.end())
+    return std::nullopt;
+  return it->second;
+}
+
+namespace {
+
+bool starts_with(const std::string& s, const std::string& p) {
+  return s.rfind(p, 0) == 0;
+}
+bool ends_with(const std::string& s, const std::string& p) {
+  return s.size() >= p.size() && s.compare(s.size() - p.size(), p.size(), p) == 0;
+}
+bool is_temperature_channel(const std::string& c) {
+  return starts_with(c, "temp_") && ends_with(c, "_C");
+}
+bool is_displacement_channel(const std::string& c) {
+  return starts_with(c, "disp_") && ends_with(c, "_um");
+}
+
+std::string type_name(const json& v) {
+  return v.type_name();
+}
+
+// --------------------------------------------------------------------------- run.json helpers
+class JsonReader {
+public:
+  JsonReader(std::string file, std::vector<std::string>& warnings, std::vector<std::string>& filled)
+      : file_(std::move(file))
+      , warnings_(warnings)
+      , filled_(filled) {}
+
+  std::string where(const std::string& key) const { return file_ + ": key '" + key + "'"; }
+
+  double number(const json& obj,
+                const std::string& key,
+                const std::string& path,
+                std::optional<double> fallback,
+                double lo,
+                double hi,
+                bool lo_open,
+                const std::string& expected) {
+    const auto it = obj.find(key);
+    if (it == obj.end()) {
+      if (!fallback)
+        throw InputError(file_ + ": required key '" + path + "' is missing");
+      filled_.push_back(cat(path, " = ", *fallback, " (paper-rig default)"));
+      return *fallback;
+    }
+    if (!it->is_number())
+      throw InputError(where(path) + ": expected a number (" + expected + "), got " +
+                       type_name(*it) + " " + it->dump());
+    const double v = it->get<double>();
+    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+    if (!ok)
+      throw InputError(where(path) + ": value " + cat(v) + " outside the expected range " +
+                       expected);
+    return v;
+  }
+
+  std::string string(const json& obj,
+                     const std::string& key,
+                     const std::string& path,
+                     const std::optional<std::string>& fallback,
+                     bool record_fill = true) {
+    const auto it = obj.find(key);
+    if (it == obj.end()) {
+      if (!fallback)
+        throw InputError(file_ + ": required key '" + path + "' is missing");
+      if (record_fill)
+        filled_.push_back(path + " = \"" + *fallback + "\" (default)");
+      return *fallback;
+    }
+    if (!it->is_string())
+      throw InputError(where(path) + ": expected a string, got " + type_name(*it) + " " +
+                       it->dump());
+    return it->get<std::string>();
+  }
+
+  void
+  unknown_keys(const json& obj, const std::set<std::string>& known, const std::string& prefix) {
+    for (auto it = obj.begin(); it != obj.end(); ++it)
+      if (!known.count(it.key()))
+        warnings_.push_back(file_ + ": unknown key '" + prefix + it.key() + "' ignored");
+  }
+
+  const std::string& file() const { return file_; }
+  std::vector<std::string>& filled() { return filled_; }
+
+private:
+  std::string file_;
+  std::vector<std::string>& warnings_;
+  std::vector<std::string>& filled_;
+};
+
+std::vector<SensorPosition>
+read_sensors(JsonReader& r, const json& root, const std::string& key, double default_angle_deg) {
+  std::vector<SensorPosition> out;
+  const auto it = root.find(key);
+  if (it == root.end())
+    return out; // filled later from the channels present (reconcile_sensors)
+  if (!it->is_array())
+    throw InputError(r.where(key) + ": expected an array of sensor objects, got " + type_name(*it));
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    const json& e = (*it)[i];
+    const std::string path = cat(key, "[", i, "]");
+    if (!e.is_object())
+      throw InputError(r.where(path) +
+                       ": expected an object {\"channel\": ..., \"face\": ..., "
+                       "\"radius_mm\": ..., \"angle_deg\": ...}, got " +
+                       type_name(e));
+    r.unknown_keys(e, {"channel", "face", "radius_mm", "angle_deg"}, path + ".");
+    SensorPosition s;
+    s.channel = r.string(e, "channel", path + ".channel", std::nullopt);
+    if (s.channel.empty())
+      throw InputError(r.where(path + ".channel") + ": empty channel name");
+    const auto def = default_sensor_position(s.channel);
+    // The face is usually evident from the name (temp_inner_C): liberal, infer it if absent.
+    std::optional<std::string> face_fallback;
+    if (s.channel.find("inner") != std::string::npos)
+      face_fallback = "inner";
+    else if (s.channel.find("outer") != std::string::npos)
+      face_fallback = "outer";
+    s.face = r.string(e, "face", path + ".face", face_fallback);
+    if (s.face != "inner" && s.face != "outer")
+      throw InputError(r.where(path + ".face") + ": \"" + s.face +
+                       "\" is not a face; expected \"inner\" (piston side) or \"outer\" "
+                       "(finger side)");
+    s.radius_mm =
+        r.number(e, "radius_mm", path + ".radius_mm",
+                 def ? std::optional<double>(def->radius_mm) : std::optional<double>(95.7), 0.0,
+                 10000.0, true, "(0, 10000] mm");
+    s.angle_deg = r.number(e, "angle_deg", path + ".angle_deg",
+                           def ? std::optional<double>(def->angle_deg)
+                               : std::optional<double>(default_angle_deg),
+                           -360.0, 360.0, false, "[-360, 360] deg (rig angle)");
+    for (const auto& o : out)
+      if (o.channel == s.channel)
+        throw InputError(r.where(path + ".channel") + ": channel '" + s.channel +
+                         "' is listed twice in '" + key + "'");
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  if (!in)
+    throw InputError(p.string() + ": cannot open (missing or unreadable)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void require_file(const std::filesystem::path& folder, const char* name) {
+  if (!std::filesystem::is_directory(folder))
+    throw InputError("measured run '" + folder.string() +
+                     "': not a folder (a run is a folder "
+                     "with run.json, channels.csv and dtv0.csv)");
+  if (!std::filesystem::exists(folder / name))
+    throw InputError((folder / name).string() + ": required file is missing (a " +
+                     MeasuredRun::format_id + " run holds run.json, channels.csv, dtv0.csv)");
+}
+
+// Replaces NaN samples by linear interpolation between valid neighbours (held at the ends).
+std::vector<double> fill_gaps(const std::vector<double>& t, const std::vector<double>& v) {
+  std::vector<double> out = v;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (std::isnan(v[i]))
+      out[i] = interpolate_linear(t, v, t[i]);
+  return out;
+}
+
+// Cumulative integral of the disc's angular speed in degrees: I_k = int_{t_0}^{t_k} 6 n dt,
+// n in rpm (1 rpm = 6 deg/s), by trapezoids over the samples.
+std::vector<double> integrate_speed_deg(const std::vector<double>& t,
+                                        const std::vector<double>& rpm) {
+  std::vector<double> I(t.size(), 0.0);
+  for (std::size_t k = 1; k < t.size(); ++k)
+    I[k] = I[k - 1] + 3.0 * (rpm[k - 1] + rpm[k]) * (t[k] - t[k - 1]);
+  return I;
+}
+
+} // namespace
+
+MeasuredRun::MeasuredRun(RunConditions conditions,
+                         ChannelTable channels,
+                         std::vector<std::array<double, 4>> dtv0_rows)
+    : conditions_(std::move(conditions))
+    , channels_(std::move(channels))
+    , dtv0_rows_(std::move(dtv0_rows)) {
+  for (const char* c : required_channels)
+    if (std::string(c) != "time_s")
+      common::require(channels_.has(c), cat("measured run '", conditions_.name,
+                                            "': required channel '", c, "' is missing"));
+  compute_disc_angle("channels");
+}
+
+MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
+  MeasuredRun run;
+  require_file(folder, "run.json");
+  require_file(folder, "channels.csv");
+  require_file(folder, "dtv0.csv");
+
+  // ---- run.json
+  const std::string jfile = (folder / "run.json").string();
+  json root;
+  try {
+    root = json::parse(read_text(folder / "run.json"));
+  } catch (const json::parse_error& e) {
+    // nlohmann's message carries "at line L, column C".
+    throw InputError(jfile + ": not valid JSON: " + e.what());
+  }
+  if (!root.is_object())
+    throw InputError(jfile + ": expected a JSON object at the top level, got " + type_name(root));
+  JsonReader r(jfile, run.warnings_, run.filled_);
+  r.unknown_keys(root,
+                 {"format", "name", "description", "initial_speed_rpm", "line_pressure_bar",
+                  "initial_disc_temperature_C", "ambient_temperature_C", "inertia_kgm2",
+                  "sample_rate_Hz", "disc_angle_at_t0_deg", "thermocouples",
+                  "displacement_sensors"},
+                 "");
+  RunConditions& c = run.conditions_;
+  c.format = r.string(root, "format", "format", std::nullopt);
+  if (c.format != format_id)
+    throw InputError(r.where("format") + ": \"" + c.format + "\" is not supported; expected \"" +
+                     format_id + "\"");
+  c.name = r.string(root, "name", "name", folder.filename().string());
+  if (c.name.empty())
+    c.name = folder.filename().string();
+  c.description = r.string(root, "description", "description", std::string(), false);
+  c.initial_speed_rpm = r.number(root, "initial_speed_rpm", "initial_speed_rpm", std::nullopt, 0.0,
+                                 30000.0, true, "(0, 30000] rpm");
+  c.line_pressure_bar =
+      r.number(root, "line_pressure_bar", "line_pressure_bar", std::nullopt, 0.0, 1000.0, true,
+               "(0, 1000] bar (a negative pressure is "
+               "not a brake application)");
+  c.initial_disc_temperature_C =
+      r.number(root, "initial_disc_temperature_C", "initial_disc_temperature_C", std::nullopt,
+               -273.15, 1500.0, false, "[-273.15, 1500] C");
+  c.ambient_temperature_C = r.number(root, "ambient_temperature_C", "ambient_temperature_C", 25.0,
+                                     -273.15, 200.0, false, "[-273.15, 200] C");
+  c.inertia_kgm2 =
+      r.number(root, "inertia_kgm2", "inertia_kgm2", 34.0, 0.0, 1e6, true, "(0, 1e6] kg m^2");
+  // sample_rate_Hz is informative (time_s is the truth); if absent it is estimated from time_s
+  // below rather than assumed.
+  const bool rate_given = root.contains("sample_rate_Hz");
+  if (rate_given)
+    c.sample_rate_Hz =
+        r.number(root, "sample_rate_Hz", "sample_rate_Hz", 0.0, 0.0, 1e9, true, "(0, 1e9] Hz");
+  if (root.contains("disc_angle_at_t0_deg")) {
+    const double a0 = r.number(root, "disc_angle_at_t0_deg", "disc_angle_at_t0_deg", 0.0, -1e9, 1e9,
+                               false, "a finite angle in deg");
+    if (!(a0 >= 0.0 && a0 < 360.0))
+      run.warnings_.push_back(jfile + ": key 'disc_angle_at_t0_deg' = " + cat(a0) +
+                              " is outside [0, 360); taken modulo 360");
+    c.disc_angle_at_t0_deg = common::wrap_degrees(a0);
+  }
+  c.thermocouples = read_sensors(r, root, "thermocouples", 0.0);
+  c.displacement_sensors = read_sensors(r, root, "displacement_sensors", 90.0);
+  const bool thermocouples_given = root.contains("thermocouples");
+  const bool displacements_given = root.contains("displacement_sensors");
+
+  // ---- channels.csv
+  const auto cpath = folder / "channels.csv";
+  const common::CsvTable t = common::read_csv(cpath, common::CsvReadOptions{true, 2});
+  for (const char* req : required_channels)
+    (void)t.column(req); // InputError naming file and column if absent
+  {
+    ChannelTable ch(t.column_values("time_s"));
+    for (const auto& h : t.header)
+      if (h != "time_s")
+        ch.add(h, t.column_values(h));
+    run.channels_ = std::move(ch);
+  }
+  run.validate_channels(t.file, t.line_of_row);
+
+  if (!rate_given) {
+    // Median sampling interval: robust to jitter and to gaps.
+    const auto& time = run.channels_.time_s();
+    std::vector<double> dt;
+    for (std::size_t k = 1; k < time.size(); ++k)
+      dt.push_back(time[k] - time[k - 1]);
+    std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
+    c.sample_rate_Hz = 1.0 / dt[dt.size() / 2];
+    run.filled_.push_back(cat("sample_rate_Hz = ", c.sample_rate_Hz,
+                              " (estimated from the median interval of time_s)"));
+  }
+  if (!thermocouples_given)
+    run.filled_.push_back("thermocouples: not in run.json; temperature channels placed at the "
+                          "paper rig's positions");
+  if (!displacements_given)
+    run.filled_.push_back("displacement_sensors: not in run.json; displacement channels placed "
+                          "at the paper rig's positions");
+  run.reconcile_sensors(t.file);
+  run.compute_disc_angle(t.file);
+
+  // ---- dtv0.csv: common::FaceRunout implements the spec's rules; the rows are kept verbatim so
+  // that a run can be written back unchanged.
+  const auto dpath = folder / "dtv0.csv";
+  run.dtv0_ = common::FaceRunout::read_csv(dpath);
+  {
+    const common::CsvTable d = common::read_csv(dpath);
+    const std::size_t ca = d.column("angle_deg"), cr = d.column("radius_mm"),
+                      ci = d.column("inner_um"), co = d.column("outer_um");
+    for (const auto& row : d.rows)
+      run.dtv0_rows_.push_back({{row[ca], row[cr], row[ci], row[co]}});
+  }
+  return run;
+}
+
+void MeasuredRun::validate_channels(const std::string& file,
+                                    const std::vector<std::size_t>& line_of_row) {
+  const auto& time = channels_.time_s();
+  const std::size_t n = time.size();
+  const auto loc = [&](std::size_t k, const std::string& col) {
+    return k < line_of_row.size() ? common::location(file, line_of_row[k], col)
+                                  : cat(file, ": sample ", k, ", column '", col, "'");
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    if (std::isnan(time[k]))
+      throw InputError(loc(k, "time_s") + ": time is missing (time_s may not be empty or NaN)");
+    if (k > 0 && !(time[k] > time[k - 1]))
+      throw InputError(loc(k, "time_s") + ": time " + cat(time[k]) +
+                       " s is not greater than the previous " + cat(time[k - 1]) +
+                       " s (time_s must be strictly increasing)");
+  }
+  for (const char* name : {"speed_rpm", "pressure_bar"}) {
+    const auto& v = channels_.values(name);
+    for (std::size_t k = 0; k < n; ++k)
+      if (v[k] < 0.0)
+        throw InputError(loc(k, name) + ": negative value " + cat(v[k]) + " (" + name +
+                         " must be >= 0)");
+  }
+  for (const char* name : {"speed_rpm", "pressure_bar", "torque_Nm"})
+    if (channels_.missing_fraction(name) == 1.0)
+      throw InputError(file + ": column '" + name + "' has no valid sample (all missing)");
+  if (channels_.has("angle_deg")) {
+    const auto& v = channels_.values("angle_deg");
+    for (std::size_t k = 0; k < n; ++k)
+      if (!std::isnan(v[k]) && !(v[k] >= 0.0 && v[k] < 360.0))
+        throw InputError(loc(k, "angle_deg") + ": angle " + cat(v[k]) + " deg outside [0, 360)");
+  }
+  for (const auto& name : channels_.names())
+    if (is_temperature_channel(name)) {
+      const auto& v = channels_.values(name);
+      for (std::size_t k = 0; k < n; ++k)
+        if (v[k] < -273.15)
+          throw InputError(loc(k, name) + ": temperature " + cat(v[k]) +
+                           " C is below absolute zero");
+    }
+}
+
+void MeasuredRun::reconcile_sensors(const std::string& file) {
+  // Sensors named in run.json but absent from channels.csv: warning, sensor ignored (spec).
+  for (auto* list : {&conditions_.thermocouples, &conditions_.displacement_sensors}) {
+    std::vector<SensorPosition> kept;
+    for (const auto& s : *list) {
+      if (channels_.has(s.channel))
+        kept.push_back(s);
+      else
+        warnings_.push_back("run.json names channel '" + s.channel + "', which is missing from " +
+                            file + ": sensor ignored");
+    }
+    *list = std::move(kept);
+  }
+  // Columns run.json does not describe.
+  const auto declared = [&](const std::string& c) {
+    for (const auto* list : {&conditions_.thermocouples, &conditions_.displacement_sensors})
+      for (const auto& s : *list)
+        if (s.channel == c)
+          return true;
+    return false;
+  };
+  for (const auto& name : channels_.names()) {
+    if (name == "speed_rpm" || name == "pressure_bar" || name == "torque_Nm" ||
+        name == "angle_deg" || name == "caliper_accel_ms2" || declared(name))
+      continue;
+    const bool temp = is_temperature_channel(name), disp = is_displacement_channel(name);
+    if (temp || disp) {
+      if (const auto def = default_sensor_position(name)) {
+        (temp ? conditions_.thermocouples : conditions_.displacement_sensors).push_back(*def);
+        filled_.push_back(cat(name, ": not described in run.json; placed at the paper rig's ",
+                              def->face, " face, radius ", def->radius_mm, " mm, rig angle ",
+                              def->angle_deg, " deg"));
+      } else {
+        warnings_.push_back(file + ": column '" + name +
+                            "' is not described in run.json and has no known position: kept as "
+                            "a channel, not used as a sensor");
+      }
+      continue;
+    }
+    warnings_.push_back(file + ": column '" + name +
+                        "' is not a channel of the format: kept, not interpreted");
+  }
+  for (const auto& name : channels_.names())
+    if (channels_.missing_fraction(name) == 1.0)
+      warnings_.push_back(file + ": column '" + name + "' has no valid sample (all missing)");
+}
+
+void MeasuredRun::compute_disc_angle(const std::string& file) {
+  const auto& t = channels_.time_s();
+  const std::size_t n = t.size();
+  if (n == 0)
+    return;
+  const std::vector<double> rpm = fill_gaps(t, channels_.values("speed_rpm"));
+  const std::vector<double> I = integrate_speed_deg(t, rpm);
+  disc_angle_deg_.assign(n, 0.0);
+
+  std::vector<std::size_t> valid;
+  if (channels_.has("angle_deg")) {
+    const auto& a = channels_.values("angle_deg");
+    for (std::size_t k = 0; k < n; ++k)
+      if (!std::isnan(a[k]))
+        valid.push_back(k);
+    if (valid.size() < 2) {
+      warnings_.push_back(file + ": column 'angle_deg' has fewer than 2 valid samples: not used");
+      valid.clear();
+    }
+  }
+  if (!valid.empty()) {
+    // Unwrapping. Between two valid samples i < j the disc turned by the encoder difference
+    // plus an unknown number of whole turns; the speed integral I_j - I_i predicts the advance,
+    // and the number of turns is the one that brings the difference closest to the prediction.
+    // That stays right at any sampling rate as long as the speed is known to better than half
+    // a turn per interval (with the naive (-180, 180] rule a 1200 rpm disc sampled below 40 Hz
+    // would appear to turn backwards).
+    const auto& a = channels_.values("angle_deg");
+    std::vector<double> u(n, 0.0);
+    u[valid[0]] = a[valid[0]];
+    for (std::size_t m = 1; m < valid.size(); ++m) {
+      const std::size_t i = valid[m - 1], j = valid[m];
+      const double raw = a[j] - a[i];
+      const double predicted = I[j] - I[i];
+      const double turns = std::round((predicted - raw) / 360.0);
+      u[j] = u[i] + raw + 360.0 * turns;
+      // Samples inside a dropout: shared out in proportion to the speed integral.
+      const double dI = I[j] - I[i];
+      for (std::size_t k = i + 1; k < j; ++k)
+        u[k] = u[i] + (u[j] - u[i]) * (dI > 0 ? (I[k] - I[i]) / dI : (t[k] - t[i]) / (t[j] - t[i]));
+    }
+    for (std::size_t k = 0; k < valid.front(); ++k)
+      u[k] = u[valid.front()] - (I[valid.front()] - I[k]);
+    for (std::size_t k = valid.back() + 1; k < n; ++k)
+      u[k] = u[valid.back()] + (I[k] - I[valid.back()]);
+    disc_angle_deg_ = std::move(u);
+    angle_source_ = AngleSource::encoder;
+    return;
+  }
+  // a(t) = a(0) + int_0^t 6 n dt; a(0) is at time_s = 0 (I interpolated there, extrapolated
+  // linearly with the end speeds if the record does not contain t = 0).
+  double I0;
+  if (0.0 <= t.front())
+    I0 = -6.0 * rpm.front() * (t.front() - 0.0);
+  else if (0.0 >= t.back())
+    I0 = I.back() + 6.0 * rpm.back() * (0.0 - t.back());
+  else
+    I0 = interpolate_linear(t, I, 0.0);
+  const double a0 = conditions_.disc_angle_at_t0_deg.value_or(0.0);
+  for (std::size_t k = 0; k < n; ++k)
+    disc_angle_deg_[k] = a0 + I[k] - I0;
+  angle_source_ =
+      conditions_.disc_angle_at_t0_deg ? AngleSource::initial_angle : AngleSource::unknown;
+  if (angle_source_ == AngleSource::unknown)
+    warnings_.push_back(file + ": no 'angle_deg' channel and no 'disc_angle_at_t0_deg' in "
+                               "run.json: the phase between dtv0.csv and the time series is "
+                               "unknown and must be estimated");
+}
+
+std::vector<double> MeasuredRun::disc_angle_seen_by(double rig_angle_deg) const {
+  std::vector<double> out = disc_angle_deg_;
+  for (auto& a : out)
+    a -= rig_angle_deg;
+  return out;
+}
+
+std::vector<std::string> MeasuredRun::missing_information() const {
+  std::vector<std::string> m;
+  if (conditions_.thermocouples.empty())
+    m.push_back("no thermocouple channels: disc temperatures cannot be compared");
+  if (conditions_.displacement_sensors.empty())
+    m.push_back("no displacement sensor channels: face displacements (thermal growth, DTV_T) "
+                "cannot be compared");
+  if (!channels_.has("caliper_accel_ms2"))
+    m.push_back("no caliper_accel_ms2 channel: caliper vibration cannot be compared");
+  if (angle_source_ == AngleSource::initial_angle)
+    m.push_back("no angle_deg channel: a(t) from disc_angle_at_t0_deg and the integral of "
+                "speed_rpm");
+  if (angle_source_ == AngleSource::unknown)
+    m.push_back("phase unknown: no angle_deg channel and no disc_angle_at_t0_deg; the phase "
+                "between dtv0.csv and the time series must be estimated");
+  for (const auto& name : channels_.names())
+    if (channels_.missing_fraction(name) > 0)
+      m.push_back(cat(name, ": ", 100.0 * channels_.missing_fraction(name),
+                      " % of the samples missing (dropouts)"));
+  return m;
+}
+
+void MeasuredRun::write(const std::filesystem::path& folder, int digits) const {
+  std::filesystem::create_directories(folder);
+  const RunConditions& c = conditions_;
+  json j;
+  j["format"] = format_id;
+  j["name"] = c.name;
+  j["description"] = c.description;
+  j["initial_speed_rpm"] = c.initial_speed_rpm;
+  j["line_pressure_bar"] = c.line_pressure_bar;
+  j["initial_disc_temperature_C"] = c.initial_disc_temperature_C;
+  j["ambient_temperature_C"] = c.ambient_temperature_C;
+  j["inertia_kgm2"] = c.inertia_kgm2;
+  j["sample_rate_Hz"] = c.sample_rate_Hz;
+  if (c.disc_angle_at_t0_deg)
+    j["disc_angle_at_t0_deg"] = *c.disc_angle_at_t0_deg;
+  const auto sensors = [](const std::vector<SensorPosition>& list) {
+    json a = json::array();
+    for (const auto& s : list)
+      a.push_back({{"channel", s.channel},
+                   {"face", s.face},
+                   {"radius_mm", s.radius_mm},
+                   {"angle_deg", s.angle_deg}});
+    return a;
+  };
+  j["thermocouples"] = sensors(c.thermocouples);
+  j["displacement_sensors"] = sensors(c.displacement_sensors);
+  common::write_file_atomically(folder / "run.json",
+                                [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+
+  // channels.csv: the required columns first, then the rest in table order.
+  std::vector<std::string> header = {"time_s"};
+  for (std::size_t i = 1; i < required_channels.size(); ++i)
+    header.push_back(required_channels[i]);
+  for (const auto& name : channels_.names())
+    if (std::find(header.begin(), header.end(), name) == header.end())
+      header.push_back(name);
+  std::vector<std::vector<double>> rows(channels_.n_samples(), std::vector<double>(header.size()));
+  for (std::size_t j2 = 0; j2 < header.size(); ++j2) {
+    const auto& v = j2 == 0 ? channels_.time_s() : channels_.values(header[j2]);
+    for (std::size_t k = 0; k < v.size(); ++k)
+      rows[k][j2] = v[k];
+  }
+  common::write_csv(folder / "channels.csv", header, rows,
+                    {cat(format_id, " channels of run '", c.name, "'")}, digits);
+
+  std::vector<std::vector<double>> drows;
+  for (const auto& r : dtv0_rows_)
+    drows.push_back({r[0], r[1], r[2], r[3]});
+  common::write_csv(folder / "dtv0.csv", {"angle_deg", "radius_mm", "inner_um", "outer_um"}, drows,
+                    {"angle_deg, radius_mm, inner_um, outer_um"}, 9);
+}
+
+} // namespace closeloop

@@ -1,0 +1,124 @@
+#include "closeloop/synth_command.h"
+
+#include "closeloop/synthetic_run.h"
+#include "closeloop/transducer_gain_offset.h"
+#include "common/atomic_file.h"
+#include "common/command_line.h"
+#include "common/csv_table.h"
+#include "common/errors.h"
+#include "common/parameters.h"
+#include "judder/judder_parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <iostream>
+
+namespace closeloop {
+
+namespace {
+const char* usage =
+    "usage: brake-judder synth [synth.prm|.json] --output RUN_DIR [--dtv dtv0.csv]\n"
+    "                          [--dtvT dtvT.csv] [--sensors sensors.csv] [--record DIR]\n"
+    "                          [--set \"Section/Entry=value\"]... [--print-parameters] "
+    "[--quiet]\n\n"
+    "Simulates one stop with the 8-DOF judder model (all judder parameters apply; DTV0 from\n"
+    "harmonics or --dtv, DTV_T from --dtvT, temperatures and displacements from the thermal\n"
+    "stage's virtual sensors --sensors) and writes it as a measured run in the format\n"
+    "brake-dyno-run/1 (run.json, channels.csv, dtv0.csv) with measurement artefacts: sampling\n"
+    "with jitter, noise, transducer gain/offset, dropouts, omitted channels, the data tail\n"
+    "after standstill. The ground truth (parameters.prm/.json, truth.json and the true signals\n"
+    "at the sampling instants, truth_channels.csv) goes into the record folder (default\n"
+    "RUN_DIR.synth), never into the run folder itself.\n";
+
+void declare(dealii::ParameterHandler& prm) {
+  judder::JudderRunParameters::declare(prm);
+  MeasurementChain::Options::declare_parameters(prm);
+  SyntheticRun::Options::declare_parameters(prm);
+  TransducerGainOffset::declare_parameters(prm);
+}
+} // namespace
+
+int synth_command(const std::vector<std::string>& args) {
+  const common::CommandLine cl(args,
+                               {"--output", "--set", "--dtv", "--dtvT", "--sensors", "--record"},
+                               {"--print-parameters", "--help", "--quiet"});
+  if (cl.flag("--help")) {
+    std::cout << usage;
+    return 0;
+  }
+  dealii::ParameterHandler prm;
+  declare(prm);
+  if (cl.flag("--print-parameters")) {
+    common::print_default_parameters(prm, std::cout);
+    return 0;
+  }
+  cl.require_at_most_positional(1, usage);
+  common::require(cl.has("--output"),
+                  std::string("synth: --output RUN_DIR is required\n\n") + usage);
+  if (!cl.positional().empty())
+    common::parse_parameter_file(prm, cl.positional()[0]);
+  common::apply_overrides(prm, cl.values("--set"));
+  prm.enter_subsection("Excitation");
+  if (cl.has("--dtv")) {
+    prm.set("DTV0 source", "file");
+    prm.set("DTV0 file", cl.value("--dtv"));
+  }
+  if (cl.has("--dtvT"))
+    prm.set("Thermal table", cl.value("--dtvT"));
+  prm.leave_subsection();
+  prm.enter_subsection("Output");
+  if (cl.flag("--quiet"))
+    prm.set("Quiet", "true");
+  prm.set("Write analysis", "false"); // the synth writes a run folder, not a judder analysis
+  prm.leave_subsection();
+
+  const judder::JudderRunParameters jp = judder::JudderRunParameters::parse(prm);
+  const auto chain = MeasurementChain::Options::from_parameters(prm);
+  const auto options = SyntheticRun::Options::from_parameters(prm);
+  std::vector<std::shared_ptr<Effect>> effects = {
+      std::make_shared<TransducerGainOffset>(TransducerGainOffset::from_parameters(prm))};
+
+  SyntheticRun synth(jp, options, chain, effects);
+  if (cl.has("--sensors"))
+    synth.set_virtual_sensors(common::read_csv(cl.value("--sensors")));
+  const SyntheticRun::Result r = synth.generate();
+
+  std::filesystem::path out = std::filesystem::path(cl.value("--output")).lexically_normal();
+  if (out.filename().empty())
+    out = out.parent_path();
+  const std::filesystem::path record = cl.has("--record")
+                                           ? std::filesystem::path(cl.value("--record"))
+                                           : std::filesystem::path(out.string() + ".synth");
+  r.run.write(out, options.digits);
+  // Read back what was written: the folder must pass the reader's validation.
+  const MeasuredRun check = MeasuredRun::read(out);
+
+  common::write_used_parameters(prm, record, "parameters");
+  common::write_file_atomically(record / "truth.json",
+                                [&](std::ostream& os) { os << r.record.dump(2) << "\n"; });
+  {
+    std::vector<std::string> header = {"time_s"};
+    for (const auto& n : r.truth.names())
+      header.push_back(n);
+    std::vector<std::vector<double>> rows(r.truth.n_samples());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      rows[k].push_back(r.truth.time_s()[k]);
+      for (const auto& n : r.truth.names())
+        rows[k].push_back(r.truth.values(n)[k]);
+    }
+    common::write_csv(record / "truth_channels.csv", header, rows,
+                      {"true signals at the sampling instants of channels.csv (before transducer "
+                       "effects, noise, dropouts and omissions)"},
+                      10);
+  }
+  if (!jp.quiet) {
+    std::cerr << "[synth] wrote " << out.string() << " (" << check.channels().n_samples()
+              << " samples, " << check.channels().n_channels() + 1 << " columns, stop at "
+              << r.model.stop_time_s << " s); ground truth in " << record.string() << "\n";
+    for (const auto& w : check.warnings())
+      std::cerr << "[synth] reader: warning: " << w << "\n";
+  }
+  return 0;
+}
+
+} // namespace closeloop

@@ -1,0 +1,320 @@
+#include "closeloop/synthetic_run.h"
+
+#include "common/errors.h"
+#include "common/parameters.h"
+
+#include <cmath>
+#include <random>
+
+namespace closeloop {
+
+using common::cat;
+using dealii::Patterns::Anything;
+using dealii::Patterns::Bool;
+using dealii::Patterns::Double;
+using dealii::Patterns::Integer;
+using dealii::Patterns::Selection;
+
+void SyntheticRun::Options::declare_parameters(dealii::ParameterHandler& prm) {
+  prm.enter_subsection("Measured run");
+  prm.declare_entry("Name", "synthetic-stop", Anything(), "[-] run.json 'name'");
+  prm.declare_entry("Description", "synthetic run written by brake-judder synth", Anything(),
+                    "[-] run.json 'description' (free text)");
+  prm.declare_entry("Ambient temperature", "25", Double(-60, 200),
+                    "[C] run.json 'ambient_temperature_C' (the spec's example: 25)");
+  prm.declare_entry("Model output rate", "10000", Double(10, 1e6),
+                    "[Hz] rate of the model's true signals (overrides Output/Sample rate); the "
+                    "measurement resamples them, so it should be several times Sample rate");
+  prm.declare_entry("Tail after standstill", "0.5", Double(0, 60),
+                    "[s] recording after the disc stopped (speed 0, pressure held, torque 0)");
+  prm.declare_entry("Disc angle", "encoder", Selection("encoder|initial angle|none"),
+                    "[-] how the phase is recorded: an angle_deg channel (encoder), only "
+                    "disc_angle_at_t0_deg in run.json, or neither (phase to be estimated)");
+  prm.declare_entry("Run-out angles", "360", Integer(8, 36000),
+                    "[-] disc-frame angles per radius in dtv0.csv (harmonic DTV0 only; a DTV0 "
+                    "file is copied row by row)");
+  prm.declare_entry("Run-out radii", "80, 95.7, 115", Anything(),
+                    "[mm] radii of dtv0.csv (harmonic DTV0 only; comma-separated, ascending)");
+  prm.declare_entry("Mid-plane run-out harmonics", "1:20:30", Anything(),
+                    "[um] 'order:amplitude_um:phase_deg; ...' lateral run-out of the mid-plane "
+                    "(inner += m, outer -= m: no thickness change, seen by the displacement "
+                    "sensors only); harmonic DTV0 only; empty = none");
+  prm.declare_entry("Cold displacement channels", "false", Bool(),
+                    "[-] without --sensors: write disp_<face>_<k>_um of the paper rig from the "
+                    "cold run-out alone (no thermal growth)");
+  prm.declare_entry("Add cold run-out to sensor displacements", "true", Bool(),
+                    "[-] the virtual sensors' disp_* (thermal, minus the cold ring mean) plus "
+                    "the cold run-out at the angle the sensor sees, a(t) - theta");
+  prm.declare_entry("Declare omitted channels", "true", Bool(),
+                    "[-] run.json keeps listing omitted sensors (a reader must warn and ignore "
+                    "them, as for a sensor that failed during the run)");
+  prm.declare_entry("Seed", "1", Integer(0, 2147483647),
+                    "[-] seed of the random engine (std::mt19937_64): same seed, same run");
+  prm.declare_entry("Digits", "8", Integer(4, 17),
+                    "[-] significant digits of the values in channels.csv");
+  prm.leave_subsection();
+}
+
+SyntheticRun::Options SyntheticRun::Options::from_parameters(dealii::ParameterHandler& prm) {
+  Options o;
+  prm.enter_subsection("Measured run");
+  o.name = prm.get("Name");
+  o.description = prm.get("Description");
+  o.ambient_temperature_C = prm.get_double("Ambient temperature");
+  o.model_output_rate_Hz = prm.get_double("Model output rate");
+  o.tail_s = prm.get_double("Tail after standstill");
+  const std::string a = prm.get("Disc angle");
+  o.angle = a == "encoder"         ? AngleChannel::encoder
+            : a == "initial angle" ? AngleChannel::initial_angle
+                                   : AngleChannel::none;
+  o.runout_angles = prm.get_integer("Run-out angles");
+  o.runout_radii_mm =
+      common::parse_double_list(prm.get("Run-out radii"), "Measured run/Run-out radii");
+  common::require(!o.runout_radii_mm.empty(), "Measured run/Run-out radii: at least one radius");
+  for (std::size_t i = 0; i < o.runout_radii_mm.size(); ++i) {
+    common::require(o.runout_radii_mm[i] > 0, cat("Measured run/Run-out radii: radius ",
+                                                  o.runout_radii_mm[i], " mm must be > 0"));
+    common::require(i == 0 || o.runout_radii_mm[i] > o.runout_radii_mm[i - 1],
+                    "Measured run/Run-out radii: radii must be strictly ascending");
+  }
+  o.midplane_runout = common::parse_harmonics(prm.get("Mid-plane run-out harmonics"),
+                                              "Measured run/Mid-plane run-out harmonics");
+  o.cold_displacement_channels = prm.get_bool("Cold displacement channels");
+  o.add_cold_runout_to_sensors = prm.get_bool("Add cold run-out to sensor displacements");
+  o.declare_omitted_channels = prm.get_bool("Declare omitted channels");
+  o.seed = static_cast<unsigned long>(prm.get_integer("Seed"));
+  o.digits = prm.get_integer("Digits");
+  prm.leave_subsection();
+  return o;
+}
+
+SyntheticRun::SyntheticRun(judder::JudderRunParameters judder_params,
+                           Options options,
+                           MeasurementChain::Options chain,
+                           std::vector<std::shared_ptr<Effect>> effects)
+    : judder_(std::move(judder_params))
+    , options_(std::move(options))
+    , chain_(std::move(chain))
+    , effects_(std::move(effects)) {
+  judder_.sample_rate_Hz = options_.model_output_rate_Hz;
+  common::require(options_.model_output_rate_Hz >= chain_.options().sample_rate_Hz,
+                  cat("Measured run/Model output rate = ", options_.model_output_rate_Hz,
+                      " Hz is below Measured run/Sample rate = ", chain_.options().sample_rate_Hz,
+                      " Hz: the measurement would interpolate between model samples"));
+}
+
+void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
+  (void)sensors.column("time_s");
+  for (std::size_t i = 1; i < sensors.n_rows(); ++i)
+    common::require(sensors.rows[i][sensors.column("time_s")] >
+                        sensors.rows[i - 1][sensors.column("time_s")],
+                    common::location(sensors.file, sensors.line_of_row[i], "time_s") +
+                        ": time is not strictly increasing");
+  for (const auto& h : sensors.header) {
+    const bool sensor = (h.rfind("temp_", 0) == 0 || h.rfind("disp_", 0) == 0);
+    if (sensor && !default_sensor_position(h))
+      throw common::InputError(sensors.file + ": column '" + h +
+                               "' is not a sensor of the paper rig's layout (temp_inner_C, "
+                               "temp_outer_C, disp_<inner|outer>_<1..3>_um): its position is "
+                               "unknown");
+  }
+  sensors_ = std::move(sensors);
+}
+
+namespace {
+// The cold run-out of both faces: DTV0 (judder parameters) split evenly between the faces,
+// plus the mid-plane run-out m (inner += m, outer -= m), or the judder's DTV0 file as is.
+common::FaceRunout cold_runout(const judder::JudderRunParameters& p,
+                               const std::vector<common::Harmonic>& midplane) {
+  if (p.dtv0_source == "file")
+    return common::FaceRunout::read_csv(p.dtv0_file);
+  std::vector<common::Harmonic> inner, outer;
+  if (p.dtv0_source == "harmonics")
+    for (auto h : common::parse_harmonics(p.dtv0_harmonics, "Excitation/DTV0 harmonics")) {
+      h.amplitude_um *= 0.5;
+      inner.push_back(h);
+      outer.push_back(h);
+    }
+  for (auto h : midplane) {
+    inner.push_back(h);
+    h.amplitude_um = -h.amplitude_um;
+    outer.push_back(h);
+  }
+  return common::FaceRunout::from_harmonics(inner, outer);
+}
+} // namespace
+
+std::vector<std::array<double, 4>> SyntheticRun::dtv0_rows() const {
+  std::vector<std::array<double, 4>> rows;
+  if (judder_.dtv0_source == "file") {
+    const common::CsvTable d = common::read_csv(judder_.dtv0_file);
+    const std::size_t ca = d.column("angle_deg"), cr = d.column("radius_mm"),
+                      ci = d.column("inner_um"), co = d.column("outer_um");
+    for (const auto& row : d.rows)
+      rows.push_back({{row[ca], row[cr], row[ci], row[co]}});
+    return rows;
+  }
+  const common::FaceRunout cold = cold_runout(judder_, options_.midplane_runout);
+  for (const double r : options_.runout_radii_mm)
+    for (int i = 0; i < options_.runout_angles; ++i) {
+      const double a = 360.0 * i / options_.runout_angles;
+      rows.push_back({{a, r, cold.inner_um(a, r), cold.outer_um(a, r)}});
+    }
+  return rows;
+}
+
+ChannelTable SyntheticRun::true_signals(const judder::JudderRun& run,
+                                        const common::FaceRunout& cold) const {
+  const judder::JudderSeries& s = run.series;
+  const std::size_t n = s.size();
+  common::require(n >= 2, "synth: the judder run produced fewer than 2 samples");
+  std::vector<double> t = s.time_s, speed = s.speed_rpm, p = s.pressure_bar, m = s.torque_Nm,
+                      acc = s.caliper_accel_ms2, a(n);
+  for (std::size_t k = 0; k < n; ++k)
+    a[k] = judder_.initial_angle_deg + 360.0 * s.revolutions[k];
+  // The data tail after standstill: the disc stands (speed 0, angle fixed), the line pressure
+  // stays applied (the last pressure is held), the dynamometer no longer drives the disc, so
+  // the brake reacts no torque; the caliper is at rest.
+  if (options_.tail_s > 0) {
+    const double dt = 1.0 / options_.model_output_rate_Hz;
+    const double t_stop = t.back();
+    for (double tk = t_stop + dt; tk <= t_stop + options_.tail_s + 1e-12; tk += dt) {
+      t.push_back(tk);
+      speed.push_back(0.0);
+      p.push_back(p.back());
+      m.push_back(0.0);
+      acc.push_back(0.0);
+      a.push_back(a.back());
+    }
+  }
+  ChannelTable truth(t);
+  truth.add("speed_rpm", speed);
+  truth.add("pressure_bar", p);
+  truth.add("torque_Nm", m);
+  truth.add("caliper_accel_ms2", acc);
+  truth.add("angle_unwrapped_deg", a);
+
+  // Temperatures and displacements: interpolated from the virtual sensors (held outside their
+  // time range), the displacements plus the cold run-out under the sensor.
+  std::vector<std::string> disp_names;
+  if (sensors_) {
+    const auto ts = sensors_->column_values("time_s");
+    for (const auto& h : sensors_->header) {
+      const auto pos = default_sensor_position(h);
+      if (!pos)
+        continue;
+      const auto v = sensors_->column_values(h);
+      std::vector<double> x(t.size());
+      for (std::size_t k = 0; k < t.size(); ++k)
+        x[k] = interpolate_linear(ts, v, t[k]);
+      truth.add(h, x);
+      if (h.rfind("disp_", 0) == 0 && options_.add_cold_runout_to_sensors)
+        disp_names.push_back(h);
+    }
+  } else if (options_.cold_displacement_channels) {
+    for (const char* face : {"inner", "outer"})
+      for (int k = 1; k <= 3; ++k) {
+        const std::string h = cat("disp_", face, "_", k, "_um");
+        truth.add(h, std::vector<double>(t.size(), 0.0));
+        disp_names.push_back(h);
+      }
+  }
+  for (const auto& h : disp_names) {
+    const auto pos = *default_sensor_position(h);
+    auto& x = truth.values(h);
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double phi = a[k] - pos.angle_deg; // the spec: a sensor at theta sees a(t) - theta
+      x[k] += pos.face == "inner" ? cold.inner_um(phi, pos.radius_mm)
+                                  : cold.outer_um(phi, pos.radius_mm);
+    }
+  }
+  return truth;
+}
+
+SyntheticRun::Result SyntheticRun::generate() const {
+  judder::JudderRunParameters params = judder_;
+  for (const auto& e : effects_)
+    e->modify_model_inputs(params);
+  const auto excitation = judder::make_excitation(params);
+  const judder::JudderSimulation sim(params, excitation);
+  Result r;
+  r.model = sim.run();
+  for (const double x : r.model.series.pressure_bar)
+    if (!std::isfinite(x))
+      throw common::NumericalError("synth: the judder model produced a non-finite pressure");
+
+  const common::FaceRunout cold = cold_runout(params, options_.midplane_runout);
+  ChannelTable truth = true_signals(r.model, cold);
+  for (const auto& e : effects_)
+    e->modify_true_signals(truth);
+
+  std::mt19937_64 rng(options_.seed);
+  std::vector<const Effect*> eff;
+  for (const auto& e : effects_)
+    eff.push_back(e.get());
+  ChannelTable measured = chain_.apply(truth, eff, rng, &r.truth);
+  if (options_.angle != AngleChannel::encoder) {
+    measured.remove("angle_deg");
+    r.truth.remove("angle_deg");
+  }
+
+  RunConditions c;
+  c.name = options_.name;
+  c.description = options_.description;
+  c.initial_speed_rpm = params.initial_speed_rpm;
+  c.line_pressure_bar = params.line_pressure_bar;
+  c.initial_disc_temperature_C = params.initial_disc_temperature_C;
+  c.ambient_temperature_C = options_.ambient_temperature_C;
+  c.inertia_kgm2 = params.inertia();
+  c.sample_rate_Hz = chain_.options().sample_rate_Hz;
+  if (options_.angle == AngleChannel::initial_angle)
+    c.disc_angle_at_t0_deg = common::wrap_degrees(params.initial_angle_deg);
+  for (const auto& name : truth.names()) {
+    const auto pos = default_sensor_position(name);
+    if (!pos || (!measured.has(name) && !options_.declare_omitted_channels))
+      continue;
+    (name.rfind("temp_", 0) == 0 ? c.thermocouples : c.displacement_sensors).push_back(*pos);
+  }
+  r.run = MeasuredRun(c, std::move(measured), dtv0_rows());
+
+  // Ground truth, recorded beside the run folder (never inside: the close-loop must not see it).
+  nlohmann::json rec;
+  rec["format"] = "brake-judder-synth-record/1";
+  rec["run_name"] = c.name;
+  rec["stop_time_s"] = r.model.stop_time_s;
+  rec["stopped"] = r.model.stopped;
+  rec["excitation"] = excitation->description();
+  rec["with_thermo_mechanical_coupling"] = excitation->has_thermal();
+  rec["virtual_sensors"] = sensors_ ? sensors_->file : "";
+  rec["initial_disc_angle_deg"] = params.initial_angle_deg;
+  rec["seed"] = options_.seed;
+  nlohmann::json noise = nlohmann::json::object();
+  for (const auto& name : r.run.channels().names())
+    noise[name] = chain_.noise_std(name);
+  const auto& co = chain_.options();
+  const double dt = 1.0 / co.sample_rate_Hz;
+  const double mean_len =
+      co.dropout_mean_length_s > 0
+          ? dt + co.dropout_mean_length_s * std::exp(-dt / co.dropout_mean_length_s)
+          : dt;
+  rec["artefacts"] = {
+      {"sample_rate_Hz", co.sample_rate_Hz},
+      {"jitter_s", co.jitter_s},
+      {"encoder_counts", co.encoder_counts},
+      {"noise_std", noise},
+      {"dropout_rate_per_s", co.dropout_rate_per_s},
+      {"dropout_mean_length_s", co.dropout_mean_length_s},
+      // Covered fraction of a Poisson process of runs of mean length E[max(L, dt)].
+      {"expected_dropout_fraction", 1.0 - std::exp(-co.dropout_rate_per_s * mean_len)},
+      {"omitted_channels", co.omitted_channels},
+      {"model_output_rate_Hz", options_.model_output_rate_Hz},
+      {"tail_after_standstill_s", options_.tail_s}};
+  nlohmann::json ej = nlohmann::json::array();
+  for (const auto& e : effects_)
+    ej.push_back(e->to_json());
+  rec["effects"] = ej;
+  r.record = rec;
+  return r;
+}
+
+} // namespace closeloop

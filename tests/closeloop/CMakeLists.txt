@@ -1,0 +1,1 @@
+brake_add_test_suite(closeloop_tests closeloop)
