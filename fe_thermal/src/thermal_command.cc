@@ -1,11 +1,72 @@
 #include "fe_thermal/thermal_command.h"
 
+#include "common/command_line.h"
 #include "common/errors.h"
+#include "common/parameters.h"
+#include "fe_thermal/thermal_problem.h"
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <iostream>
 
 namespace fe_thermal {
 
-int thermal_command(const std::vector<std::string>&) {
-  throw common::InputError("'brake-judder thermal' is not available yet in this build");
+namespace {
+const char* usage =
+    "usage: brake-judder thermal [params.prm|.json] --mesh disc.msh [--history timeseries.csv]\n"
+    "                            [--output DIR] [--set \"Section/Entry=value\"]...\n"
+    "                            [--print-parameters] [--quiet] [--help]\n"
+    "       mpirun -np N brake-judder thermal ...   (mesh partitioned over N ranks)\n\n"
+    "Transient thermo-mechanical FE of the stop (paper Section 4). Writes into DIR (default\n"
+    "results/thermal): dtvT.csv (brake-judder-dtvT/1), face_displacement.csv, sensors.csv,\n"
+    "energy.csv, thermal.pvd + solution-*.pvtu/.vtu, summary.json, parameters.prm/.json.\n";
+}
+
+int thermal_command(const std::vector<std::string>& args) {
+  const common::CommandLine cl(args, {"--output", "--set", "--mesh", "--history"},
+                               {"--print-parameters", "--help", "--quiet"});
+  if (cl.flag("--help")) {
+    std::cout << usage;
+    return 0;
+  }
+  cl.require_at_most_positional(1, usage);
+  dealii::ParameterHandler prm;
+  ThermalProblem::declare_parameters(prm);
+  if (cl.flag("--print-parameters")) {
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      common::print_default_parameters(prm, std::cout);
+    return 0;
+  }
+  if (!cl.positional().empty())
+    common::parse_parameter_file(prm, cl.positional()[0]);
+  common::apply_overrides(prm, cl.values("--set"));
+  if (cl.has("--mesh")) {
+    prm.enter_subsection("Mesh");
+    prm.set("File", cl.value("--mesh"));
+    prm.leave_subsection();
+  }
+  if (cl.has("--history")) {
+    prm.enter_subsection("Stop");
+    prm.set("History file", cl.value("--history"));
+    prm.leave_subsection();
+  }
+  const std::filesystem::path out = cl.value("--output", "results/thermal");
+  ThermalProblem problem(prm, MPI_COMM_WORLD);
+  problem.set_output_folder(out);
+  problem.set_quiet(cl.flag("--quiet"));
+  const ThermalRunSummary s = problem.run();
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0) {
+    common::write_used_parameters(prm, out, "parameters");
+    if (!cl.flag("--quiet"))
+      std::cout << "thermal: peak surface temperature " << s.peak_surface_temperature_C
+                << " C, final DTV_T 2nd order " << s.final_dtv_second_order_pp_um
+                << " um peak-to-peak, mean thickness change " << s.final_mean_thickness_change_um
+                << " um; heat in " << s.heat_in_J << " J, stored " << s.stored_J << " J, lost "
+                << s.lost_J << " J; " << s.wall_time_s << " s wall -> " << out.string() << "\n";
+  }
+  return 0;
 }
 
 } // namespace fe_thermal

@@ -177,7 +177,8 @@ void ThermalSolver::assemble_flux(const Loads& loads,
   F = 0;
   if (!loads.flux || boundaries_.flux.empty())
     return;
-  const QGauss<2> face_quadrature(fe_.degree + 1);
+  const QIterated<2> face_quadrature(QGauss<1>(fe_.degree + 1),
+                                     std::max(1u, settings_.flux_subdivisions));
   FEFaceValues<3> fe_face_values(fe_, face_quadrature,
                                  update_values | update_quadrature_points | update_JxW_values);
   const unsigned int n = fe_.n_dofs_per_cell();
@@ -284,8 +285,14 @@ void ThermalSolver::advance(double t, double dt, const Loads& loads) {
 
   TrilinosWrappers::MPI::Vector F(owned_, comm_), Q(owned_, comm_);
   assemble_flux(loads, t + theta * dt, F);
-  rhs.add(dt, F);
   last_heat_rate_ = F.mean_value() * F.size();
+  last_flux_correction_ = 1.0;
+  if (loads.flux_total_W > 0 && last_heat_rate_ > 0) {
+    last_flux_correction_ = loads.flux_total_W / last_heat_rate_;
+    F *= last_flux_correction_;
+    last_heat_rate_ = loads.flux_total_W;
+  }
+  rhs.add(dt, F);
 
   if (!boundaries_.radiation.empty() && loads.radiation) {
     // Temperature extrapolated to t + theta dt from the last two levels.

@@ -68,12 +68,20 @@ public:
     double theta = 0.5;                ///< 0.5 = Crank-Nicolson, 1 = implicit Euler
     unsigned int n_startup_steps = 2;  ///< implicit-Euler steps before switching to theta
     double relative_tolerance = 1e-11; ///< CG residual relative to the right-hand side
+    /// Composite Gauss rule on flux faces: each face split into m x m pieces (the pad's
+    /// pressure band has edges inside cells; a plain Gauss rule would misplace them).
+    unsigned int flux_subdivisions = 4;
   };
 
   /// Boundary data of one step, evaluated by the solver at the times it needs.
   struct Loads {
     /// Frictional heat flux into the disc [W/m^2] at point x of boundary b, time t [s].
     std::function<double(const dealii::Point<3>& x, dealii::types::boundary_id b, double t)> flux;
+    /// If > 0: the exact total heat rate [W] of the flux (e.g. int eta mu pbar omega r dA over
+    /// the true annulus); the assembled flux vector is rescaled to it, so that the heat input
+    /// is the friction work regardless of quadrature and of the mesh's faceted circles. The
+    /// factor applied is last_flux_correction().
+    double flux_total_W = 0.0;
     /// Convection coefficient [W/(m^2 K)] of boundary b at time t.
     std::function<double(dealii::types::boundary_id b, double t)> convection;
     double ambient_C = 25.0; ///< ambient temperature [C]
@@ -119,6 +127,8 @@ public:
   const EnergyBalance& energy() const { return energy_; }
   /// Current frictional heat input rate [W] (at the midpoint of the last step).
   double heat_input_rate() const { return last_heat_rate_; }
+  /// Factor applied to the assembled flux in the last step (1 without flux_total_W).
+  double last_flux_correction() const { return last_flux_correction_; }
   double max_temperature() const;
   /// Area-mean temperature of a convection boundary [C] (for film-temperature air properties).
   double mean_boundary_temperature(dealii::types::boundary_id b) const;
@@ -163,6 +173,7 @@ private:
   unsigned int step_ = 0;
   unsigned int last_iterations_ = 0;
   double last_heat_rate_ = 0.0;
+  double last_flux_correction_ = 1.0;
   EnergyBalance energy_;
 };
 

@@ -1,0 +1,63 @@
+#pragma once
+// The thermo-mechanical FE simulation of one stop (paper Section 4): the lifecycle
+//   make_grid() -> setup_system() -> for each step { update contact pressure (T-M coupling);
+//   advance the heat equation; solve the mechanics when needed; record outputs } -> write files.
+// It wires the physics objects (pad contact, swept pad load, heat partition, convection,
+// radiation, materials) into ThermalSolver and ThermoelasticSolver, samples the faces with
+// FaceSampler, and writes dtvT.csv (common::ThermalDtvTable), face_displacement.csv,
+// sensors.csv, energy.csv, a ParaView series and summary.json. See docs/fe_thermal.md.
+#include "fe_thermal/stop_history.h"
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/grid/tria.h>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fe_thermal {
+
+/// What a run produced, for tests and the pipeline (the files hold the full record).
+struct ThermalRunSummary {
+  double peak_surface_temperature_C = 0.0;
+  double final_dtv_second_order_pp_um = 0.0; ///< 2nd-order DTV_T peak-to-peak at R_e, end
+  double final_mean_thickness_change_um = 0.0;
+  double heat_in_J = 0.0, stored_J = 0.0, lost_J = 0.0, energy_residual_J = 0.0;
+  double friction_work_J = 0.0; ///< eta int mu omega (int pbar r dA) dt over both faces
+  /// Range of the factor that made the assembled flux equal the exact friction heat rate.
+  double min_flux_correction = 1.0, max_flux_correction = 1.0;
+  std::size_t n_thermal_dofs = 0, n_mechanical_dofs = 0, n_steps = 0, n_mechanics_solves = 0;
+  double wall_time_s = 0.0;
+  std::vector<double> output_times_s;
+  std::vector<std::vector<double>> dtv_um; ///< rows of dtvT.csv (without the closing point)
+  std::vector<double> dtv_angles_deg;
+};
+
+class ThermalProblem {
+public:
+  /// Declares every entry (own sections and the physics objects').
+  static void declare_parameters(dealii::ParameterHandler& prm);
+
+  /// prm: declared and parsed. mesh_file / history_file override the parameters when not empty.
+  ThermalProblem(dealii::ParameterHandler& prm, MPI_Comm comm);
+  ~ThermalProblem();
+
+  /// Replace reading the mesh file by a builder (tests and benchmarks).
+  void set_mesh_builder(std::function<void(dealii::Triangulation<3>&)> builder);
+  void set_mesh_file(const std::filesystem::path& file);
+  void set_history_file(const std::filesystem::path& file);
+  void set_output_folder(const std::filesystem::path& folder);
+  void set_quiet(bool quiet);
+
+  /// Runs the stop and writes the outputs. InputError for bad input (before any output is
+  /// written), NumericalError if a solver fails.
+  ThermalRunSummary run();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace fe_thermal

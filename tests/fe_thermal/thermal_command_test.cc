@@ -1,0 +1,183 @@
+// The `brake-judder thermal` command line: a short run writes every output; bad input is a
+// clear error with a non-zero exit that names the culprit and leaves earlier outputs intact;
+// `mpiexec -np 2` gives the serial DTV_T.
+#include "fe_thermal/annular_disc.h"
+
+#include "common/thermal_dtv_table.h"
+
+#include <deal.II/grid/grid_out.h>
+#include <deal.II/grid/tria.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path tmp = fs::path(BRAKE_TEST_TMP) / "thermal_command";
+
+// Writes a small annular disc as a Gmsh file (material and boundary ids as physical tags).
+fs::path write_disc_mesh(const std::string& name, bool without_mounting_face = false) {
+  fs::create_directories(tmp);
+  dealii::Triangulation<3> tria;
+  fe_thermal::AnnularDiscGeometry g;
+  g.inner_radius_m = 0.060;
+  g.n_radial = 4;
+  g.n_circumferential = 36;
+  g.n_axial = 2;
+  g.inner_runout = [](double, double phi) { return 15e-6 * std::cos(2 * phi); };
+  g.outer_runout = [](double, double phi) { return 15e-6 * std::cos(2 * phi); };
+  fe_thermal::make_annular_disc(tria, g);
+  if (without_mounting_face)
+    for (const auto& cell : tria.active_cell_iterators())
+      for (const auto f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 16)
+          cell->face(f)->set_boundary_id(13);
+  const fs::path file = tmp / name;
+  std::ofstream out(file);
+  dealii::GridOut grid_out;
+  grid_out.set_flags(dealii::GridOutFlags::Msh(true));
+  grid_out.write_msh(tria, out);
+  return file;
+}
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& arguments, const std::string& prefix = "") {
+  const fs::path log = tmp / "log.txt";
+  const std::string cmd = prefix + std::string(BRAKE_JUDDER_EXE) + " thermal " + arguments + " > " +
+                          log.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+}
+
+const std::string short_run = " --quiet --set \"Time stepping/End time=0.2\""
+                              " --set \"Time stepping/Time step=0.02\""
+                              " --set \"Stop/Stop duration=0.4\""
+                              " --set \"Coupling/Pressure grid angles=36\""
+                              " --set \"Output/Angles=36\""
+                              " --set \"Output/ParaView interval=0.1\"";
+
+} // namespace
+
+TEST(ThermalCommand, ShortRunWritesEveryOutputWithUnitsAndAReadableDtvTable) {
+  const fs::path mesh = write_disc_mesh("disc.msh");
+  const fs::path out = tmp / "run";
+  const Result r = run("--mesh " + mesh.string() + " --output " + out.string() + short_run);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"dtvT.csv", "face_displacement.csv", "sensors.csv", "energy.csv",
+                        "thermal.pvd", "solution-00000.pvtu", "solution-00010.0000.vtu",
+                        "summary.json", "parameters.prm", "parameters.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const common::ThermalDtvTable table = common::ThermalDtvTable::read(out / "dtvT.csv");
+  EXPECT_EQ(table.n_times(), 11u); // t = 0 and every 0.02 s to 0.2 s
+  EXPECT_EQ(table.n_angles(), 37u);
+  EXPECT_NEAR(table.radius_mm(), 95.7, 1e-9);
+  EXPECT_GT(table.mean_um(0.2), table.mean_um(0.1)); // the disc thickens while braking
+  std::ifstream sensors(out / "sensors.csv");
+  std::string line;
+  while (std::getline(sensors, line) && line[0] == '#') {
+  }
+  EXPECT_NE(line.find("temp_inner_C"), std::string::npos) << line;
+  EXPECT_NE(line.find("disp_outer_2_um"), std::string::npos) << line;
+}
+
+TEST(ThermalCommand, MissingMeshIsAnErrorNamingTheFile) {
+  const Result r = run("--mesh " + (tmp / "no_such.msh").string() + " --output " +
+                       (tmp / "bad").string() + short_run);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("no_such.msh"), std::string::npos) << r.output;
+}
+
+TEST(ThermalCommand, UnreadableMeshIsAnErrorNamingTheFile) {
+  fs::create_directories(tmp);
+  std::ofstream(tmp / "garbage.msh") << "this is not a mesh\n";
+  const Result r = run("--mesh " + (tmp / "garbage.msh").string() + " --output " +
+                       (tmp / "bad").string() + short_run);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("garbage.msh"), std::string::npos) << r.output;
+}
+
+TEST(ThermalCommand, MeshWithoutTheMountingFaceIdIsAnErrorNamingTheId) {
+  const fs::path mesh = write_disc_mesh("no_mount.msh", true);
+  const Result r =
+      run("--mesh " + mesh.string() + " --output " + (tmp / "bad").string() + short_run);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("16"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mounting_face"), std::string::npos) << r.output;
+}
+
+TEST(ThermalCommand, NonPositiveTimeStepIsAnErrorNamingTheParameter) {
+  const fs::path mesh = write_disc_mesh("disc.msh");
+  const Result r = run("--mesh " + mesh.string() + " --output " + (tmp / "bad").string() +
+                       short_run + " --set \"Time stepping/Time step=0\"");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("Time step"), std::string::npos) << r.output;
+}
+
+TEST(ThermalCommand, NonPhysicalConductivityIsAnErrorNamingTheParameter) {
+  const fs::path mesh = write_disc_mesh("disc.msh");
+  const Result r = run("--mesh " + mesh.string() + " --output " + (tmp / "bad").string() +
+                       short_run + " --set \"Materials/Disc/Thermal conductivity=-52\"");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("Thermal conductivity"), std::string::npos) << r.output;
+}
+
+TEST(ThermalCommand, HistoryNotCoveringTheStopIsAnErrorAndEarlierOutputsStayIntact) {
+  const fs::path mesh = write_disc_mesh("disc.msh");
+  const fs::path out = tmp / "intact";
+  ASSERT_EQ(run("--mesh " + mesh.string() + " --output " + out.string() + short_run).status, 0);
+  std::ifstream before_in(out / "dtvT.csv");
+  std::stringstream before;
+  before << before_in.rdbuf();
+
+  std::ofstream(tmp / "short_history.csv") << "time_s,speed_rpm,pressure_bar,mu\n"
+                                              "0,1200,45,0.4\n0.1,1180,45,0.4\n";
+  const Result r = run("--mesh " + mesh.string() + " --output " + out.string() + short_run +
+                       " --history " + (tmp / "short_history.csv").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("short_history.csv"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0.2"), std::string::npos) << r.output; // the time it needed
+  std::ifstream after_in(out / "dtvT.csv");
+  std::stringstream after;
+  after << after_in.rdbuf();
+  EXPECT_EQ(before.str(), after.str());
+}
+
+#ifdef BRAKE_MPIEXEC
+TEST(ThermalCommand, TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion) {
+  const fs::path mesh = write_disc_mesh("disc.msh");
+  const std::string coupled = short_run + " --set \"Coupling/Mode=thermo-mechanical\"" +
+                              " --set \"Mechanics/Tolerance=1e-12\"";
+  ASSERT_EQ(
+      run("--mesh " + mesh.string() + " --output " + (tmp / "serial").string() + coupled).status,
+      0);
+  const Result r = run("--mesh " + mesh.string() + " --output " + (tmp / "mpi2").string() + coupled,
+                       std::string(BRAKE_MPIEXEC) + " -np 2 --oversubscribe ");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto a = common::ThermalDtvTable::read(tmp / "serial" / "dtvT.csv");
+  const auto b = common::ThermalDtvTable::read(tmp / "mpi2" / "dtvT.csv");
+  ASSERT_EQ(a.n_times(), b.n_times());
+  double scale = 0;
+  for (const auto& row : a.values_um())
+    for (const double v : row)
+      scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t i = 0; i < a.n_times(); ++i)
+    for (std::size_t j = 0; j < a.n_angles(); ++j)
+      EXPECT_NEAR(a.values_um()[i][j], b.values_um()[i][j], 1e-6 * scale) << i << ", " << j;
+  EXPECT_TRUE(fs::exists(tmp / "mpi2" / "solution-00010.0001.vtu"));
+}
+#endif
