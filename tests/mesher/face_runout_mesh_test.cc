@@ -153,10 +153,12 @@ TEST(FaceRunoutInMesh, MorphBlendsLinearlyThroughTheRingAndLeavesTheHatUntouched
       hat_nodes.insert(m.cells[c].begin(), m.cells[c].end());
   for (auto n : hat_nodes)
     EXPECT_EQ(m.axial_shift[n], 0.0);
-  for (const auto& q : m.boundary)
-    if (q.id == mesh_ids::mounting_face)
-      for (auto n : q.nodes)
-        EXPECT_EQ(m.nodes[n][2], 0.5 * g.thickness + g.hat_height - g.flange_thickness);
+  for (const auto& q : m.boundary) {
+    if (q.id != mesh_ids::mounting_face)
+      continue;
+    for (auto n : q.nodes)
+      EXPECT_EQ(m.nodes[n][2], 0.5 * g.thickness + g.hat_height - g.flange_thickness);
+  }
   // In the ring the shift is linear in z between the two face shifts.
   const double h = g.thickness;
   for (std::size_t n = 0; n < m.n_nodes(); ++n) {
