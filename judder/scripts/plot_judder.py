@@ -24,19 +24,35 @@ except ImportError as e:  # the CSVs are the results; the caller turns this into
     sys.exit(3)
 
 
+class Table:
+    """A CSV of the project: '#' comments, one header line, numbers ('nan' = missing)."""
+
+    def __init__(self, names, values):
+        self.dtype = type("dtype", (), {"names": tuple(names)})
+        self._col = {n: values[:, k] for k, n in enumerate(names)}
+        self.size = values.shape[0]
+
+    def __getitem__(self, name):
+        return self._col[name]
+
+
 def read(path):
     if not os.path.isfile(path):
         sys.stderr.write("plot_judder.py: missing %s\n" % path)
         sys.exit(2)
-    data = np.genfromtxt(path, delimiter=",", comments="#", names=True, missing_values="nan")
-    return np.atleast_1d(data)
+    with open(path) as f:
+        lines = [l for l in f if l.strip() and not l.lstrip().startswith("#")]
+    names = [n.strip() for n in lines[0].split(",")]
+    rows = [[float(x) if x.strip() else np.nan for x in l.split(",")] for l in lines[1:]]
+    values = np.array(rows, dtype=float).reshape(len(rows), len(names))
+    return Table(names, values)
 
 
 def grid(path, x_name):
     """Long-format map (time_s, speed_rpm, <x>, amplitude_*) -> x, time, speed, A[frame, x]."""
     d = read(path)
     amp_name = [n for n in d.dtype.names if n.startswith("amplitude")][0]
-    if d.size == 0 or np.ndim(d) == 0:
+    if d.size == 0:
         return None
     t = d["time_s"]
     starts = np.flatnonzero(np.r_[True, np.diff(t) != 0])
@@ -44,7 +60,9 @@ def grid(path, x_name):
     n_f = len(t) // n_x
     x = d[x_name][:n_x]
     a = d[amp_name][: n_f * n_x].reshape(n_f, n_x)
-    return x, t[starts][:n_f], d["speed_rpm"][starts][:n_f], a, amp_name.replace("amplitude_", "")
+    unit = {"ms2": "m/s²", "Nm": "N·m"}.get(amp_name.replace("amplitude_", ""),
+                                          amp_name.replace("amplitude_", ""))
+    return x, t[starts][:n_f], d["speed_rpm"][starts][:n_f], a, unit
 
 
 def save(fig, path):
