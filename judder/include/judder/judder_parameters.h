@@ -1,0 +1,60 @@
+#pragma once
+// All parameters of `brake-judder judder`, declared once in a dealii::ParameterHandler
+// (subsections Caliper, Geometry, Friction, Stop, Excitation, Integrator, Output) with units,
+// the paper's defaults and ranges, and parsed into plain structs. Cross-parameter checks that a
+// Patterns:: range cannot express are InputErrors naming the entries.
+#include "judder/judder_model.h"
+#include "judder/magic_formula_friction.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace judder {
+
+struct JudderRunParameters {
+  JudderModel::Parameters model;
+  MagicFormulaFriction::Options friction;
+
+  // Stop
+  double initial_speed_rpm = 1200;
+  double line_pressure_bar = 45;
+  double initial_disc_temperature_C = 50; ///< recorded in the summary (the cold case's state)
+  double quarter_vehicle_mass_kg = 435;
+  double rolling_radius_m = 0.28;
+  double given_inertia_kgm2 = 0; ///< 0: use m_v R_t^2
+  double standstill_speed_rpm = 1;
+  double max_duration_s = 30;
+  double initial_angle_deg = 0;
+
+  // Excitation
+  std::string dtv0_source = "harmonics"; ///< "harmonics", "file" or "none"
+  std::string dtv0_harmonics;
+  std::string dtv0_file;
+  double dtv0_radius_mm = 0; ///< 0: R_e
+  int dtv0_file_harmonics = 30;
+  std::string thermal_file;
+  bool thermal_include_mean = false;
+  int thermal_harmonics = 30;
+
+  // Integrator
+  double relative_tolerance = 1e-6;
+  double displacement_tolerance_m = 1e-10;
+  double max_step_s = 5e-4;
+  double initial_step_s = 1e-6;
+
+  // Output
+  double sample_rate_Hz = 2000;
+  bool extra_columns = true;
+  bool write_analysis = true;
+  bool quiet = false;
+
+  /// Rotating inertia actually used [kg m^2].
+  double inertia() const;
+
+  static void declare(dealii::ParameterHandler& prm);
+  /// Reads every entry; InputError for inconsistent combinations (naming the entries).
+  static JudderRunParameters parse(dealii::ParameterHandler& prm);
+};
+
+} // namespace judder

@@ -1,0 +1,223 @@
+#include "judder/judder_simulation.h"
+
+#include "common/errors.h"
+#include "common/face_runout.h"
+#include "common/progress.h"
+#include "common/thermal_dtv_table.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+namespace judder {
+
+namespace {
+constexpr double rpm = 2 * M_PI / 60;
+constexpr double deg = M_PI / 180;
+} // namespace
+
+std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& p) {
+  auto e = std::make_shared<ThicknessExcitation>();
+  const double r_mm = p.dtv0_radius_mm > 0 ? p.dtv0_radius_mm : p.model.R_e * 1e3;
+  if (p.dtv0_source == "harmonics") {
+    e->set_dtv0_harmonics(common::parse_harmonics(p.dtv0_harmonics, "Excitation/DTV0 harmonics"));
+  } else if (p.dtv0_source == "file") {
+    common::require(!p.dtv0_file.empty(),
+                    "Excitation/DTV0 source = file but no file given (Excitation/DTV0 file or "
+                    "--dtv)");
+    const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
+    e->set_dtv0_runout(runout, r_mm, p.dtv0_file_harmonics);
+  }
+  if (!p.thermal_file.empty()) {
+    const auto table = common::ThermalDtvTable::read(p.thermal_file);
+    if (std::abs(table.radius_mm() - p.model.R_e * 1e3) > 1.0)
+      std::cerr << "warning: " << p.thermal_file << ": DTV_T at r = " << table.radius_mm()
+                << " mm, but the model's R_e is " << p.model.R_e * 1e3 << " mm\n";
+    e->set_thermal_table(table, p.thermal_harmonics, p.thermal_include_mean);
+  }
+  return e;
+}
+
+JudderSimulation::JudderSimulation(const JudderRunParameters& params,
+                                   std::shared_ptr<const ThicknessExcitation> excitation)
+    : params_(params)
+    , excitation_(std::move(excitation)) {
+  if (!params_.model.constant_mu)
+    friction_ = std::make_shared<MagicFormulaFriction>(params_.friction);
+  model_ = std::make_unique<JudderModel>(params_.model, friction_, excitation_);
+}
+
+JudderModel::Vector JudderSimulation::initial_state() const {
+  JudderModel::Vector x = JudderModel::Vector::Zero();
+  x(JudderModel::angle_index) = params_.initial_angle_deg * deg;
+  x(JudderModel::speed_index) = params_.initial_speed_rpm * rpm;
+  // Start on the quasi-static response to the DTV already under the pads, not at q = 0: the
+  // disc turns at omega_0 when the pressure is applied, and starting from rest would add a
+  // start-up transient (an impulse of k_p DTV0 / 2, ~ 1.7 kN) that the paper's figures do not
+  // show. Positions: K q = F(inputs) by Newton on the acceleration equations (linear in q
+  // apart from the Coulomb terms); velocities: the time derivative of that static response,
+  // dq/dt = -K_qq^-1 (df_v/da) omega. Two passes let the velocity-dependent forces settle.
+  JudderModel::Matrix J;
+  JudderModel::Vector f;
+  for (int pass = 0; pass < 3; ++pass) {
+    model_->jacobian(0.0, x, J);
+    model_->rhs(0.0, x, f);
+    const Eigen::Matrix<double, 8, 8> Kqq = J.block<8, 8>(8, 0);
+    const Eigen::PartialPivLU<Eigen::Matrix<double, 8, 8>> lu(Kqq);
+    const Eigen::Matrix<double, 8, 1> dq = lu.solve(f.segment<8>(8));
+    x.head<8>() -= dq;
+    const Eigen::Matrix<double, 8, 1> da = J.block<8, 1>(8, JudderModel::angle_index);
+    x.segment<8>(8) = -lu.solve(da) * x(JudderModel::speed_index);
+  }
+  return x;
+}
+
+IntegratorOptions JudderSimulation::integrator_options() const {
+  IntegratorOptions o;
+  o.relative_tolerance = params_.relative_tolerance;
+  o.max_step = params_.max_step_s;
+  o.absolute_tolerance.resize(JudderModel::n_states);
+  // Consistent scales: displacement d [m]; rotations d / L1 [rad]; velocities d times
+  // 1e4 1/s, the velocity error that makes the same force error through the dampers as d
+  // through the springs (k/c = 5.8e3 1/s for the hydraulic column, 7.4e4 1/s for the disc
+  // contacts); angle and speed are large and controlled relatively (their absolute floors only
+  // matter at standstill). A tighter velocity scale (d times the judder frequency) only makes
+  // the controller resolve the stiff, heavily damped pad modes' velocity transients at ~10 us
+  // steps without changing P_b or M_b (docs/judder.md, "Integrator").
+  const double d = params_.displacement_tolerance_m;
+  const double w = 1e4;
+  const double L = params_.model.L1;
+  const double scale[8] = {d, d, d / L, d, d, d / L, d, d};
+  for (int i = 0; i < 8; ++i) {
+    o.absolute_tolerance(i) = scale[i];
+    o.absolute_tolerance(8 + i) = scale[i] * w;
+  }
+  o.absolute_tolerance(JudderModel::angle_index) = 1e-6;
+  o.absolute_tolerance(JudderModel::speed_index) = 1e-6 * params_.initial_speed_rpm * rpm;
+  return o;
+}
+
+JudderRun JudderSimulation::run() const {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const JudderModel& model = *model_;
+  RosenbrockIntegrator<18> integrator(model, integrator_options());
+  JudderModel::Vector x = initial_state();
+  const double omega0 = x(JudderModel::speed_index);
+  const double omega_stop = params_.standstill_speed_rpm * rpm;
+  const double a0 = x(JudderModel::angle_index);
+  const double dt_out = 1.0 / params_.sample_rate_Hz;
+  const double t_max = params_.max_duration_s;
+
+  JudderRun run;
+  run.kinetic_energy_J = 0.5 * model.parameters().inertia * omega0 * omega0;
+  JudderSeries& s = run.series;
+  s.line_pressure_bar = params_.line_pressure_bar;
+  const std::size_t n_est = static_cast<std::size_t>(std::min(t_max, 15.0) / dt_out) + 2;
+  s.reserve(n_est);
+  if (params_.extra_columns) {
+    s.extra_names = {"x_ni_um",      "x_ti_um",      "theta_i_urad", "x_no_um",      "x_to_um",
+                     "theta_o_urad", "x_h_um",       "x_c_um",       "N_inner_N",    "N_outer_N",
+                     "f_inner_P1_N", "f_inner_P2_N", "f_inner_P3_N", "f_outer_P1_N", "f_outer_P2_N",
+                     "f_outer_P3_N", "h_P1_um",      "h_P2_um",      "h_P3_um",      "F_pci_N",
+                     "F_pco_N",      "F_rh_N",       "F_rc_N"};
+    s.extra_columns.assign(s.extra_names.size(), {});
+  }
+  auto record = [&](double t, const JudderModel::Vector& xs) {
+    const auto o = model.outputs(t, xs);
+    const double a = xs(JudderModel::angle_index);
+    s.time_s.push_back(t);
+    s.speed_rpm.push_back(xs(JudderModel::speed_index) / rpm);
+    s.angle_deg.push_back(common::wrap_degrees(a / deg));
+    s.revolutions.push_back((a - a0) / (2 * M_PI));
+    s.pressure_bar.push_back(o.pressure_Pa / 1e5);
+    s.bpv_bar.push_back(o.pressure_Pa / 1e5 - params_.line_pressure_bar);
+    s.torque_Nm.push_back(o.torque_Nm);
+    s.btv_Nm.push_back(o.btv_Nm);
+    s.caliper_accel_ms2.push_back(o.caliper_accel);
+    s.mu.push_back(o.mu);
+    if (!params_.extra_columns)
+      return;
+    const double sc[8] = {1e6, 1e6, 1e6, 1e6, 1e6, 1e6, 1e6, 1e6};
+    std::size_t k = 0;
+    for (int i = 0; i < 8; ++i)
+      s.extra_columns[k++].push_back(xs(i) * sc[i]);
+    s.extra_columns[k++].push_back(o.N_i);
+    s.extra_columns[k++].push_back(o.N_o);
+    for (int j = 0; j < 3; ++j)
+      s.extra_columns[k++].push_back(o.contact_inner[j]);
+    for (int j = 0; j < 3; ++j)
+      s.extra_columns[k++].push_back(o.contact_outer[j]);
+    for (int j = 0; j < 3; ++j)
+      s.extra_columns[k++].push_back(o.h_um[j]);
+    s.extra_columns[k++].push_back(o.F_pci);
+    s.extra_columns[k++].push_back(o.F_pco);
+    s.extra_columns[k++].push_back(o.F_rh);
+    s.extra_columns[k++].push_back(o.F_rc);
+  };
+
+  // A rough stop-time estimate for the progress display only.
+  const auto o0 = model.outputs(0.0, x);
+  const double t_est =
+      std::min(t_max, model.parameters().inertia * omega0 / std::max(o0.torque_Nm, 1e-9));
+  common::Progress progress("judder", t_est, 1.0, params_.quiet);
+
+  double t = 0;
+  record(t, x);
+  std::size_t k_out = 1;
+  double dt = params_.initial_step_s;
+  const double speed_tol = 1e-9 * omega0;
+  while (true) {
+    const double t_next = std::min(k_out * dt_out, t_max);
+    // End the step on the output grid; keep the controller's proposal for the step after.
+    const bool clipped = t + dt >= t_next - 1e-12 * t_next;
+    const double h = clipped ? t_next - t : dt;
+    const JudderModel::Vector x_old = x;
+    const double t_old = t;
+    StepResult r = integrator.step(x, t, h);
+    if (r.dominant_component >= 0)
+      ++run.error_dominated_by[r.dominant_component];
+    if (!r.accepted) {
+      dt = r.dt_next;
+      continue;
+    }
+    const double w_new = x(JudderModel::speed_index);
+    if (w_new < omega_stop - speed_tol) {
+      // Overshot standstill: repeat the step with the secant estimate of the crossing.
+      const double w_old = x_old(JudderModel::speed_index);
+      x = x_old;
+      t = t_old;
+      dt = std::max(h * (w_old - omega_stop) / (w_old - w_new), 1e-12);
+      // The crossing lies inside this step: never let the retry reach the output time.
+      if (dt >= h)
+        dt = 0.5 * h;
+      continue;
+    }
+    if (!clipped || r.dt_next > dt)
+      dt = r.dt_next;
+    if (std::abs(t - t_next) <= 1e-12 * std::max(1.0, t_next)) {
+      t = t_next;
+      if (t <= t_max && k_out * dt_out <= t_max * (1 + 1e-12))
+        record(t, x);
+      ++k_out;
+    }
+    progress.update(integrator.n_accepted(), std::min(t, t_est),
+                    common::cat("speed = ", x(JudderModel::speed_index) / rpm, " rpm"));
+    if (w_new <= omega_stop + speed_tol) {
+      run.stopped = true;
+      break;
+    }
+    if (t >= t_max * (1 - 1e-12))
+      break;
+  }
+  run.stop_time_s = t;
+  run.final_speed_rpm = x(JudderModel::speed_index) / rpm;
+  run.n_steps = integrator.n_accepted();
+  run.n_rejected = integrator.n_rejected();
+  run.n_rhs = integrator.n_rhs();
+  run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  progress.finish(common::cat(run.stopped ? "stopped at t = " : "ended at t = ", t, " s, ",
+                              run.n_steps, " steps (", run.n_rejected, " rejected)"));
+  return run;
+}
+
+} // namespace judder
