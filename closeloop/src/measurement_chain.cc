@@ -202,8 +202,16 @@ ChannelTable MeasurementChain::apply(const ChannelTable& truth,
   }
 
   // 5. Omitted channels.
-  for (const auto& c : options_.omitted_channels)
+  for (const auto& c : options_.omitted_channels) {
+    if (!m.has(c)) {
+      std::string have;
+      for (const auto& n : m.names())
+        have += (have.empty() ? "" : ", ") + n;
+      throw common::InputError("Measured run/Omitted channels: '" + c +
+                               "' is not a channel of this run (channels: " + have + ")");
+    }
     m.remove(c);
+  }
   return m;
 }
 

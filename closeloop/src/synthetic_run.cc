@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <regex>
 
 namespace closeloop {
 
@@ -110,15 +111,55 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
                         sensors.rows[i - 1][sensors.column("time_s")],
                     common::location(sensors.file, sensors.line_of_row[i], "time_s") +
                         ": time is not strictly increasing");
+  // Positions from fe_thermal's comment lines (thermal_problem.cc writes them).
+  sensor_positions_.clear();
+  std::optional<double> tc_radius, tc_angle, disp_angle;
+  std::map<int, double> disp_radius;
+  const std::regex tc(R"(thermocouples: radius ([-+0-9.eE]+) mm, rig angle ([-+0-9.eE]+) deg)");
+  const std::regex da(R"(displacement sensors: rig angle ([-+0-9.eE]+) deg)");
+  const std::regex dr(R"(disp_\*_([0-9]+)_um: radius ([-+0-9.eE]+) mm)");
+  for (const auto& c : sensors.comments) {
+    std::smatch m;
+    if (std::regex_search(c, m, tc))
+      tc_radius = std::stod(m[1]), tc_angle = std::stod(m[2]);
+    if (std::regex_search(c, m, da))
+      disp_angle = std::stod(m[1]);
+    if (std::regex_search(c, m, dr))
+      disp_radius[std::stoi(m[1])] = std::stod(m[2]);
+  }
+  for (const auto& h : sensors.header) {
+    const bool inner = h.find("_inner") != std::string::npos;
+    const bool outer = h.find("_outer") != std::string::npos;
+    if (!(inner || outer))
+      continue;
+    SensorPosition pos{h, inner ? "inner" : "outer", 95.7, 0.0};
+    if (h.rfind("temp_", 0) == 0 && tc_radius) {
+      pos.radius_mm = *tc_radius, pos.angle_deg = *tc_angle;
+      sensor_positions_[h] = pos;
+    }
+    std::smatch m;
+    static const std::regex dk(R"(disp_(inner|outer)_([0-9]+)_um)");
+    if (std::regex_match(h, m, dk) && disp_angle && disp_radius.count(std::stoi(m[2]))) {
+      pos.radius_mm = disp_radius[std::stoi(m[2])], pos.angle_deg = *disp_angle;
+      sensor_positions_[h] = pos;
+    }
+  }
   for (const auto& h : sensors.header) {
     const bool sensor = (h.rfind("temp_", 0) == 0 || h.rfind("disp_", 0) == 0);
-    if (sensor && !default_sensor_position(h))
+    if (sensor && !sensor_position(h))
       throw common::InputError(sensors.file + ": column '" + h +
                                "' is not a sensor of the paper rig's layout (temp_inner_C, "
-                               "temp_outer_C, disp_<inner|outer>_<1..3>_um): its position is "
-                               "unknown");
+                               "temp_outer_C, disp_<inner|outer>_<1..3>_um) and the file's "
+                               "comments do not give its position");
   }
   sensors_ = std::move(sensors);
+}
+
+std::optional<SensorPosition> SyntheticRun::sensor_position(const std::string& channel) const {
+  const auto it = sensor_positions_.find(channel);
+  if (it != sensor_positions_.end())
+    return it->second;
+  return default_sensor_position(channel);
 }
 
 namespace {
@@ -200,7 +241,7 @@ ChannelTable SyntheticRun::true_signals(const judder::JudderRun& run,
   if (sensors_) {
     const auto ts = sensors_->column_values("time_s");
     for (const auto& h : sensors_->header) {
-      const auto pos = default_sensor_position(h);
+      const auto pos = sensor_position(h);
       if (!pos)
         continue;
       const auto v = sensors_->column_values(h);
@@ -220,7 +261,7 @@ ChannelTable SyntheticRun::true_signals(const judder::JudderRun& run,
       }
   }
   for (const auto& h : disp_names) {
-    const auto pos = *default_sensor_position(h);
+    const auto pos = *sensor_position(h);
     auto& x = truth.values(h);
     for (std::size_t k = 0; k < t.size(); ++k) {
       const double phi = a[k] - pos.angle_deg; // the spec: a sensor at theta sees a(t) - theta
@@ -270,7 +311,7 @@ SyntheticRun::Result SyntheticRun::generate() const {
   if (options_.angle == AngleChannel::initial_angle)
     c.disc_angle_at_t0_deg = common::wrap_degrees(params.initial_angle_deg);
   for (const auto& name : truth.names()) {
-    const auto pos = default_sensor_position(name);
+    const auto pos = sensor_position(name);
     if (!pos || (!measured.has(name) && !options_.declare_omitted_channels))
       continue;
     (name.rfind("temp_", 0) == 0 ? c.thermocouples : c.displacement_sensors).push_back(*pos);

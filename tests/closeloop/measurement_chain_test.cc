@@ -228,3 +228,17 @@ TEST(MeasurementChain, SameSeedGivesTheSameRunAndAnotherSeedAnother) {
     }
   EXPECT_NE(ma.values("torque_Nm")[10], mc.values("torque_Nm")[10]);
 }
+
+TEST(MeasurementChain, OmittingAChannelTheRunDoesNotHaveIsAnErrorNamingIt) {
+  MeasurementChain::Options o;
+  o.omitted_channels = {"temp_outr_C"};
+  const MeasurementChain chain(o);
+  std::mt19937_64 rng(1);
+  try {
+    (void)chain.apply(truth(0.1), {}, rng);
+    FAIL() << "unknown omitted channel accepted";
+  } catch (const common::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'temp_outr_C'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Omitted channels"), std::string::npos) << e.what();
+  }
+}

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,9 +66,13 @@ public:
                std::vector<std::shared_ptr<Effect>> effects);
 
   /// The thermal stage's virtual sensors (fe_thermal sensors.csv: time_s, temp_*_C,
-  /// disp_*_um in the rig frame). Columns other than those are ignored; a sensor channel
-  /// whose position is not the paper rig's layout is an InputError naming it.
+  /// disp_*_um in the rig frame). Columns other than those are ignored. Sensor positions come
+  /// from the file's comment lines as fe_thermal writes them ("thermocouples: radius R mm, rig
+  /// angle A deg", "displacement sensors: rig angle A deg", "disp_*_k_um: radius R mm"), else
+  /// from the paper rig's layout; a sensor column with neither is an InputError naming it.
   void set_virtual_sensors(common::CsvTable sensors);
+  /// Position of a sensor channel: from the virtual-sensor file's comments, else the rig's.
+  std::optional<SensorPosition> sensor_position(const std::string& channel) const;
 
   Result generate() const;
 
@@ -83,6 +88,7 @@ private:
   MeasurementChain chain_;
   std::vector<std::shared_ptr<Effect>> effects_;
   std::optional<common::CsvTable> sensors_;
+  std::map<std::string, SensorPosition> sensor_positions_; // from the sensor file's comments
 };
 
 } // namespace closeloop
