@@ -449,3 +449,18 @@ TEST(MeasuredRunWriter, WriteThenReadGivesTheSameRun) {
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }
+
+TEST(MeasuredRunReader, ShippedSyntheticExampleRunReadsCleanly) {
+  const MeasuredRun run = MeasuredRun::read(fs::path(BRAKE_SOURCE_DIR) / "closeloop" / "examples" /
+                                            "synthetic-stop-45bar-1200rpm");
+  EXPECT_TRUE(run.warnings().empty()) << run.warnings().front();
+  EXPECT_EQ(run.angle_source(), AngleSource::encoder);
+  EXPECT_DOUBLE_EQ(run.conditions().sample_rate_Hz, 1000.0);
+  EXPECT_TRUE(run.has_displacements());
+  EXPECT_FALSE(run.has_temperatures());
+  // 6.40 s stop + 0.5 s tail at 1 kHz.
+  EXPECT_NEAR(run.channels().time_s().back(), 6.905, 2e-3);
+  // The disc turned 1200 rpm -> 0 in 6.4 s: roughly 60 revolutions.
+  EXPECT_GT(run.disc_angle_deg().back() / 360.0, 50.0);
+  EXPECT_LT(run.disc_angle_deg().back() / 360.0, 80.0);
+}
