@@ -1,1 +1,1 @@
-brake_add_test_suite(pipeline_tests pipeline)
+brake_add_test_suite(pipeline_tests pipeline ${VTK_LIBRARIES})

@@ -1,0 +1,38 @@
+// Wall-clock of the whole default `brake-judder run` (the paper's case at full resolution) on
+// this machine, per stage. Not a test: run it as bench/bench_pipeline (about 1-3 minutes per
+// iteration); the per-stage times are reported as counters, and docs/pipeline.md records them.
+#include "pipeline/case_parameters.h"
+#include "pipeline/case_run.h"
+
+#include <benchmark/benchmark.h>
+#include <deal.II/base/mpi.h>
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+static void BM_DefaultRun(benchmark::State& state) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "brake-judder-bench-default";
+  for (auto _ : state) {
+    dealii::ParameterHandler prm;
+    pipeline::CaseParameters::declare(prm);
+    const pipeline::CaseParameters p =
+        pipeline::CaseParameters::parse(prm, std::filesystem::current_path());
+    std::ostringstream log;
+    pipeline::CaseRun run(p, "# benchmark: embedded default\n", out, /*force=*/true, log);
+    const nlohmann::json s = run.run(prm);
+    for (const auto& [name, st] : s["stages"].items())
+      state.counters[name + " [s]"] = st["elapsed_s"].get<double>();
+    state.counters["total [s]"] = s["wall_time_s"].get<double>();
+  }
+}
+BENCHMARK(BM_DefaultRun)->Unit(benchmark::kSecond)->Iterations(1);
+
+int main(int argc, char** argv) {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,60 @@
+#pragma once
+// The case file of `brake-judder run`: what a brake engineer sets for one stop, and how the
+// pipeline passes it on to the stages (docs/pipeline.md).
+//
+//   subsection Case       name, description (name = default results folder results/<name>)
+//   subsection Inputs     DTV0 (file or harmonics), shared by the mesher AND the judder model so
+//                         that both see one run-out; an amplitude scale for sweeps
+//   subsection Stop       line pressure, initial speed, initial disc temperature (shared by the
+//                         judder and thermal stages)
+//   subsection Chain      coupling mode, figures
+//   subsection Mesh | Thermal | Judder | Analysis
+//                         per-stage parameter file (relative to the case file) and overrides
+//                         "Section/Entry=value | Section/Entry=value"
+//
+// The embedded default (no case file) is the paper's case: its disc, 45 bar, 1200 rpm, 50 C and
+// the judder stage's calibrated DTV0; it needs no file at run time.
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pipeline {
+
+/// One stage's inputs from the case file.
+struct StageInputs {
+  std::filesystem::path parameter_file; ///< empty: the stage's own defaults
+  std::vector<std::string> overrides;   ///< "Section/Entry=value", applied after the file
+};
+
+struct CaseParameters {
+  std::string name = "default";
+  std::string description;
+
+  std::filesystem::path dtv0_file; ///< empty: dtv0_harmonics
+  std::string dtv0_harmonics;      ///< "order:amplitude_um:phase_deg; ..." (DTV, Eq. 13)
+  double dtv0_scale = 1.0;         ///< [-] multiplies every DTV0 amplitude (file or harmonics)
+
+  double line_pressure_bar = 45;
+  double initial_speed_rpm = 1200;
+  double initial_temperature_C = 50;
+
+  bool thermo_mechanical = true; ///< false: mesh + judder without T-M only
+  bool figures = true;           ///< PNGs through python3/matplotlib
+
+  StageInputs mesh, thermal, judder, analysis;
+
+  /// Declares every entry (with unit, paper default and range).
+  static void declare(dealii::ParameterHandler& prm);
+  /// Reads the entries; relative file names are resolved against case_folder. InputError for a
+  /// malformed override list or a missing file, naming the entry.
+  static CaseParameters parse(dealii::ParameterHandler& prm,
+                              const std::filesystem::path& case_folder);
+};
+
+/// Splits "a=1 | b=2" at '|' into trimmed, non-empty items; InputError (naming `what`) for an
+/// item without '='.
+std::vector<std::string> split_override_list(const std::string& text, const std::string& what);
+
+} // namespace pipeline

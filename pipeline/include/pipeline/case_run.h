@@ -1,0 +1,61 @@
+#pragma once
+// One case through the whole chain (paper Sections 3-5):
+//
+//   mesh -> judder without T-M (DTV0 only) -> thermal FE (driven by that run's speed, pressure and
+//   friction history; thermo-mechanical coupling) -> judder with T-M (DTV0 + DTV_T, Eq. 16)
+//   -> compare (envelopes, C_u, C_l, C_a) -> report
+//
+// into one results folder:
+//   original.prm            the case file as given (or the embedded default)
+//   parameters.prm/.json    every case entry as used
+//   inputs/                 copies of the files the case refers to (the run reads these)
+//   mesh/ thermal/ judder/without_tm/ judder/with_tm/ compare/   one folder per stage, each
+//                           with the stage's own parameters.prm/.json and stage.json
+//   report/report.md + PNGs, summary.json (key figures, per-stage wall-clock)
+// Finished stages whose inputs did not change are reused (StageRunner).
+#include "pipeline/case_parameters.h"
+#include "pipeline/stage_runner.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace pipeline {
+
+class CaseRun {
+public:
+  /// case_text: the case file's text as given (written to original.prm).
+  CaseRun(CaseParameters parameters,
+          std::string case_text,
+          std::filesystem::path output,
+          bool force,
+          std::ostream& log);
+
+  /// Runs the chain; returns summary.json's content. Stage failures propagate as the
+  /// StageRunner's errors (naming the stage); earlier stages' folders stay intact.
+  nlohmann::json run(const dealii::ParameterHandler& used_parameters);
+
+private:
+  std::vector<std::string> dtv0_args_mesh() const;
+  std::vector<std::string> dtv0_args_judder() const;
+  std::vector<std::string> stop_args_judder() const;
+  void prepare_inputs();
+
+  CaseParameters p_;
+  std::string case_text_;
+  std::filesystem::path out_;
+  std::ostream& log_;
+  StageRunner runner_;
+  std::filesystem::path dtv0_copy_;                ///< inputs/dtv0.csv (scaled) if a file is used
+  std::string dtv0_harmonics_;                     ///< scaled harmonics if harmonics are used
+  StageInputs mesh_, thermal_, judder_, analysis_; ///< with parameter files copied to inputs/
+};
+
+/// `brake-judder run [case.prm|.json] [--output DIR] [--set "S/E=v"]... [--force]
+///  [--print-parameters]`; returns the exit status.
+int run_command(const std::vector<std::string>& args);
+
+} // namespace pipeline

@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""Thermal figures of a `brake-judder run` report and the sweep plot, drawn from the CSVs the
+C++ stages write (nothing is computed here beyond reshaping for the plots).
+
+  plot_report.py RUN_DIR        thermal/sensors.csv, thermal/dtvT.csv, thermal/face_displacement.csv
+                                -> report/fig07_temperature.png, report/fig08_thickness_radii.png,
+                                   report/fig10_dtvT.png
+  plot_report.py sweep DIR      DIR/sweep.csv -> DIR/sweep.png
+
+Exit status: 0 ok, 2 usage or missing file, 3 matplotlib/numpy not installed.
+"""
+import os
+import sys
+
+try:
+    import numpy as np
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as e:
+    sys.stderr.write("plot_report.py: %s (install python3-matplotlib)\n" % e)
+    sys.exit(3)
+
+
+def read(path):
+    if not os.path.isfile(path):
+        sys.stderr.write("plot_report.py: missing %s\n" % path)
+        sys.exit(2)
+    with open(path) as f:
+        lines = [l for l in f if l.strip() and not l.startswith("#")]
+    header = [h.strip() for h in lines[0].split(",")]
+    data = np.array([[float(v) for v in l.split(",")] for l in lines[1:]])
+    return header, np.atleast_2d(data)
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print("[plot] wrote %s" % path)
+
+
+def nearest_time(times, t):
+    return int(np.argmin(np.abs(times - t)))
+
+
+def run_figures(run):
+    th = os.path.join(run, "thermal")
+    rep = os.path.join(run, "report")
+    os.makedirs(rep, exist_ok=True)
+
+    # Fig. 7-like: friction-face temperature under the thermocouples over the stop.
+    h, d = read(os.path.join(th, "sensors.csv"))
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name in ("temp_inner_C", "temp_outer_C"):
+        if name in h:
+            ax.plot(d[:, h.index("time_s")], d[:, h.index(name)], label=name.replace("_C", ""))
+    ax.axhspan(100, 300, color="0.9", label="paper: 100-300 C")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("temperature [C]")
+    ax.set_title("Friction-face temperature at the thermocouple radius")
+    ax.legend()
+    save(fig, os.path.join(rep, "fig07_temperature.png"))
+
+    # Fig. 10-like: DTV_T(phi) at R_e at several times, and the whole map.
+    h, d = read(os.path.join(th, "dtvT.csv"))
+    t = d[:, 0]
+    phi = np.array([float(x) for x in h[1:]])
+    v = d[:, 1:]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
+    for tk in (1, 2, 3, 4, 5, 6):
+        if tk <= t[-1] + 1e-9:
+            i = nearest_time(t, tk)
+            axes[0].plot(phi, v[i] - v[i].mean(), label="t = %.2f s" % t[i])
+    axes[0].set_xlabel("disc angle [deg]")
+    axes[0].set_ylabel("DTV_T minus its mean [um]")
+    axes[0].set_title("Thermal thickness variation at R_e")
+    axes[0].legend(fontsize=8)
+    m = axes[1].pcolormesh(phi, t, v, shading="auto", cmap="viridis")
+    fig.colorbar(m, ax=axes[1], label="DTV_T [um]")
+    axes[1].set_xlabel("disc angle [deg]")
+    axes[1].set_ylabel("time [s]")
+    axes[1].set_title("DTV_T(t, phi)")
+    save(fig, os.path.join(rep, "fig10_dtvT.png"))
+
+    # Fig. 8-like: thickness change (inner + outer face) around the disc at each radius, 4 s.
+    path = os.path.join(th, "face_displacement.csv")
+    if os.path.isfile(path):
+        h, d = read(path)
+        ang = np.array([float(x) for x in h[3:]])
+        times = np.unique(d[:, 0])
+        t4 = times[nearest_time(times, 4.0)]
+        fig, ax = plt.subplots(figsize=(7, 4))
+        rows = d[d[:, 0] == t4]
+        for r in np.unique(rows[:, 1]):
+            inner = rows[(rows[:, 1] == r) & (rows[:, 2] < 0)]
+            outer = rows[(rows[:, 1] == r) & (rows[:, 2] > 0)]
+            if len(inner) and len(outer):
+                ax.plot(ang, inner[0, 3:] + outer[0, 3:], label="r = %g mm" % r)
+        ax.set_xlabel("disc angle [deg]")
+        ax.set_ylabel("thermal thickness change [um]")
+        ax.set_title("Thickness change at t = %.2f s" % t4)
+        ax.legend()
+        save(fig, os.path.join(rep, "fig08_thickness_radii.png"))
+
+
+def sweep_figure(folder):
+    h, d = read(os.path.join(folder, "sweep.csv"))
+    c = {n: d[:, i] for i, n in enumerate(h)}
+    x = c["value"]
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4))
+    axes[0].plot(x, c["max_bpv_without_bar"], "o-", label="without T-M")
+    axes[0].plot(x, c["max_bpv_with_bar"], "s-", label="with T-M")
+    axes[0].set_ylabel("max BPV [bar]")
+    axes[1].plot(x, c["max_btv_without_Nm"], "o-", label="without T-M")
+    axes[1].plot(x, c["max_btv_with_Nm"], "s-", label="with T-M")
+    axes[1].set_ylabel("max BTV [N m]")
+    axes[2].plot(x, c["c_pressure_max_pct"], "o-", label="C_a pressure")
+    axes[2].plot(x, c["c_torque_max_pct"], "s-", label="C_a torque")
+    axes[2].set_ylabel("T-M contribution [%]")
+    for a in axes:
+        a.set_xlabel("swept value")
+        a.legend()
+    save(fig, os.path.join(folder, "sweep.png"))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 2:
+        run_figures(sys.argv[1])
+    elif len(sys.argv) == 3 and sys.argv[1] == "sweep":
+        sweep_figure(sys.argv[2])
+    else:
+        sys.stderr.write(__doc__)
+        sys.exit(2)

@@ -1,0 +1,176 @@
+#include "pipeline/case_parameters.h"
+
+#include "common/csv_table.h"
+#include "common/errors.h"
+#include "common/face_runout.h"
+#include "judder/judder_parameters.h"
+
+#include <sstream>
+
+namespace pipeline {
+
+namespace {
+
+using dealii::Patterns::Anything;
+using dealii::Patterns::Bool;
+using dealii::Patterns::Double;
+using dealii::Patterns::Selection;
+
+// The judder stage owns the calibrated DTV0 (calibrated against the paper's without-T-M max BPV,
+// docs/judder.md); the case file takes it over as its default so that mesh and judder share it,
+// without a second copy of the number here.
+std::string judder_default_dtv0() {
+  dealii::ParameterHandler j;
+  judder::JudderRunParameters::declare(j);
+  j.enter_subsection("Excitation");
+  const std::string v = j.get("DTV0 harmonics");
+  j.leave_subsection();
+  return v;
+}
+
+void declare_stage(dealii::ParameterHandler& prm,
+                   const std::string& section,
+                   const std::string& command) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Parameter file", "", Anything(),
+                    "[-] Parameter file (.prm/.json) of `brake-judder " + command +
+                        "`, relative to the case file's folder; empty: that stage's documented "
+                        "defaults (`brake-judder " +
+                        command + " --print-parameters`)");
+  prm.declare_entry("Overrides", "", Anything(),
+                    "[-] Entries of that stage set after its parameter file, as "
+                    "'Section/Entry=value | Section/Entry=value' (the stage's --set)");
+  prm.leave_subsection();
+}
+
+StageInputs parse_stage(dealii::ParameterHandler& prm,
+                        const std::string& section,
+                        const std::filesystem::path& folder) {
+  StageInputs s;
+  prm.enter_subsection(section);
+  const std::string file = common::trim(prm.get("Parameter file"));
+  const std::string overrides = prm.get("Overrides");
+  prm.leave_subsection();
+  if (!file.empty()) {
+    s.parameter_file = file;
+    if (s.parameter_file.is_relative())
+      s.parameter_file = folder / s.parameter_file;
+    common::require(std::filesystem::is_regular_file(s.parameter_file),
+                    common::cat(section, "/Parameter file: '", s.parameter_file.string(),
+                                "' does not exist or is not a file"));
+  }
+  s.overrides = split_override_list(overrides, section + "/Overrides");
+  return s;
+}
+
+} // namespace
+
+std::vector<std::string> split_override_list(const std::string& text, const std::string& what) {
+  std::vector<std::string> out;
+  std::istringstream is(text);
+  for (std::string item; std::getline(is, item, '|');) {
+    item = common::trim(item);
+    if (item.empty())
+      continue;
+    common::require(item.find('=') != std::string::npos,
+                    common::cat(what, ": item '", item,
+                                "' is not of the form Section/Entry=value (items are separated "
+                                "by '|')"));
+    out.push_back(item);
+  }
+  return out;
+}
+
+void CaseParameters::declare(dealii::ParameterHandler& prm) {
+  prm.enter_subsection("Case");
+  prm.declare_entry("Name", "default", dealii::Patterns::FileName(),
+                    "[-] Case name; the results folder is results/<name> unless --output is given");
+  prm.declare_entry("Description",
+                    "paper case: ventilated disc, 45 bar, 1200 rpm to stop, 50 C, calibrated DTV0",
+                    Anything(), "[-] Free text, copied into the report");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Inputs");
+  prm.declare_entry(
+      "DTV0 file", "", Anything(),
+      "[-] Measured face run-out dtv0.csv (measured-run format), relative to the case "
+      "file's folder; used by the mesher (disc geometry) AND the judder model "
+      "(excitation). Empty: 'DTV0 harmonics'");
+  prm.declare_entry("DTV0 harmonics", judder_default_dtv0(), Anything(),
+                    "[um] DTV0 as 'order:amplitude_um:phase_deg; ...' = A cos(n phi - psi), split "
+                    "evenly between the faces (Eq. 13); shared by mesher and judder model. "
+                    "Default: the judder stage's DTV0, CALIBRATED against the paper's without-T-M "
+                    "max BPV 6.5 bar (Fig. 9 is not available)");
+  prm.declare_entry("DTV0 scale", "1", Double(0, 100),
+                    "[-] Factor on every DTV0 amplitude (harmonics or file values), for sweeps");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Stop");
+  prm.declare_entry("Line pressure", "45", Double(0.1, 500),
+                    "[bar] Applied brake pressure P0, constant over the stop (paper: 45; also "
+                    "15, 25, 35)");
+  prm.declare_entry("Initial speed", "1200", Double(1, 30000),
+                    "[rpm] Disc speed at brake application (paper: 1200)");
+  prm.declare_entry("Initial disc temperature", "50", Double(-50, 800),
+                    "[C] Uniform disc temperature at brake application (paper: 50)");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Chain");
+  prm.declare_entry("Coupling", "thermo-mechanical", Selection("thermo-mechanical|none"),
+                    "[-] thermo-mechanical: mesh, judder without T-M, thermal FE, judder with T-M "
+                    "(DTV0 + DTV_T, Eq. 16), compare, report; none: mesh and judder without T-M");
+  prm.declare_entry("Figures", "true", Bool(),
+                    "[-] Draw the report's PNG figures with python3/matplotlib (the CSVs are "
+                    "written either way)");
+  prm.leave_subsection();
+
+  declare_stage(prm, "Mesh", "mesh");
+  declare_stage(prm, "Thermal", "thermal");
+  declare_stage(prm, "Judder", "judder");
+  declare_stage(prm, "Analysis", "compare");
+}
+
+CaseParameters CaseParameters::parse(dealii::ParameterHandler& prm,
+                                     const std::filesystem::path& folder) {
+  CaseParameters c;
+  prm.enter_subsection("Case");
+  c.name = common::trim(prm.get("Name"));
+  c.description = prm.get("Description");
+  prm.leave_subsection();
+  common::require(!c.name.empty() && c.name.find('/') == std::string::npos,
+                  "Case/Name: '" + c.name + "' must be a non-empty name without '/'");
+
+  prm.enter_subsection("Inputs");
+  const std::string file = common::trim(prm.get("DTV0 file"));
+  c.dtv0_harmonics = common::trim(prm.get("DTV0 harmonics"));
+  c.dtv0_scale = prm.get_double("DTV0 scale");
+  prm.leave_subsection();
+  if (!file.empty()) {
+    c.dtv0_file = file;
+    if (c.dtv0_file.is_relative())
+      c.dtv0_file = folder / c.dtv0_file;
+    common::require(std::filesystem::is_regular_file(c.dtv0_file),
+                    "Inputs/DTV0 file: '" + c.dtv0_file.string() + "' does not exist");
+  } else if (!c.dtv0_harmonics.empty()) {
+    (void)common::parse_harmonics(c.dtv0_harmonics, "Inputs/DTV0 harmonics"); // checks syntax
+  }
+
+  prm.enter_subsection("Stop");
+  c.line_pressure_bar = prm.get_double("Line pressure");
+  c.initial_speed_rpm = prm.get_double("Initial speed");
+  c.initial_temperature_C = prm.get_double("Initial disc temperature");
+  prm.leave_subsection();
+
+  prm.enter_subsection("Chain");
+  c.thermo_mechanical = prm.get("Coupling") == "thermo-mechanical";
+  c.figures = prm.get_bool("Figures");
+  prm.leave_subsection();
+
+  c.mesh = parse_stage(prm, "Mesh", folder);
+  c.thermal = parse_stage(prm, "Thermal", folder);
+  c.judder = parse_stage(prm, "Judder", folder);
+  c.analysis = parse_stage(prm, "Analysis", folder);
+  return c;
+}
+
+} // namespace pipeline

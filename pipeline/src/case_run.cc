@@ -1,0 +1,316 @@
+#include "pipeline/case_run.h"
+
+#include "common/atomic_file.h"
+#include "common/command_line.h"
+#include "common/csv_table.h"
+#include "common/errors.h"
+#include "common/face_runout.h"
+#include "common/parameters.h"
+#include "fe_thermal/thermal_command.h"
+#include "judder/analysis/compare_command.h"
+#include "judder/judder_command.h"
+#include "mesher/mesh_command.h"
+#include "pipeline/report_writer.h"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace pipeline {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string set(const std::string& entry, const std::string& value) {
+  return entry + "=" + value;
+}
+
+void append_sets(std::vector<std::string>& args, const std::vector<std::string>& sets) {
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+}
+
+std::vector<std::string> stage_head(const StageInputs& in) {
+  std::vector<std::string> a;
+  if (!in.parameter_file.empty())
+    a.push_back(in.parameter_file.string());
+  return a;
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  common::require(in.good(), "cannot read '" + file.string() + "'");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw common::InputError("'" + file.string() + "' is not valid JSON: " + e.what());
+  }
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+} // namespace
+
+CaseRun::CaseRun(CaseParameters parameters,
+                 std::string case_text,
+                 fs::path output,
+                 bool force,
+                 std::ostream& log)
+    : p_(std::move(parameters))
+    , case_text_(std::move(case_text))
+    , out_(std::move(output))
+    , log_(log)
+    , runner_(executable_version(), force, log) {}
+
+// The run reads copies of its input files inside the results folder, so that the folder alone
+// reproduces the run (and a later edit of the original file is seen as a changed input only
+// when the case is run again).
+void CaseRun::prepare_inputs() {
+  const fs::path in = out_ / "inputs";
+  const auto copy = [&](const StageInputs& s, const std::string& stem) {
+    StageInputs c = s;
+    if (!s.parameter_file.empty()) {
+      c.parameter_file = in / (stem + s.parameter_file.extension().string());
+      const std::string text = read_text(s.parameter_file);
+      common::write_file_atomically(c.parameter_file, [&](std::ostream& os) { os << text; });
+    }
+    return c;
+  };
+  mesh_ = copy(p_.mesh, "mesh");
+  thermal_ = copy(p_.thermal, "thermal");
+  judder_ = copy(p_.judder, "judder");
+  analysis_ = copy(p_.analysis, "analysis");
+
+  if (!p_.dtv0_file.empty()) {
+    // DTV0 scale applies to both faces' values: the run-out, hence DTV0, scales with it.
+    common::CsvTable t = common::read_csv(p_.dtv0_file);
+    for (const char* col : {"inner_um", "outer_um"}) {
+      const std::size_t j = t.column(col);
+      for (auto& row : t.rows)
+        row[j] *= p_.dtv0_scale;
+    }
+    std::vector<std::string> comments = t.comments;
+    comments.push_back(common::cat("copied by brake-judder run from ", p_.dtv0_file.string(),
+                                   ", values scaled by Inputs/DTV0 scale = ", p_.dtv0_scale));
+    dtv0_copy_ = in / "dtv0.csv";
+    common::write_csv(dtv0_copy_, t.header, t.rows, comments, 12);
+  } else if (!p_.dtv0_harmonics.empty()) {
+    std::ostringstream os;
+    os.precision(12);
+    const auto h = common::parse_harmonics(p_.dtv0_harmonics, "Inputs/DTV0 harmonics");
+    for (std::size_t i = 0; i < h.size(); ++i)
+      os << (i ? "; " : "") << h[i].order << ":" << h[i].amplitude_um * p_.dtv0_scale << ":"
+         << h[i].phase_deg;
+    dtv0_harmonics_ = os.str();
+  }
+}
+
+std::vector<std::string> CaseRun::dtv0_args_mesh() const {
+  if (!dtv0_copy_.empty())
+    return {"--dtv", dtv0_copy_.string()};
+  return {"--set", set("Face run-out/Measured run-out file", ""),
+          "--set", set("Face run-out/Inboard face harmonics", ""),
+          "--set", set("Face run-out/Outboard face harmonics", ""),
+          "--set", set("Face run-out/DTV harmonics", dtv0_harmonics_)};
+}
+
+std::vector<std::string> CaseRun::dtv0_args_judder() const {
+  if (!dtv0_copy_.empty())
+    return {"--dtv", dtv0_copy_.string()};
+  if (dtv0_harmonics_.empty())
+    return {"--set", set("Excitation/DTV0 source", "none")};
+  return {"--set", set("Excitation/DTV0 source", "harmonics"), "--set",
+          set("Excitation/DTV0 harmonics", dtv0_harmonics_)};
+}
+
+std::vector<std::string> CaseRun::stop_args_judder() const {
+  return {"--set", set("Stop/Line pressure", common::cat(p_.line_pressure_bar)),
+          "--set", set("Stop/Initial speed", common::cat(p_.initial_speed_rpm)),
+          "--set", set("Stop/Initial disc temperature", common::cat(p_.initial_temperature_C))};
+}
+
+nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fs::create_directories(out_);
+  common::write_file_atomically(out_ / "original.prm", [&](std::ostream& os) { os << case_text_; });
+  common::write_used_parameters(used, out_, "parameters");
+  prepare_inputs();
+
+  std::vector<StageOutcome> outcomes;
+  const auto files_of = [](const StageInputs& s, std::vector<fs::path> more) {
+    if (!s.parameter_file.empty())
+      more.insert(more.begin(), s.parameter_file);
+    return more;
+  };
+  std::vector<fs::path> dtv_files;
+  if (!dtv0_copy_.empty())
+    dtv_files.push_back(dtv0_copy_);
+
+  // 1. Mesh: the paper's disc with DTV0 on its faces (the FE stage sees the run-out).
+  StageSpec mesh;
+  mesh.name = "mesh";
+  mesh.folder = out_ / "mesh";
+  mesh.args = stage_head(mesh_);
+  for (const auto& a : dtv0_args_mesh())
+    mesh.args.push_back(a);
+  append_sets(mesh.args, mesh_.overrides);
+  mesh.args.insert(mesh.args.end(), {"--output", mesh.folder.string()});
+  mesh.input_files = files_of(mesh_, dtv_files);
+  mesh.outputs = {"disc.msh", "mesh_report.json", "parameters.prm"};
+  mesh.command = mesher::mesh_command;
+  outcomes.push_back(runner_.run(mesh));
+
+  // 2. Judder without T-M: DTV0 only. Its speed/pressure/friction history drives the FE stage.
+  const auto judder_spec = [&](const std::string& name, const fs::path& folder,
+                               const fs::path& dtvT) {
+    StageSpec j;
+    j.name = name;
+    j.folder = folder;
+    j.args = stage_head(judder_);
+    for (const auto& a : stop_args_judder())
+      j.args.push_back(a);
+    for (const auto& a : dtv0_args_judder())
+      j.args.push_back(a);
+    j.args.insert(j.args.end(), {"--set", set("Excitation/Thermal table", "")});
+    append_sets(j.args, judder_.overrides);
+    std::vector<fs::path> files = dtv_files;
+    if (!dtvT.empty()) {
+      j.args.insert(j.args.end(), {"--dtvT", dtvT.string()});
+      files.push_back(dtvT);
+    }
+    j.args.insert(j.args.end(), {"--output", folder.string()});
+    j.input_files = files_of(judder_, files);
+    j.outputs = {"timeseries.csv", "summary.json", "parameters.prm"};
+    j.command = judder::judder_command;
+    return j;
+  };
+  const fs::path without_dir = out_ / "judder" / "without_tm";
+  const fs::path with_dir = out_ / "judder" / "with_tm";
+  outcomes.push_back(runner_.run(judder_spec("judder (without T-M)", without_dir, {})));
+
+  if (p_.thermo_mechanical) {
+    // 3. Thermal FE with thermo-mechanical coupling, over the without-T-M stop.
+    const nlohmann::json js = read_json(without_dir / "summary.json");
+    const double stop_s = js.at("run").at("stop_time_s").get<double>();
+    common::require(stop_s > 0, common::cat("judder (without T-M): stop time ", stop_s,
+                                            " s is not positive; nothing for the FE to do"));
+    StageSpec th;
+    th.name = "thermal";
+    th.folder = out_ / "thermal";
+    th.args = stage_head(thermal_);
+    append_sets(th.args, {set("Stop/Initial temperature", common::cat(p_.initial_temperature_C)),
+                          set("Stop/Line pressure", common::cat(p_.line_pressure_bar)),
+                          set("Stop/Initial speed", common::cat(p_.initial_speed_rpm)),
+                          set("Stop/Stop duration", common::cat(stop_s)),
+                          set("Time stepping/End time", common::cat(stop_s)),
+                          set("Coupling/Mode", "thermo-mechanical")});
+    append_sets(th.args, thermal_.overrides);
+    const fs::path msh = mesh.folder / "disc.msh";
+    const fs::path history = without_dir / "timeseries.csv";
+    th.args.insert(th.args.end(), {"--mesh", msh.string(), "--history", history.string(),
+                                   "--output", th.folder.string()});
+    th.input_files = files_of(thermal_, {msh, history});
+    th.upstream_fingerprints = {outcomes[0].fingerprint, outcomes[1].fingerprint};
+    th.outputs = {"dtvT.csv",   "summary.json", "sensors.csv",
+                  "energy.csv", "thermal.pvd",  "parameters.prm"};
+    th.command = fe_thermal::thermal_command;
+    outcomes.push_back(runner_.run(th));
+
+    // 4. Judder with T-M: DTV0 + DTV_T(t, phi) (Eq. 16).
+    StageSpec jw = judder_spec("judder (with T-M)", with_dir, th.folder / "dtvT.csv");
+    jw.upstream_fingerprints = {outcomes.back().fingerprint};
+    outcomes.push_back(runner_.run(jw));
+
+    // 5. Compare: envelopes and T-M contributions (Section 5.2, Fig. 14).
+    StageSpec cmp;
+    cmp.name = "compare";
+    cmp.folder = out_ / "compare";
+    cmp.args = stage_head(analysis_);
+    append_sets(cmp.args, analysis_.overrides);
+    cmp.args.insert(cmp.args.end(),
+                    {"--without", (without_dir / "timeseries.csv").string(), "--with",
+                     (with_dir / "timeseries.csv").string(), "--output", cmp.folder.string()});
+    cmp.input_files =
+        files_of(analysis_, {without_dir / "timeseries.csv", with_dir / "timeseries.csv"});
+    cmp.outputs = {"comparison.json", "contribution_pressure.csv", "contribution_torque.csv"};
+    cmp.command = judder::analysis::compare_command;
+    outcomes.push_back(runner_.run(cmp));
+  }
+
+  // 6. Report (always redone: cheap, and it reads every stage's current results).
+  log_ << "[run] ---- report ----\n";
+  const auto r0 = std::chrono::steady_clock::now();
+  ReportWriter report(p_, out_);
+  const double total_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json summary = report.write(outcomes, total_s);
+  const double report_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+  summary["stages"]["report"] = {{"reused", false}, {"elapsed_s", report_s}};
+  summary["wall_time_s"] = total_s + report_s;
+  common::write_file_atomically(out_ / "summary.json",
+                                [&](std::ostream& os) { os << summary.dump(2) << "\n"; });
+  log_ << common::cat("[run] done in ", total_s + report_s,
+                      " s; report: ", (out_ / "report" / "report.md").string(), "\n");
+  return summary;
+}
+
+int run_command(const std::vector<std::string>& args) {
+  static const char* usage =
+      "usage: brake-judder run [case.prm|.json] [--output DIR] [--set \"Section/Entry=value\"]...\n"
+      "                        [--force] [--print-parameters] [--help]\n\n"
+      "Runs the whole chain on one case: mesh -> judder without T-M -> thermal FE (T-M coupling)\n"
+      "-> judder with T-M (DTV0 + DTV_T) -> compare -> report. Without a case file: the embedded\n"
+      "default (the paper's disc, 45 bar, 1200 rpm, 50 C, calibrated DTV0). Results in DIR\n"
+      "(default results/<Case/Name>); finished stages whose inputs are unchanged are reused\n"
+      "(--force reruns everything). Stage parameters: Mesh|Thermal|Judder|Analysis/Overrides,\n"
+      "e.g. --set \"Judder/Overrides=Output/Sample rate=1000 | Integrator/Maximum step=1e-3\".\n";
+  const common::CommandLine cl(args, {"--output", "--set"},
+                               {"--print-parameters", "--help", "--force"});
+  if (cl.flag("--help")) {
+    std::cout << usage;
+    return 0;
+  }
+  dealii::ParameterHandler prm;
+  CaseParameters::declare(prm);
+  if (cl.flag("--print-parameters")) {
+    common::print_default_parameters(prm, std::cout);
+    return 0;
+  }
+  cl.require_at_most_positional(1, usage);
+  std::string case_text;
+  fs::path case_folder = fs::current_path();
+  if (!cl.positional().empty()) {
+    const fs::path file = cl.positional()[0];
+    common::require(fs::is_regular_file(file),
+                    "case file '" + file.string() + "' does not exist or is not a file");
+    common::parse_parameter_file(prm, file);
+    case_text = read_text(file);
+    case_folder = file.parent_path().empty() ? fs::current_path() : file.parent_path();
+  } else {
+    case_text = "# brake-judder run: the embedded default case (no case file given)\n";
+  }
+  const auto sets = cl.values("--set");
+  common::apply_overrides(prm, sets);
+  if (!sets.empty()) {
+    case_text += "\n# command-line overrides (--set):\n";
+    for (const auto& s : sets)
+      case_text += "#   " + s + "\n";
+  }
+  const CaseParameters p = CaseParameters::parse(prm, case_folder);
+  const fs::path out = cl.value("--output", (fs::path("results") / p.name).string());
+  CaseRun run(p, case_text, out, cl.flag("--force"), std::cerr);
+  (void)run.run(prm);
+  return 0;
+}
+
+} // namespace pipeline

@@ -1,0 +1,262 @@
+#include "pipeline/sweep_command.h"
+
+#include "common/atomic_file.h"
+#include "common/command_line.h"
+#include "common/csv_table.h"
+#include "common/errors.h"
+#include "common/parameters.h"
+#include "pipeline/case_parameters.h"
+#include "pipeline/report_writer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace pipeline {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* usage =
+    "usage: brake-judder sweep [case.prm|.json] [--parameter \"Section/Entry\"]\n"
+    "                          [--values \"v1, v2, ...\"] [--jobs N] [--output DIR]\n"
+    "                          [--set \"Section/Entry=value\"]... [--force] [--help]\n\n"
+    "Runs `brake-judder run` once per value of one case parameter (default: Stop/Line pressure\n"
+    "over the paper's 15, 25, 35, 45 bar; DTV0 amplitude: Inputs/DTV0 scale; initial speed:\n"
+    "Stop/Initial speed), N cases at a time as separate processes (default 2), each in\n"
+    "DIR/<case>. Writes DIR/sweep.csv, sweep.json and sweep.png. Each case's log: "
+    "DIR/<case>/run.log.\n";
+
+std::string slug(const std::string& s) {
+  std::string o;
+  for (char c : s)
+    o += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '-';
+  while (o.find("--") != std::string::npos)
+    o.erase(o.find("--"), 1);
+  return o;
+}
+
+// The children are fresh singleton MPI processes: the parent's MPI/PMIx environment must not
+// leak into them (they would try to join the parent's job).
+std::vector<std::string> child_environment() {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string v = *e;
+    const bool mpi =
+        v.rfind("PMIX_", 0) == 0 || (v.rfind("OMPI_", 0) == 0 && v.rfind("OMPI_ALLOW", 0) != 0 &&
+                                     v.rfind("OMPI_MCA_rmaps_base_oversubscribe", 0) != 0);
+    if (!mpi)
+      env.push_back(v);
+  }
+  return env;
+}
+
+pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
+  std::vector<char*> a;
+  for (const auto& s : argv)
+    a.push_back(const_cast<char*>(s.c_str()));
+  a.push_back(nullptr);
+  const std::vector<std::string> env = child_environment();
+  std::vector<char*> e;
+  for (const auto& s : env)
+    e.push_back(const_cast<char*>(s.c_str()));
+  e.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, a.data(), e.data());
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0)
+    throw common::InputError("sweep: cannot start '" + argv[0] + "': " + std::strerror(rc));
+  return pid;
+}
+
+double at(const nlohmann::json& j, std::initializer_list<const char*> path) {
+  const nlohmann::json* p = &j;
+  for (const char* k : path) {
+    if (!p->is_object() || !p->contains(k))
+      return std::numeric_limits<double>::quiet_NaN();
+    p = &p->at(k);
+  }
+  return p->is_number() ? p->get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+} // namespace
+
+int sweep_command(const std::vector<std::string>& args) {
+  const common::CommandLine cl(args, {"--output", "--set", "--parameter", "--values", "--jobs"},
+                               {"--help", "--force"});
+  if (cl.flag("--help")) {
+    std::cout << usage;
+    return 0;
+  }
+  cl.require_at_most_positional(1, usage);
+  const std::string parameter = cl.value("--parameter", "Stop/Line pressure");
+  const std::vector<double> values =
+      common::parse_double_list(cl.value("--values", "15, 25, 35, 45"), "sweep --values");
+  common::require(!values.empty(), "sweep --values: no value given");
+  const std::string jobs_text = cl.value("--jobs", "2");
+  int jobs = 0;
+  try {
+    jobs = std::stoi(jobs_text);
+  } catch (const std::exception&) {
+  }
+  common::require(jobs >= 1 && jobs <= 64,
+                  "sweep --jobs: '" + jobs_text + "' is not a number of processes in [1, 64]");
+
+  // Check the case file, the overrides and every value before the first process starts.
+  dealii::ParameterHandler prm;
+  CaseParameters::declare(prm);
+  fs::path case_file;
+  if (!cl.positional().empty()) {
+    case_file = fs::absolute(cl.positional()[0]);
+    common::require(fs::is_regular_file(case_file),
+                    "case file '" + case_file.string() + "' does not exist or is not a file");
+    common::parse_parameter_file(prm, case_file);
+  }
+  const auto sets = cl.values("--set");
+  common::apply_overrides(prm, sets);
+  for (double v : values)
+    common::apply_overrides(prm, {parameter + "=" + common::cat(v)});
+  const CaseParameters base =
+      CaseParameters::parse(prm, case_file.empty() ? fs::current_path() : case_file.parent_path());
+  const fs::path out = fs::absolute(
+      cl.value("--output", (fs::path("results") / ("sweep-" + slug(parameter))).string()));
+  fs::create_directories(out);
+
+  std::error_code ec;
+  const std::string exe = fs::read_symlink("/proc/self/exe", ec).string();
+  common::require(!ec, "sweep: cannot locate the brake-judder executable (/proc/self/exe)");
+
+  struct Case {
+    double value;
+    std::string name;
+    fs::path folder;
+    int status = -1;
+  };
+  std::vector<Case> cases;
+  for (double v : values) {
+    Case c;
+    c.value = v;
+    c.name = base.name + "_" + slug(parameter) + "_" + common::cat(v);
+    c.folder = out / c.name;
+    cases.push_back(c);
+  }
+
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0;
+  const auto wait_one = [&] {
+    int st = 0;
+    const pid_t pid = waitpid(-1, &st, 0);
+    if (pid <= 0)
+      return;
+    const auto it = running.find(pid);
+    if (it == running.end())
+      return;
+    Case& c = cases[it->second];
+    c.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    std::cerr << "[sweep] case " << c.name << (c.status == 0 ? " finished" : " FAILED")
+              << " (status " << c.status << "; log " << (c.folder / "run.log").string() << ")\n";
+    running.erase(it);
+  };
+  while (next < cases.size() || !running.empty()) {
+    while (next < cases.size() && static_cast<int>(running.size()) < jobs) {
+      Case& c = cases[next];
+      fs::create_directories(c.folder);
+      std::vector<std::string> argv = {exe, "run"};
+      if (!case_file.empty())
+        argv.push_back(case_file.string());
+      for (const auto& s : sets)
+        argv.insert(argv.end(), {"--set", s});
+      argv.insert(argv.end(), {"--set", parameter + "=" + common::cat(c.value), "--set",
+                               "Case/Name=" + c.name, "--output", c.folder.string()});
+      if (cl.flag("--force"))
+        argv.push_back("--force");
+      std::cerr << "[sweep] starting case " << c.name << "\n";
+      running[spawn(argv, c.folder / "run.log")] = next;
+      ++next;
+    }
+    wait_one();
+  }
+
+  // The summary table.
+  const std::vector<std::string> header = {"value",
+                                           "status",
+                                           "max_bpv_without_bar",
+                                           "max_bpv_with_bar",
+                                           "max_btv_without_Nm",
+                                           "max_btv_with_Nm",
+                                           "c_pressure_max_pct",
+                                           "c_torque_max_pct",
+                                           "peak_temperature_C",
+                                           "dtv_T2_pp_um",
+                                           "wall_time_s"};
+  std::vector<std::vector<double>> rows;
+  nlohmann::json js;
+  js["format"] = "brake-judder-sweep/1";
+  js["parameter"] = parameter;
+  int n_failed = 0;
+  for (const auto& c : cases) {
+    nlohmann::json s;
+    if (c.status == 0) {
+      std::ifstream in(c.folder / "summary.json");
+      try {
+        s = nlohmann::json::parse(in);
+      } catch (const std::exception&) {
+      }
+    }
+    n_failed += c.status != 0;
+    rows.push_back({c.value, static_cast<double>(c.status),
+                    at(s, {"figures", "without_tm", "max_bpv_bar"}),
+                    at(s, {"figures", "with_tm", "max_bpv_bar"}),
+                    at(s, {"figures", "without_tm", "max_btv_Nm"}),
+                    at(s, {"figures", "with_tm", "max_btv_Nm"}),
+                    at(s, {"figures", "contribution_pressure_max_pct"}),
+                    at(s, {"figures", "contribution_torque_max_pct"}),
+                    at(s, {"figures", "thermal", "peak_surface_temperature_C"}),
+                    at(s, {"figures", "thermal", "final_dtv_T_second_order_peak_to_peak_um"}),
+                    at(s, {"wall_time_s"})});
+    js["cases"].push_back({{"value", c.value},
+                           {"name", c.name},
+                           {"folder", c.folder.string()},
+                           {"status", c.status}});
+  }
+  common::write_csv(out / "sweep.csv", header, rows,
+                    {"brake-judder sweep over " + parameter, "status: exit status of the case"});
+  common::write_file_atomically(out / "sweep.json",
+                                [&](std::ostream& os) { os << js.dump(2) << "\n"; });
+  if (base.figures) {
+    const std::string cmd = "/usr/bin/python3 '" +
+                            (pipeline_script_folder() / "plot_report.py").string() + "' sweep '" +
+                            out.string() + "' >&2";
+    if (std::system(cmd.c_str()) != 0)
+      std::cerr << "[sweep] warning: sweep.png not drawn (python3-matplotlib missing?)\n";
+  }
+  std::cerr << "[sweep] " << cases.size() - n_failed << " of " << cases.size()
+            << " cases finished; table " << (out / "sweep.csv").string() << "\n";
+  if (n_failed > 0) {
+    std::string names;
+    for (const auto& c : cases)
+      if (c.status != 0)
+        names += " " + c.name;
+    throw common::InputError(common::cat("sweep: ", n_failed, " case(s) failed:", names,
+                                         " (see run.log in each case folder)"));
+  }
+  return 0;
+}
+
+} // namespace pipeline

@@ -1,0 +1,267 @@
+// `brake-judder run`: the whole chain on a coarse mesh and a short stop (smoke test), stage reuse,
+// rerun of exactly the affected stages, bad input naming the stage, and the ParaView output read
+// back with the VTK library.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string log;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+// The coarse disc and a 300 rpm stop (about 1.5 s, 7 revolutions) with a 50 ms FE step: the
+// whole chain in well under a minute. Everything else is the default case.
+std::string short_case_args() {
+  return std::string(" --set 'Mesh/Parameter file=") + BRAKE_SOURCE_DIR +
+         "/meshes/paper-disc-coarse.prm'"
+         " --set 'Stop/Initial speed=300'"
+         " --set 'Judder/Overrides=Output/Sample rate=1000'"
+         " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | Time stepping/Output "
+         "interval=0.05 | Output/ParaView interval=0.5'";
+}
+
+Result run(const std::string& name, const std::string& extra) {
+  const fs::path dir = fs::path(BRAKE_TEST_TMP) / name;
+  fs::create_directories(dir.parent_path());
+  const fs::path log = fs::path(BRAKE_TEST_TMP) / (name + ".log");
+  const std::string cmd = std::string(BRAKE_JUDDER_EXE) + " run --output '" + dir.string() + "'" +
+                          extra + " > '" + log.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+}
+
+nlohmann::json json_of(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+fs::path folder(const std::string& name) {
+  return fs::path(BRAKE_TEST_TMP) / name;
+}
+
+} // namespace
+
+TEST(PipelineRun, WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibleFigures) {
+  fs::remove_all(folder("smoke"));
+  const Result r = run("smoke", short_case_args());
+  ASSERT_EQ(r.status, 0) << r.log;
+  const fs::path d = folder("smoke");
+  for (const char* f :
+       {"original.prm", "parameters.prm", "parameters.json", "summary.json", "mesh/disc.msh",
+        "mesh/stage.json", "judder/without_tm/timeseries.csv", "judder/without_tm/stage.json",
+        "thermal/dtvT.csv", "thermal/sensors.csv", "thermal/energy.csv", "thermal/thermal.pvd",
+        "thermal/stage.json", "judder/with_tm/timeseries.csv", "judder/with_tm/stage.json",
+        "compare/comparison.json", "compare/stage.json", "report/report.md"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+
+  const nlohmann::json s = json_of(d / "summary.json");
+  const auto& wo = s["figures"]["without_tm"];
+  const auto& w = s["figures"]["with_tm"];
+  // 45 bar applied: the pressure oscillates about it, BPV a few bar (DTV0 ~ 90 um).
+  EXPECT_LT(wo["pressure_min_bar"].get<double>(), 45.0);
+  EXPECT_GT(wo["pressure_max_bar"].get<double>(), 45.0);
+  EXPECT_GT(wo["max_bpv_bar"].get<double>(), 1.0);
+  EXPECT_LT(wo["max_bpv_bar"].get<double>(), 20.0);
+  EXPECT_GT(w["max_bpv_bar"].get<double>(), 1.0);
+  EXPECT_LT(w["max_bpv_bar"].get<double>(), 40.0);
+  EXPECT_GT(wo["torque_min_Nm"].get<double>(), 100.0);
+  EXPECT_LT(wo["torque_max_Nm"].get<double>(), 2000.0);
+  // A 300 rpm stop heats the disc by a few kelvin to tens of kelvin, never cools it.
+  const double peak_T = s["figures"]["thermal"]["peak_surface_temperature_C"].get<double>();
+  EXPECT_GT(peak_T, 50.0);
+  EXPECT_LT(peak_T, 300.0);
+  // The heat into the disc cannot exceed the kinetic energy of the stop (1/16 of 269 kJ).
+  const double heat = s["figures"]["thermal"]["energy_J"]["heat_in"].get<double>();
+  EXPECT_GT(heat, 0.5 * 269e3 / 16);
+  EXPECT_LT(heat, 1.05 * 269e3 / 16);
+  for (const char* stage :
+       {"mesh", "judder (without T-M)", "thermal", "judder (with T-M)", "compare"}) {
+    ASSERT_TRUE(s["stages"].contains(stage)) << stage;
+    EXPECT_FALSE(s["stages"][stage]["reused"].get<bool>()) << stage;
+    EXPECT_GE(s["stages"][stage]["elapsed_s"].get<double>(), 0.0) << stage;
+  }
+  // The report carries the paper table with each row marked and the with-T-M trace.
+  const std::string md = slurp(d / "report" / "report.md");
+  EXPECT_NE(md.find("| with T-M | max BPV (per-rev p-p) [bar] | 12.3 |"), std::string::npos);
+  EXPECT_NE(md.find("predicted"), std::string::npos);
+  EXPECT_NE(md.find("where the prediction misses"), std::string::npos);
+  ASSERT_TRUE(s["paper_comparison"].is_array());
+  for (const auto& row : s["paper_comparison"]) {
+    const std::string st = row["status"];
+    EXPECT_TRUE(st.rfind("calibrated", 0) == 0 || st.rfind("predicted", 0) == 0) << st;
+  }
+  EXPECT_FALSE(s["paper_case"].get<bool>()); // 300 rpm is not the paper's case
+}
+
+TEST(PipelineRun, RerunWithUnchangedInputsReusesEveryFinishedStage) {
+  fs::remove_all(folder("reuse"));
+  ASSERT_EQ(run("reuse", short_case_args()).status, 0);
+  const Result r = run("reuse", short_case_args());
+  ASSERT_EQ(r.status, 0) << r.log;
+  for (const char* stage :
+       {"mesh", "judder (without T-M)", "thermal", "judder (with T-M)", "compare"})
+    EXPECT_NE(r.log.find(std::string("reusing finished stage ") + stage + " (inputs unchanged)"),
+              std::string::npos)
+        << stage << "\n"
+        << r.log;
+  const nlohmann::json s = json_of(folder("reuse") / "summary.json");
+  EXPECT_TRUE(s["stages"]["thermal"]["reused"].get<bool>());
+  EXPECT_GT(s["stages"]["thermal"]["elapsed_when_run_s"].get<double>(), 0.0);
+
+  // A thermal parameter changes thermal, judder with T-M and compare, and nothing upstream.
+  const Result c =
+      run("reuse", short_case_args() + " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | "
+                                       "Time stepping/Output interval=0.05 | Output/ParaView "
+                                       "interval=0.5 | Convection/Coefficient multiplier=2'");
+  ASSERT_EQ(c.status, 0) << c.log;
+  const nlohmann::json s2 = json_of(folder("reuse") / "summary.json");
+  EXPECT_TRUE(s2["stages"]["mesh"]["reused"].get<bool>());
+  EXPECT_TRUE(s2["stages"]["judder (without T-M)"]["reused"].get<bool>());
+  EXPECT_FALSE(s2["stages"]["thermal"]["reused"].get<bool>());
+  EXPECT_FALSE(s2["stages"]["judder (with T-M)"]["reused"].get<bool>());
+  EXPECT_FALSE(s2["stages"]["compare"]["reused"].get<bool>());
+}
+
+TEST(PipelineRun, AnalysisParameterChangeRerunsOnlyTheComparison) {
+  fs::remove_all(folder("analysis-change"));
+  ASSERT_EQ(run("analysis-change", short_case_args()).status, 0);
+  const Result r =
+      run("analysis-change",
+          short_case_args() + " --set 'Analysis/Overrides=Analysis/Contribution smoothing=0.5'");
+  ASSERT_EQ(r.status, 0) << r.log;
+  const nlohmann::json s = json_of(folder("analysis-change") / "summary.json");
+  for (const char* stage : {"mesh", "judder (without T-M)", "thermal", "judder (with T-M)"})
+    EXPECT_TRUE(s["stages"][stage]["reused"].get<bool>()) << stage;
+  EXPECT_FALSE(s["stages"]["compare"]["reused"].get<bool>());
+}
+
+TEST(PipelineRun, FailingStageIsNamedAndLeavesEarlierStagesIntactAndReusable) {
+  fs::remove_all(folder("fail"));
+  const std::string bad = short_case_args() +
+                          " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | "
+                          "Materials/No such material/Density=1'";
+  const Result r = run("fail", bad);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.log.find("stage 'thermal' failed"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("No such material"), std::string::npos) << r.log;
+  EXPECT_TRUE(fs::exists(folder("fail") / "mesh" / "stage.json"));
+  EXPECT_TRUE(fs::exists(folder("fail") / "judder" / "without_tm" / "stage.json"));
+  EXPECT_FALSE(fs::exists(folder("fail") / "thermal" / "stage.json"));
+  EXPECT_FALSE(fs::exists(folder("fail") / "summary.json"));
+
+  const Result ok = run("fail", short_case_args());
+  ASSERT_EQ(ok.status, 0) << ok.log;
+  EXPECT_NE(ok.log.find("reusing finished stage mesh"), std::string::npos);
+  EXPECT_NE(ok.log.find("reusing finished stage judder (without T-M)"), std::string::npos);
+}
+
+TEST(PipelineRun, UnknownCaseParameterIsRejectedNamingTheEntry) {
+  const Result r = run("bad-entry", " --set 'Stop/Initial sped=300'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.log.find("Stop/Initial sped"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(folder("bad-entry") / "mesh"));
+}
+
+TEST(PipelineRun, MissingDtv0FileIsRejectedNamingTheFile) {
+  const Result r = run("bad-dtv", " --set 'Inputs/DTV0 file=/nonexistent/dtv0.csv'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.log.find("/nonexistent/dtv0.csv"), std::string::npos) << r.log;
+}
+
+TEST(PipelineRun, MalformedStageOverrideIsRejectedNamingTheList) {
+  const Result r = run("bad-override", " --set 'Judder/Overrides=Stop/Initial speed 300'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.log.find("Judder/Overrides"), std::string::npos) << r.log;
+}
+
+TEST(PipelineRun, BadMeshParameterFailsInTheMeshStageNamingTheEntry) {
+  const Result r = run("bad-mesh", " --set 'Mesh/Overrides=Disc geometry/Outer radius=-5'");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.log.find("stage 'mesh' failed"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("Outer radius"), std::string::npos) << r.log;
+}
+
+TEST(PipelineRun, PrintParametersDocumentsEveryCaseEntryWithUnits) {
+  const fs::path log = folder("print.log");
+  fs::create_directories(folder(""));
+  ASSERT_EQ(std::system(
+                (std::string(BRAKE_JUDDER_EXE) + " run --print-parameters > '" + log.string() + "'")
+                    .c_str()),
+            0);
+  const std::string t = slurp(log);
+  for (const char* e : {"Line pressure", "Initial speed", "DTV0 harmonics", "Coupling", "Overrides",
+                        "[bar]", "[rpm]", "CALIBRATED"})
+    EXPECT_NE(t.find(e), std::string::npos) << e;
+}
+
+// The ParaView series: the .pvd lists files with physical times; each .vtu opens with the VTK
+// library and carries the fields under their physical names.
+TEST(PipelineRun, ThermalSeriesOpensWithVtkWithNamedFieldsInPhysicalUnits) {
+  fs::remove_all(folder("vtk"));
+  ASSERT_EQ(run("vtk", short_case_args()).status, 0);
+  const fs::path th = folder("vtk") / "thermal";
+  const std::string pvd = slurp(th / "thermal.pvd");
+  const std::regex ds(R"(timestep=\"([0-9.eE+-]+)\"[^>]*file=\"([^\"]+)\")");
+  std::vector<std::pair<double, std::string>> steps;
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), ds); it != std::sregex_iterator();
+       ++it)
+    steps.emplace_back(std::stod((*it)[1]), (*it)[2]);
+  ASSERT_GE(steps.size(), 2u) << pvd;
+  EXPECT_DOUBLE_EQ(steps.front().first, 0.0);
+  for (std::size_t i = 1; i < steps.size(); ++i)
+    EXPECT_GT(steps[i].first, steps[i - 1].first);
+
+  std::string file = steps.back().second;
+  fs::path vtu = th / file;
+  if (vtu.extension() == ".pvtu") { // first piece of the parallel record
+    const std::string p = slurp(vtu);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(p, m, std::regex(R"(Source=\"([^\"]+)\")")));
+    vtu = vtu.parent_path() / m[1].str();
+  }
+  ASSERT_TRUE(fs::exists(vtu)) << vtu;
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  reader->SetFileName(vtu.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  ASSERT_NE(grid, nullptr);
+  EXPECT_GT(grid->GetNumberOfCells(), 100);
+  vtkDataArray* T = grid->GetPointData()->GetArray("temperature_C");
+  ASSERT_NE(T, nullptr);
+  double range[2];
+  T->GetRange(range);
+  EXPECT_GE(range[0], 49.0); // initial 50 C, heated only
+  EXPECT_LT(range[1], 300.0);
+  EXPECT_GT(range[1], 50.0);
+  vtkDataArray* u = grid->GetPointData()->GetArray("displacement_m");
+  ASSERT_NE(u, nullptr);
+  EXPECT_EQ(u->GetNumberOfComponents(), 3);
+  u->GetRange(range, -1); // magnitude: thermal growth of a disc is microns, not millimetres
+  EXPECT_LT(range[1], 1e-3);
+  EXPECT_GT(range[1], 0.0);
+}
