@@ -11,3 +11,13 @@ if(TARGET fe_thermal_tests)
     target_compile_definitions(fe_thermal_tests PRIVATE BRAKE_MPIEXEC="${_mpiexec}")
   endif()
 endif()
+# The serial-vs-MPI comparison launches mpiexec, which an MPI singleton process cannot do: run
+# that one test in a process that does not initialise MPI (gtest discovery skips it in-process).
+if(TARGET fe_thermal_tests AND _mpiexec)
+  add_test(NAME fe_thermal_mpi_vs_serial
+           COMMAND fe_thermal_tests --gtest_filter=ThermalCommand.TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fe_thermal_mpi_vs_serial PROPERTIES
+    ENVIRONMENT "BRAKE_TEST_NO_MPI=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]|\\[  FAILED  \\]")
+endif()

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <memory>
 
 namespace {
@@ -11,6 +12,10 @@ namespace {
 class MpiEnvironment : public ::testing::Environment {
 public:
   void SetUp() override {
+    // BRAKE_TEST_NO_MPI: for the test that launches `mpiexec` itself (an MPI singleton cannot
+    // start a child mpiexec job; see tests/fe_thermal/CMakeLists.txt).
+    if (std::getenv("BRAKE_TEST_NO_MPI"))
+      return;
     int initialized = 0;
     MPI_Initialized(&initialized);
     if (!initialized)

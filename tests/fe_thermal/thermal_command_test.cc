@@ -5,6 +5,7 @@
 
 #include "common/thermal_dtv_table.h"
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_out.h>
 #include <deal.II/grid/tria.h>
 
@@ -15,6 +16,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h> // environ
 
 namespace fs = std::filesystem;
 
@@ -65,6 +68,7 @@ Result run(const std::string& arguments, const std::string& prefix = "") {
 
 const std::string short_run = " --quiet --set \"Time stepping/End time=0.2\""
                               " --set \"Time stepping/Time step=0.02\""
+                              " --set \"Time stepping/Output interval=0.02\""
                               " --set \"Stop/Stop duration=0.4\""
                               " --set \"Coupling/Pressure grid angles=36\""
                               " --set \"Output/Angles=36\""
@@ -158,6 +162,16 @@ TEST(ThermalCommand, HistoryNotCoveringTheStopIsAnErrorAndEarlierOutputsStayInta
 
 #ifdef BRAKE_MPIEXEC
 TEST(ThermalCommand, TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion) {
+  // An MPI singleton (this process when mpi_environment_test.cc initialised MPI) cannot launch
+  // a child mpiexec job; CTest runs this test a second time, as fe_thermal_mpi_vs_serial, with
+  // BRAKE_TEST_NO_MPI set (tests/fe_thermal/CMakeLists.txt).
+  int mpi_initialized = 0;
+  MPI_Initialized(&mpi_initialized);
+  if (mpi_initialized)
+    GTEST_SKIP() << "runs as the CTest test fe_thermal_mpi_vs_serial (needs a process without MPI)";
+  // CTest sets these (tests/CMakeLists.txt); set them too when the test runs stand-alone as root.
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
   const fs::path mesh = write_disc_mesh("disc.msh");
   const std::string coupled = short_run + " --set \"Coupling/Mode=thermo-mechanical\"" +
                               " --set \"Mechanics/Tolerance=1e-12\"";
