@@ -7,12 +7,15 @@
 #include "common/face_runout.h"
 #include "common/parameters.h"
 #include "fe_thermal/thermal_command.h"
+#include "fe_thermal/thermal_problem.h"
 #include "judder/analysis/compare_command.h"
 #include "judder/judder_command.h"
 #include "mesher/mesh_command.h"
 #include "pipeline/report_writer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -203,6 +206,24 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
     const double stop_s = js.at("run").at("stop_time_s").get<double>();
     common::require(stop_s > 0, common::cat("judder (without T-M): stop time ", stop_s,
                                             " s is not positive; nothing for the FE to do"));
+    // The FE requires its end time to be a whole number of its time steps inside the history:
+    // end at the last step before the stop (what is lost, < one step at nearly zero speed, carries
+    // a negligible share of the heat: the friction power vanishes with the speed).
+    double end_s = stop_s;
+    try {
+      dealii::ParameterHandler tp;
+      fe_thermal::ThermalProblem::declare_parameters(tp);
+      if (!thermal_.parameter_file.empty())
+        common::parse_parameter_file(tp, thermal_.parameter_file);
+      common::apply_overrides(tp, thermal_.overrides);
+      tp.enter_subsection("Time stepping");
+      const double dt = tp.get_double("Time step");
+      tp.leave_subsection();
+      if (dt > 0)
+        end_s = std::max(dt, std::floor(stop_s / dt + 1e-6) * dt);
+    } catch (const common::InputError& e) {
+      throw common::InputError(std::string("stage 'thermal' failed: ") + e.what());
+    }
     StageSpec th;
     th.name = "thermal";
     th.folder = out_ / "thermal";
@@ -211,7 +232,7 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
                           set("Stop/Line pressure", common::cat(p_.line_pressure_bar)),
                           set("Stop/Initial speed", common::cat(p_.initial_speed_rpm)),
                           set("Stop/Stop duration", common::cat(stop_s)),
-                          set("Time stepping/End time", common::cat(stop_s)),
+                          set("Time stepping/End time", common::cat(end_s)),
                           set("Coupling/Mode", "thermo-mechanical")});
     append_sets(th.args, thermal_.overrides);
     const fs::path msh = mesh.folder / "disc.msh";

@@ -41,6 +41,7 @@ std::string short_case_args() {
          "/meshes/paper-disc-coarse.prm'"
          " --set 'Stop/Initial speed=300'"
          " --set 'Judder/Overrides=Output/Sample rate=1000'"
+         " --set 'Analysis/Overrides=Analysis/Judder order=2'"
          " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | Time stepping/Output "
          "interval=0.05 | Output/ParaView interval=0.5'";
 }
@@ -151,8 +152,8 @@ TEST(PipelineRun, AnalysisParameterChangeRerunsOnlyTheComparison) {
   fs::remove_all(folder("analysis-change"));
   ASSERT_EQ(run("analysis-change", short_case_args()).status, 0);
   const Result r =
-      run("analysis-change",
-          short_case_args() + " --set 'Analysis/Overrides=Analysis/Contribution smoothing=0.5'");
+      run("analysis-change", short_case_args() + " --set 'Analysis/Overrides=Analysis/Judder "
+                                                 "order=2 | Analysis/Contribution smoothing=0.5'");
   ASSERT_EQ(r.status, 0) << r.log;
   const nlohmann::json s = json_of(folder("analysis-change") / "summary.json");
   for (const char* stage : {"mesh", "judder (without T-M)", "thermal", "judder (with T-M)"})
