@@ -90,7 +90,10 @@ TEST(PipelineRun, WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibl
   EXPECT_LT(wo["max_bpv_bar"].get<double>(), 20.0);
   EXPECT_GT(w["max_bpv_bar"].get<double>(), 1.0);
   EXPECT_LT(w["max_bpv_bar"].get<double>(), 40.0);
-  EXPECT_GT(wo["torque_min_Nm"].get<double>(), 100.0);
+  // Friction torque never reverses during the stop; its mean is about 2 mu P0 s R_e ~ 675 N m.
+  EXPECT_GT(wo["torque_min_Nm"].get<double>(), 0.0);
+  EXPECT_GT(wo["torque_mean_Nm"].get<double>(), 400.0);
+  EXPECT_LT(wo["torque_mean_Nm"].get<double>(), 900.0);
   EXPECT_LT(wo["torque_max_Nm"].get<double>(), 2000.0);
   // A 300 rpm stop heats the disc by a few kelvin to tens of kelvin, never cools it.
   const double peak_T = s["figures"]["thermal"]["peak_surface_temperature_C"].get<double>();
