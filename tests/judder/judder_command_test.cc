@@ -104,8 +104,8 @@ TEST(JudderCommand, OutOfRangeParametersFailNamingTheEntry) {
   expect_fails_naming("--set \"Friction/Table D=0.5, 0.4\"", "table_len", {"Table D"});
   expect_fails_naming("--set \"Excitation/DTV0 harmonics=2:abc:0\"", "harm",
                       {"DTV0 harmonics", "2:abc:0"});
-  expect_fails_naming("--set \"Stop/Standstill speed=2000\"", "standstill",
-                      {"Standstill speed", "Initial speed"});
+  expect_fails_naming("--set \"Stop/Standstill speed=100\" --set \"Stop/Initial speed=50\"",
+                      "standstill", {"Standstill speed", "Initial speed"});
   expect_fails_naming("--set \"Integrator/No such entry=1\"", "typo", {"No such entry"});
 }
 

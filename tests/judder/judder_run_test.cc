@@ -70,9 +70,9 @@ TEST(JudderRun, DefaultStopIsBoundedEndsAtStandstillAndConservesEnergy) {
 }
 
 TEST(JudderRun, SecondOrderDtvGivesBpvAndBtvAtTwiceTheRotationFrequency) {
-  // Huge inertia: the speed stays at 1200 rpm, so frequency = order x 20 Hz exactly.
+  // Huge inertia: the speed stays at 1200 rpm (-0.2 % in 0.5 s), frequency = order x 20 Hz.
   for (int order : {1, 2}) {
-    const auto run = run_with({"Stop/Rotating inertia=1e6", "Stop/Maximum duration=0.5",
+    const auto run = run_with({"Stop/Rotating inertia=1e5", "Stop/Maximum duration=0.5",
                                "Excitation/DTV0 harmonics=" + std::to_string(order) + ":46:0"});
     const auto& s = run.series;
     // DFT magnitude of BPV and BTV over the last 0.4 s, on a 1 Hz grid 5-100 Hz.

@@ -71,9 +71,10 @@ TEST(ThicknessExcitation, MeasuredRunoutFileGivesItsDtvAtTheRequestedRadius) {
   // linear across radius: amplitude 45 um at 95 mm, times the 5-degree spline factor
   const double x = 2 * (5 * deg) / 2;
   EXPECT_NEAR(e.dtv0_order_amplitude_um(2), 45 * std::pow(std::sin(x) / x, 2), 1e-3);
-  // 300 orders: the truncated aliases (orders > 300) of the 5-degree spline are below 0.01 um
-  EXPECT_NEAR(e.sample(0, 0).h, runout.dtv_um(0, 95.0), 0.01);
-  EXPECT_NEAR(e.sample(0, 1.0).h, runout.dtv_um(1.0 / deg, 95.0), 0.01);
+  // 300 orders: the truncated aliases (orders > 300) of the 5-degree spline leave 0.015 um at
+  // the kink of the crest (phi = 0), less between the samples
+  EXPECT_NEAR(e.sample(0, 0).h, runout.dtv_um(0, 95.0), 0.02);
+  EXPECT_NEAR(e.sample(0, 1.0).h, runout.dtv_um(1.0 / deg, 95.0), 0.02);
 }
 
 TEST(ThicknessExcitation, ThermalTableIsLinearInTimeAndItsMeanIsOptional) {
