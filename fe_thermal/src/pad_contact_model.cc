@@ -132,6 +132,12 @@ PadContactSolution PadContactModel::solve(const std::vector<double>& s,
     a(j) = area_[j] / total_area_;
     sv(j) = s[j];
   }
+  // A uniform shift c of all protrusions is taken up exactly by the approach (d = s + z_0 + ...
+  // is unchanged with z_0 -> z_0 - c), so solve for the protrusion relative to its mean: the
+  // caller may pass absolute face positions (~1e-2 m) whose size would otherwise set a round-off
+  // floor far above the tolerance below (found on the default disc: no convergence at step 199).
+  const double s_shift = sv.mean();
+  sv.array() -= s_shift;
   // The protrusion's scale sets the round-off floor of the residual.
   const double s_scale = std::max(f, sv.cwiseAbs().maxCoeff());
   const double tol = 1e-12 * std::max(f, 1e-3 * s_scale);
@@ -194,12 +200,12 @@ PadContactSolution PadContactModel::solve(const std::vector<double>& s,
     throw common::NumericalError(common::cat(
         "PadContactModel: the unilateral pad contact did not converge in ", options_.max_iterations,
         " semismooth Newton iterations (clamp force ", clamp_force_N, " N, protrusion range ",
-        sv.minCoeff() * 1e6, " .. ", sv.maxCoeff() * 1e6,
+        (sv.minCoeff() + s_shift) * 1e6, " .. ", (sv.maxCoeff() + s_shift) * 1e6,
         " um); increase 'Pad contact/Maximum iterations' or check the face shape"));
 
   sol.n_iterations = it;
   sol.load_point = lp;
-  sol.approach_m = z(0);
+  sol.approach_m = z(0) - s_shift;
   sol.tilt_tangential = z(1) / length;
   sol.tilt_radial = z(2) / length;
   sol.pressure_Pa.resize(n);

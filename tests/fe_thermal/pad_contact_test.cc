@@ -201,6 +201,28 @@ TEST(PadContactModel, SolutionDoesNotDependOnTheFacesAbsolutePosition) {
     EXPECT_NEAR(a.pressure_Pa[j], b.pressure_Pa[j], 1e-6 * clamp_force / pad.area());
 }
 
+TEST(PadContactModel, AbsoluteFacePositionOfHalfTheDiscThicknessStillConverges) {
+  // The FE stage passes face positions as meshed (z = +-11 mm for a 22 mm disc). A regression:
+  // with an open contact and that offset the residual's round-off floor exceeded the tolerance
+  // and the Newton iteration never met it (default disc, thermal step 199).
+  const PadContactModel pad = default_pad();
+  const auto shape = [](double, double psi) {
+    return (std::abs(psi) < 0.2 ? -60e-6 : 0.0) + 3e-6 * std::cos(4 * psi);
+  };
+  const auto s0 = protrusion(pad, shape);
+  const PadContactSolution a = pad.solve(s0, clamp_force);
+  for (double offset : {1.1e-2, -1.1e-2, 0.25}) {
+    auto s = s0;
+    for (double& v : s)
+      v += offset;
+    const PadContactSolution b = pad.solve(s, clamp_force);
+    expect_equilibrium(pad, b, clamp_force);
+    EXPECT_NEAR(b.approach_m, a.approach_m - offset, 1e-12);
+    for (std::size_t j = 0; j < pad.n_stations(); ++j)
+      EXPECT_NEAR(a.pressure_Pa[j], b.pressure_Pa[j], 1e-6 * clamp_force / pad.area());
+  }
+}
+
 TEST(PadContactModel, NewtonIterationTerminatesWithNumericalErrorWhenBoundTooTight) {
   PadContactModel::Options o;
   o.max_iterations = 1;
