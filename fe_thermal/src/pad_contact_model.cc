@@ -163,23 +163,35 @@ PadContactSolution PadContactModel::solve(const std::vector<double>& s,
   PadContactSolution sol;
   bool converged = false;
   unsigned it = 0;
+  // Active set of the previous iterate and whether the full Newton step was taken from it.
+  std::vector<bool> previous_active;
+  bool full_step = false;
   for (; it < options_.max_iterations; ++it) {
     const Eigen::VectorXd d = sv + b * z;
     Eigen::Vector3d grad = Eigen::Vector3d::Zero();
     Eigen::Matrix3d hess = Eigen::Matrix3d::Zero();
     std::size_t n_active = 0;
+    std::vector<bool> active(n, false);
     for (std::size_t j = 0; j < n; ++j)
       if (d(j) > 0.0) {
         const Eigen::Vector3d bj = b.row(j).transpose();
         grad += a(j) * d(j) * bj;
         hess += a(j) * bj * bj.transpose();
+        active[j] = true;
         ++n_active;
       }
     grad(0) -= f;
-    if (grad.cwiseAbs().maxCoeff() <= tol) {
+    // Converged when the residual is at round-off, or when a full Newton step on one quadratic
+    // piece of Phi landed on a point with the same active set: that point minimises the piece
+    // with a consistent sign pattern, hence (Phi convex) Phi itself, exactly up to round-off.
+    // The second test matters where the residual's round-off floor sits just above tol.
+    if (grad.cwiseAbs().maxCoeff() <= tol ||
+        (full_step && n_active >= 3 && active == previous_active &&
+         grad.cwiseAbs().maxCoeff() <= 1e-8 * std::max(f, 1e-3 * s_scale))) {
       converged = true;
       break;
     }
+    previous_active = active;
     if (n_active == 0) {
       // Pad lifted off everywhere: advance it until the most protruding station touches.
       z(0) += -d.maxCoeff() + f;
@@ -188,12 +200,24 @@ PadContactSolution PadContactModel::solve(const std::vector<double>& s,
     // Generalised Newton step; a tiny shift keeps it defined when fewer than three
     // non-collinear stations are active (then Phi is flat in some direction on this piece).
     hess.diagonal().array() += 1e-13 * hess.trace();
-    const Eigen::Vector3d step = -hess.ldlt().solve(grad);
+    Eigen::Vector3d step = -hess.ldlt().solve(grad);
+    // On a piece where the active stations are (nearly) collinear Phi is almost flat in one
+    // direction and the Newton step there is huge; the line search would then halve it dozens of
+    // times to a vanishing step and the iteration stalls. Cap the step so that no station's
+    // compression changes by more than a few times the problem's own length scale (the spread
+    // of the protrusions plus the mean compression f): still a descent direction, and inactive
+    // on well-posed pieces, whose Newton steps are of that size anyway.
+    const double cap = 4.0 * (s_scale + f);
+    const double change = (b * step).cwiseAbs().maxCoeff();
+    const bool capped = change > cap;
+    if (capped)
+      step *= cap / change;
     const double phi0 = potential(z);
     const double slope = grad.dot(step);
     double t = 1.0;
     for (int k = 0; k < 60 && potential(z + t * step) > phi0 + 1e-4 * t * slope; ++k)
       t *= 0.5;
+    full_step = t == 1.0 && !capped; // only an uncapped full Newton step solves its piece
     z += t * step;
   }
   if (!converged)

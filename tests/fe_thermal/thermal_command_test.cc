@@ -23,11 +23,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path tmp = fs::path(BRAKE_TEST_TMP) / "thermal_command";
+// One scratch folder per test: CTest runs the tests of this file concurrently (ctest -j).
+fs::path test_tmp() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::path(BRAKE_TEST_TMP) / "thermal_command" / (info ? info->name() : "shared");
+}
 
 // Writes a small annular disc as a Gmsh file (material and boundary ids as physical tags).
 fs::path write_disc_mesh(const std::string& name, bool without_mounting_face = false) {
-  fs::create_directories(tmp);
+  fs::create_directories(test_tmp());
   dealii::Triangulation<3> tria;
   fe_thermal::AnnularDiscGeometry g;
   g.inner_radius_m = 0.060;
@@ -42,7 +46,7 @@ fs::path write_disc_mesh(const std::string& name, bool without_mounting_face = f
       for (const auto f : cell->face_indices())
         if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 16)
           cell->face(f)->set_boundary_id(13);
-  const fs::path file = tmp / name;
+  const fs::path file = test_tmp() / name;
   std::ofstream out(file);
   dealii::GridOut grid_out;
   grid_out.set_flags(dealii::GridOutFlags::Msh(true));
@@ -56,7 +60,8 @@ struct Result {
 };
 
 Result run(const std::string& arguments, const std::string& prefix = "") {
-  const fs::path log = tmp / "log.txt";
+  fs::create_directories(test_tmp());
+  const fs::path log = test_tmp() / "log.txt";
   const std::string cmd = prefix + std::string(BRAKE_JUDDER_EXE) + " thermal " + arguments + " > " +
                           log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
@@ -78,7 +83,7 @@ const std::string short_run = " --quiet --set \"Time stepping/End time=0.2\""
 
 TEST(ThermalCommand, ShortRunWritesEveryOutputWithUnitsAndAReadableDtvTable) {
   const fs::path mesh = write_disc_mesh("disc.msh");
-  const fs::path out = tmp / "run";
+  const fs::path out = test_tmp() / "run";
   const Result r = run("--mesh " + mesh.string() + " --output " + out.string() + short_run);
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"dtvT.csv", "face_displacement.csv", "sensors.csv", "energy.csv",
@@ -99,17 +104,17 @@ TEST(ThermalCommand, ShortRunWritesEveryOutputWithUnitsAndAReadableDtvTable) {
 }
 
 TEST(ThermalCommand, MissingMeshIsAnErrorNamingTheFile) {
-  const Result r = run("--mesh " + (tmp / "no_such.msh").string() + " --output " +
-                       (tmp / "bad").string() + short_run);
+  const Result r = run("--mesh " + (test_tmp() / "no_such.msh").string() + " --output " +
+                       (test_tmp() / "bad").string() + short_run);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("no_such.msh"), std::string::npos) << r.output;
 }
 
 TEST(ThermalCommand, UnreadableMeshIsAnErrorNamingTheFile) {
-  fs::create_directories(tmp);
-  std::ofstream(tmp / "garbage.msh") << "this is not a mesh\n";
-  const Result r = run("--mesh " + (tmp / "garbage.msh").string() + " --output " +
-                       (tmp / "bad").string() + short_run);
+  fs::create_directories(test_tmp());
+  std::ofstream(test_tmp() / "garbage.msh") << "this is not a mesh\n";
+  const Result r = run("--mesh " + (test_tmp() / "garbage.msh").string() + " --output " +
+                       (test_tmp() / "bad").string() + short_run);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("garbage.msh"), std::string::npos) << r.output;
 }
@@ -117,7 +122,7 @@ TEST(ThermalCommand, UnreadableMeshIsAnErrorNamingTheFile) {
 TEST(ThermalCommand, MeshWithoutTheMountingFaceIdIsAnErrorNamingTheId) {
   const fs::path mesh = write_disc_mesh("no_mount.msh", true);
   const Result r =
-      run("--mesh " + mesh.string() + " --output " + (tmp / "bad").string() + short_run);
+      run("--mesh " + mesh.string() + " --output " + (test_tmp() / "bad").string() + short_run);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("16"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("mounting_face"), std::string::npos) << r.output;
@@ -125,7 +130,7 @@ TEST(ThermalCommand, MeshWithoutTheMountingFaceIdIsAnErrorNamingTheId) {
 
 TEST(ThermalCommand, NonPositiveTimeStepIsAnErrorNamingTheParameter) {
   const fs::path mesh = write_disc_mesh("disc.msh");
-  const Result r = run("--mesh " + mesh.string() + " --output " + (tmp / "bad").string() +
+  const Result r = run("--mesh " + mesh.string() + " --output " + (test_tmp() / "bad").string() +
                        short_run + " --set \"Time stepping/Time step=0\"");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("Time step"), std::string::npos) << r.output;
@@ -133,7 +138,7 @@ TEST(ThermalCommand, NonPositiveTimeStepIsAnErrorNamingTheParameter) {
 
 TEST(ThermalCommand, NonPhysicalConductivityIsAnErrorNamingTheParameter) {
   const fs::path mesh = write_disc_mesh("disc.msh");
-  const Result r = run("--mesh " + mesh.string() + " --output " + (tmp / "bad").string() +
+  const Result r = run("--mesh " + mesh.string() + " --output " + (test_tmp() / "bad").string() +
                        short_run + " --set \"Materials/Disc/Thermal conductivity=-52\"");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("Thermal conductivity"), std::string::npos) << r.output;
@@ -141,16 +146,16 @@ TEST(ThermalCommand, NonPhysicalConductivityIsAnErrorNamingTheParameter) {
 
 TEST(ThermalCommand, HistoryNotCoveringTheStopIsAnErrorAndEarlierOutputsStayIntact) {
   const fs::path mesh = write_disc_mesh("disc.msh");
-  const fs::path out = tmp / "intact";
+  const fs::path out = test_tmp() / "intact";
   ASSERT_EQ(run("--mesh " + mesh.string() + " --output " + out.string() + short_run).status, 0);
   std::ifstream before_in(out / "dtvT.csv");
   std::stringstream before;
   before << before_in.rdbuf();
 
-  std::ofstream(tmp / "short_history.csv") << "time_s,speed_rpm,pressure_bar,mu\n"
+  std::ofstream(test_tmp() / "short_history.csv") << "time_s,speed_rpm,pressure_bar,mu\n"
                                               "0,1200,45,0.4\n0.1,1180,45,0.4\n";
   const Result r = run("--mesh " + mesh.string() + " --output " + out.string() + short_run +
-                       " --history " + (tmp / "short_history.csv").string());
+                       " --history " + (test_tmp() / "short_history.csv").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("short_history.csv"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("0.2"), std::string::npos) << r.output; // the time it needed
@@ -176,13 +181,13 @@ TEST(ThermalCommand, TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion) {
   const std::string coupled = short_run + " --set \"Coupling/Mode=thermo-mechanical\"" +
                               " --set \"Mechanics/Tolerance=1e-12\"";
   ASSERT_EQ(
-      run("--mesh " + mesh.string() + " --output " + (tmp / "serial").string() + coupled).status,
+      run("--mesh " + mesh.string() + " --output " + (test_tmp() / "serial").string() + coupled).status,
       0);
-  const Result r = run("--mesh " + mesh.string() + " --output " + (tmp / "mpi2").string() + coupled,
+  const Result r = run("--mesh " + mesh.string() + " --output " + (test_tmp() / "mpi2").string() + coupled,
                        std::string(BRAKE_MPIEXEC) + " -np 2 --oversubscribe ");
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto a = common::ThermalDtvTable::read(tmp / "serial" / "dtvT.csv");
-  const auto b = common::ThermalDtvTable::read(tmp / "mpi2" / "dtvT.csv");
+  const auto a = common::ThermalDtvTable::read(test_tmp() / "serial" / "dtvT.csv");
+  const auto b = common::ThermalDtvTable::read(test_tmp() / "mpi2" / "dtvT.csv");
   ASSERT_EQ(a.n_times(), b.n_times());
   double scale = 0;
   for (const auto& row : a.values_um())
@@ -192,6 +197,6 @@ TEST(ThermalCommand, TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion) {
   for (std::size_t i = 0; i < a.n_times(); ++i)
     for (std::size_t j = 0; j < a.n_angles(); ++j)
       EXPECT_NEAR(a.values_um()[i][j], b.values_um()[i][j], 1e-6 * scale) << i << ", " << j;
-  EXPECT_TRUE(fs::exists(tmp / "mpi2" / "solution-00010.0001.vtu"));
+  EXPECT_TRUE(fs::exists(test_tmp() / "mpi2" / "solution-00010.0001.vtu"));
 }
 #endif
