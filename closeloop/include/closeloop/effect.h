@@ -23,6 +23,9 @@
 
 namespace closeloop {
 
+struct ThermalSurrogateParameters; // closeloop/thermal_surrogate.h
+struct SensorPosition;             // closeloop/measured_run.h
+
 /// One physical parameter of an effect: the value it is on at, its prior range (what the
 /// close-loop's fit may explore) and its neutral value (the effect switched off).
 struct EffectParameter {
@@ -48,8 +51,31 @@ public:
   virtual std::vector<std::string> affected_channels() const = 0;
 
   virtual void modify_model_inputs(judder::JudderRunParameters& /*params*/) const {}
+  /// Thermal effects (emissivity, convection and heat-share errors, temperature-dependent disc
+  /// properties) change the disc-thermal surrogate's inputs before it runs on the friction power
+  /// M_b omega of the first judder pass.
+  virtual void modify_thermal_inputs(ThermalSurrogateParameters& /*params*/) const {}
+  /// True if the effect feeds the disc temperature back into the judder model (friction fade):
+  /// the forward model then runs the surrogate and a second judder pass.
+  virtual bool needs_disc_temperature() const { return false; }
+  /// Called with the surrogate's face temperature [C] at the instants time_s [s] (both the same
+  /// length, time increasing) when needs_disc_temperature(); changes the judder inputs of the
+  /// second pass.
+  virtual void
+  modify_model_inputs_with_temperature(judder::JudderRunParameters& /*params*/,
+                                       const std::vector<double>& /*time_s*/,
+                                       const std::vector<double>& /*face_temperature_C*/) const {}
   virtual void modify_true_signals(ChannelTable& /*signals*/) const {}
   virtual void modify_measurement(ChannelTable& /*signals*/) const {}
+
+  /// False if the effect acts only through modify_true_signals / modify_measurement: the
+  /// close-loop's forward model then reuses a cached judder simulation when only this effect's
+  /// parameters change (finite-difference sensitivities cost no judder run). Conservative
+  /// default: true.
+  virtual bool acts_before_simulation() const { return true; }
+  /// The displacement sensors of the run (rig positions), given by the forward model before
+  /// modify_true_signals, for effects that move them (hub run-out). Default: ignored.
+  virtual void set_displacement_sensors(const std::vector<SensorPosition>& /*sensors*/) {}
 
   /// True unless every parameter is at its neutral value.
   bool is_active() const;

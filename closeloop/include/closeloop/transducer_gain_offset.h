@@ -29,6 +29,7 @@ public:
     return {"pressure_bar", "torque_Nm"};
   }
   void modify_measurement(ChannelTable& signals) const override;
+  bool acts_before_simulation() const override { return false; }
 
 private:
   double pressure_gain_ = 1.0, pressure_offset_bar_ = 0.0;

@@ -1,0 +1,123 @@
+#pragma once
+// The forward model of the close-loop (issue 6, step 1) and of the synth: one stop simulated
+// with a list of effects switched on, giving the channels a dynamometer would record.
+//
+//   ForwardModel fm = ForwardModel::for_run(run, baseline_judder_params, options);
+//   ChannelTable sim = fm.simulate_run(effects);   // at run.channels().time_s()
+//
+// The data's path (each step an Effect hook, in the effects' order; docs/closeloop.md):
+//   1. judder inputs <- the baseline parameters, the run's conditions and DTV0;
+//      Effect::modify_model_inputs;
+//   2. judder::JudderSimulation::run() (the judder stage's own public API);
+//   3. if an effect needs_disc_temperature() or thermocouples are to be simulated: the disc
+//      thermal surrogate on the friction power M_b omega of step 2 (Effect::modify_thermal_inputs
+//      first); if an effect needs the temperature, Effect::modify_model_inputs_with_temperature
+//      and a second judder pass;
+//   4. true signals at the model's output rate: speed, pressure, torque, caliper acceleration,
+//      the unwrapped angle (angle_unwrapped_deg), the data tail after standstill (speed 0, last
+//      pressure held, torque 0), displacement sensors from the cold run-out at a(t) - theta,
+//      temperatures at the thermocouples; Effect::modify_true_signals;
+//   5. (simulate) linear interpolation at the requested instants, then
+//      Effect::modify_measurement (instrument effects).
+// No noise, no dropouts: those belong to the measurement chain of the synth.
+//
+// Cost: a judder stop takes seconds. Effects that act only after the simulation
+// (acts_before_simulation() == false: run-out added to the signals, mounting resonance,
+// transducer errors) reuse a cached simulation, keyed on the parameter values of the effects
+// that do act before it; so finite-difference sensitivities of those effects cost no judder run.
+#include "closeloop/channel_table.h"
+#include "closeloop/effect.h"
+#include "closeloop/measured_run.h"
+#include "common/face_runout.h"
+#include "judder/judder_parameters.h"
+#include "judder/judder_simulation.h"
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace closeloop {
+
+class ForwardModel {
+public:
+  using Effects = std::vector<std::shared_ptr<Effect>>;
+
+  struct Options {
+    double model_output_rate_Hz = 10000; ///< [Hz] judder output rate (true signals)
+    double relative_tolerance = 0;       ///< [-] judder integrator tolerance; 0: keep the params'
+    double tail_s = 0.5;                 ///< [s] true signals after standstill
+    double ambient_temperature_C = 25;   ///< [C]
+    /// If set, the model's DTV0 is this run-out's thickness variation at dtv0_radius_mm (its
+    /// first judder.dtv0_file_harmonics orders), replacing the judder parameters' DTV0 source.
+    std::optional<common::FaceRunout> dtv0_runout;
+    double dtv0_radius_mm = 95.7; ///< [mm]
+    /// Cold face run-out seen by the displacement sensors (flat if not set).
+    common::FaceRunout cold_runout;
+    std::vector<SensorPosition> thermocouples;         ///< temp_* channels to simulate
+    std::vector<SensorPosition> displacement_sensors; ///< disp_* channels to simulate
+    bool simulate_temperatures = true; ///< thermocouples through the thermal surrogate
+    std::size_t cache_size = 6;        ///< judder runs kept (least recently used dropped)
+
+    /// The close-loop's screening resolution: model output at 2 kHz (at least the run's sample
+    /// rate), integrator tolerance 1e-4. The judder stage's default is 1e-6 at 10 kHz.
+    static Options fast(double run_sample_rate_Hz);
+  };
+
+  /// What one forward evaluation produced besides the channels (for reports and tests).
+  struct Details {
+    std::shared_ptr<const judder::JudderRun> model; ///< the (last) judder pass
+    bool second_pass = false;                       ///< temperature fed back into the judder
+    bool temperatures_simulated = false;
+    std::vector<std::string> notes; ///< e.g. "temperatures not simulated: ..."
+  };
+
+  /// Pre: judder is a complete parameter set (JudderRunParameters::parse or a copy of one).
+  ForwardModel(judder::JudderRunParameters judder, Options options);
+
+  /// The model of a measured run: the baseline's model parameters with the run's conditions
+  /// (initial speed, line pressure, inertia, initial disc temperature, ambient), its DTV0 at the
+  /// dtv0.csv radius nearest the model's R_e, its sensors, and its phase: a(0) from
+  /// run.disc_angle_deg() (extrapolated to t = 0 with the first speed). For a run with
+  /// AngleSource::unknown the phase is a(0) = 0 until estimate_phase() is called.
+  static ForwardModel for_run(const MeasuredRun& run,
+                              judder::JudderRunParameters baseline,
+                              Options options);
+
+  /// Steps 1-4: the true signals at the model's output rate, tail included.
+  ChannelTable true_signals(const Effects& effects, Details* details = nullptr) const;
+  /// Steps 1-5 at the instants time_s (strictly increasing) [s].
+  ChannelTable simulate(const Effects& effects,
+                        const std::vector<double>& time_s,
+                        Details* details = nullptr) const;
+  /// simulate() at the run's time column (for_run only; InputError otherwise).
+  ChannelTable simulate_run(const Effects& effects, Details* details = nullptr) const;
+
+  /// For runs without angle information: a(0) [deg] that brings the simulated 2nd-order
+  /// (and 1st-order, to lift the 180 deg ambiguity when DTV0 has one) component of the pressure
+  /// in phase with the measured one; sets it as the model's initial angle and returns it.
+  double estimate_phase(const MeasuredRun& run, const Effects& effects = {});
+
+  const judder::JudderRunParameters& judder_parameters() const { return judder_; }
+  const Options& options() const { return options_; }
+  /// Judder stops integrated so far (cache misses).
+  std::size_t n_judder_runs() const { return n_judder_runs_; }
+
+private:
+  struct Simulation; // judder pass(es) and thermal result of one set of pre-simulation inputs
+  std::shared_ptr<const Simulation> simulation(const Effects& effects) const;
+  std::string cache_key(const Effects& effects) const;
+
+  judder::JudderRunParameters judder_;
+  Options options_;
+  std::vector<double> run_time_s_; // for_run: the run's time column
+
+  mutable std::mutex mutex_;
+  mutable std::map<std::string, std::shared_ptr<const Simulation>> cache_;
+  mutable std::vector<std::string> cache_order_;
+  mutable std::size_t n_judder_runs_ = 0;
+};
+
+} // namespace closeloop
