@@ -1,5 +1,6 @@
 #include "closeloop/synth_command.h"
 
+#include "closeloop/effect_library.h"
 #include "closeloop/synthetic_run.h"
 #include "closeloop/transducer_gain_offset.h"
 #include "common/atomic_file.h"
@@ -34,7 +35,7 @@ void declare(dealii::ParameterHandler& prm) {
   judder::JudderRunParameters::declare(prm);
   MeasurementChain::Options::declare_parameters(prm);
   SyntheticRun::Options::declare_parameters(prm);
-  TransducerGainOffset::declare_parameters(prm);
+  declare_effect_parameters(prm);
 }
 } // namespace
 
@@ -75,8 +76,18 @@ int synth_command(const std::vector<std::string>& args) {
   const judder::JudderRunParameters jp = judder::JudderRunParameters::parse(prm);
   const auto chain = MeasurementChain::Options::from_parameters(prm);
   const auto options = SyntheticRun::Options::from_parameters(prm);
-  std::vector<std::shared_ptr<Effect>> effects = {
-      std::make_shared<TransducerGainOffset>(TransducerGainOffset::from_parameters(prm))};
+  // Every effect of the library, each at its parameters (neutral by default: identity).
+  std::vector<std::shared_ptr<Effect>> effects = make_effects(prm, jp);
+  {
+    // Effects that move the displacement sensors (hub run-out) need their rig positions.
+    std::vector<SensorPosition> disp;
+    for (const char* face : {"inner", "outer"})
+      for (int k = 1; k <= 3; ++k)
+        if (const auto pos = default_sensor_position(common::cat("disp_", face, "_", k, "_um")))
+          disp.push_back(*pos);
+    for (const auto& e : effects)
+      e->set_displacement_sensors(disp);
+  }
 
   SyntheticRun synth(jp, options, chain, effects);
   if (cl.has("--sensors"))

@@ -1,5 +1,6 @@
 #include "pipeline/commands.h"
 
+#include "closeloop/close_loop_command.h"
 #include "closeloop/synth_command.h"
 #include "common/errors.h"
 #include "fe_thermal/thermal_command.h"
@@ -32,6 +33,8 @@ const std::vector<Command>& commands() {
        sweep_command},
       {"synth", "synthetic measured run (brake-dyno-run/1) from the judder model with artefacts",
        closeloop::synth_command},
+      {"close-loop", "fit and rank missing effects on a measured run's residual; report",
+       closeloop::close_loop_command},
   };
   return list;
 }

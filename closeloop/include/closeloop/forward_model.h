@@ -19,7 +19,8 @@
 //      temperatures at the thermocouples; Effect::modify_true_signals;
 //   5. (simulate) linear interpolation at the requested instants, then
 //      Effect::modify_measurement (instrument effects).
-// No noise, no dropouts: those belong to the measurement chain of the synth.
+// No noise, no dropouts: those belong to the measurement chain of the synth. Not thread-safe
+// (the cache is shared by the const evaluations).
 //
 // Cost: a judder stop takes seconds. Effects that act only after the simulation
 // (acts_before_simulation() == false: run-out added to the signals, mounting resonance,
@@ -34,7 +35,6 @@
 
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,7 +56,7 @@ public:
     double dtv0_radius_mm = 95.7; ///< [mm]
     /// Cold face run-out seen by the displacement sensors (flat if not set).
     common::FaceRunout cold_runout;
-    std::vector<SensorPosition> thermocouples;         ///< temp_* channels to simulate
+    std::vector<SensorPosition> thermocouples;        ///< temp_* channels to simulate
     std::vector<SensorPosition> displacement_sensors; ///< disp_* channels to simulate
     bool simulate_temperatures = true; ///< thermocouples through the thermal surrogate
     std::size_t cache_size = 6;        ///< judder runs kept (least recently used dropped)
@@ -71,7 +71,9 @@ public:
     std::shared_ptr<const judder::JudderRun> model; ///< the (last) judder pass
     bool second_pass = false;                       ///< temperature fed back into the judder
     bool temperatures_simulated = false;
-    std::vector<std::string> notes; ///< e.g. "temperatures not simulated: ..."
+    std::vector<double> thermal_time_s;     ///< surrogate instants [s] (if run)
+    std::vector<double> face_temperature_C; ///< face temperature at R_e [C] (if run)
+    std::vector<std::string> notes;         ///< e.g. "temperatures not simulated: ..."
   };
 
   /// Pre: judder is a complete parameter set (JudderRunParameters::parse or a copy of one).
@@ -82,9 +84,8 @@ public:
   /// dtv0.csv radius nearest the model's R_e, its sensors, and its phase: a(0) from
   /// run.disc_angle_deg() (extrapolated to t = 0 with the first speed). For a run with
   /// AngleSource::unknown the phase is a(0) = 0 until estimate_phase() is called.
-  static ForwardModel for_run(const MeasuredRun& run,
-                              judder::JudderRunParameters baseline,
-                              Options options);
+  static ForwardModel
+  for_run(const MeasuredRun& run, judder::JudderRunParameters baseline, Options options);
 
   /// Steps 1-4: the true signals at the model's output rate, tail included.
   ChannelTable true_signals(const Effects& effects, Details* details = nullptr) const;
@@ -114,7 +115,6 @@ private:
   Options options_;
   std::vector<double> run_time_s_; // for_run: the run's time column
 
-  mutable std::mutex mutex_;
   mutable std::map<std::string, std::shared_ptr<const Simulation>> cache_;
   mutable std::vector<std::string> cache_order_;
   mutable std::size_t n_judder_runs_ = 0;

@@ -1,0 +1,14 @@
+#pragma once
+// `brake-judder close-loop <run-folder> [baseline.prm|.json] --output DIR [--fast]
+//                          [--effects a,g,h,...] [--set "Section/Entry=value"]...`
+// Simulates a measured run with the baseline model, decomposes the residual, fits and ranks the
+// library's effects, adds the significant ones greedily and writes a report (docs/closeloop.md).
+#include <string>
+#include <vector>
+
+namespace closeloop {
+
+/// Runs the subcommand; returns the exit status. Throws common::InputError on bad input.
+int close_loop_command(const std::vector<std::string>& args);
+
+} // namespace closeloop

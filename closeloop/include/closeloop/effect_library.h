@@ -1,0 +1,48 @@
+#pragma once
+// The library of effects (issue 6): every effect the synth can switch on and the close-loop can
+// look for, with its letter in the issue's list, its parameter subsection and a factory. Adding an
+// effect is one new file pair plus one entry in effect_library.cc.
+#include "closeloop/effect.h"
+#include "judder/judder_parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace closeloop {
+
+struct EffectEntry {
+  std::string letter;               ///< the issue's list: "a", "g", "h", "i", "j", ...
+  std::string name;                 ///< Effect::name()
+  std::string subsection;           ///< "Effects/<subsection>" in the parameter file
+  std::vector<std::string> entries; ///< the entry of each parameter, in parameters() order
+  std::function<void(dealii::ParameterHandler&)> declare;
+  /// Builds the effect from its subsection; the judder parameters give the model it sits on.
+  std::function<std::shared_ptr<Effect>(dealii::ParameterHandler&,
+                                        const judder::JudderRunParameters&)>
+      make;
+};
+
+/// Every effect, in the issue's order.
+const std::vector<EffectEntry>& effect_library();
+
+/// Declares every effect's subsection.
+void declare_effect_parameters(dealii::ParameterHandler& prm);
+
+/// The effects named in `selection` (letters or names; empty: all), built from prm, in the
+/// library's order. InputError naming an unknown entry and listing the known ones.
+std::vector<std::shared_ptr<Effect>> make_effects(dealii::ParameterHandler& prm,
+                                                  const judder::JudderRunParameters& judder,
+                                                  const std::vector<std::string>& selection = {});
+
+/// "subsection Effects / subsection <s> / set <entry> = <value>" for the effects given: a
+/// parameter file that `brake-judder synth` and the close-loop's baseline accept.
+std::string effects_as_prm(const std::vector<std::shared_ptr<Effect>>& effects);
+
+/// The library entry of an effect name (nullptr if none).
+const EffectEntry* find_effect_entry(const std::string& name_or_letter);
+
+} // namespace closeloop

@@ -1,0 +1,42 @@
+#pragma once
+// Effect (i) of issue 6: a pad (lining) contact stiffness that depends on the pressure, as
+// friction materials do (their compressibility falls with load):
+//
+//   k_p(P) = k_p,ref [1 + beta (P0 - P_ref)],
+//
+// evaluated at the run's line pressure P0 (the model's contact stiffness is constant within a
+// stop: the dynamic pressure variation is a few bar). beta [1/bar] is the sensitivity around the
+// reference pressure P_ref at which k_p,ref (the baseline's k_p, paper: 7.4e7 N/m) holds. One run
+// identifies only k_p at its own pressure, i.e. the product beta (P0 - P_ref); a run at
+// P0 = P_ref cannot see beta at all (the close-loop then reports it as unidentified). Several
+// runs at different pressures are needed to separate k_p,ref and beta.
+#include "closeloop/effect.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace closeloop {
+
+class PadStiffnessPressure : public Effect {
+public:
+  explicit PadStiffnessPressure(double sensitivity_per_bar = 0.0,
+                                double reference_pressure_bar = 45.0);
+
+  /// Subsection "Effects/Pad stiffness pressure" (entries "Sensitivity", "Reference pressure").
+  static void declare_parameters(dealii::ParameterHandler& prm);
+  static PadStiffnessPressure from_parameters(dealii::ParameterHandler& prm);
+
+  std::string name() const override { return "pad_stiffness_pressure"; }
+  std::vector<EffectParameter> parameters() const override;
+  void set_parameters(const std::vector<double>& values) override;
+  std::vector<std::string> affected_channels() const override {
+    return {"pressure_bar", "torque_Nm", "caliper_accel_ms2"};
+  }
+  void modify_model_inputs(judder::JudderRunParameters& params) const override;
+
+  double reference_pressure_bar() const { return reference_bar_; }
+
+private:
+  double beta_ = 0.0, reference_bar_ = 45.0;
+};
+
+} // namespace closeloop

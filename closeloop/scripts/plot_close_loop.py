@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Figures of `brake-judder close-loop` (the numbers are computed in C++; this only draws).
+
+usage: plot_close_loop.py OUTPUT_DIR
+reads  channels_before_after.csv, residual_features.csv, summary.json
+writes measured_vs_simulated.png, residuals.png, residual_orders.png
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read_csv(path):
+    comments, header, rows = [], None, []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line:
+                continue
+            if line.startswith("#"):
+                comments.append(line[1:].strip())
+                continue
+            if header is None:
+                header = [h.strip() for h in line.split(",")]
+                continue
+            rows.append([float(x) if x not in ("", "nan") else np.nan for x in line.split(",")])
+    return comments, header, np.array(rows)
+
+
+def main(out):
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    _, header, data = read_csv(os.path.join(out, "channels_before_after.csv"))
+    col = {h: i for i, h in enumerate(header)}
+    channels = summary["channels"]
+    t = data[:, col["time_s"]]
+    n = len(channels)
+    added = ", ".join(a["effect"] for a in summary["added"]) or "none"
+
+    fig, axes = plt.subplots(n, 1, figsize=(10, 2.2 * n), sharex=True, squeeze=False)
+    for ax, c in zip(axes[:, 0], channels):
+        ax.plot(t, data[:, col[c + ":measured"]], lw=0.5, color="0.5", label="measured")
+        ax.plot(t, data[:, col[c + ":before"]], lw=0.8, color="C0", label="baseline")
+        ax.plot(t, data[:, col[c + ":after"]], lw=0.8, color="C3", ls="--",
+                label="with " + added)
+        ax.set_ylabel(c, fontsize=8)
+    axes[0, 0].legend(fontsize=7, loc="upper right")
+    axes[-1, 0].set_xlabel("time [s]")
+    fig.suptitle("measured vs simulated: " + summary["run_name"])
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "measured_vs_simulated.png"), dpi=110)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(n, 1, figsize=(10, 2.2 * n), sharex=True, squeeze=False)
+    for ax, c in zip(axes[:, 0], channels):
+        m = data[:, col[c + ":measured"]]
+        ax.plot(t, m - data[:, col[c + ":before"]], lw=0.5, color="C0", label="before")
+        ax.plot(t, m - data[:, col[c + ":after"]], lw=0.5, color="C3", label="after")
+        ax.set_ylabel("res. " + c, fontsize=8)
+    axes[0, 0].legend(fontsize=7, loc="upper right")
+    axes[-1, 0].set_xlabel("time [s]")
+    fig.suptitle("residual (measured - simulated) before and after")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "residuals.png"), dpi=110)
+    plt.close(fig)
+
+    _, fh, fd = read_csv(os.path.join(out, "residual_features.csv"))
+    fc = {h: i for i, h in enumerate(fh)}
+    fig, axes = plt.subplots(n, 1, figsize=(10, 2.2 * n), sharex=True, squeeze=False)
+    for ci, (ax, c) in enumerate(zip(axes[:, 0], channels)):
+        sel = fd[:, fc["channel"]] == ci
+        d = fd[sel]
+        comp = d[:, fc["component"]]
+        for k, name, color in ((0, "trend", "k"), (1, "order 1", "C0"), (2, "order 2", "C1"),
+                               (3, "order 3", "C2")):
+            for when, ls in (("before", "-"), ("after", "--")):
+                if k == 0:
+                    rows = d[comp == 0]
+                    if len(rows) == 0:
+                        continue
+                    y = rows[:, fc[when]]
+                    x = rows[:, fc["time_s"]]
+                else:
+                    a = d[comp == 2 * k - 1]
+                    b = d[comp == 2 * k]
+                    if len(a) == 0:
+                        continue
+                    y = np.hypot(a[:, fc[when]], b[:, fc[when]])
+                    x = a[:, fc["time_s"]]
+                ax.plot(x, y, ls=ls, color=color, marker=".", ms=3,
+                        label=f"{name} {when}" if ci == 0 else None)
+        ax.set_ylabel(c, fontsize=8)
+    axes[0, 0].legend(fontsize=6, ncol=4, loc="upper left")
+    axes[-1, 0].set_xlabel("time [s]")
+    fig.suptitle("residual per revolution: trend and order amplitudes (solid before, dashed after)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "residual_orders.png"), dpi=110)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])

@@ -1,0 +1,394 @@
+#include "closeloop/forward_model.h"
+
+#include "closeloop/thermal_surrogate.h"
+#include "common/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+namespace closeloop {
+
+using common::cat;
+
+struct ForwardModel::Simulation {
+  std::shared_ptr<const judder::JudderRun> model;
+  bool second_pass = false;
+  bool temperatures = false;
+  std::vector<double> thermal_time_s, face_temperature_C; // surrogate instants, R_e face [C]
+  std::map<std::string, std::vector<double>> sensor_C;    // at thermal_time_s
+  std::vector<std::string> notes;
+};
+
+ForwardModel::Options ForwardModel::Options::fast(double run_sample_rate_Hz) {
+  Options o;
+  o.model_output_rate_Hz = std::max(2000.0, run_sample_rate_Hz);
+  o.relative_tolerance = 1e-4;
+  return o;
+}
+
+ForwardModel::ForwardModel(judder::JudderRunParameters judder, Options options)
+    : judder_(std::move(judder))
+    , options_(std::move(options)) {
+  common::require(
+      options_.model_output_rate_Hz > 0,
+      cat("forward model: output rate ", options_.model_output_rate_Hz, " Hz must be > 0"));
+  judder_.sample_rate_Hz = options_.model_output_rate_Hz;
+  if (options_.relative_tolerance > 0)
+    judder_.relative_tolerance = options_.relative_tolerance;
+  judder_.write_analysis = false;
+  judder_.quiet = true;
+  // The stop conditions enter the model through P0 and the inertia (JudderRunParameters::parse
+  // does the same): keep them consistent whoever filled the struct.
+  judder_.model.P0 = judder_.line_pressure_bar * 1e5;
+  judder_.model.inertia = judder_.inertia();
+}
+
+ForwardModel
+ForwardModel::for_run(const MeasuredRun& run, judder::JudderRunParameters p, Options options) {
+  const RunConditions& c = run.conditions();
+  p.initial_speed_rpm = c.initial_speed_rpm;
+  p.line_pressure_bar = c.line_pressure_bar;
+  p.initial_disc_temperature_C = c.initial_disc_temperature_C;
+  p.given_inertia_kgm2 = c.inertia_kgm2;
+  // a(0): the run's angle at its first sample, taken back to t = 0 with the first valid speed
+  // (1 rpm = 6 deg/s).
+  const auto& t = run.channels().time_s();
+  const auto& speed = run.channels().values("speed_rpm");
+  double w0 = c.initial_speed_rpm;
+  for (const double s : speed)
+    if (std::isfinite(s)) {
+      w0 = s;
+      break;
+    }
+  p.initial_angle_deg =
+      run.disc_angle_deg().empty() ? 0.0 : run.disc_angle_deg().front() - 6.0 * w0 * t.front();
+  // DTV0 from dtv0.csv at the radius nearest R_e (the model's contact radius).
+  const double r_e = p.model.R_e * 1e3;
+  const auto radii = run.dtv0().radii_mm();
+  double r = r_e;
+  for (const double ri : radii)
+    if (std::abs(ri - r_e) < std::abs(r - r_e) || r == r_e)
+      r = ri;
+  // As harmonics of DTV0 (exact Fourier coefficients of the periodic linear interpolant of the
+  // ring, ThicknessExcitation::piecewise_linear_fourier, sampled at 0.05 deg as
+  // set_dtv0_runout does): effects that need DTV0's phase (thermo_mechanical_dtv) read it from
+  // the judder parameters, and the model sees the same excitation as from the file.
+  options.dtv0_runout.reset();
+  options.dtv0_radius_mm = radii.empty() ? r_e : r;
+  {
+    std::vector<double> angles, values, fa, fb;
+    for (int i = 0; i < 7200; ++i) {
+      angles.push_back(0.05 * i);
+      values.push_back(run.dtv0().dtv_um(0.05 * i, options.dtv0_radius_mm));
+    }
+    double mean = 0;
+    judder::ThicknessExcitation::piecewise_linear_fourier(
+        angles, values, std::max(1, p.dtv0_file_harmonics), fa, fb, mean);
+    std::string h;
+    char buf[96];
+    for (std::size_t n = 0; n < fa.size(); ++n) {
+      const double amp = std::hypot(fa[n], fb[n]);
+      if (amp < 1e-9)
+        continue;
+      std::snprintf(buf, sizeof buf, "%s%zu:%.17g:%.17g", h.empty() ? "" : "; ", n + 1, amp,
+                    std::atan2(fb[n], fa[n]) * 180.0 / M_PI);
+      h += buf;
+    }
+    p.dtv0_source = h.empty() ? "none" : "harmonics";
+    p.dtv0_harmonics = h;
+    p.dtv0_file.clear();
+    p.dtv0_radius_mm = options.dtv0_radius_mm;
+  }
+  options.cold_runout = run.dtv0();
+  options.thermocouples = c.thermocouples;
+  options.displacement_sensors = c.displacement_sensors;
+  options.ambient_temperature_C = c.ambient_temperature_C;
+  // Keep only sensors that are columns (the reader warns about the others).
+  auto present = [&](std::vector<SensorPosition>& v) {
+    v.erase(std::remove_if(v.begin(), v.end(),
+                           [&](const SensorPosition& s) { return !run.channels().has(s.channel); }),
+            v.end());
+  };
+  present(options.thermocouples);
+  present(options.displacement_sensors);
+  // Record after standstill as long as the run does.
+  double t_stop = t.back();
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (std::isfinite(speed[k]) && speed[k] <= p.standstill_speed_rpm) {
+      t_stop = t[k];
+      break;
+    }
+  options.tail_s = std::max(0.0, t.back() - t_stop) + 0.05;
+  ForwardModel fm(std::move(p), std::move(options));
+  fm.run_time_s_ = t;
+  return fm;
+}
+
+std::string ForwardModel::cache_key(const Effects& effects) const {
+  std::string key = cat("a0=", judder_.initial_angle_deg);
+  char buf[40];
+  for (const auto& e : effects) {
+    // Effects acting after the simulation, and inactive ones (every parameter neutral: the
+    // identity by definition), do not change the judder run.
+    if (!e->acts_before_simulation() || !e->is_active())
+      continue;
+    key += "|" + e->name();
+    for (const auto& q : e->parameters()) {
+      std::snprintf(buf, sizeof buf, ":%.17g", q.value);
+      key += buf;
+    }
+  }
+  return key;
+}
+
+std::shared_ptr<const ForwardModel::Simulation>
+ForwardModel::simulation(const Effects& effects) const {
+  const std::string key = cache_key(effects);
+  {
+    const auto it = cache_.find(key);
+    if (it != cache_.end()) {
+      cache_order_.erase(std::find(cache_order_.begin(), cache_order_.end(), key));
+      cache_order_.push_back(key);
+      return it->second;
+    }
+  }
+  judder::JudderRunParameters p = judder_;
+  for (const auto& e : effects)
+    e->modify_model_inputs(p);
+  p.model.P0 = p.line_pressure_bar * 1e5;
+  p.model.inertia = p.inertia();
+  auto run_once = [&](const judder::JudderRunParameters& q) {
+    judder::JudderRunParameters qq = q;
+    std::shared_ptr<judder::ThicknessExcitation> exc;
+    if (options_.dtv0_runout) {
+      qq.dtv0_source = "none";
+      exc = judder::make_excitation(qq);
+      exc->set_dtv0_runout(*options_.dtv0_runout, options_.dtv0_radius_mm, qq.dtv0_file_harmonics);
+    } else {
+      exc = judder::make_excitation(qq);
+    }
+    const judder::JudderSimulation sim(qq, exc);
+    auto run = std::make_shared<judder::JudderRun>(sim.run());
+    for (const double x : run->series.pressure_bar)
+      if (!std::isfinite(x))
+        throw common::NumericalError("forward model: the judder model produced a non-finite "
+                                     "pressure");
+    return run;
+  };
+  auto s = std::make_shared<Simulation>();
+  s->model = run_once(p);
+  std::size_t n_runs = 1;
+
+  bool needs_temperature = false;
+  for (const auto& e : effects)
+    needs_temperature = needs_temperature || e->needs_disc_temperature();
+  const bool want_temperatures = !options_.thermocouples.empty() && options_.simulate_temperatures;
+  if (needs_temperature || want_temperatures) {
+    // The disc-thermal surrogate on the friction power M_b omega of the judder pass.
+    RunConditions c;
+    c.initial_speed_rpm = p.initial_speed_rpm;
+    c.line_pressure_bar = p.line_pressure_bar;
+    c.initial_disc_temperature_C = p.initial_disc_temperature_C;
+    c.ambient_temperature_C = options_.ambient_temperature_C;
+    c.inertia_kgm2 = p.inertia();
+    c.thermocouples = options_.thermocouples;
+    ThermalSurrogateParameters tp = ThermalSurrogateParameters::from_run(c);
+    for (const auto& e : effects)
+      e->modify_thermal_inputs(tp);
+    const ThermalSurrogate surrogate(tp);
+    auto thermal = [&](const judder::JudderSeries& js) {
+      return surrogate.run(js.time_s, js.speed_rpm, js.torque_Nm, options_.thermocouples);
+    };
+    ThermalSurrogate::Result th = thermal(s->model->series);
+    if (needs_temperature) {
+      // Second pass: the temperature fed back into the judder inputs (friction fade), and the
+      // thermal run again on that pass's friction power.
+      judder::JudderRunParameters p2 = p;
+      for (const auto& e : effects)
+        e->modify_model_inputs_with_temperature(p2, th.time_s, th.face_temperature_C);
+      s->model = run_once(p2);
+      ++n_runs;
+      s->second_pass = true;
+      th = thermal(s->model->series);
+    }
+    s->temperatures = true;
+    s->thermal_time_s = th.time_s;
+    s->face_temperature_C = th.face_temperature_C;
+    for (const auto& [name, v] : th.sensor_C)
+      if (std::find_if(options_.thermocouples.begin(), options_.thermocouples.end(),
+                       [&](const SensorPosition& q) { return q.channel == name; }) !=
+          options_.thermocouples.end())
+        s->sensor_C[name] = v;
+    for (const auto& n : th.notes)
+      s->notes.push_back("thermal surrogate: " + n);
+  }
+
+  n_judder_runs_ += n_runs;
+  cache_[key] = s;
+  cache_order_.push_back(key);
+  while (cache_order_.size() > std::max<std::size_t>(1, options_.cache_size)) {
+    cache_.erase(cache_order_.front());
+    cache_order_.erase(cache_order_.begin());
+  }
+  return s;
+}
+
+ChannelTable ForwardModel::true_signals(const Effects& effects, Details* details) const {
+  const auto sim = simulation(effects);
+  const judder::JudderSeries& s = sim->model->series;
+  const std::size_t n = s.size();
+  common::require(n >= 2, "forward model: the judder run produced fewer than 2 samples");
+  std::vector<double> t = s.time_s, speed = s.speed_rpm, p = s.pressure_bar, m = s.torque_Nm,
+                      acc = s.caliper_accel_ms2, a(n);
+  for (std::size_t k = 0; k < n; ++k)
+    a[k] = judder_.initial_angle_deg + 360.0 * s.revolutions[k];
+  // The data tail after standstill: the disc stands (speed 0, angle fixed), the line pressure
+  // stays applied (the last pressure held), the dynamometer no longer drives the disc, so the
+  // brake reacts no torque; the caliper is at rest.
+  if (options_.tail_s > 0) {
+    const double dt = 1.0 / options_.model_output_rate_Hz;
+    const double t_stop = t.back();
+    const std::size_t n_tail = static_cast<std::size_t>(std::floor(options_.tail_s / dt + 1e-9));
+    for (std::size_t j = 1; j <= n_tail; ++j) {
+      t.push_back(t_stop + j * dt);
+      speed.push_back(0.0);
+      p.push_back(p.back());
+      m.push_back(0.0);
+      acc.push_back(0.0);
+      a.push_back(a.back());
+    }
+  }
+  ChannelTable truth(t);
+  truth.add("speed_rpm", speed);
+  truth.add("pressure_bar", p);
+  truth.add("torque_Nm", m);
+  truth.add("caliper_accel_ms2", acc);
+  truth.add("angle_unwrapped_deg", a);
+  // Displacement sensors: the cold face run-out at the disc-frame angle the sensor sees,
+  // a(t) - theta (spec: a sensor at rig angle theta).
+  for (const auto& pos : options_.displacement_sensors) {
+    std::vector<double> x(t.size());
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double phi = a[k] - pos.angle_deg;
+      x[k] = pos.face == "inner" ? options_.cold_runout.inner_um(phi, pos.radius_mm)
+                                 : options_.cold_runout.outer_um(phi, pos.radius_mm);
+    }
+    truth.add(pos.channel, std::move(x));
+  }
+  for (const auto& [name, v] : sim->sensor_C) {
+    std::vector<double> x(t.size());
+    for (std::size_t k = 0; k < t.size(); ++k)
+      x[k] = interpolate_linear(sim->thermal_time_s, v, t[k]);
+    truth.add(name, std::move(x));
+  }
+  for (const auto& e : effects) {
+    e->set_displacement_sensors(options_.displacement_sensors);
+    e->modify_true_signals(truth);
+  }
+  if (details) {
+    details->model = sim->model;
+    details->second_pass = sim->second_pass;
+    details->temperatures_simulated = sim->temperatures;
+    details->thermal_time_s = sim->thermal_time_s;
+    details->face_temperature_C = sim->face_temperature_C;
+    details->notes = sim->notes;
+  }
+  return truth;
+}
+
+ChannelTable ForwardModel::simulate(const Effects& effects,
+                                    const std::vector<double>& time_s,
+                                    Details* details) const {
+  const ChannelTable truth = true_signals(effects, details);
+  ChannelTable out(time_s);
+  const auto& tt = truth.time_s();
+  for (const auto& name : truth.names()) {
+    const auto& v = truth.values(name);
+    std::vector<double> x(time_s.size());
+    // One forward sweep: both time columns increase.
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < time_s.size(); ++k) {
+      const double tq = time_s[k];
+      if (tq <= tt.front()) {
+        x[k] = v.front();
+        continue;
+      }
+      if (tq >= tt.back()) {
+        x[k] = v.back();
+        continue;
+      }
+      while (j + 1 < tt.size() && tt[j + 1] < tq)
+        ++j;
+      const double w = (tq - tt[j]) / (tt[j + 1] - tt[j]);
+      x[k] = (1 - w) * v[j] + w * v[j + 1];
+    }
+    out.add(name, std::move(x));
+  }
+  for (const auto& e : effects)
+    e->modify_measurement(out);
+  return out;
+}
+
+ChannelTable ForwardModel::simulate_run(const Effects& effects, Details* details) const {
+  common::require(!run_time_s_.empty(),
+                  "forward model: simulate_run() needs a model built by ForwardModel::for_run");
+  return simulate(effects, run_time_s_, details);
+}
+
+namespace {
+// Least-squares complex amplitude of order n of y against angle phi [deg] (finite samples,
+// speed above a floor): y ~ c0 + Re(C e^{-i n phi}) over the whole record.
+std::complex<double> order_phasor(const std::vector<double>& phi_deg,
+                                  const std::vector<double>& y,
+                                  const std::vector<double>& speed,
+                                  int n) {
+  std::complex<double> acc = 0;
+  double mean = 0;
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < y.size(); ++k)
+    if (std::isfinite(y[k]) && std::isfinite(speed[k]) && speed[k] > 30)
+      mean += y[k], ++m;
+  if (m == 0)
+    return 0;
+  mean /= m;
+  for (std::size_t k = 0; k < y.size(); ++k)
+    if (std::isfinite(y[k]) && std::isfinite(speed[k]) && speed[k] > 30)
+      acc += (y[k] - mean) * std::polar(1.0, n * phi_deg[k] * M_PI / 180.0);
+  return acc / static_cast<double>(m);
+}
+} // namespace
+
+double ForwardModel::estimate_phase(const MeasuredRun& run, const Effects& effects) {
+  // With the model's a(0) = a0, the simulated order-n component of the pressure, written in the
+  // run's (unknown-origin) angle, is rotated by n (a0 - a0_true) relative to the measured one.
+  // The judder is linear in the DTV to first order, so one simulation at the current a0 gives
+  // the shift: delta = arg(C_meas / C_sim) / n.
+  const ChannelTable sim = simulate_run(effects);
+  const auto& phi = run.disc_angle_deg();
+  const auto& speed = run.channels().values("speed_rpm");
+  const std::complex<double> m2 =
+      order_phasor(phi, run.channels().values("pressure_bar"), speed, 2);
+  const std::complex<double> s2 = order_phasor(phi, sim.values("pressure_bar"), speed, 2);
+  common::require(std::abs(m2) > 0 && std::abs(s2) > 0,
+                  "forward model: phase estimation needs a 2nd-order pressure component in both "
+                  "the run and the model");
+  double delta = std::arg(m2 / s2) / 2.0 * 180.0 / M_PI; // mod 180 deg
+  // The 1st order (if DTV0 has one) lifts the 180 deg ambiguity.
+  const std::complex<double> m1 =
+      order_phasor(phi, run.channels().values("pressure_bar"), speed, 1);
+  const std::complex<double> s1 = order_phasor(phi, sim.values("pressure_bar"), speed, 1);
+  if (std::abs(s1) > 0.1 * std::abs(s2) && std::abs(m1) > 0) {
+    const double d1 = std::arg(m1 / s1) * 180.0 / M_PI;
+    auto dist = [](double x) { return std::abs(std::remainder(x, 360.0)); };
+    if (dist(delta + 180 - d1) < dist(delta - d1))
+      delta += 180;
+  }
+  // The model's angle must run behind the run's by delta for the signals to line up:
+  // sim(a0 + delta) reproduces measured.
+  judder_.initial_angle_deg = common::wrap_degrees(judder_.initial_angle_deg - delta);
+  return judder_.initial_angle_deg;
+}
+
+} // namespace closeloop

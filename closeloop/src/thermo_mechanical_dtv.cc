@@ -1,0 +1,154 @@
+#include "closeloop/thermo_mechanical_dtv.h"
+
+#include "common/errors.h"
+#include "common/face_runout.h"
+#include "common/thermal_dtv_table.h"
+#include "judder/magic_formula_friction.h"
+#include "judder/thickness_excitation.h"
+
+#include <cmath>
+#include <complex>
+
+namespace closeloop {
+
+namespace {
+// Prior: up to 150 um, i.e. a thermal 2nd order larger than the paper's DTV0 (~45 um amplitude);
+// NOTES 3 estimates that the paper's with-T-M numbers need about the size of DTV0.
+constexpr double a_max = 150.0;
+constexpr int n_times = 61, n_angles = 72;
+} // namespace
+
+ThermoMechanicalDtv::ThermoMechanicalDtv(double amplitude_um) {
+  set_parameters({amplitude_um});
+}
+
+void ThermoMechanicalDtv::declare_parameters(dealii::ParameterHandler& prm) {
+  prm.enter_subsection("Effects");
+  prm.enter_subsection("Thermo-mechanical DTV");
+  prm.declare_entry("Amplitude", "0", dealii::Patterns::Double(-a_max, a_max),
+                    "[um] 2nd-order DTV_T amplitude at the end of the stop (A in A f(t) "
+                    "cos(2 phi - psi_2), in phase with DTV0's 2nd order, growing with the "
+                    "dissipated energy fraction f(t)); 0: no T-M growth");
+  prm.leave_subsection();
+  prm.leave_subsection();
+}
+
+ThermoMechanicalDtv ThermoMechanicalDtv::from_parameters(dealii::ParameterHandler& prm) {
+  prm.enter_subsection("Effects");
+  prm.enter_subsection("Thermo-mechanical DTV");
+  ThermoMechanicalDtv e(prm.get_double("Amplitude"));
+  prm.leave_subsection();
+  prm.leave_subsection();
+  return e;
+}
+
+std::vector<EffectParameter> ThermoMechanicalDtv::parameters() const {
+  return {{"dtvT_2nd_order_amplitude", "um", amplitude_um_, -a_max, a_max, 0.0}};
+}
+
+void ThermoMechanicalDtv::set_parameters(const std::vector<double>& v) {
+  common::require(v.size() == 1, common::cat("thermo_mechanical_dtv: ", v.size(),
+                                             " parameters given, 1 expected"));
+  common::require(std::abs(v[0]) <= a_max,
+                  common::cat("thermo_mechanical_dtv: dtvT_2nd_order_amplitude = ", v[0],
+                              " um outside its range [", -a_max, ", ", a_max, "]"));
+  amplitude_um_ = v[0];
+}
+
+std::vector<double> ThermoMechanicalDtv::energy_fraction(const judder::JudderRunParameters& p,
+                                                         const std::vector<double>& times_s,
+                                                         double* stop_time_s) {
+  // Quasi-static stop: I omega' = -2 mu(omega) P0 s R_e, integrated with RK4 in 400 steps of a
+  // first duration guess, continued until standstill.
+  const double omega0 = p.initial_speed_rpm * M_PI / 30.0;
+  const double inertia = p.inertia();
+  const double force = 2.0 * p.line_pressure_bar * 1e5 * p.model.s * p.model.R_e;
+  std::shared_ptr<judder::MagicFormulaFriction> friction;
+  if (!p.model.constant_mu)
+    friction = std::make_shared<judder::MagicFormulaFriction>(p.friction);
+  auto mu = [&](double w) {
+    return p.model.constant_mu
+               ? p.model.mu_constant
+               : friction
+                     ->evaluate(friction->velocity_variable(std::max(w, 0.0)), p.line_pressure_bar)
+                     .mu;
+  };
+  auto rate = [&](double w) { return -force * std::max(mu(w), 1e-3) / inertia; };
+  const double dt = inertia * omega0 / (force * std::max(mu(omega0), 1e-3)) / 400.0;
+  std::vector<double> tt = {0.0}, ww = {omega0};
+  const double w_stop = p.standstill_speed_rpm * M_PI / 30.0;
+  while (ww.back() > w_stop && tt.size() < 100000) {
+    const double w = ww.back();
+    const double k1 = rate(w), k2 = rate(w + 0.5 * dt * k1), k3 = rate(w + 0.5 * dt * k2),
+                 k4 = rate(w + dt * k3);
+    tt.push_back(tt.back() + dt);
+    ww.push_back(w + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4));
+  }
+  if (stop_time_s)
+    *stop_time_s = tt.back();
+  std::vector<double> f(times_s.size());
+  for (std::size_t k = 0; k < times_s.size(); ++k) {
+    const double w = std::max(0.0, interpolate_linear(tt, ww, times_s[k]));
+    f[k] = times_s[k] >= tt.back() ? 1.0 : 1.0 - (w * w) / (omega0 * omega0);
+  }
+  return f;
+}
+
+double ThermoMechanicalDtv::dtv0_second_order_phase_deg(const judder::JudderRunParameters& p) {
+  std::complex<double> c = 0;
+  if (p.dtv0_source == "harmonics") {
+    for (const auto& h : common::parse_harmonics(p.dtv0_harmonics, "Excitation/DTV0 harmonics"))
+      if (h.order == 2)
+        c += std::polar(h.amplitude_um, h.phase_deg * M_PI / 180.0);
+  } else if (p.dtv0_source == "file" && !p.dtv0_file.empty()) {
+    const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
+    const double r = p.dtv0_radius_mm > 0 ? p.dtv0_radius_mm : p.model.R_e * 1e3;
+    std::vector<double> angles, values;
+    for (int i = 0; i < 7200; ++i) {
+      angles.push_back(0.05 * i);
+      values.push_back(runout.dtv_um(0.05 * i, r));
+    }
+    std::vector<double> a, b;
+    double mean = 0;
+    judder::ThicknessExcitation::piecewise_linear_fourier(angles, values, 2, a, b, mean);
+    c = std::complex<double>(a[1], b[1]); // A cos(psi) + i A sin(psi)
+  }
+  return std::abs(c) > 0 ? std::arg(c) * 180.0 / M_PI : 0.0;
+}
+
+void ThermoMechanicalDtv::modify_model_inputs(judder::JudderRunParameters& p) const {
+  if (amplitude_um_ == 0.0)
+    return;
+  const double psi = dtv0_second_order_phase_deg(p) * M_PI / 180.0;
+  double t_stop = 0;
+  (void)energy_fraction(p, {0.0}, &t_stop);
+  // An existing DTV_T (baseline with T-M) is kept and this growth added to it.
+  std::optional<common::ThermalDtvTable> base = p.thermal_table;
+  if (!base && !p.thermal_file.empty())
+    base = common::ThermalDtvTable::read(p.thermal_file);
+  std::vector<double> times, angles;
+  if (base) {
+    times = base->times_s();
+    angles = base->angles_deg();
+  } else {
+    for (int i = 0; i < n_times; ++i)
+      times.push_back(t_stop * i / (n_times - 1));
+    for (int j = 0; j <= n_angles; ++j)
+      angles.push_back(360.0 * j / n_angles);
+  }
+  const std::vector<double> f = energy_fraction(p, times);
+  std::vector<std::vector<double>> values(times.size(), std::vector<double>(angles.size()));
+  for (std::size_t i = 0; i < times.size(); ++i)
+    for (std::size_t j = 0; j < angles.size(); ++j) {
+      const double phi = angles[j] * M_PI / 180.0;
+      values[i][j] =
+          amplitude_um_ * f[i] * std::cos(2 * phi - psi) + (base ? base->values_um()[i][j] : 0.0);
+      if (j + 1 == angles.size())
+        values[i][j] = values[i][0]; // the closing column repeats the first exactly
+    }
+  p.thermal_file.clear();
+  p.thermal_table = common::ThermalDtvTable(p.model.R_e * 1e3, times, angles, values,
+                                            "thermo_mechanical_dtv effect");
+}
+
+} // namespace closeloop
