@@ -131,7 +131,7 @@ int judder_command(const std::vector<std::string>& args) {
   in["dtv0_source"] = params.dtv0_source;
   in["dtv0_file"] = params.dtv0_file;
   in["thermal_table"] = params.thermal_file;
-  in["with_thermo_mechanical_coupling"] = !params.thermal_file.empty();
+  in["with_thermo_mechanical_coupling"] = !params.thermal_file.empty() || params.thermal_table;
   in["dtv0_peak_to_peak_um"] = excitation->dtv0_peak_to_peak_um();
   in["line_pressure_bar"] = params.line_pressure_bar;
   in["initial_speed_rpm"] = params.initial_speed_rpm;

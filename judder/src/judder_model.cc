@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace judder {
@@ -92,6 +93,44 @@ JudderModel::JudderModel(Parameters p,
   }
   if (!excitation_)
     excitation_ = std::make_shared<ThicknessExcitation>();
+  const auto& ts = p_.friction_scale_time_s;
+  const auto& fs = p_.friction_scale;
+  common::require(ts.size() == fs.size(),
+                  common::cat("judder: friction_scale_time_s has ", ts.size(),
+                              " entries but friction_scale has ", fs.size(),
+                              " (the friction-scale history needs one factor per time)"));
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    common::require(std::isfinite(ts[i]), common::cat("judder: friction_scale_time_s[", i,
+                                                      "] = ", ts[i], " must be finite"));
+    common::require(i == 0 || ts[i] > ts[i - 1],
+                    common::cat("judder: friction_scale_time_s[", i, "] = ", ts[i],
+                                " s must be greater than friction_scale_time_s[", i - 1,
+                                "] = ", i ? ts[i - 1] : 0.0, " s (strictly increasing times)"));
+    common::require(std::isfinite(fs[i]) && fs[i] > 0,
+                    common::cat("judder: friction_scale[", i, "] = ", fs[i],
+                                " must be a positive factor (> 0)"));
+  }
+}
+
+void JudderModel::friction_scale(double t, double& s, double& ds_dt) const {
+  const auto& ts = p_.friction_scale_time_s;
+  const auto& fs = p_.friction_scale;
+  s = 1.0, ds_dt = 0.0;
+  if (ts.empty())
+    return;
+  if (t < ts.front()) {
+    s = fs.front();
+    return;
+  }
+  if (t >= ts.back()) {
+    s = fs.back();
+    return;
+  }
+  const std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(ts.begin(), ts.end(), t) - ts.begin()) -
+      1; // ts[i] <= t < ts[i + 1]
+  ds_dt = (fs[i + 1] - fs[i]) / (ts[i + 1] - ts[i]);
+  s = fs[i] + ds_dt * (t - ts[i]);
 }
 
 double JudderModel::contact_offset(int j) const {
@@ -116,7 +155,7 @@ void JudderModel::jacobian(double t,
 void JudderModel::time_derivative(double t,
                                   const Eigen::Ref<const Vector>& x,
                                   Eigen::Ref<Vector> dfdt) const {
-  if (!excitation_->has_thermal()) {
+  if (!excitation_->has_thermal() && p_.friction_scale_time_s.empty()) {
     dfdt.setZero();
     return;
   }
@@ -196,6 +235,12 @@ void JudderModel::evaluate(
     mu.g(speed_index) = ev.dmu_dx * dxdw;
     if (inst && pb == pc)
       mu.g += (ev.dmu_dp / 1e5) * P_b.g;
+  }
+  if (!p.friction_scale_time_s.empty()) {
+    // mu_pd(t) = s(t) mu_pd: an imposed history (e.g. fade with temperature), explicit in t.
+    double sc, dsc;
+    friction_scale(t, sc, dsc);
+    mu = sc * mu;
   }
 
   // ---- friction forces (dynamic parts, erratum 6)

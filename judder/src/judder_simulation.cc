@@ -28,10 +28,16 @@ std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& 
     const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
     e->set_dtv0_runout(runout, r_mm, p.dtv0_file_harmonics);
   }
-  if (!p.thermal_file.empty()) {
-    const auto table = common::ThermalDtvTable::read(p.thermal_file);
+  common::require(!(p.thermal_table && !p.thermal_file.empty()),
+                  common::cat("judder: both an in-memory thermal table (thermal_table) and "
+                              "Excitation/Thermal table = '",
+                              p.thermal_file, "' are set; give one DTV_T source"));
+  if (p.thermal_table || !p.thermal_file.empty()) {
+    const auto table =
+        p.thermal_table ? *p.thermal_table : common::ThermalDtvTable::read(p.thermal_file);
+    const std::string name = p.thermal_table ? "in-memory DTV_T table" : p.thermal_file;
     if (std::abs(table.radius_mm() - p.model.R_e * 1e3) > 1.0)
-      std::cerr << "warning: " << p.thermal_file << ": DTV_T at r = " << table.radius_mm()
+      std::cerr << "warning: " << name << ": DTV_T at r = " << table.radius_mm()
                 << " mm, but the model's R_e is " << p.model.R_e * 1e3 << " mm\n";
     e->set_thermal_table(table, p.thermal_harmonics, p.thermal_include_mean);
   }
@@ -42,6 +48,8 @@ JudderSimulation::JudderSimulation(const JudderRunParameters& params,
                                    std::shared_ptr<const ThicknessExcitation> excitation)
     : params_(params)
     , excitation_(std::move(excitation)) {
+  params_.model.friction_scale_time_s = params_.friction_scale_time_s;
+  params_.model.friction_scale = params_.friction_scale;
   if (!params_.model.constant_mu)
     friction_ = std::make_shared<MagicFormulaFriction>(params_.friction);
   model_ = std::make_unique<JudderModel>(params_.model, friction_, excitation_);

@@ -20,6 +20,7 @@
 #include <Eigen/Dense>
 
 #include <memory>
+#include <vector>
 
 namespace judder {
 
@@ -67,6 +68,9 @@ public:
     bool constant_mu = false;
     double mu_constant = 0.4;
     FrictionPressure friction_pressure = FrictionPressure::applied;
+    /// Time history s(t) multiplying mu_pd [s], [-] (JudderRunParameters::friction_scale*):
+    /// linear between the points, constant outside; empty = 1. Validated by the constructor.
+    std::vector<double> friction_scale_time_s, friction_scale;
     // load and disc
     double P0 = 45e5;      ///< applied line pressure [Pa]
     double inertia = 34.1; ///< rotating inertia [kg m^2] (m_v R_t^2 or given)
@@ -80,7 +84,8 @@ public:
 
   void rhs(double t, const Eigen::Ref<const Vector>& x, Eigen::Ref<Vector> dxdt) const override;
   void jacobian(double t, const Eigen::Ref<const Vector>& x, Eigen::Ref<Matrix> J) const override;
-  /// df/dt: only the thermal table depends explicitly on t (central difference of rhs).
+  /// df/dt: only the thermal table and the friction-scale history depend explicitly on t
+  /// (central difference of rhs).
   void time_derivative(double t,
                        const Eigen::Ref<const Vector>& x,
                        Eigen::Ref<Vector> dfdt) const override;
@@ -98,6 +103,10 @@ public:
     double F_pci, F_pco, F_rh, F_rc;           ///< auxiliary friction forces [N]
   };
   Outputs outputs(double t, const Eigen::Ref<const Vector>& x) const;
+
+  /// The friction-scale factor s(t) and its slope ds/dt at time t [s] (1 and 0 without a
+  /// history). At a breakpoint the slope is that of the following piece.
+  void friction_scale(double t, double& s, double& ds_dt) const;
 
   /// The linear frictionless structure M q'' + C q' + K q = (inputs): diagonal mass, damping,
   /// stiffness (8x8), for the stability and symmetry checks.

@@ -6,9 +6,13 @@
 #include "judder/judder_model.h"
 #include "judder/magic_formula_friction.h"
 
+#include "common/thermal_dtv_table.h"
+
 #include <deal.II/base/parameter_handler.h>
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace judder {
 
@@ -36,6 +40,16 @@ struct JudderRunParameters {
   std::string thermal_file;
   bool thermal_include_mean = false;
   int thermal_harmonics = 30;
+  /// In-memory DTV_T(t, phi) used instead of reading `thermal_file` (not a .prm entry: set by
+  /// programs such as the close-loop's T-M growth effect). InputError if both are set.
+  std::optional<common::ThermalDtvTable> thermal_table;
+
+  // Friction-scale history (not a .prm entry: set by programs such as the close-loop's
+  // friction fade). mu_pd(t) = s(t) mu_pd, s the linear interpolant of (friction_scale_time_s,
+  // friction_scale), held at the end values outside; empty = no scaling (s = 1). Times [s]
+  // strictly increasing, factors [-] > 0, equal lengths (checked by JudderSimulation).
+  std::vector<double> friction_scale_time_s;
+  std::vector<double> friction_scale;
 
   // Integrator
   double relative_tolerance = 1e-6;
