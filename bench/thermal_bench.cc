@@ -59,6 +59,12 @@ void BM_DiscStopStep(benchmark::State& state) {
   state.counters["thermal_dofs"] = s.n_thermal_dofs;
   state.counters["mechanical_dofs"] = s.n_mechanical_dofs;
   state.counters["s_per_step"] = s.wall_time_s / s.n_steps;
+  state.counters["cpu_s_per_step"] = s.cpu_time_s / s.n_steps;
+  // Where a step's time goes (wall, per step): swept pad contact, heat step, mechanics, rows.
+  state.counters["sweep_s_per_step"] = s.pad_sweep_s / s.n_steps;
+  state.counters["heat_s_per_step"] = s.heat_s / s.n_steps;
+  state.counters["mechanics_s_per_step"] = s.mechanics_s / s.n_steps;
+  state.counters["rows_s_per_step"] = s.rows_s / s.n_steps;
 }
 BENCHMARK(BM_DiscStopStep)
     ->Args({0, 0})
@@ -80,6 +86,9 @@ void BM_DefaultCase(benchmark::State& state) {
     s = run(0, "direct", 6.15, mesh);
   state.counters["thermal_dofs"] = s.n_thermal_dofs;
   state.counters["peak_T_C"] = s.peak_surface_temperature_C;
+  state.counters["wall_s"] = s.wall_time_s;
+  state.counters["cpu_s"] = s.cpu_time_s;
+  state.counters["sweep_s"] = s.pad_sweep_s;
 }
 BENCHMARK(BM_DefaultCase)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -34,7 +34,10 @@ bool invert_bilinear(const std::array<Point<2>, 4>& v, const Point<2>& x, double
     const double de = (dxi[0] * f[1] - dxi[1] * f[0]) / det;
     xi -= dx;
     eta -= de;
-    if (std::abs(dx) + std::abs(de) < 1e-14)
+    // Converged at round-off: the coordinates are ~0.1 m and a fine mesh's faces ~1 mm, so the
+    // reference coordinates cannot settle below ~1e-14 (a 1e-14 test stalled on
+    // paper-disc-fine); 1e-11 of a face is still far below any length that matters.
+    if (std::abs(dx) + std::abs(de) < 1e-11)
       return true;
   }
   return false;
@@ -123,20 +126,46 @@ FaceSampler::FaceSampler(const Triangulation<3>& tria,
   Utilities::MPI::sum(z_local, comm, z_);
 }
 
-std::vector<double> FaceSampler::evaluate(const DoFHandler<3>& dofs,
-                                          const TrilinosWrappers::MPI::Vector& v,
-                                          unsigned int component) const {
-  std::vector<double> local(z_.size(), 0.0), result(z_.size(), 0.0);
+const FaceSampler::Weights& FaceSampler::weights(const DoFHandler<3>& dofs,
+                                                 unsigned int component) const {
+  for (const Weights& w : weights_)
+    if (w.dofs == &dofs && w.component == component && w.n_dofs == dofs.n_dofs())
+      return w;
+  Weights w;
+  w.dofs = &dofs;
+  w.component = component;
+  w.n_dofs = dofs.n_dofs();
   const FiniteElement<3>& fe = dofs.get_fe();
   std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+  w.offset.push_back(0);
   for (const Located& p : local_) {
     const typename DoFHandler<3>::active_cell_iterator cell(&tria_, p.level, p.cell_index, &dofs);
     cell->get_dof_indices(indices);
-    double value = 0.0;
     for (unsigned i = 0; i < indices.size(); ++i)
-      if (fe.system_to_component_index(i).first == component)
-        value += v(indices[i]) * fe.shape_value_component(i, p.unit, component);
-    local[p.index] = value;
+      if (fe.system_to_component_index(i).first == component) {
+        w.dof.push_back(indices[i]);
+        w.weight.push_back(fe.shape_value_component(i, p.unit, component));
+      }
+    w.offset.push_back(w.dof.size());
+  }
+  // Replace a stale entry of the same handler and component, if any.
+  for (Weights& old : weights_)
+    if (old.dofs == &dofs && old.component == component)
+      return old = std::move(w);
+  weights_.push_back(std::move(w));
+  return weights_.back();
+}
+
+std::vector<double> FaceSampler::evaluate(const DoFHandler<3>& dofs,
+                                          const TrilinosWrappers::MPI::Vector& v,
+                                          unsigned int component) const {
+  const Weights& w = weights(dofs, component);
+  std::vector<double> local(z_.size(), 0.0), result(z_.size(), 0.0);
+  for (std::size_t p = 0; p < local_.size(); ++p) {
+    double value = 0.0;
+    for (std::size_t k = w.offset[p]; k < w.offset[p + 1]; ++k)
+      value += w.weight[k] * v(w.dof[k]);
+    local[local_[p].index] = value;
   }
   Utilities::MPI::sum(local, comm_, result);
   return result;

@@ -39,61 +39,62 @@ PolarGrid::uniform(double r_min_m, double r_max_m, std::size_t n_radii, std::siz
   return g;
 }
 
+// The checks below run on every PolarField construction (several per time step): the messages
+// are formatted only on failure (common::require would format them eagerly).
 void PolarGrid::check(const std::string& what) const {
-  common::require(radii_m.size() >= 2 && angles_rad.size() >= 3,
-                  common::cat(what, ": polar grid with ", radii_m.size(), " radii and ",
-                              angles_rad.size(), " angles; expected at least 2 and 3"));
+  if (!(radii_m.size() >= 2 && angles_rad.size() >= 3))
+    throw common::InputError(common::cat(what, ": polar grid with ", radii_m.size(), " radii and ",
+                                         angles_rad.size(), " angles; expected at least 2 and 3"));
   for (std::size_t i = 0; i < radii_m.size(); ++i)
-    common::require(std::isfinite(radii_m[i]) && radii_m[i] >= 0.0 &&
-                        (i == 0 || radii_m[i] > radii_m[i - 1]),
-                    common::cat(what, ": radius ", i, " = ", radii_m[i],
-                                " m; radii must be >= 0 and strictly ascending"));
+    if (!(std::isfinite(radii_m[i]) && radii_m[i] >= 0.0 &&
+          (i == 0 || radii_m[i] > radii_m[i - 1])))
+      throw common::InputError(common::cat(what, ": radius ", i, " = ", radii_m[i],
+                                           " m; radii must be >= 0 and strictly ascending"));
   for (std::size_t j = 0; j < angles_rad.size(); ++j)
-    common::require(std::isfinite(angles_rad[j]) && angles_rad[j] >= 0.0 &&
-                        angles_rad[j] < two_pi && (j == 0 || angles_rad[j] > angles_rad[j - 1]),
-                    common::cat(what, ": angle ", j, " = ", angles_rad[j],
-                                " rad; angles must be strictly ascending in [0, 2 pi)"));
+    if (!(std::isfinite(angles_rad[j]) && angles_rad[j] >= 0.0 && angles_rad[j] < two_pi &&
+          (j == 0 || angles_rad[j] > angles_rad[j - 1])))
+      throw common::InputError(common::cat(what, ": angle ", j, " = ", angles_rad[j],
+                                           " rad; angles must be strictly ascending in [0, 2 pi)"));
 }
 
 PolarField::PolarField(PolarGrid grid, Eigen::MatrixXd values)
     : grid_(std::move(grid))
     , values_(std::move(values)) {
   grid_.check("PolarField");
-  common::require(std::size_t(values_.rows()) == grid_.n_radii() &&
-                      std::size_t(values_.cols()) == grid_.n_angles(),
-                  common::cat("PolarField: ", values_.rows(), " x ", values_.cols(),
-                              " values for a grid of ", grid_.n_radii(), " radii x ",
-                              grid_.n_angles(), " angles"));
+  if (!(std::size_t(values_.rows()) == grid_.n_radii() &&
+        std::size_t(values_.cols()) == grid_.n_angles()))
+    throw common::InputError(common::cat("PolarField: ", values_.rows(), " x ", values_.cols(),
+                                         " values for a grid of ", grid_.n_radii(), " radii x ",
+                                         grid_.n_angles(), " angles"));
   common::require(values_.allFinite(), "PolarField: non-finite value");
 }
 
-double PolarField::operator()(double r, double phi) const {
-  const auto& rr = grid_.radii_m;
-  const auto& aa = grid_.angles_rad;
+PolarStencil PolarGrid::locate(double r, double phi) const {
+  const auto& rr = radii_m;
+  const auto& aa = angles_rad;
+  PolarStencil st;
   if (!(r >= rr.front() && r <= rr.back()))
-    return 0.0;
+    return st;
+  st.inside = true;
   std::size_t i = std::upper_bound(rr.begin(), rr.end(), r) - rr.begin();
-  i = std::min<std::size_t>(std::max<std::size_t>(i, 1), rr.size() - 1) - 1;
-  const double tr = (r - rr[i]) / (rr[i + 1] - rr[i]);
+  st.i = std::min<std::size_t>(std::max<std::size_t>(i, 1), rr.size() - 1) - 1;
+  st.tr = (r - rr[st.i]) / (rr[st.i + 1] - rr[st.i]);
 
   const double p = wrap_0_2pi(phi);
   const std::size_t n = aa.size();
-  std::size_t j0, j1;
-  double ta;
   if (p < aa.front() || p >= aa.back()) {
     // The periodic interval from the last angle to the first + 2 pi.
-    j0 = n - 1;
-    j1 = 0;
+    st.j0 = n - 1;
+    st.j1 = 0;
     const double span = aa.front() + two_pi - aa.back();
     const double x = p >= aa.back() ? p - aa.back() : p + two_pi - aa.back();
-    ta = x / span;
+    st.ta = x / span;
   } else {
-    j1 = std::upper_bound(aa.begin(), aa.end(), p) - aa.begin();
-    j0 = j1 - 1;
-    ta = (p - aa[j0]) / (aa[j1] - aa[j0]);
+    st.j1 = std::upper_bound(aa.begin(), aa.end(), p) - aa.begin();
+    st.j0 = st.j1 - 1;
+    st.ta = (p - aa[st.j0]) / (aa[st.j1] - aa[st.j0]);
   }
-  return (1.0 - tr) * ((1.0 - ta) * values_(i, j0) + ta * values_(i, j1)) +
-         tr * ((1.0 - ta) * values_(i + 1, j0) + ta * values_(i + 1, j1));
+  return st;
 }
 
 double PolarField::integral() const {
@@ -128,6 +129,20 @@ SweptPadLoad::solve_at(const PolarField& protrusion, double clamp_force_N, doubl
   for (std::size_t j = 0; j < s.size(); ++j)
     s[j] = protrusion(pad_.station_radius(j), a - pad_.station_angle(j));
   return pad_.solve(s, clamp_force_N);
+}
+
+const std::vector<PolarStencil>&
+SweptPadLoad::station_stencils(const PolarGrid& grid, const std::vector<double>& a) const {
+  if (grid == stencil_grid_ && a == stencil_angles_)
+    return stencils_;
+  stencil_grid_ = grid;
+  stencil_angles_ = a;
+  const std::size_t n = pad_.n_stations();
+  stencils_.resize(a.size() * n);
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (std::size_t j = 0; j < n; ++j)
+      stencils_[k * n + j] = grid.locate(pad_.station_radius(j), a[k] - pad_.station_angle(j));
+  return stencils_;
 }
 
 double SweptPadLoad::instantaneous_pressure(const PolarField& protrusion,
@@ -187,11 +202,18 @@ SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
   const double psi_lo = -g.leading_angle_rad, psi_hi = g.trailing_angle_rad;
 
   Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(grid.n_radii(), n_a);
+  const double k_f = pad_.foundation_modulus();
   res.min_contact_fraction = 1.0;
   res.mean_contact_fraction = 0.0;
+  // The stations' places in the protrusion grid at every position: fixed for a fixed grid.
+  const std::vector<PolarStencil>& stencils = station_stencils(grid, res.centre_angles_rad);
+  const std::size_t n_st = pad_.n_stations();
+  std::vector<double> station_protrusion(n_st);
   for (std::size_t k = 0; k < n_pos; ++k) {
     const double a = res.centre_angles_rad[k];
-    PadContactSolution sol = solve_at(protrusion, clamp_force_N, a);
+    for (std::size_t j = 0; j < n_st; ++j)
+      station_protrusion[j] = protrusion(stencils[k * n_st + j]);
+    PadContactSolution sol = pad_.solve(station_protrusion, clamp_force_N);
     res.min_contact_fraction = std::min(res.min_contact_fraction, sol.contact_fraction);
     res.mean_contact_fraction += res.weights[k] * sol.contact_fraction;
     for (std::size_t j = 0; j < n_a; ++j) {
@@ -202,10 +224,18 @@ SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
         continue;
       const double share = (hi - lo) / (two_pi);
       const double psi_eval = 0.5 * (lo + hi);
-      for (std::size_t i = 0; i < grid.n_radii(); ++i)
-        if (pad_.contains(grid.radii_m[i], psi_eval))
-          mean(i, j) +=
-              share * pad_.pressure_at(sol, protrusion.values()(i, j), grid.radii_m[i], psi_eval);
+      // pad_.pressure_at(sol, s, r, psi_eval) with sin and cos of psi_eval taken once per
+      // column: the lining compression at pad point (r sin psi, r cos psi), k_f max(0, .).
+      const double sin_psi = std::sin(psi_eval), cos_psi = std::cos(psi_eval);
+      for (std::size_t i = 0; i < grid.n_radii(); ++i) {
+        const double r = grid.radii_m[i];
+        if (!pad_.contains(r, psi_eval))
+          continue;
+        const double d =
+            sol.compression(protrusion.values()(i, j), PadPoint{r * sin_psi, r * cos_psi});
+        if (d > 0.0)
+          mean(i, j) += share * k_f * d;
+      }
     }
     if (options_.keep_instantaneous)
       res.instantaneous.push_back(std::move(sol));

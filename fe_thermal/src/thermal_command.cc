@@ -64,7 +64,10 @@ int thermal_command(const std::vector<std::string>& args) {
                 << " C, final DTV_T 2nd order " << s.final_dtv_second_order_pp_um
                 << " um peak-to-peak, mean thickness change " << s.final_mean_thickness_change_um
                 << " um; heat in " << s.heat_in_J << " J, stored " << s.stored_J << " J, lost "
-                << s.lost_J << " J; " << s.wall_time_s << " s wall -> " << out.string() << "\n";
+                << s.lost_J << " J; " << s.wall_time_s << " s wall (" << s.cpu_time_s
+                << " s CPU; setup " << s.setup_s << ", pad sweep " << s.pad_sweep_s << ", heat "
+                << s.heat_s << ", mechanics " << s.mechanics_s << ", output rows " << s.rows_s
+                << ", ParaView " << s.paraview_s << ") -> " << out.string() << "\n";
   }
   return 0;
 }

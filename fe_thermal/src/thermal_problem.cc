@@ -29,6 +29,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <ctime>
 #include <fstream>
 #include <set>
 
@@ -58,6 +59,23 @@ double ring_value(const std::vector<double>& v, double phi_rad) {
   const long i = ((static_cast<long>(f) % n) + n) % n;
   return (1 - w) * v[i] + w * v[(i + 1) % n];
 }
+// Adds the wall time of its scope to `total` [s] (the per-phase profile in summary.json).
+class ScopeTimer {
+public:
+  explicit ScopeTimer(double& total)
+      : total_(total)
+      , start_(std::chrono::steady_clock::now()) {}
+  ~ScopeTimer() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  ScopeTimer(const ScopeTimer&) = delete;
+  ScopeTimer& operator=(const ScopeTimer&) = delete;
+
+private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 std::vector<PolarPoint> ring(double r_m, std::size_t n) {
   std::vector<PolarPoint> p(n);
   for (std::size_t j = 0; j < n; ++j)
@@ -120,8 +138,11 @@ void ThermalProblem::declare_parameters(ParameterHandler& prm) {
   prm.declare_entry("Mode", "thermo-mechanical", Patterns::Selection("none|thermo-mechanical"),
                     "[-] none: uniform revolution-averaged pad pressure (no T-M feedback); "
                     "thermo-mechanical: the pads are solved against the current deformed faces");
-  prm.declare_entry("Update interval", "1", Integer(1, 100000),
-                    "[steps] Contact pressure recomputed every k thermal steps (T-M mode)");
+  prm.declare_entry("Update interval", "5", Integer(1, 100000),
+                    "[steps] Contact pressure recomputed every k thermal steps (T-M mode; "
+                    "between updates pbar is scaled with the clamp force). Default 5 (50 ms at "
+                    "dt = 10 ms): on the default disc k = 5 and k = 10 give the same 2nd-order "
+                    "DTV_T at 6 s within 0.1 % and Tmax within 0.3 C (docs/fe_thermal.md)");
   prm.declare_entry("Pressure grid radii", "16", Integer(2, 1000),
                     "[-] Radii of the disc-frame polar grid of the swept pad pressure, from the "
                     "pad's inner to its outer radius");
@@ -144,6 +165,15 @@ void ThermalProblem::declare_parameters(ParameterHandler& prm) {
                     "the closing point)");
   prm.declare_entry("Extra radii", "80, 115", Patterns::Anything(),
                     "[mm] Further radii of face_displacement.csv (comma-separated, may be empty)");
+  prm.declare_entry("Map times", "1, 2, 4, 6", Patterns::Anything(),
+                    "[s] Times of the disc-frame face maps in face_maps.csv (temperature and "
+                    "axial displacement of both faces, thickness change; the paper's Figs. 7, 8 "
+                    "are at 4 s); each at the nearest output row, skipped if after the End "
+                    "time; comma-separated, may be empty");
+  prm.declare_entry("Map radii", "66, 72, 78, 84, 90, 93, 95.7, 102, 108, 114, 120, 126",
+                    Patterns::Anything(),
+                    "[mm] Radii of the face maps (on the friction faces; the maps use the "
+                    "Output/Angles disc-frame angles)");
   prm.declare_entry("ParaView interval", "1", Double(0, 600),
                     "[s] Interval of the .vtu/.pvtu/.pvd series (0: none; t = 0 and the end "
                     "are always written otherwise)");
@@ -262,6 +292,8 @@ void ThermalProblem::Impl::make_grid(parallel::shared::Triangulation<3>& tria) c
 
 ThermalRunSummary ThermalProblem::Impl::run() {
   const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
+  ThermalRunSummary summary;
   // ---------------------------------------------------------------- parameters
   prm.enter_subsection("Mesh");
   const unsigned degree = prm.get_integer("Finite element degree");
@@ -299,6 +331,14 @@ ThermalRunSummary ThermalProblem::Impl::run() {
   for (double r : common::parse_double_list(prm.get("Extra radii"), "Output/Extra radii"))
     radii_mm.push_back(r);
   const double vtu_dt = prm.get_double("ParaView interval");
+  std::vector<double> map_times;
+  for (const double tm : common::parse_double_list(prm.get("Map times"), "Output/Map times")) {
+    common::require(tm >= 0, common::cat("Output/Map times: ", tm, " s; expected times >= 0"));
+    if (tm <= t_end * (1 + 1e-12)) // a map after the end of a shortened run is not written
+      map_times.push_back(tm);
+  }
+  const std::vector<double> map_radii_mm =
+      common::parse_double_list(prm.get("Map radii"), "Output/Map radii");
   prm.leave_subsection();
   prm.enter_subsection("Sensors");
   const double R_tc = prm.get_double("Thermocouple radius") * 1e-3;
@@ -310,6 +350,8 @@ ThermalRunSummary ThermalProblem::Impl::run() {
 
   common::require(dt > 0, common::cat("Time stepping/Time step = ", dt, " s: expected > 0"));
   const unsigned n_steps = static_cast<unsigned>(std::lround(t_end / dt));
+  common::require(map_times.empty() || !map_radii_mm.empty(),
+                  "Output/Map radii is empty but Output/Map times asks for face maps");
   common::require(n_steps >= 1 && std::abs(n_steps * dt - t_end) < 1e-9 * t_end,
                   common::cat("Time stepping/End time = ", t_end,
                               " s is not a multiple of the time step ", dt, " s"));
@@ -415,6 +457,18 @@ ThermalRunSummary ThermalProblem::Impl::run() {
                                         common::cat("Sensors/Displacement sensor radius ", r,
                                                     " mm on the ", face_name[s], " face")));
   }
+  std::vector<std::unique_ptr<FaceSampler>> map_sampler;
+  if (!map_times.empty()) {
+    std::vector<PolarPoint> map_points;
+    for (const double r : map_radii_mm) {
+      const std::vector<PolarPoint> rp = ring(r * 1e-3, n_angles);
+      map_points.insert(map_points.end(), rp.begin(), rp.end());
+    }
+    for (unsigned s = 0; s < 2; ++s)
+      map_sampler.push_back(std::make_unique<FaceSampler>(
+          tria, face_id[s], map_points, comm,
+          common::cat("Output/Map radii on the ", face_name[s], " face")));
+  }
   // Cold face positions, away from the mid-plane, and their ring means (sensor zero).
   auto away_position = [&](const FaceSampler& sampler, unsigned s) {
     const std::vector<double> uz =
@@ -441,6 +495,7 @@ ThermalRunSummary ThermalProblem::Impl::run() {
   const SweptPadLoad* sweeps[2] = {&sweep_in, &sweep_out};
   double min_contact_fraction = 1.0;
   auto update_pressure = [&](double F) {
+    const ScopeTimer timer(summary.pad_sweep_s);
     for (unsigned s = 0; s < 2; ++s) {
       if (!coupled) {
         pressure[s] = SweptPadLoad::uniform(*pads[s], F, n_grid_phi);
@@ -460,12 +515,15 @@ ThermalRunSummary ThermalProblem::Impl::run() {
 
   // ---------------------------------------------------------------- outputs in memory
   std::vector<double> out_times;
-  std::vector<std::vector<double>> dtv_rows, face_rows, sensor_rows, energy_rows;
+  std::vector<std::vector<double>> dtv_rows, face_rows, sensor_rows, energy_rows, map_rows;
+  std::vector<bool> map_done(map_times.size(), false);
+  std::vector<double> map_written_s;
   std::vector<std::pair<double, std::string>> pvd;
   double peak_T = T0, last_dtv2 = 0, last_mean = 0;
   double friction_work = 0; // eta int mu P s omega (R_c,in + R_c,out) dt, R_c: pbar's centroid
 
   auto record = [&](unsigned step, double t) {
+    const ScopeTimer timer(summary.rows_s);
     // DTV_T and face displacement rings.
     std::vector<double> dtv(n_angles, 0.0);
     for (std::size_t k = 0; k < radii_mm.size(); ++k) {
@@ -510,10 +568,31 @@ ThermalRunSummary ThermalProblem::Impl::run() {
     const EnergyBalance& e = thermal.energy();
     energy_rows.push_back({t, e.heat_in, e.stored, e.convected, e.radiated, e.residual(),
                            thermal.heat_input_rate(), friction_work});
+
+    // Face maps at the output row nearest each requested time.
+    for (std::size_t m = 0; m < map_times.size(); ++m) {
+      if (map_done[m] || std::abs(t - map_times[m]) > 0.5 * out_dt * (1 + 1e-9))
+        continue;
+      map_done[m] = true;
+      map_written_s.push_back(t);
+      std::vector<double> T[2], u[2];
+      for (unsigned s = 0; s < 2; ++s) {
+        T[s] = map_sampler[s]->evaluate(thermal.dof_handler(), thermal.temperature());
+        u[s] = map_sampler[s]->evaluate(mechanics.dof_handler(), mechanics.displacement(), 2);
+      }
+      for (std::size_t k = 0; k < map_radii_mm.size(); ++k)
+        for (unsigned j = 0; j < n_angles; ++j) {
+          const std::size_t i = k * n_angles + j;
+          const double ui = away[0] * u[0][i] * 1e6, uo = away[1] * u[1][i] * 1e6;
+          map_rows.push_back(
+              {t, map_radii_mm[k], 360.0 * j / n_angles, T[0][i], T[1][i], ui, uo, ui + uo});
+        }
+    }
     (void)step;
   };
 
   auto write_vtu = [&](unsigned step, double t) {
+    const ScopeTimer timer(summary.paraview_s);
     const unsigned n_ranks = Utilities::MPI::n_mpi_processes(comm);
     const unsigned rank = Utilities::MPI::this_mpi_process(comm);
     // Nodal surface fields on the temperature dofs: pbar and the frictional flux on the faces.
@@ -606,8 +685,39 @@ ThermalRunSummary ThermalProblem::Impl::run() {
   };
   double min_flux_correction = 1e300, max_flux_correction = 0;
 
+  // The frictional flux q = factor pbar(r, phi) r at the heat solver's fixed face quadrature
+  // points: their polar coordinates and their stencils in the current pbar grid are computed
+  // once (again only if a face's pbar grid changes), so a step costs one bilinear sum per point.
+  const std::vector<Point<3>>& flux_points = thermal.flux_quadrature_points();
+  const std::size_t n_flux_points = flux_points.size();
+  std::vector<unsigned> flux_face(n_flux_points);
+  std::vector<double> flux_radius(n_flux_points), flux_angle(n_flux_points);
+  std::vector<PolarStencil> flux_stencil(n_flux_points);
+  std::vector<double> flux_values(n_flux_points, 0.0);
+  for (std::size_t k = 0; k < n_flux_points; ++k) {
+    const Point<3>& x = flux_points[k];
+    flux_face[k] = thermal.flux_quadrature_boundaries()[k] == face_id[0] ? 0 : 1;
+    flux_radius[k] = std::hypot(x[0], x[1]);
+    flux_angle[k] = std::atan2(x[1], x[0]);
+  }
+  PolarGrid stencil_grid[2];
+  auto tabulate_flux = [&](double factor) {
+    for (unsigned s = 0; s < 2; ++s) {
+      if (pressure[s].grid() == stencil_grid[s])
+        continue;
+      stencil_grid[s] = pressure[s].grid();
+      for (std::size_t k = 0; k < n_flux_points; ++k)
+        if (flux_face[k] == s)
+          flux_stencil[k] = stencil_grid[s].locate(flux_radius[k], flux_angle[k]);
+    }
+    for (std::size_t k = 0; k < n_flux_points; ++k)
+      flux_values[k] = factor * pressure[flux_face[k]](flux_stencil[k]) * flux_radius[k];
+  };
+
   // ---------------------------------------------------------------- time loop
   fs::create_directories(output);
+  summary.setup_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   common::Progress progress("thermal", t_end, 1.0, quiet || !root);
   update_pressure(std::max(1e-9, history.mean_pressure_bar(0, dt) * 1e5 * piston_area));
   record(0, 0.0);
@@ -634,11 +744,8 @@ ThermalRunSummary ThermalProblem::Impl::run() {
 
     ThermalSolver::Loads loads;
     loads.ambient_C = convection.ambient_temperature_C();
-    loads.flux = [&](const Point<3>& x, types::boundary_id b, double) {
-      const unsigned s = b == face_id[0] ? 0 : 1;
-      const double r = std::hypot(x[0], x[1]);
-      return eta * power_factor * load_scale * pressure[s](r, std::atan2(x[1], x[0])) * r;
-    };
+    tabulate_flux(eta * power_factor * load_scale);
+    loads.flux_at_points = &flux_values;
     std::map<types::boundary_id, double> surface_T;
     for (const auto b : boundaries.convection)
       surface_T[b] = thermal.mean_boundary_temperature(b);
@@ -648,7 +755,10 @@ ThermalRunSummary ThermalProblem::Impl::run() {
     if (radiation.enabled())
       loads.radiation = [&](double T, types::boundary_id) { return radiation.flux(T); };
     loads.flux_total_W = heat_rate;
-    thermal.advance(t, dt, loads);
+    {
+      const ScopeTimer timer(summary.heat_s);
+      thermal.advance(t, dt, loads);
+    }
     if (heat_rate > 0) {
       min_flux_correction = std::min(min_flux_correction, thermal.last_flux_correction());
       max_flux_correction = std::max(max_flux_correction, thermal.last_flux_correction());
@@ -657,8 +767,10 @@ ThermalRunSummary ThermalProblem::Impl::run() {
     const bool output_now = (n + 1) % out_every == 0 || n + 1 == n_steps;
     const bool vtu_now = vtu_every && ((n + 1) % vtu_every == 0 || n + 1 == n_steps);
     const bool coupling_needs = coupled && (n + 1) % update_interval == 0;
-    if (output_now || vtu_now || coupling_needs)
+    if (output_now || vtu_now || coupling_needs) {
+      const ScopeTimer timer(summary.mechanics_s);
       mechanics.solve(thermal.owned_temperature());
+    }
     peak_T = std::max(peak_T, thermal.max_temperature());
     if (output_now)
       record(n + 1, t + dt);
@@ -671,7 +783,6 @@ ThermalRunSummary ThermalProblem::Impl::run() {
   progress.finish(common::cat("peak T = ", peak_T, " C"));
 
   // ---------------------------------------------------------------- files
-  ThermalRunSummary summary;
   std::vector<double> angles(n_angles + 1);
   for (unsigned j = 0; j <= n_angles; ++j)
     angles[j] = 360.0 * j / n_angles;
@@ -707,6 +818,15 @@ ThermalRunSummary ThermalProblem::Impl::run() {
       sensor_comments.push_back(
           common::cat("disp_*_", k + 1, "_um: radius ", disp_radii_mm[k], " mm"));
     common::write_csv(output / "sensors.csv", sensor_header, sensor_rows, sensor_comments);
+    if (!map_times.empty())
+      common::write_csv(output / "face_maps.csv",
+                        {"time_s", "radius_mm", "angle_deg", "temp_inner_C", "temp_outer_C",
+                         "u_inner_um", "u_outer_um", "thickness_change_um"},
+                        map_rows,
+                        {"format = brake-judder-face-maps/1",
+                         "disc-frame maps of the friction faces at Output/Map times: "
+                         "temperature, axial displacement away from the mid-plane (thermal, "
+                         "cold run-out excluded), thickness change = inner + outer"});
     common::write_csv(output / "energy.csv",
                       {"time_s", "heat_in_J", "stored_J", "convected_J", "radiated_J", "residual_J",
                        "heat_input_W", "friction_heat_J"},
@@ -735,6 +855,7 @@ ThermalRunSummary ThermalProblem::Impl::run() {
   summary.dtv_angles_deg.assign(angles.begin(), angles.end() - 1);
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.cpu_time_s = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   if (root) {
     nlohmann::json j;
     j["format"] = "brake-judder-thermal-summary/1";
@@ -756,7 +877,12 @@ ThermalRunSummary ThermalProblem::Impl::run() {
     j["energy_J"] = {{"heat_in", e.heat_in},     {"stored", e.stored},
                      {"convected", e.convected}, {"radiated", e.radiated},
                      {"residual", e.residual()}, {"friction_heat", friction_work}};
+    j["face_map_times_s"] = map_written_s;
     j["wall_time_s"] = summary.wall_time_s;
+    j["cpu_time_s"] = summary.cpu_time_s;
+    j["time_per_phase_s"] = {{"setup", summary.setup_s},      {"pad_sweep", summary.pad_sweep_s},
+                             {"heat_steps", summary.heat_s},  {"mechanics", summary.mechanics_s},
+                             {"output_rows", summary.rows_s}, {"paraview", summary.paraview_s}};
     common::write_file_atomically(output / "summary.json",
                                   [&](std::ostream& os) { os << j.dump(2) << "\n"; });
   }

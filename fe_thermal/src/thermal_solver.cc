@@ -141,6 +141,40 @@ void ThermalSolver::setup_system() {
   mass_.vmult(lumped_mass_, ones);
   preconditioner_.reset();
   preconditioner_theta_dt_ = -1.0;
+  tabulate_flux_quadrature();
+}
+
+void ThermalSolver::tabulate_flux_quadrature() {
+  flux_points_.clear();
+  flux_point_boundary_.clear();
+  flux_face_dofs_.clear();
+  flux_shape_jxw_.clear();
+  const QIterated<2> face_quadrature(QGauss<1>(fe_.degree + 1),
+                                     std::max(1u, settings_.flux_subdivisions));
+  n_flux_q_ = face_quadrature.size();
+  if (boundaries_.flux.empty())
+    return;
+  FEFaceValues<3> fe_face_values(fe_, face_quadrature,
+                                 update_values | update_quadrature_points | update_JxW_values);
+  const unsigned int n = fe_.n_dofs_per_cell();
+  std::vector<types::global_dof_index> dofs(n);
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    if (!cell->is_locally_owned() || !cell->at_boundary())
+      continue;
+    for (const auto f : cell->face_indices()) {
+      if (!cell->face(f)->at_boundary() || !boundaries_.flux.count(cell->face(f)->boundary_id()))
+        continue;
+      fe_face_values.reinit(cell, f);
+      cell->get_dof_indices(dofs);
+      flux_face_dofs_.insert(flux_face_dofs_.end(), dofs.begin(), dofs.end());
+      for (unsigned int q = 0; q < n_flux_q_; ++q) {
+        flux_points_.push_back(fe_face_values.quadrature_point(q));
+        flux_point_boundary_.push_back(cell->face(f)->boundary_id());
+        for (unsigned int i = 0; i < n; ++i)
+          flux_shape_jxw_.push_back(fe_face_values.shape_value(i, q) * fe_face_values.JxW(q));
+      }
+    }
+  }
 }
 
 void ThermalSolver::set_initial_temperature(double T0_C) {
@@ -174,34 +208,31 @@ double ThermalSolver::mean_boundary_temperature(types::boundary_id b) const {
 void ThermalSolver::assemble_flux(const Loads& loads,
                                   double t,
                                   TrilinosWrappers::MPI::Vector& F) const {
+  // F_i = <q, phi_i>_friction with the tabulated composite Gauss rule (tabulate_flux_quadrature).
   F = 0;
-  if (!loads.flux || boundaries_.flux.empty())
+  if ((!loads.flux && !loads.flux_at_points) || boundaries_.flux.empty())
     return;
-  const QIterated<2> face_quadrature(QGauss<1>(fe_.degree + 1),
-                                     std::max(1u, settings_.flux_subdivisions));
-  FEFaceValues<3> fe_face_values(fe_, face_quadrature,
-                                 update_values | update_quadrature_points | update_JxW_values);
+  if (loads.flux_at_points)
+    common::require(loads.flux_at_points->size() == flux_points_.size(),
+                    common::cat("thermal solver: ", loads.flux_at_points->size(),
+                                " flux values for ", flux_points_.size(), " quadrature points"));
   const unsigned int n = fe_.n_dofs_per_cell();
-  std::vector<types::global_dof_index> dofs(n);
-  Vector<double> load(n);
-  for (const auto& cell : dof_handler_.active_cell_iterators()) {
-    if (!cell->is_locally_owned() || !cell->at_boundary())
-      continue;
-    for (const auto f : cell->face_indices()) {
-      if (!cell->face(f)->at_boundary() || !boundaries_.flux.count(cell->face(f)->boundary_id()))
-        continue;
-      const types::boundary_id b = cell->face(f)->boundary_id();
-      fe_face_values.reinit(cell, f);
-      load = 0;
-      for (unsigned int q = 0; q < face_quadrature.size(); ++q) {
-        const double qf = loads.flux(fe_face_values.quadrature_point(q), b, t);
-        for (unsigned int i = 0; i < n; ++i)
-          load(i) += qf * fe_face_values.shape_value(i, q) * fe_face_values.JxW(q);
-      }
-      cell->get_dof_indices(dofs);
+  const std::size_t n_faces = n_flux_q_ > 0 ? flux_points_.size() / n_flux_q_ : 0;
+  std::vector<double> load(n);
+  for (std::size_t face = 0; face < n_faces; ++face) {
+    std::fill(load.begin(), load.end(), 0.0);
+    for (unsigned int q = 0; q < n_flux_q_; ++q) {
+      const std::size_t k = face * n_flux_q_ + q;
+      const double qf = loads.flux_at_points
+                            ? (*loads.flux_at_points)[k]
+                            : loads.flux(flux_points_[k], flux_point_boundary_[k], t);
+      const double* w = &flux_shape_jxw_[k * n];
       for (unsigned int i = 0; i < n; ++i)
-        F(dofs[i]) += load(i);
+        load[i] += qf * w[i];
     }
+    const types::global_dof_index* dofs = &flux_face_dofs_[face * n];
+    for (unsigned int i = 0; i < n; ++i)
+      F(dofs[i]) += load[i];
   }
   F.compress(VectorOperation::add);
 }

@@ -3,6 +3,7 @@
 #include "fe_thermal/annular_disc.h"
 #include "fe_thermal/thermal_problem.h"
 
+#include "common/csv_table.h"
 #include "common/thermal_dtv_table.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -31,6 +32,8 @@ struct Case {
   double stop_s = 1.0;
   double end_s = 1.0;
   double dt = 0.02;
+  std::string map_times = "";
+  std::string map_radii = "70, 95.7, 115";
 };
 
 ThermalRunSummary run_case(const Case& c, const std::string& name) {
@@ -52,6 +55,8 @@ ThermalRunSummary run_case(const Case& c, const std::string& name) {
   prm.enter_subsection("Output");
   prm.set("Angles", "72");
   prm.set("ParaView interval", "0");
+  prm.set("Map times", c.map_times);
+  prm.set("Map radii", c.map_radii);
   prm.leave_subsection();
   ThermalProblem problem(prm, MPI_COMM_WORLD);
   AnnularDiscGeometry g;
@@ -123,4 +128,52 @@ TEST(DiscStop, SecondOrderDtv0GrowsSecondOrderDtvTFasterWithThermoMechanicalCoup
   // (cos 2 phi peaks at phi = 0 and 180 deg).
   const auto& row = tm.dtv_um.back();
   EXPECT_GT(row[0] + row[row.size() / 2], row[row.size() / 4] + row[3 * row.size() / 4]);
+}
+
+TEST(DiscStop, FaceMapsAreAxisymmetricOnAFlatDiscAndCarryTheDtvTRowAtTheDtvRadius) {
+  Case c;
+  c.dtv0_pp_um = 60;
+  c.mode = "thermo-mechanical";
+  c.end_s = 0.4;
+  c.map_times = "0.2, 0.4, 9";
+  const ThermalRunSummary tm = run_case(c, "maps_tm");
+  const common::CsvTable maps =
+      common::read_csv(fs::path(BRAKE_TEST_TMP) / "disc_stop_maps_tm" / "face_maps.csv");
+  const std::size_t n_angles = tm.dtv_angles_deg.size();
+  // Two maps (9 s lies after the end and is skipped), 3 radii x n_angles rows each.
+  ASSERT_EQ(maps.n_rows(), 2 * 3 * n_angles);
+  const std::size_t t_col = maps.column("time_s"), r_col = maps.column("radius_mm");
+  const std::size_t h_col = maps.column("thickness_change_um");
+  // The thickness change at the DTV radius is the DTV_T row of the same time (same sampling).
+  std::size_t checked = 0;
+  for (const auto& row : maps.rows) {
+    if (std::abs(row[r_col] - 95.7) > 1e-9)
+      continue;
+    const std::size_t out = static_cast<std::size_t>(std::lround(row[t_col] / 0.04));
+    const std::size_t j = checked % n_angles;
+    EXPECT_NEAR(row[h_col], tm.dtv_um[out][j], 1e-6 * std::abs(tm.dtv_um[out][j]) + 1e-9);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2 * n_angles);
+
+  c.dtv0_pp_um = 0;
+  c.mode = "none";
+  c.map_times = "0.4";
+  run_case(c, "maps_flat");
+  const common::CsvTable flat =
+      common::read_csv(fs::path(BRAKE_TEST_TMP) / "disc_stop_maps_flat" / "face_maps.csv");
+  ASSERT_EQ(flat.n_rows(), 3 * n_angles);
+  // Flat disc, uniform pressure: every ring of the map is uniform to solver precision
+  // (the mesh is axisymmetric with n_angles-fold symmetry, the sampled points lie on it).
+  for (const char* col : {"temp_inner_C", "temp_outer_C", "thickness_change_um"}) {
+    const std::size_t k = flat.column(col);
+    for (std::size_t ring = 0; ring < 3; ++ring) {
+      double lo = 1e300, hi = -1e300;
+      for (std::size_t j = 0; j < n_angles; ++j) {
+        lo = std::min(lo, flat.rows[ring * n_angles + j][k]);
+        hi = std::max(hi, flat.rows[ring * n_angles + j][k]);
+      }
+      EXPECT_LT(hi - lo, 1e-6 * std::max(1.0, std::abs(hi))) << col << " ring " << ring;
+    }
+  }
 }

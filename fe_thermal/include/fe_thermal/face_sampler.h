@@ -8,6 +8,12 @@
 // adjacent cell are stored; evaluating a field is then a short sum of shape values times dof
 // values. In parallel each point is owned by the lowest rank whose cells contain it, and
 // evaluate() returns the values on every rank.
+//
+// The weights of a point (its cell's dof indices and the shape values at its reference point)
+// depend only on the DoFHandler and the component, not on the field: they are computed on the
+// first evaluate() with a given (DoFHandler, component) and reused, so a later evaluation is a
+// sparse dot product per point (precondition: the DoFHandler keeps its dofs meanwhile; a
+// changed number of dofs rebuilds the weights).
 #include <deal.II/base/point.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/grid/tria.h>
@@ -48,10 +54,23 @@ private:
     int level, cell_index;
     dealii::Point<3> unit;
   };
+  /// Evaluation weights of the local points for one (DoFHandler, component):
+  /// value(point p) = sum_{k in [offset[p], offset[p+1])} weight[k] v(dof[k]).
+  struct Weights {
+    const dealii::DoFHandler<3>* dofs = nullptr;
+    unsigned int component = 0;
+    dealii::types::global_dof_index n_dofs = 0;
+    std::vector<std::size_t> offset;
+    std::vector<dealii::types::global_dof_index> dof;
+    std::vector<double> weight;
+  };
+  const Weights& weights(const dealii::DoFHandler<3>& dofs, unsigned int component) const;
+
   MPI_Comm comm_;
   const dealii::Triangulation<3>& tria_;
   std::vector<Located> local_; // points owned by this rank
   std::vector<double> z_;
+  mutable std::vector<Weights> weights_;
 };
 
 } // namespace fe_thermal

@@ -31,6 +31,16 @@
 
 namespace fe_thermal {
 
+/// Where a polar point falls in a PolarGrid: radial interval i (weight tr towards radius i + 1)
+/// and the periodic angular interval (j0, j1) (weight ta towards j1); inside = false off
+/// [r_0, r_last]. Locating once and evaluating many fields is PolarField's bilinear
+/// evaluation split in two (same result).
+struct PolarStencil {
+  bool inside = false;
+  std::size_t i = 0, j0 = 0, j1 = 0;
+  double tr = 0.0, ta = 0.0;
+};
+
 /// A polar grid on a friction face in the disc frame.
 struct PolarGrid {
   std::vector<double> radii_m;    ///< strictly ascending, at least 2
@@ -43,6 +53,11 @@ struct PolarGrid {
   uniform(double r_min_m, double r_max_m, std::size_t n_radii, std::size_t n_angles);
   /// InputError naming `what` unless the rules above hold.
   void check(const std::string& what) const;
+  /// The stencil of (r [m], phi [rad, any real]).
+  PolarStencil locate(double r_m, double phi_rad) const;
+  bool operator==(const PolarGrid& o) const {
+    return radii_m == o.radii_m && angles_rad == o.angles_rad;
+  }
 };
 
 /// Values on a PolarGrid (rows: radii, columns: angles), evaluated bilinearly: linear in r,
@@ -65,7 +80,16 @@ public:
   const Eigen::MatrixXd& values() const { return values_; }
   Eigen::MatrixXd& values() { return values_; }
   /// Bilinear value at (r [m], phi [rad, any real]).
-  double operator()(double r_m, double phi_rad) const;
+  double operator()(double r_m, double phi_rad) const {
+    return (*this)(grid_.locate(r_m, phi_rad));
+  }
+  /// Bilinear value at a stencil located on this field's grid.
+  double operator()(const PolarStencil& st) const {
+    if (!st.inside)
+      return 0.0;
+    return (1.0 - st.tr) * ((1.0 - st.ta) * values_(st.i, st.j0) + st.ta * values_(st.i, st.j1)) +
+           st.tr * ((1.0 - st.ta) * values_(st.i + 1, st.j0) + st.ta * values_(st.i + 1, st.j1));
+  }
   /// Exact integral of the bilinear interpolant over the annulus, int f r dr dphi.
   double integral() const;
 
@@ -125,8 +149,17 @@ public:
   static Options options_from_parameters(dealii::ParameterHandler& prm);
 
 private:
+  /// Stencils of every pad station at every centre angle a_k in `grid` ([k * n_stations + j]),
+  /// computed once and reused while grid and angles stay the same (a cache: compute() is not
+  /// safe to call concurrently on one object).
+  const std::vector<PolarStencil>& station_stencils(const PolarGrid& grid,
+                                                    const std::vector<double>& angles) const;
+
   const PadContactModel& pad_;
   Options options_;
+  mutable PolarGrid stencil_grid_;
+  mutable std::vector<double> stencil_angles_;
+  mutable std::vector<PolarStencil> stencils_;
 };
 
 } // namespace fe_thermal

@@ -30,6 +30,12 @@ struct ThermalRunSummary {
   double min_flux_correction = 1.0, max_flux_correction = 1.0;
   std::size_t n_thermal_dofs = 0, n_mechanical_dofs = 0, n_steps = 0, n_mechanics_solves = 0;
   double wall_time_s = 0.0;
+  /// Where the time went [s, wall clock, this rank]: mesh and FE setup, the swept pad contact
+  /// solves (T-M updates), the heat steps (flux assembly and solve), the mechanics solves, the
+  /// output rows (face sampling) and the ParaView files; cpu_time_s: process CPU time (all
+  /// threads), the figure that matters on a loaded machine.
+  double setup_s = 0.0, pad_sweep_s = 0.0, heat_s = 0.0, mechanics_s = 0.0, rows_s = 0.0,
+         paraview_s = 0.0, cpu_time_s = 0.0;
   std::vector<double> output_times_s;
   std::vector<std::vector<double>> dtv_um; ///< rows of dtvT.csv (without the closing point)
   std::vector<double> dtv_angles_deg;

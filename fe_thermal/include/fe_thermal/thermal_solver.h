@@ -77,6 +77,10 @@ public:
   struct Loads {
     /// Frictional heat flux into the disc [W/m^2] at point x of boundary b, time t [s].
     std::function<double(const dealii::Point<3>& x, dealii::types::boundary_id b, double t)> flux;
+    /// Alternative to `flux`: the flux [W/m^2] at each point of flux_quadrature_points(), in that
+    /// order, at the time the solver would evaluate `flux` (t_n + theta dt). Used when not null
+    /// (size must match); lets the caller tabulate its flux field on the fixed points once.
+    const std::vector<double>* flux_at_points = nullptr;
     /// If > 0: the exact total heat rate [W] of the flux (e.g. int eta mu pbar omega r dA over
     /// the true annulus); the assembled flux vector is rescaled to it, so that the heat input
     /// is the friction work regardless of quadrature and of the mesh's faceted circles. The
@@ -120,6 +124,12 @@ public:
   void advance(double t, double dt, const Loads& loads);
 
   const dealii::DoFHandler<3>& dof_handler() const { return dof_handler_; }
+  /// The quadrature points of the flux boundaries (composite Gauss rule, locally owned cells),
+  /// fixed after setup_system(), and the boundary id of each: where Loads::flux is evaluated.
+  const std::vector<dealii::Point<3>>& flux_quadrature_points() const { return flux_points_; }
+  const std::vector<dealii::types::boundary_id>& flux_quadrature_boundaries() const {
+    return flux_point_boundary_;
+  }
   /// Temperature [C], ghosted (locally relevant entries readable on every rank).
   const dealii::TrilinosWrappers::MPI::Vector& temperature() const { return ghosted_; }
   /// Non-ghosted (owned) temperature, for matrix-vector products.
@@ -165,6 +175,15 @@ private:
   dealii::TrilinosWrappers::MPI::Vector lumped_mass_; // M 1, for the stored energy
 
   dealii::TrilinosWrappers::MPI::Vector solution_, old_solution_, ghosted_;
+
+  // The flux boundaries' quadrature, tabulated once (the mesh does not move): per flux face its
+  // dof indices, and per point of that face phi_i(x_q) JxW_q; F = sum_q q(x_q) phi_i JxW_q.
+  void tabulate_flux_quadrature();
+  std::vector<dealii::Point<3>> flux_points_;
+  std::vector<dealii::types::boundary_id> flux_point_boundary_;
+  std::vector<dealii::types::global_dof_index> flux_face_dofs_; // n_dofs_per_cell per face
+  std::vector<double> flux_shape_jxw_;                          // [face][q][i]
+  unsigned int n_flux_q_ = 0;
   std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> preconditioner_;
   double preconditioner_theta_dt_ = -1.0;
 
