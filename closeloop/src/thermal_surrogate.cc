@@ -328,7 +328,10 @@ ThermalSurrogate::run(const std::vector<double>& time_s,
     auto it = by_radius.find(radius);
     if (it == by_radius.end()) {
       std::vector<double> temp;
-      if (radius == params_.reference_radius_m && params_.thermocouple_depth_m == 0.0)
+      // The reference column is the thermocouple's if the radii agree to 1 nm (95.7 mm * 1e-3
+      // is not 0.0957 in floating point).
+      if (std::abs(radius - params_.reference_radius_m) < 1e-9 &&
+          params_.thermocouple_depth_m == 0.0)
         temp = r.face_temperature_C;
       else
         run_column(radius, time_s, power, omega, params_.thermocouple_depth_m, temp, nullptr,

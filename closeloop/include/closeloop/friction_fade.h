@@ -1,0 +1,54 @@
+#pragma once
+// Effect (c) of issue 6: friction fade with the disc temperature. The pad-disc friction
+// coefficient of the magic formula (paper Eq. 15) scaled by
+//   mu_pd -> (1 - gamma (T_face(t) - T_ref)) mu_pd,
+// T_face the friction-face temperature of the disc-thermal surrogate at R_e (from the friction
+// power of a first judder pass), T_ref the run's initial disc temperature (the magic formula's
+// coefficients were fitted on a cold dynamometer disc: the model's mu is the mu at the start of
+// the stop). gamma [1/K] in [0, 2e-3] (0: no fade; 2e-3 halves mu at +250 K, an organic lining
+// at the edge of its rating). Needs the disc temperature: the forward model runs the surrogate,
+// then a second judder pass with the friction-scale history (JudderRunParameters::
+// friction_scale_time_s / friction_scale). Moves the torque (mean and BTV, both ~ mu), hence the
+// deceleration (speed, stop time) and the friction heat (temperatures); the pressure only through
+// the caliper's second-order coupling. Its signature: a torque deficit that grows with the
+// temperature rise, i.e. over the stop, at constant pressure; the transducer torque gain (j)
+// is constant over the stop, and a pressure-dependent pad stiffness (i) does not grow.
+#include "closeloop/effect.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace closeloop {
+
+class FrictionFade : public Effect {
+public:
+  static constexpr double max_gamma = 2e-3; ///< [1/K] prior upper bound
+  /// The friction-scale history keeps s >= this floor (only reached outside the prior's use:
+  /// gamma = 2e-3 at +450 K).
+  static constexpr double min_scale = 0.1;
+
+  /// gamma [1/K] in [0, 2e-3]; 0 (neutral) = the paper's temperature-independent friction.
+  explicit FrictionFade(double gamma_per_K = 0.0);
+
+  /// Subsection "Effects/Friction fade", entry "Coefficient".
+  static void declare_parameters(dealii::ParameterHandler& prm);
+  static FrictionFade from_parameters(dealii::ParameterHandler& prm);
+
+  std::string name() const override { return "friction_fade"; }
+  std::vector<EffectParameter> parameters() const override;
+  void set_parameters(const std::vector<double>& values) override;
+  std::vector<std::string> affected_channels() const override {
+    return {"torque_Nm", "speed_rpm", "temp_inner_C", "temp_outer_C"};
+  }
+  bool needs_disc_temperature() const override { return gamma_ != 0.0; }
+  /// Sets params.friction_scale_time_s / friction_scale from the face temperature history
+  /// (T_ref = params.initial_disc_temperature_C). Pre: equal lengths >= 2, time increasing.
+  void modify_model_inputs_with_temperature(
+      judder::JudderRunParameters& params,
+      const std::vector<double>& time_s,
+      const std::vector<double>& face_temperature_C) const override;
+
+private:
+  double gamma_;
+};
+
+} // namespace closeloop

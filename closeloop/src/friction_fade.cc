@@ -1,0 +1,76 @@
+#include "closeloop/friction_fade.h"
+
+#include "common/errors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace closeloop {
+
+FrictionFade::FrictionFade(double gamma) {
+  set_parameters({gamma});
+}
+
+void FrictionFade::declare_parameters(dealii::ParameterHandler& prm) {
+  prm.enter_subsection("Effects");
+  prm.enter_subsection("Friction fade");
+  prm.declare_entry("Coefficient", "0", dealii::Patterns::Double(0, max_gamma),
+                    "[1/K] gamma in mu = (1 - gamma (T_face - T_initial)) mu_magic-formula, "
+                    "T_face the disc face temperature at R_e (thermal surrogate); 0 = no fade, "
+                    "as in the paper");
+  prm.leave_subsection();
+  prm.leave_subsection();
+}
+
+FrictionFade FrictionFade::from_parameters(dealii::ParameterHandler& prm) {
+  prm.enter_subsection("Effects");
+  prm.enter_subsection("Friction fade");
+  FrictionFade e(prm.get_double("Coefficient"));
+  prm.leave_subsection();
+  prm.leave_subsection();
+  return e;
+}
+
+std::vector<EffectParameter> FrictionFade::parameters() const {
+  return {{"fade_coefficient", "1/K", gamma_, 0.0, max_gamma, 0.0}};
+}
+
+void FrictionFade::set_parameters(const std::vector<double>& v) {
+  common::require(v.size() == 1,
+                  common::cat("friction_fade: ", v.size(), " parameters given, 1 expected"));
+  common::require(v[0] >= 0.0 && v[0] <= max_gamma,
+                  common::cat("friction_fade: fade_coefficient = ", v[0],
+                              " 1/K outside its range [0, ", max_gamma, "]"));
+  gamma_ = v[0];
+}
+
+void FrictionFade::modify_model_inputs_with_temperature(
+    judder::JudderRunParameters& params,
+    const std::vector<double>& time_s,
+    const std::vector<double>& face_temperature_C) const {
+  if (gamma_ == 0.0)
+    return;
+  common::require(time_s.size() == face_temperature_C.size() && time_s.size() >= 2,
+                  common::cat("friction_fade: ", time_s.size(), " instants and ",
+                              face_temperature_C.size(),
+                              " temperatures: expected equal lengths >= 2"));
+  // The temperature varies on the scale of 0.1 s: a 1 ms history is exact to the judder's
+  // linear interpolation and keeps the second pass's look-ups cheap.
+  const double t_ref = params.initial_disc_temperature_C;
+  params.friction_scale_time_s.clear();
+  params.friction_scale.clear();
+  double last = -1e300;
+  for (std::size_t k = 0; k < time_s.size(); ++k) {
+    if (k + 1 < time_s.size() && time_s[k] - last < 1e-3)
+      continue;
+    common::require(
+        std::isfinite(face_temperature_C[k]),
+        common::cat("friction_fade: face temperature at t = ", time_s[k], " s is not finite"));
+    params.friction_scale_time_s.push_back(time_s[k]);
+    params.friction_scale.push_back(
+        std::max(min_scale, 1.0 - gamma_ * (face_temperature_C[k] - t_ref)));
+    last = time_s[k];
+  }
+}
+
+} // namespace closeloop
