@@ -4,6 +4,7 @@
 #include "common/parameters.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -142,90 +143,134 @@ PadContactSolution PadContactModel::solve(const std::vector<double>& s,
   const double s_scale = std::max(f, sv.cwiseAbs().maxCoeff());
   const double tol = 1e-12 * std::max(f, 1e-3 * s_scale);
 
-  const auto potential = [&](const Eigen::Vector3d& z) {
-    const Eigen::VectorXd d = sv + b * z;
-    double phi = -f * z(0);
-    for (std::size_t j = 0; j < n; ++j)
-      if (d(j) > 0.0)
-        phi += 0.5 * a(j) * d(j) * d(j);
-    return phi;
-  };
+  // The full-contact Hessian H_full = B^T diag(a) B is positive definite (the stations are not
+  // collinear); a piece's generalised Hessian is B^T diag(a [d > 0]) B.
+  const Eigen::Matrix3d h_full = b.transpose() * a.asDiagonal() * b;
+  const double h_scale = h_full.trace();
 
   // Start from the full-contact solution (exact if the whole face stays in contact).
   Eigen::Vector3d z;
   {
-    const Eigen::Matrix3d h = b.transpose() * a.asDiagonal() * b;
     Eigen::Vector3d rhs = -b.transpose() * (a.cwiseProduct(sv));
     rhs(0) += f;
-    z = h.ldlt().solve(rhs);
+    z = h_full.ldlt().solve(rhs);
   }
+
+  // Exact line search along z + t p, t > 0: phi(t) = Phi(z + t p) is convex and piecewise
+  // quadratic, phi'(t) = sum_j a_j q_j max(0, d_j + t q_j) - f p_0 (q = B p) is continuous,
+  // nondecreasing and linear between the breakpoints t_j = -d_j / q_j. Walk the breakpoints in
+  // order, keeping phi' = S t + C of the current piece, until its root lies on the piece.
+  // Pre: phi'(0) < 0 (p a descent direction). A direction along which phi' never turns
+  // positive would make Phi unbounded below, which coercivity excludes: NumericalError.
+  std::vector<std::pair<double, std::size_t>> events;
+  events.reserve(n);
+  const auto exact_line_search = [&](const Eigen::VectorXd& d, const Eigen::VectorXd& q,
+                                     double p0) {
+    double slope = 0.0, intercept = -f * p0;
+    events.clear();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (d(j) > 0.0 || (d(j) == 0.0 && q(j) > 0.0)) {
+        slope += a(j) * q(j) * q(j);
+        intercept += a(j) * q(j) * d(j);
+      }
+      if (q(j) != 0.0) {
+        const double tj = -d(j) / q(j);
+        if (tj > 0.0)
+          events.emplace_back(tj, j);
+      }
+    }
+    std::sort(events.begin(), events.end());
+    double t_previous = 0.0;
+    for (const auto& [t_event, j] : events) {
+      if (slope > 0.0 && -intercept / slope <= t_event)
+        return std::max(-intercept / slope, t_previous);
+      // Station j enters the contact (q_j > 0, d_j < 0) or leaves it (q_j < 0, d_j > 0).
+      const double sign = q(j) > 0.0 ? 1.0 : -1.0;
+      slope = std::max(0.0, slope + sign * a(j) * q(j) * q(j));
+      intercept += sign * a(j) * q(j) * d(j);
+      t_previous = t_event;
+    }
+    if (slope > 0.0 && intercept < 0.0)
+      return -intercept / slope;
+    if (slope > 0.0)
+      return t_previous;
+    throw common::NumericalError(
+        "PadContactModel: the pad's potential is unbounded along a search direction (the load "
+        "point is not inside the contact region); check the pad geometry and load point");
+  };
 
   PadContactSolution sol;
   bool converged = false;
   unsigned it = 0;
-  // Active set of the previous iterate and whether the full Newton step was taken from it.
-  std::vector<bool> previous_active;
-  bool full_step = false;
+  // Levenberg-Marquardt damping of the Newton steps in the metric of H_full: zero on
+  // well-posed pieces (plain semismooth Newton), raised when the exact line search finds the
+  // Newton step overshooting, i.e. where the piece's Hessian misjudges Phi. On pieces whose
+  // active stations are (nearly) collinear the undamped step is huge and almost orthogonal to
+  // the gradient; the damped step tends to the H_full-preconditioned gradient, so every
+  // iteration decreases Phi by a finite amount.
+  double damping = 0.0;
   for (; it < options_.max_iterations; ++it) {
     const Eigen::VectorXd d = sv + b * z;
     Eigen::Vector3d grad = Eigen::Vector3d::Zero();
     Eigen::Matrix3d hess = Eigen::Matrix3d::Zero();
     std::size_t n_active = 0;
-    std::vector<bool> active(n, false);
     for (std::size_t j = 0; j < n; ++j)
       if (d(j) > 0.0) {
         const Eigen::Vector3d bj = b.row(j).transpose();
         grad += a(j) * d(j) * bj;
         hess += a(j) * bj * bj.transpose();
-        active[j] = true;
         ++n_active;
       }
     grad(0) -= f;
-    // Converged when the residual is at round-off, or when a full Newton step on one quadratic
-    // piece of Phi landed on a point with the same active set: that point minimises the piece
-    // with a consistent sign pattern, hence (Phi convex) Phi itself, exactly up to round-off.
-    // The second test matters where the residual's round-off floor sits just above tol.
-    if (grad.cwiseAbs().maxCoeff() <= tol ||
-        (full_step && n_active >= 3 && active == previous_active &&
-         grad.cwiseAbs().maxCoeff() <= 1e-8 * std::max(f, 1e-3 * s_scale))) {
+    if (grad.cwiseAbs().maxCoeff() <= tol) {
       converged = true;
       break;
     }
-    previous_active = active;
     if (n_active == 0) {
-      // Pad lifted off everywhere: advance it until the most protruding station touches.
-      z(0) += -d.maxCoeff() + f;
+      // Pad lifted off everywhere: advance it until the most protruding station carries f.
+      z(0) += f - d.maxCoeff();
       continue;
     }
-    // Generalised Newton step; a tiny shift keeps it defined when fewer than three
-    // non-collinear stations are active (then Phi is flat in some direction on this piece).
-    hess.diagonal().array() += 1e-13 * hess.trace();
-    Eigen::Vector3d step = -hess.ldlt().solve(grad);
-    // On a piece where the active stations are (nearly) collinear Phi is almost flat in one
-    // direction and the Newton step there is huge; the line search would then halve it dozens of
-    // times to a vanishing step and the iteration stalls. Cap the step so that no station's
-    // compression changes by more than a few times the problem's own length scale (the spread
-    // of the protrusions plus the mean compression f): still a descent direction, and inactive
-    // on well-posed pieces, whose Newton steps are of that size anyway.
-    const double cap = 4.0 * (s_scale + f);
-    const double change = (b * step).cwiseAbs().maxCoeff();
-    const bool capped = change > cap;
-    if (capped)
-      step *= cap / change;
-    const double phi0 = potential(z);
-    const double slope = grad.dot(step);
-    double t = 1.0;
-    for (int k = 0; k < 60 && potential(z + t * step) > phi0 + 1e-4 * t * slope; ++k)
-      t *= 0.5;
-    full_step = t == 1.0 && !capped; // only an uncapped full Newton step solves its piece
+    // The minimiser of the current quadratic piece, where that piece is well posed: if its
+    // sign pattern reproduces the active set, it is a stationary point of Phi (Phi convex:
+    // the minimum), exact up to round-off. This ends the iteration once the contact region
+    // is identified.
+    if (n_active >= 3) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(hess, Eigen::EigenvaluesOnly);
+      if (eig.eigenvalues()(0) > 1e-10 * h_scale) {
+        const Eigen::Vector3d z_piece = z - hess.ldlt().solve(grad);
+        const Eigen::VectorXd d_piece = sv + b * z_piece;
+        const double eps = 1e-13 * (s_scale + f);
+        bool consistent = true;
+        for (std::size_t j = 0; j < n && consistent; ++j)
+          consistent = d(j) > 0.0 ? d_piece(j) >= -eps : d_piece(j) <= eps;
+        if (consistent) {
+          z = z_piece;
+          converged = true;
+          ++it;
+          break;
+        }
+      }
+    }
+    Eigen::Matrix3d m = hess + damping * h_full;
+    m.diagonal().array() += 1e-14 * h_scale;
+    const Eigen::Vector3d step = -m.ldlt().solve(grad);
+    if (!(grad.dot(step) < 0.0))
+      break; // not a descent direction at round-off level: cannot improve
+    const double t = exact_line_search(d, b * step, step(0));
     z += t * step;
+    if (t < 0.25)
+      damping = damping == 0.0 ? 1e-3 : std::min(1e8, 10.0 * damping);
+    else if (t > 0.75)
+      damping = damping < 1e-6 ? 0.0 : 0.1 * damping;
   }
   if (!converged)
-    throw common::NumericalError(common::cat(
-        "PadContactModel: the unilateral pad contact did not converge in ", options_.max_iterations,
-        " semismooth Newton iterations (clamp force ", clamp_force_N, " N, protrusion range ",
-        (sv.minCoeff() + s_shift) * 1e6, " .. ", (sv.maxCoeff() + s_shift) * 1e6,
-        " um); increase 'Pad contact/Maximum iterations' or check the face shape"));
+    throw common::NumericalError(
+        common::cat("PadContactModel: the unilateral pad contact did not converge in ",
+                    options_.max_iterations, " damped semismooth Newton iterations (clamp force ",
+                    clamp_force_N, " N, protrusion range ", (sv.minCoeff() + s_shift) * 1e6, " .. ",
+                    (sv.maxCoeff() + s_shift) * 1e6,
+                    " um); increase 'Pad contact/Maximum iterations' or check the face shape"));
 
   sol.n_iterations = it;
   sol.load_point = lp;

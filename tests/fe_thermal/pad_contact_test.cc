@@ -10,7 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numeric>
+#include <random>
+#include <sstream>
+#include <string>
 
 using namespace fe_thermal;
 
@@ -18,6 +22,8 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 // The paper's clamp force at 45 bar on a 1.96e-3 m^2 piston.
 constexpr double clamp_force = 45e5 * 1.96e-3;
+// Radial coordinate of the default pad face's area centroid, near R_e [m].
+constexpr double pad_centroid_radius = 0.093;
 
 PadContactModel default_pad(PadContactModel::Options o = {}) {
   return PadContactModel(o, MaterialProperties::paper_table2().lining);
@@ -227,8 +233,11 @@ TEST(PadContactModel, NewtonIterationTerminatesWithNumericalErrorWhenBoundTooTig
   PadContactModel::Options o;
   o.max_iterations = 1;
   const PadContactModel pad = default_pad(o);
-  const auto s =
-      protrusion(pad, [](double, double psi) { return std::abs(psi) < 0.2 ? -60e-6 : 0.0; });
+  // Several active-set changes are needed (a strong 10th-order waviness); one iteration is not
+  // enough, and the solver must say so rather than return a non-equilibrium.
+  const auto s = protrusion(pad, [](double r, double psi) {
+    return 40e-6 * std::cos(10.0 * psi) * (1.0 + 5.0 * (r - 0.066));
+  });
   EXPECT_THROW(pad.solve(s, clamp_force), common::NumericalError);
 }
 
@@ -285,4 +294,88 @@ TEST(PadContactModel, ParametersGiveEachPadItsLoadPoint) {
   EXPECT_NEAR(outer.load_point().radial_m - outer.centroid().radial_m, -0.003, 1e-15);
   EXPECT_DOUBLE_EQ(inner.foundation_modulus(), 0.5e9 / 0.0125);
   EXPECT_EQ(inner.n_stations(), 8u * 32u);
+}
+
+TEST(PadContactModel, SaddleShapedFaceTouchingAtTwoOppositeEdgesConverges) {
+  // Contact only near the middle of the leading and trailing edges: the active stations lie
+  // nearly on one line through the load point, so the radial tilt is barely constrained on
+  // the pieces the iteration crosses (near-singular generalised Hessian).
+  const PadContactModel pad = default_pad();
+  for (double c : {0.2, 1.0, 5.0, 20.0, 100.0}) {
+    const auto s = protrusion(pad, [c](double r, double psi) {
+      const PadPoint x = PadContactModel::to_pad_point(r, psi);
+      const double dr = x.radial_m - pad_centroid_radius;
+      return c * (x.tangential_m * x.tangential_m - 4.0 * dr * dr);
+    });
+    SCOPED_TRACE(c);
+    const PadContactSolution sol = pad.solve(s, clamp_force);
+    expect_equilibrium(pad, sol, clamp_force);
+    EXPECT_LT(sol.contact_fraction, 0.6);
+    EXPECT_LE(sol.n_iterations, 30u);
+  }
+}
+
+TEST(PadContactModel, ThousandsOfRandomFaceShapesAllReachEquilibriumInFewIterations) {
+  // Random superpositions of what the FE stage produces: a 2nd-order wave (DTV) of up to
+  // 300 um, radial coning, saddles and bowls from thermal distortion, a tangential ridge,
+  // station noise; clamp forces 100 N .. 30 kN; face positions at the disc's half thickness.
+  const PadContactModel pad = default_pad();
+  std::mt19937 rng(20261214);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  unsigned max_iterations = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double wave = 300e-6 * u(rng), phase = 2.0 * pi * u(rng);
+    const double cone = 200e-6 * (u(rng) - 0.5);
+    const double saddle = u(rng) < 0.5 ? 0.1 * u(rng) : 0.0;
+    const double bowl = u(rng) < 0.5 ? -0.1 * u(rng) : 0.0;
+    const double ridge = u(rng) < 0.3 ? 1e-2 * u(rng) : 0.0, x0 = 0.1 * (u(rng) - 0.5);
+    const double noise = u(rng) < 0.3 ? 20e-6 * u(rng) : 0.0;
+    const double force = std::pow(10.0, 2.0 + 2.5 * u(rng));
+    std::vector<double> s(pad.n_stations());
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      const double r = pad.station_radius(j), psi = pad.station_angle(j);
+      const PadPoint x = pad.station(j);
+      const double dr = x.radial_m - pad_centroid_radius;
+      s[j] = 0.011 + wave * std::cos(2.0 * psi + phase) + cone * (r - 0.093) / 0.027 -
+             ridge * std::abs(x.tangential_m - x0) +
+             saddle * (x.tangential_m * x.tangential_m - dr * dr) + bowl * dr * dr +
+             noise * (u(rng) - 0.5);
+    }
+    SCOPED_TRACE(k);
+    const PadContactSolution sol = pad.solve(s, force);
+    expect_equilibrium(pad, sol, force);
+    max_iterations = std::max(max_iterations, sol.n_iterations);
+  }
+  EXPECT_LE(max_iterations, 20u);
+}
+
+TEST(PadContactModel, FaceOfTheDefaultDiscAtTheEndOfTheStopConverges) {
+  // Regression: this input (written by the FE stage on the default paper disc just after
+  // t = 6.15 s) stalled the earlier undamped semismooth Newton iteration with Armijo
+  // backtracking for 2000 iterations; the pad is built from the parameter defaults, as the FE
+  // stage builds it.
+  std::ifstream in(std::string(BRAKE_SOURCE_DIR) +
+                   "/tests/fe_thermal/data/pad_contact_default_disc_end_of_stop.txt");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream fields(line);
+    for (double v; fields >> v;)
+      values.push_back(v);
+  }
+  dealii::ParameterHandler prm;
+  PadContactModel::declare_parameters(prm);
+  const PadContactModel pad = PadContactModel::from_parameters(
+      prm, MaterialProperties::paper_table2().lining, PadSide::inner);
+  ASSERT_EQ(values.size(), 3 + pad.n_stations());
+  const double force = values[0];
+  EXPECT_NEAR(values[2], pad.load_point().radial_m, 1e-12);
+  const std::vector<double> s(values.begin() + 3, values.end());
+  const PadContactSolution sol = pad.solve(s, force);
+  expect_equilibrium(pad, sol, force);
+  EXPECT_GT(sol.contact_fraction, 0.9);
+  EXPECT_LE(sol.n_iterations, 10u);
 }

@@ -24,10 +24,14 @@
 // These are the stationarity conditions of the convex, piecewise-quadratic potential
 //   Phi(q) = sum_j A_j k_f / 2 max(0, delta_j(q))^2 - F w,
 // which is coercive when the load point lies strictly inside the face. solve() minimises Phi by
-// a semismooth Newton method (generalised Hessian on the active set {delta_j > 0}) with Armijo
-// backtracking: Phi decreases monotonically, there are finitely many active sets, and the
-// iteration stops when the active set repeats with a full step (then the equations hold to
-// round-off). A bounded iteration count guards it: NumericalError, never a hang.
+// a damped semismooth Newton method: Newton steps on the current quadratic piece (generalised
+// Hessian on the active set {delta_j > 0}), Levenberg-Marquardt damping in the metric of the
+// full-contact Hessian where the piece is ill-posed (nearly collinear contact, e.g. a saddle-
+// shaped face touching at two opposite edges), and an exact line search (phi along a direction
+// is convex piecewise quadratic: its minimiser follows from walking the sorted breakpoints).
+// Phi decreases monotonically, and the iteration ends when the minimiser of the current piece
+// reproduces its own active set (then the equations hold to round-off) or the gradient is at
+// round-off. A bounded iteration count guards it: NumericalError, never a hang.
 #include "fe_thermal/material_properties.h"
 
 #include <deal.II/base/parameter_handler.h>
