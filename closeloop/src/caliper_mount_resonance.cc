@@ -54,8 +54,8 @@ std::vector<EffectParameter> CaliperMountResonance::parameters() const {
   // Frequency and damping are neutral at their defaults only nominally: with C = 0 they do
   // nothing; the close-loop's significance test is on C.
   return {{"mount_compliance", "um/kN", compliance_, 0.0, c_max, 0.0},
-          {"mount_frequency", "Hz", frequency_, f_lo, f_hi, 20.0},
-          {"mount_damping_ratio", "-", zeta_, z_lo, z_hi, 0.05}};
+          {"mount_frequency", "Hz", frequency_, f_lo, f_hi, 20.0, false},
+          {"mount_damping_ratio", "-", zeta_, z_lo, z_hi, 0.05, false}};
 }
 
 void CaliperMountResonance::set_parameters(const std::vector<double>& v) {

@@ -377,7 +377,11 @@ int close_loop_command(const std::vector<std::string>& args) {
   }
   sj["steps"] = steps;
 
-  // Figures (python + matplotlib); the report says when they could not be drawn.
+  // Figures (python + matplotlib) from the files written so far; the report says when they
+  // could not be drawn.
+  sj["figures"] = false;
+  common::write_file_atomically(out / "summary.json",
+                                [&](std::ostream& os) { os << sj.dump(2) << "\n"; });
   bool have_plots = false;
   std::string plot_note;
   if (ls.plots) {

@@ -109,7 +109,9 @@ EffectFit EffectFitter::fit(const ForwardModel::Effects& current,
       const Eigen::MatrixXd JtJ = J.transpose() * J;
       const Eigen::VectorXd g = J.transpose() * z;
       bool accepted = false;
-      for (int tries = 0; tries < 6 && !accepted; ++tries) {
+      // Each try of an expensive effect is a judder stop: fewer retries of the damping.
+      const int max_tries = cheap ? 6 : 3;
+      for (int tries = 0; tries < max_tries && !accepted; ++tries) {
         Eigen::MatrixXd A = JtJ;
         for (int j = 0; j < k; ++j)
           A(j, j) += lambda * std::max(JtJ(j, j), 1e-12) + 1e-14;
@@ -125,7 +127,7 @@ EffectFit EffectFitter::fit(const ForwardModel::Effects& current,
           lambda = std::max(lambda / 3.0, 1e-9);
           accepted = true;
           J = jacobian(x, z);
-          if (gain < 1e-7)
+          if (gain < (cheap ? 1e-7 : 1e-4))
             it = max_it; // converged
         } else {
           lambda *= 4.0;
@@ -167,8 +169,8 @@ EffectFit EffectFitter::fit(const ForwardModel::Effects& current,
   for (int j = 0; j < k; ++j) {
     r.sigma[j] = unidentified[j] ? std::numeric_limits<double>::infinity()
                                  : std::sqrt(std::max(0.0, cov(j, j) * s2)) * span[j];
-    if (std::abs(r.parameters[j].value - r.parameters[j].neutral) >
-        options_.significance_sigmas * r.sigma[j])
+    if (r.parameters[j].magnitude && std::abs(r.parameters[j].value - r.parameters[j].neutral) >
+                                         options_.significance_sigmas * r.sigma[j])
       r.significant = true;
   }
   r.explained_fraction = r.rss_before > 0 ? 1.0 - r.rss_after / r.rss_before : 0.0;

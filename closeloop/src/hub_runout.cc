@@ -48,7 +48,7 @@ HubRunout HubRunout::from_parameters(dealii::ParameterHandler& prm,
 
 std::vector<EffectParameter> HubRunout::parameters() const {
   return {{"hub_runout_amplitude", "um", amplitude_um_, 0.0, a_max, 0.0},
-          {"hub_runout_phase", "deg", phase_deg_, phase_lo, phase_hi, 0.0}};
+          {"hub_runout_phase", "deg", phase_deg_, phase_lo, phase_hi, 0.0, false}};
 }
 
 void HubRunout::set_parameters(const std::vector<double>& v) {

@@ -34,6 +34,10 @@ struct EffectParameter {
   double value = 0;
   double lower = 0, upper = 0; ///< prior range, lower <= value <= upper
   double neutral = 0;          ///< value at which the effect does nothing
+  /// True for a magnitude (the effect vanishes at neutral); false for a shape parameter (a
+  /// phase, a frequency) that means nothing while the magnitudes are neutral. The close-loop's
+  /// significance test looks at magnitudes only.
+  bool magnitude = true;
 };
 
 class Effect {

@@ -16,7 +16,7 @@
 //   covariance      (J^T J)^-1 s^2 with s^2 = RSS / (n - k)   (uncertainty = its diagonal's root)
 //   explained       1 - RSS / RSS_0 (the fraction of the current residual the candidate removes)
 //   BIC             n ln(RSS / n) + k ln n;  delta_bic = BIC_0 - BIC (> 0: the candidate helps)
-//   significant     some parameter with |theta - neutral| > 3 sigma
+//   significant     some magnitude parameter with |theta - neutral| > 3 sigma
 #include "closeloop/effect.h"
 #include "closeloop/forward_model.h"
 #include "closeloop/residuals.h"
