@@ -1,5 +1,8 @@
 // Speed of the judder model: the whole default stop (paper case, 45 bar, 1200 rpm -> standstill,
-// 2 kHz output) on one core. Goal: < 1 s wall-clock in a Release build (docs/judder.md).
+// 2 kHz output, start-up revolutions included) on one core. Goal: < 1 s wall-clock in a Release
+// build (docs/judder.md, "Performance"). The rhs and Jacobian benchmarks show the per-call cost:
+// the rhs carries no gradients (3 calls per step), the Jacobian is assembled from the same
+// expressions with 18-wide gradient rows (1 call per step).
 #include "common/parameters.h"
 #include "judder/judder_parameters.h"
 #include "judder/judder_simulation.h"
@@ -21,16 +24,16 @@ judder::JudderRunParameters default_parameters() {
 void BM_DefaultStop(benchmark::State& state) {
   const auto p = default_parameters();
   const judder::JudderSimulation sim(p, judder::make_excitation(p));
-  std::size_t steps = 0;
-  double stop = 0;
+  judder::JudderRun run;
   for (auto _ : state) {
-    const auto run = sim.run();
-    steps = run.n_steps;
-    stop = run.stop_time_s;
+    run = sim.run();
     benchmark::DoNotOptimize(run.series.pressure_bar.data());
   }
-  state.counters["steps"] = static_cast<double>(steps);
-  state.counters["stop_time_s"] = stop;
+  state.counters["steps"] = static_cast<double>(run.n_steps);
+  state.counters["rejected"] = static_cast<double>(run.n_rejected);
+  state.counters["startup_steps"] = static_cast<double>(run.n_startup_steps);
+  state.counters["rhs_evaluations"] = static_cast<double>(run.n_rhs);
+  state.counters["stop_time_s"] = run.stop_time_s;
 }
 BENCHMARK(BM_DefaultStop)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -175,6 +175,7 @@ int judder_command(const std::vector<std::string>& args) {
   r["n_samples"] = run.series.size();
   r["n_steps"] = run.n_steps;
   r["n_rejected_steps"] = run.n_rejected;
+  r["n_startup_steps"] = run.n_startup_steps; // the revolutions at frozen speed before t = 0
   r["n_rhs_evaluations"] = run.n_rhs;
   r["wall_time_s"] = run.wall_time_s;
   r["kinetic_energy_J"] = run.kinetic_energy_J;

@@ -14,40 +14,76 @@ using Row = Eigen::Matrix<double, 1, N>;
 
 // A scalar that is affine in the state to first order: its value and its gradient d/dx.
 // The model is assembled from these, so that rhs and Jacobian come from the same expressions.
+// G is the gradient type: a row of N doubles for the Jacobian, or NoGradient for the rhs alone,
+// whose operations compile to nothing (the rhs is evaluated 3 times per step, the Jacobian
+// once: carrying the 18-wide gradients through the rhs was ~2/3 of the model's cost).
+struct NoGradient {
+  static NoGradient Zero() { return {}; }
+  NoGradient& operator+=(const NoGradient&) { return *this; }
+};
+inline NoGradient operator+(NoGradient, NoGradient) {
+  return {};
+}
+inline NoGradient operator-(NoGradient, NoGradient) {
+  return {};
+}
+inline NoGradient operator-(NoGradient) {
+  return {};
+}
+inline NoGradient operator*(double, NoGradient) {
+  return {};
+}
+inline void set_gradient(Row& g, int i, double value) {
+  g(i) = value;
+}
+inline void set_gradient(NoGradient&, int, double) {}
+
+template <class G>
 struct Lin {
   double v = 0;
-  Row g = Row::Zero();
+  G g = G::Zero();
 };
-Lin operator+(const Lin& a, const Lin& b) {
+template <class G>
+Lin<G> operator+(const Lin<G>& a, const Lin<G>& b) {
   return {a.v + b.v, a.g + b.g};
 }
-Lin operator-(const Lin& a, const Lin& b) {
+template <class G>
+Lin<G> operator-(const Lin<G>& a, const Lin<G>& b) {
   return {a.v - b.v, a.g - b.g};
 }
-Lin operator-(const Lin& a) {
+template <class G>
+Lin<G> operator-(const Lin<G>& a) {
   return {-a.v, -a.g};
 }
-Lin operator*(double s, const Lin& a) {
+template <class G>
+Lin<G> operator*(double s, const Lin<G>& a) {
   return {s * a.v, s * a.g};
 }
-Lin product(const Lin& a, const Lin& b) {
+template <class G>
+Lin<G> product(const Lin<G>& a, const Lin<G>& b) {
   return {a.v * b.v, a.v * b.g + b.v * a.g};
 }
-Lin state(const Eigen::Ref<const JudderModel::Vector>& x, int i) {
-  Lin l;
+template <class G>
+Lin<G> constant(double v) {
+  return {v, G::Zero()};
+}
+template <class G>
+Lin<G> state(const Eigen::Ref<const JudderModel::Vector>& x, int i) {
+  Lin<G> l;
   l.v = x(i);
-  l.g(i) = 1.0;
+  set_gradient(l.g, i, 1.0);
   return l;
 }
 
 // Regularised Coulomb force mu |n| tanh(v / v_eps): opposes the sliding velocity v with the
 // magnitude of the normal load n; its power -F v is never positive (erratum 2).
-Lin coulomb(double mu, const Lin& n, const Lin& v, double v_eps) {
+template <class G>
+Lin<G> coulomb(double mu, const Lin<G>& n, const Lin<G>& v, double v_eps) {
   const double th = std::tanh(v.v / v_eps);
   const double sech2 = 1.0 - th * th;
   const double an = std::abs(n.v);
   const double sg = n.v > 0 ? 1.0 : (n.v < 0 ? -1.0 : 0.0);
-  return {mu * an * th, mu * (sg * th * n.g + an * sech2 / v_eps * v.g)};
+  return {mu * an * th, mu * (sg * th * n.g + (an * sech2 / v_eps) * v.g)};
 }
 } // namespace
 
@@ -175,10 +211,12 @@ JudderModel::Outputs JudderModel::outputs(double t, const Eigen::Ref<const Vecto
 template <bool with_jacobian>
 void JudderModel::evaluate(
     double t, const Eigen::Ref<const Vector>& x, Vector* dxdt, Matrix* J, Outputs* out) const {
+  using Lin = judder::Lin<std::conditional_t<with_jacobian, Row, NoGradient>>;
+  using G = decltype(Lin::g);
   const Parameters& p = p_;
   const double a = x(angle_index), omega = x(speed_index);
-  auto Q = [&](int i) { return state(x, i); };
-  auto V = [&](int i) { return state(x, n_dofs + i); };
+  auto Q = [&](int i) { return state<G>(x, i); };
+  auto V = [&](int i) { return state<G>(x, n_dofs + i); };
 
   // ---- contact inputs (Eqs. 13, 16): x_ij = +h_j/2, x_oj = -h_j/2, h in m
   Lin xin[3], vin[3];
@@ -187,10 +225,10 @@ void JudderModel::evaluate(
     const auto S = excitation_->sample(t, a + contact_offset(j));
     h_um[j] = S.h;
     xin[j].v = 0.5e-6 * S.h;
-    xin[j].g(angle_index) = 0.5e-6 * S.h_phi;
+    set_gradient(xin[j].g, angle_index, 0.5e-6 * S.h_phi);
     vin[j].v = 0.5e-6 * (S.h_phi * omega + S.h_t);
-    vin[j].g(angle_index) = 0.5e-6 * (S.h_phiphi * omega + S.h_phit);
-    vin[j].g(speed_index) = 0.5e-6 * S.h_phi;
+    set_gradient(vin[j].g, angle_index, 0.5e-6 * (S.h_phiphi * omega + S.h_phit));
+    set_gradient(vin[j].g, speed_index, 0.5e-6 * S.h_phi);
   }
 
   // ---- pad kinematics u_z = x_n + X theta at X = -L1, 0, +L1 (P1..P3), -L2, +L2 (P4, P5)
@@ -221,7 +259,7 @@ void JudderModel::evaluate(
   const Lin g_cc = (4 * p.k_cc) * Q(x_c) + (4 * p.c_cc) * V(x_c);
 
   // ---- brake pressure (Eq. 12, erratum 5) and friction coefficient (Eq. 15)
-  const Lin P_b = Lin{p.P0, Row::Zero()} + (1.0 / p.s) * g_h;
+  const Lin P_b = constant<G>(p.P0) + (1.0 / p.s) * g_h;
   Lin mu;
   if (p.constant_mu) {
     mu.v = p.mu_constant;
@@ -232,7 +270,7 @@ void JudderModel::evaluate(
     const double pc = std::clamp(pb, p_lo_bar_, p_hi_bar_);
     const auto ev = friction_->evaluate(dxdw * omega, pc);
     mu.v = ev.mu;
-    mu.g(speed_index) = ev.dmu_dx * dxdw;
+    set_gradient(mu.g, speed_index, ev.dmu_dx * dxdw);
     if (inst && pb == pc)
       mu.g += (ev.dmu_dp / 1e5) * P_b.g;
   }
@@ -280,7 +318,7 @@ void JudderModel::evaluate(
 
   // ---- brake torque (Eq. 11, erratum 4) and disc speed (Eq. 14: I omega' = -M_b)
   const double load = 2 * p.P0 * p.s;
-  const Lin M_b = p.R_e * (product(mu, Lin{load, Row::Zero()} + N_i + N_o));
+  const Lin M_b = p.R_e * (product(mu, constant<G>(load) + N_i + N_o));
 
   if (dxdt) {
     for (int i = 0; i < n_dofs; ++i) {

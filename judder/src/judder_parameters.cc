@@ -150,6 +150,12 @@ void JudderRunParameters::declare(dealii::ParameterHandler& prm) {
                       "[s] the run ends here if the disc has not stopped");
     prm.declare_entry("Initial disc angle", "0", Double(-360, 360),
                       "[deg] a(0), disc-frame angle at the pad centre line at t = 0");
+    prm.declare_entry("Start-up revolutions", "3", Double(0, 100),
+                      "[rev] the initial state is the end of a run of this many revolutions at "
+                      "the frozen initial speed (brake applied, inputs of t = 0), started on the "
+                      "quasi-static response: the steady judder response at t = 0, with the "
+                      "hysteretic Coulomb-held tangential pad motion on its cycle; 0 = start on "
+                      "the frictionless quasi-static response (a start-up transient)");
   }
   prm.leave_subsection();
   prm.enter_subsection("Excitation");
@@ -181,11 +187,12 @@ void JudderRunParameters::declare(dealii::ParameterHandler& prm) {
   prm.leave_subsection();
   prm.enter_subsection("Integrator");
   {
-    prm.declare_entry("Relative tolerance", "1e-6", Double(1e-12, 1e-1),
-                      "[-] local error tolerance of the RODAS3 step-size control");
-    prm.declare_entry("Displacement tolerance", "1e-10", Double(1e-16, 1e-3),
+    prm.declare_entry("Relative tolerance", "1e-5", Double(1e-12, 1e-1),
+                      "[-] local error tolerance of the RODAS3 step-size control (1e-5: BPV and "
+                      "BTV within 0.1 % of a 1000x tighter run, docs/judder.md)");
+    prm.declare_entry("Displacement tolerance", "1e-9", Double(1e-16, 1e-3),
                       "[m] absolute tolerance of the displacements (velocities, rotations, "
-                      "angle and speed get consistent scales)");
+                      "angle and speed get consistent scales); 1 nm against 20 um responses");
     prm.declare_entry("Maximum step", "5e-4", Double(1e-8, 0.1), "[s] upper bound of the step");
     prm.declare_entry("Initial step", "1e-6", Double(1e-12, 0.1), "[s] first trial step");
   }
@@ -277,6 +284,7 @@ JudderRunParameters JudderRunParameters::parse(dealii::ParameterHandler& prm) {
   r.standstill_speed_rpm = prm.get_double("Standstill speed");
   r.max_duration_s = prm.get_double("Maximum duration");
   r.initial_angle_deg = prm.get_double("Initial disc angle");
+  r.startup_revolutions = prm.get_double("Start-up revolutions");
   prm.leave_subsection();
   f.rolling_radius_m = r.rolling_radius_m;
   m.P0 = r.line_pressure_bar * 1e5;

@@ -55,16 +55,35 @@ JudderSimulation::JudderSimulation(const JudderRunParameters& params,
   model_ = std::make_unique<JudderModel>(params_.model, friction_, excitation_);
 }
 
-JudderModel::Vector JudderSimulation::initial_state() const {
+namespace {
+// The model with the disc speed frozen and the explicit time held at t = 0: the operator of the
+// start-up run (the brake applied, the disc turning at omega_0, the inputs as at t = 0).
+class FrozenSpeedOperator : public OdeOperator<18> {
+public:
+  explicit FrozenSpeedOperator(const JudderModel& model)
+      : model_(model) {}
+  void rhs(double, const Eigen::Ref<const Vector>& x, Eigen::Ref<Vector> dxdt) const override {
+    model_.rhs(0.0, x, dxdt);
+    dxdt(JudderModel::speed_index) = 0.0;
+  }
+  void jacobian(double, const Eigen::Ref<const Vector>& x, Eigen::Ref<Matrix> J) const override {
+    model_.jacobian(0.0, x, J);
+    J.row(JudderModel::speed_index).setZero();
+  }
+
+private:
+  const JudderModel& model_;
+};
+} // namespace
+
+JudderModel::Vector JudderSimulation::quasi_static_state(double angle_rad) const {
   JudderModel::Vector x = JudderModel::Vector::Zero();
-  x(JudderModel::angle_index) = params_.initial_angle_deg * deg;
+  x(JudderModel::angle_index) = angle_rad;
   x(JudderModel::speed_index) = params_.initial_speed_rpm * rpm;
-  // Start on the quasi-static response to the DTV already under the pads, not at q = 0: the
-  // disc turns at omega_0 when the pressure is applied, and starting from rest would add a
-  // start-up transient (an impulse of k_p DTV0 / 2, ~ 1.7 kN) that the paper's figures do not
-  // show. Positions: K q = F(inputs) by Newton on the acceleration equations (linear in q
-  // apart from the Coulomb terms); velocities: the time derivative of that static response,
-  // dq/dt = -K_qq^-1 (df_v/da) omega. Two passes let the velocity-dependent forces settle.
+  // The quasi-static response to the DTV under the pads: positions K q = F(inputs) by Newton
+  // on the acceleration equations (linear in q apart from the Coulomb terms); velocities: the
+  // time derivative of that static response, dq/dt = -K_qq^-1 (df_v/da) omega. Two passes let
+  // the velocity-dependent forces settle.
   JudderModel::Matrix J;
   JudderModel::Vector f;
   for (int pass = 0; pass < 3; ++pass) {
@@ -77,6 +96,41 @@ JudderModel::Vector JudderSimulation::initial_state() const {
     const Eigen::Matrix<double, 8, 1> da = J.block<8, 1>(8, JudderModel::angle_index);
     x.segment<8>(8) = -lu.solve(da) * x(JudderModel::speed_index);
   }
+  return x;
+}
+
+JudderModel::Vector JudderSimulation::initial_state(std::size_t* n_startup_steps) const {
+  // The stop starts with the brake applied and the disc turning at omega_0 (the paper's
+  // constant-pressure stop): the consistent state at t = 0 is the steady response to the DTV at
+  // omega_0. Without the Coulomb auxiliary friction that is the quasi-static response above
+  // (all modes >> the judder frequency). With it, the tangential pad motion is hysteretic (the
+  // back-plate friction F_rh, F_rc holds the pads in stick-slip cycles of +-3.6 / +-6.6 um
+  // instead of the +-14 um a frictionless abutment would give): the state at t = 0 depends on
+  // the history, and starting on the frictionless response put x_ti, x_to 20-40 um off their
+  // cycle, a start-up transient that raised the max BPV from 6.50 to 6.61 bar. So the model is
+  // run at the frozen speed omega_0, with the inputs of t = 0, over Stop/Start-up revolutions
+  // ending exactly at a(0); its end state is the initial state (docs/judder.md, Integrator).
+  const double omega0 = params_.initial_speed_rpm * rpm;
+  const double a0 = params_.initial_angle_deg * deg;
+  const double n_rev = params_.startup_revolutions;
+  JudderModel::Vector x = quasi_static_state(a0 - 2 * M_PI * n_rev);
+  if (n_startup_steps)
+    *n_startup_steps = 0;
+  if (n_rev <= 0)
+    return x;
+  const FrozenSpeedOperator frozen(*model_);
+  RosenbrockIntegrator<18> integrator(frozen, integrator_options());
+  const double t_end = 2 * M_PI * n_rev / omega0;
+  double t = 0, dt = params_.initial_step_s;
+  while (t < t_end * (1 - 1e-14)) {
+    const double h = std::min(dt, t_end - t);
+    dt = integrator.step(x, t, h).dt_next; // on rejection x, t unchanged and a smaller dt
+  }
+  // The angle advanced by omega_0 t_end = 2 pi n_rev: exact up to rounding; set it exactly.
+  x(JudderModel::angle_index) = a0;
+  x(JudderModel::speed_index) = omega0;
+  if (n_startup_steps)
+    *n_startup_steps = integrator.n_accepted();
   return x;
 }
 
@@ -109,14 +163,14 @@ JudderRun JudderSimulation::run() const {
   const auto wall0 = std::chrono::steady_clock::now();
   const JudderModel& model = *model_;
   RosenbrockIntegrator<18> integrator(model, integrator_options());
-  JudderModel::Vector x = initial_state();
+  JudderRun run;
+  JudderModel::Vector x = initial_state(&run.n_startup_steps);
   const double omega0 = x(JudderModel::speed_index);
   const double omega_stop = params_.standstill_speed_rpm * rpm;
   const double a0 = x(JudderModel::angle_index);
   const double dt_out = 1.0 / params_.sample_rate_Hz;
   const double t_max = params_.max_duration_s;
 
-  JudderRun run;
   run.kinetic_energy_J = 0.5 * model.parameters().inertia * omega0 * omega0;
   JudderSeries& s = run.series;
   s.line_pressure_bar = params_.line_pressure_bar;

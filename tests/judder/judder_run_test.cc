@@ -145,6 +145,49 @@ TEST(JudderRun, ResultsAreInsensitiveToPadInertiaAndIntegratorSettings) {
   }
 }
 
+double
+max_abs_in(const judder::JudderSeries& s, const std::vector<double>& y, double t0, double t1) {
+  double m = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.time_s[i] >= t0 && s.time_s[i] <= t1)
+      m = std::max(m, std::abs(y[i]));
+  return m;
+}
+
+TEST(JudderRun, StartsOnTheSteadyJudderResponseWithoutStartUpTransient) {
+  // The tangential pad motion is held by the Coulomb back-plate friction in a stick-slip cycle
+  // (+-3.7 um inner, +-6.6 um outer at 1200 rpm); the frictionless quasi-static start put it
+  // 20-40 um off that cycle. With the start-up revolutions the first 50 ms look like the next.
+  const std::vector<std::string> o = {"Stop/Maximum duration=0.15", "Stop/Rotating inertia=1e5"};
+  const auto run = run_with(o);
+  const auto& s = run.series;
+  for (const char* name : {"x_ti_um", "x_to_um"}) {
+    const double first = max_abs_in(s, column(s, name), 0.0, 0.05);
+    const double later = max_abs_in(s, column(s, name), 0.1, 0.15);
+    EXPECT_NEAR(first / later, 1.0, 0.03) << name;
+  }
+  EXPECT_NEAR(max_abs_in(s, s.bpv_bar, 0.0, 0.05) / max_abs_in(s, s.bpv_bar, 0.1, 0.15), 1.0,
+              0.005);
+  // The start-up state is converged: 3 (default) and 6 revolutions give the same stop start.
+  auto p3 = parameters(o), p6 = parameters(o);
+  p6.startup_revolutions = 6;
+  const judder::JudderSimulation s3(p3, judder::make_excitation(p3)),
+      s6(p6, judder::make_excitation(p6));
+  const judder::JudderModel::Vector x3 = s3.initial_state(), x6 = s6.initial_state();
+  // To 3 % of the smallest cycle amplitude (x_ti: 3.7 um; rotations 100 urad), the bound of the
+  // transient check above: the Coulomb-held stick state still creeps by ~1 % of x_ti's cycle
+  // between 3 and 6 revolutions (44 nm), without visible effect on the figures (< 1e-4 bar).
+  for (int i = 0; i < 8; ++i)
+    EXPECT_NEAR(x3(i), x6(i), i == 2 || i == 5 ? 3e-6 : 1.1e-7) << "state " << i;
+  EXPECT_DOUBLE_EQ(x3(judder::JudderModel::speed_index), 1200 * M_PI / 30);
+  EXPECT_DOUBLE_EQ(x3(judder::JudderModel::angle_index), 0.0);
+  // Without start-up revolutions the old transient is back: the test can fail.
+  const auto cold = run_with(
+      {"Stop/Maximum duration=0.15", "Stop/Rotating inertia=1e5", "Stop/Start-up revolutions=0"});
+  EXPECT_GT(max_abs_in(cold.series, column(cold.series, "x_ti_um"), 0.0, 0.05),
+            2 * max_abs_in(cold.series, column(cold.series, "x_ti_um"), 0.1, 0.15));
+}
+
 TEST(JudderRun, StopTimeIsLocatedAtTheStandstillSpeed) {
   const auto run = run_with({"Friction/Disc-pad model=constant", "Excitation/DTV0 source=none",
                              "Stop/Standstill speed=0"});

@@ -30,6 +30,7 @@ struct JudderRunParameters {
   double standstill_speed_rpm = 1;
   double max_duration_s = 30;
   double initial_angle_deg = 0;
+  double startup_revolutions = 3; ///< revolutions at frozen speed before t = 0 (initial state)
 
   // Excitation
   std::string dtv0_source = "harmonics"; ///< "harmonics", "file" or "none"
@@ -52,8 +53,8 @@ struct JudderRunParameters {
   std::vector<double> friction_scale;
 
   // Integrator
-  double relative_tolerance = 1e-6;
-  double displacement_tolerance_m = 1e-10;
+  double relative_tolerance = 1e-5;
+  double displacement_tolerance_m = 1e-9;
   double max_step_s = 5e-4;
   double initial_step_s = 1e-6;
 

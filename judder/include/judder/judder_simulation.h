@@ -25,6 +25,7 @@ struct JudderRun {
   bool stopped = false;   ///< false: Maximum duration was reached first
   double final_speed_rpm = 0;
   std::size_t n_steps = 0, n_rejected = 0, n_rhs = 0;
+  std::size_t n_startup_steps = 0; ///< steps of the start-up run before t = 0 (initial_state)
   double wall_time_s = 0;
   double kinetic_energy_J = 0; ///< 1/2 I omega0^2
   /// How often each state component had the largest weighted error (step-size diagnostics).
@@ -40,8 +41,14 @@ public:
   JudderRun run() const;
 
   const JudderModel& model() const { return *model_; }
-  /// Initial state: at rest about the static equilibrium, speed omega_0, angle a(0).
-  JudderModel::Vector initial_state() const;
+  /// Initial state at t = 0: the steady response to the DTV at the frozen speed omega_0 and
+  /// angle a(0), from Stop/Start-up revolutions of the model at frozen speed started on
+  /// quasi_static_state() (0 revolutions: quasi_static_state(a(0)) itself). Post: speed =
+  /// omega_0, angle = a(0) exactly. n_startup_steps (if given) receives the steps it took.
+  JudderModel::Vector initial_state(std::size_t* n_startup_steps = nullptr) const;
+  /// The frictionless quasi-static response at disc angle a [rad] and speed omega_0: positions
+  /// from the static equilibrium with the DTV under the pads, velocities its time derivative.
+  JudderModel::Vector quasi_static_state(double angle_rad) const;
   /// The integrator options derived from the parameters (per-component tolerances).
   IntegratorOptions integrator_options() const;
 
