@@ -1,16 +1,13 @@
 #!/usr/bin/env bash
 # README command (1): install what is missing, build (Release), and run the main job on the
-# embedded default case (the paper's 45 bar / 1200 rpm stop, without T-M): the 8-DOF judder model
-# with its analysis. Results go to ./results/default (or the folder given as first argument).
-#
-# The whole chain (`brake-judder run`: mesh -> FE -> judder without/with T-M -> report) is built
-# and passes its smoke test on a coarse disc, but on the default paper disc the FE stage still
-# stops near the end of the stop (t ~ 6.13 s) with a non-converged pad-contact solve (issues 4/5);
-# until that is fixed this command runs the stage that completes on the default case.
+# embedded default case (the paper's 45 bar / 1200 rpm / 50 °C stop): the whole chain
+# `brake-judder run` — mesh -> judder without T-M -> thermo-mechanical FE -> judder with T-M ->
+# compare -> report. Results go to ./results/default (or the folder given as first argument);
+# re-running reuses the stages whose inputs did not change.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh brake-judder
 out="${1:-results/default}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-build/bin/brake-judder judder --output "$out/judder"
-echo "results in $out/judder (summary.json, timeseries.csv, analysis/)"
+build/bin/brake-judder run --output "$out"
+echo "report: $out/report/report.md (summary.json, mesh/, thermal/, judder/, compare/)"
