@@ -121,6 +121,20 @@ LoopResult EffectRanking::run(const std::vector<std::shared_ptr<Effect>>& candid
       remaining.erase(it);
       step.added = true;
       step.added_effect = best.effect;
+      // Joint refit by coordinate descent (two sweeps): an effect added earlier was fitted
+      // while the later one was missing and may have absorbed part of it (a pressure gain
+      // error inflates a hub run-out's 1st order).
+      if (out.added.size() >= 2)
+        for (int sweep = 0; sweep < 2; ++sweep)
+          for (std::size_t i = 0; i < out.added.size(); ++i) {
+            ForwardModel::Effects others;
+            for (std::size_t q = 0; q < out.added.size(); ++q)
+              if (q != i)
+                others.push_back(out.added[q]);
+            if (log)
+              log(cat("refitting ", out.added[i]->name(), " with the other added effects"));
+            out.added_fits[i] = fitter.fit(others, out.added[i]);
+          }
     }
     out.steps.push_back(std::move(step));
     if (!out.steps.back().added)
