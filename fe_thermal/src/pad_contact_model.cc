@@ -106,15 +106,18 @@ PadContactSolution PadContactModel::solve(const std::vector<double>& s,
                                           double clamp_force_N,
                                           const PadPoint& lp) const {
   const std::size_t n = n_stations();
-  common::require(s.size() == n, common::cat("PadContactModel::solve: ", s.size(),
-                                             " protrusion values for ", n, " stations"));
-  common::require(std::isfinite(clamp_force_N) && clamp_force_N > 0.0,
-                  common::cat("PadContactModel::solve: clamp force ", clamp_force_N,
-                              " N: expected a finite value > 0"));
+  // Checked with plain branches: this runs ~10^5 times per coupling update, and a require()
+  // would format its message even when the check passes.
+  if (s.size() != n)
+    throw common::InputError(common::cat("PadContactModel::solve: ", s.size(),
+                                         " protrusion values for ", n, " stations"));
+  if (!(std::isfinite(clamp_force_N) && clamp_force_N > 0.0))
+    throw common::InputError(common::cat("PadContactModel::solve: clamp force ", clamp_force_N,
+                                         " N: expected a finite value > 0"));
   for (std::size_t j = 0; j < n; ++j)
-    common::require(std::isfinite(s[j]), common::cat("PadContactModel::solve: protrusion at "
-                                                     "station ",
-                                                     j, " is ", s[j]));
+    if (!std::isfinite(s[j]))
+      throw common::InputError(
+          common::cat("PadContactModel::solve: protrusion at station ", j, " is ", s[j]));
 
   // Scaled unknowns z = (w, L beta_t, L beta_r) and rows b_j = (1, dx_t/L, dx_r/L), weights
   // a_j = A_j / A, load f = F / (k_f A) [m]: Phi / (k_f A) = sum a_j/2 max(0, s_j + b_j.z)^2 - f
