@@ -173,9 +173,20 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     add("thermal", "peak friction-face temperature", "°C", 300, nan,
         num(th, "peak_surface_temperature_C"), "predicted",
         "paper: stays within 100-300 °C; the deviation is to the upper bound");
-    add("thermal", "heat into the disc over the stop", "kJ", 269, nan,
-        num(th.value("energy_J", nlohmann::json::object()), "heat_in") / 1e3, "predicted",
-        "paper: kinetic energy 1/2 I w0^2 at 1200 rpm (NOTES §3)");
+    // Like with like: the paper's 269 kJ is the energy the brake dissipates (the kinetic energy
+    // 1/2 I w0^2 of the 1200 rpm stop, NOTES §3), so it is set beside our friction work
+    // int mu P_b s w (R_c,i + R_c,o) dt (the FE's friction heat divided by the disc share eta);
+    // the heat into the disc (eta times that) is a row of its own, the paper giving no number.
+    const nlohmann::json energy = th.value("energy_J", nlohmann::json::object());
+    const double eta = num(th, "heat_partition_disc_share");
+    add("thermal", "energy dissipated by friction over the stop", "kJ", 269, nan,
+        num(energy, "friction_heat") / eta / 1e3, "predicted",
+        "paper: kinetic energy 1/2 I w0^2 at 1200 rpm (NOTES §3); ours: FE friction work "
+        "int mu P_b s w (R_c,i + R_c,o) dt on the judder history");
+    add("thermal", "heat partition, disc share eta", "-", nan, nan, eta, "predicted",
+        "paper: 'nearly all into the disc', no number; ours: partition of docs/fe_thermal.md");
+    add("thermal", "heat into the disc over the stop", "kJ", nan, nan, num(energy, "heat_in") / 1e3,
+        "predicted", "eta x energy dissipated");
   }
 
   // The traced cause of with-T-M misses (NOTES §3), from this run's own numbers. The judder model

@@ -130,8 +130,16 @@ int sweep_command(const std::vector<std::string>& args) {
   }
   const auto sets = cl.values("--set");
   common::apply_overrides(prm, sets);
-  for (double v : values)
-    common::apply_overrides(prm, {parameter + "=" + common::cat(v)});
+  // Each value is checked against the swept entry's declared range; the message names the sweep
+  // option, not the --set it is passed as.
+  for (double v : values) {
+    try {
+      common::apply_overrides(prm, {parameter + "=" + common::cat(v)});
+    } catch (const common::InputError& e) {
+      throw common::InputError("sweep --parameter '" + parameter + "' with value " +
+                               common::cat(v) + " from --values: " + e.what());
+    }
+  }
   const CaseParameters base =
       CaseParameters::parse(prm, case_file.empty() ? fs::current_path() : case_file.parent_path());
   const fs::path out = fs::absolute(

@@ -65,6 +65,11 @@ fs::path folder(const std::string& name) {
   return fs::path(BRAKE_TEST_TMP) / name;
 }
 
+bool python_has_matplotlib() {
+  return fs::exists("/usr/bin/python3") &&
+         std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
+}
+
 } // namespace
 
 TEST(PipelineRun, WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibleFigures) {
@@ -120,6 +125,48 @@ TEST(PipelineRun, WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibl
     EXPECT_TRUE(st.rfind("calibrated", 0) == 0 || st.rfind("predicted", 0) == 0) << st;
   }
   EXPECT_FALSE(s["paper_case"].get<bool>()); // 300 rpm is not the paper's case
+
+  // Like with like: the paper's 269 kJ is set beside our dissipated energy, not the disc's share.
+  EXPECT_NE(md.find("| thermal | energy dissipated by friction over the stop [kJ] | 269 |"),
+            std::string::npos);
+  EXPECT_EQ(md.find("| thermal | heat into the disc over the stop [kJ] | 269 |"),
+            std::string::npos);
+
+  // Every image and link of the report points at a file that exists.
+  const std::regex link(R"(\]\(([^)]+)\))");
+  std::size_t n_links = 0;
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), link); it != std::sregex_iterator();
+       ++it, ++n_links)
+    EXPECT_TRUE(fs::exists(d / "report" / (*it)[1].str())) << (*it)[1].str();
+
+  // The thermal figures (Figs. 7/8/10-like) and the judder ones need python3-matplotlib.
+  if (!python_has_matplotlib())
+    GTEST_SKIP() << "no /usr/bin/python3 with matplotlib: report figures not checked";
+  for (const char* png : {"fig07_temperature.png", "fig08_thickness_radii.png", "fig10_dtvT.png",
+                          "fig12_time.png", "fig13_waterfall_without_tm.png",
+                          "fig13_waterfall_with_tm.png", "fig14_contribution.png"}) {
+    EXPECT_TRUE(fs::exists(d / "report" / png)) << png;
+    EXPECT_NE(md.find(std::string("](") + png + ")"), std::string::npos) << png;
+    if (fs::exists(d / "report" / png)) // a PNG, not an empty file
+      EXPECT_EQ(slurp(d / "report" / png).substr(1, 3), "PNG") << png;
+  }
+  EXPECT_GE(n_links, 7u);
+}
+
+// pipeline/scripts/render_views.py needs ParaView's pvpython, which the build machine lacks: at
+// least both scripts must be valid Python 3 (a syntax error would surface only on a user's
+// machine). Compiled to the scratch folder, not into the source tree's __pycache__.
+TEST(PipelineScripts, RenderViewsAndPlotReportByteCompileWithPython3) {
+  if (!fs::exists("/usr/bin/python3"))
+    GTEST_SKIP() << "no /usr/bin/python3";
+  fs::create_directories(folder("pyc"));
+  for (const char* script : {"render_views.py", "plot_report.py"}) {
+    const std::string src = std::string(BRAKE_SOURCE_DIR) + "/pipeline/scripts/" + script;
+    const std::string cmd = "/usr/bin/python3 -c \"import py_compile, sys; "
+                            "py_compile.compile(sys.argv[1], cfile=sys.argv[2], doraise=True)\" '" +
+                            src + "' '" + (folder("pyc") / script).string() + "c' 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << src;
+  }
 }
 
 TEST(PipelineRun, RerunWithUnchangedInputsReusesEveryFinishedStage) {
