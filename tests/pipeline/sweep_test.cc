@@ -173,11 +173,11 @@ TEST(PipelineSweep, TwoPressuresRunConcurrentlyWithOneFolderAndOneFiniteTableRow
     EXPECT_GE(row.at("c_torque_max_pct"), 0.0);
     EXPECT_LE(row.at("c_torque_max_pct"), 100.0);
   }
-  // The table is the cases' own summaries.
-  for (const auto& row : t.rows)
-    EXPECT_DOUBLE_EQ(
-        row.at("max_bpv_with_bar"),
-        summary.at(row.at("value"))["figures"]["with_tm"]["max_bpv_bar"].get<double>());
+  // The table is the cases' own summaries (written with 10 significant digits).
+  for (const auto& row : t.rows) {
+    const double s = summary.at(row.at("value"))["figures"]["with_tm"]["max_bpv_bar"];
+    EXPECT_NEAR(row.at("max_bpv_with_bar"), s, 1e-9 * std::abs(s));
+  }
 
   // Physics between the cases (header comment).
   const auto& s25 = summary.at(25.0);
