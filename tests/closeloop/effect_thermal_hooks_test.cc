@@ -143,10 +143,7 @@ TEST(EffectThermalHooks, TemperatureDependentPropertiesSetOnlyTheTwoSlopes) {
   EXPECT_THROW(TemperatureDependentProperties(0, 2e-3), common::InputError);
 }
 
-// DISABLED: fails and then crashes in this session (friction_scale holds values > 1 and the
-// times read 0 after modify_model_inputs_with_temperature); not yet explained: see the session
-// report. Re-enable once FrictionFade is debugged.
-TEST(EffectThermalHooks, DISABLED_FrictionFadeScalesMuWithTheFaceTemperatureRiseOnly) {
+TEST(EffectThermalHooks, FrictionFadeScalesMuWithTheFaceTemperatureRiseOnly) {
   const FrictionFade e(1e-3);
   EXPECT_TRUE(changed_fields(e).empty()); // no thermal input changes
   EXPECT_TRUE(e.needs_disc_temperature());
