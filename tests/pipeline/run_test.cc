@@ -1,6 +1,8 @@
 // `brake-judder run`: the whole chain on a coarse mesh and a short stop (smoke test), stage reuse,
 // rerun of exactly the affected stages, bad input naming the stage, and the ParaView output read
 // back with the VTK library.
+#include "pipeline_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -20,56 +22,12 @@
 
 namespace fs = std::filesystem;
 
+using namespace pipeline_test;
+
 namespace {
-
-struct Result {
-  int status;
-  std::string log;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-// The coarse disc and a 300 rpm stop (about 1.5 s, 7 revolutions) with a 50 ms FE step: the
-// whole chain in well under a minute. Everything else is the default case.
-std::string short_case_args() {
-  return std::string(" --set 'Mesh/Parameter file=") + BRAKE_SOURCE_DIR +
-         "/meshes/paper-disc-coarse.prm'"
-         " --set 'Stop/Initial speed=300'"
-         " --set 'Judder/Overrides=Output/Sample rate=1000'"
-         " --set 'Analysis/Overrides=Analysis/Judder order=2'"
-         " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | Time stepping/Output "
-         "interval=0.05 | Output/ParaView interval=0.5'";
-}
-
 Result run(const std::string& name, const std::string& extra) {
-  const fs::path dir = fs::path(BRAKE_TEST_TMP) / name;
-  fs::create_directories(dir.parent_path());
-  const fs::path log = fs::path(BRAKE_TEST_TMP) / (name + ".log");
-  const std::string cmd = std::string(BRAKE_JUDDER_EXE) + " run --output '" + dir.string() + "'" +
-                          extra + " > '" + log.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+  return run_subcommand("run", name, extra);
 }
-
-nlohmann::json json_of(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
-fs::path folder(const std::string& name) {
-  return fs::path(BRAKE_TEST_TMP) / name;
-}
-
-bool python_has_matplotlib() {
-  return fs::exists("/usr/bin/python3") &&
-         std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
-}
-
 } // namespace
 
 TEST(PipelineRun, WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibleFigures) {

@@ -18,6 +18,8 @@
 //   dependence comes from the Coulomb auxiliary friction (its normal load follows the friction
 //   torque) and the number of revolutions in the analysis window; 3 % allows for these (observed
 //   at 300 rpm: 0.05 %).
+#include "pipeline_test_support.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -34,51 +36,14 @@
 
 namespace fs = std::filesystem;
 
+using namespace pipeline_test;
+
 namespace {
 
-struct Result {
-  int status;
-  std::string log;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-fs::path folder(const std::string& name) {
-  return fs::path(BRAKE_TEST_TMP) / name;
-}
-
-// The smoke test's case (tests/pipeline/run_test.cc): coarse disc, 300 rpm, 50 ms FE step.
-std::string short_case_args() {
-  return std::string(" --set 'Mesh/Parameter file=") + BRAKE_SOURCE_DIR +
-         "/meshes/paper-disc-coarse.prm'"
-         " --set 'Stop/Initial speed=300'"
-         " --set 'Judder/Overrides=Output/Sample rate=1000'"
-         " --set 'Analysis/Overrides=Analysis/Judder order=2'"
-         " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | Time stepping/Output "
-         "interval=0.05 | Output/ParaView interval=0.5'";
-}
-
 Result sweep(const std::string& name, const std::string& extra) {
-  const fs::path dir = folder(name);
-  fs::create_directories(dir.parent_path());
-  const fs::path log = folder(name + ".log");
-  const std::string cmd = std::string(BRAKE_JUDDER_EXE) + " sweep --output '" + dir.string() + "'" +
-                          extra + " > '" + log.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+  return run_subcommand("sweep", name, extra);
 }
 
-nlohmann::json json_of(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
-// sweep.csv: '#' comment lines, a header, numeric rows.
 struct Table {
   std::vector<std::string> header;
   std::vector<std::map<std::string, double>> rows;
@@ -106,11 +71,6 @@ Table read_table(const fs::path& p) {
     t.rows.push_back(row);
   }
   return t;
-}
-
-bool python_has_matplotlib() {
-  return fs::exists("/usr/bin/python3") &&
-         std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
 }
 
 } // namespace

@@ -1,0 +1,67 @@
+#pragma once
+// Shared by the pipeline tests (run_test.cc, sweep_test.cc): the short case both use, running a
+// `brake-judder` subcommand into the scratch folder, and small file helpers.
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace pipeline_test {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string log;
+};
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+inline nlohmann::json json_of(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+/// A folder (or file) in the tests' scratch folder.
+inline fs::path folder(const std::string& name) {
+  return fs::path(BRAKE_TEST_TMP) / name;
+}
+
+// The coarse disc and a 300 rpm stop (about 1.5 s, 7 revolutions) with a 50 ms FE step: the
+// whole chain in well under a minute. Everything else is the default case.
+inline std::string short_case_args() {
+  return std::string(" --set 'Mesh/Parameter file=") + BRAKE_SOURCE_DIR +
+         "/meshes/paper-disc-coarse.prm'"
+         " --set 'Stop/Initial speed=300'"
+         " --set 'Judder/Overrides=Output/Sample rate=1000'"
+         " --set 'Analysis/Overrides=Analysis/Judder order=2'"
+         " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | Time stepping/Output "
+         "interval=0.05 | Output/ParaView interval=0.5'";
+}
+
+/// `brake-judder <subcommand> --output <scratch>/<name> <extra>`, its log in <name>.log.
+inline Result
+run_subcommand(const std::string& subcommand, const std::string& name, const std::string& extra) {
+  const fs::path dir = folder(name);
+  fs::create_directories(dir.parent_path());
+  const fs::path log = folder(name + ".log");
+  const std::string cmd = std::string(BRAKE_JUDDER_EXE) + " " + subcommand + " --output '" +
+                          dir.string() + "'" + extra + " > '" + log.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+}
+
+inline bool python_has_matplotlib() {
+  return fs::exists("/usr/bin/python3") &&
+         std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0;
+}
+
+} // namespace pipeline_test
