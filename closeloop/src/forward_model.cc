@@ -14,6 +14,8 @@ using common::cat;
 
 struct ForwardModel::Simulation {
   std::shared_ptr<const judder::JudderRun> model;
+  std::string excitation;
+  bool with_thermal_dtv = false;
   bool second_pass = false;
   bool temperatures = false;
   std::vector<double> thermal_time_s, face_temperature_C; // surrogate instants, R_e face [C]
@@ -126,13 +128,15 @@ ForwardModel::for_run(const MeasuredRun& run, judder::JudderRunParameters p, Opt
   return fm;
 }
 
-std::string ForwardModel::cache_key(const Effects& effects) const {
+std::string ForwardModel::cache_key(const Effects& effects, bool judder_only) const {
   std::string key = cat("a0=", judder_.initial_angle_deg);
   char buf[40];
   for (const auto& e : effects) {
     // Effects acting after the simulation, and inactive ones (every parameter neutral: the
-    // identity by definition), do not change the judder run.
-    if (!e->acts_before_simulation() || !e->is_active())
+    // identity by definition), do not change the judder run; thermal effects change only the
+    // surrogate's part of it.
+    if (!e->acts_before_simulation() || !e->is_active() ||
+        (judder_only && !e->changes_judder_inputs()))
       continue;
     key += "|" + e->name();
     for (const auto& q : e->parameters()) {
@@ -145,7 +149,7 @@ std::string ForwardModel::cache_key(const Effects& effects) const {
 
 std::shared_ptr<const ForwardModel::Simulation>
 ForwardModel::simulation(const Effects& effects) const {
-  const std::string key = cache_key(effects);
+  const std::string key = cache_key(effects, false);
   {
     const auto it = cache_.find(key);
     if (it != cache_.end()) {
@@ -159,6 +163,7 @@ ForwardModel::simulation(const Effects& effects) const {
     e->modify_model_inputs(p);
   p.model.P0 = p.line_pressure_bar * 1e5;
   p.model.inertia = p.inertia();
+  auto s = std::make_shared<Simulation>();
   auto run_once = [&](const judder::JudderRunParameters& q) {
     judder::JudderRunParameters qq = q;
     std::shared_ptr<judder::ThicknessExcitation> exc;
@@ -169,6 +174,8 @@ ForwardModel::simulation(const Effects& effects) const {
     } else {
       exc = judder::make_excitation(qq);
     }
+    s->excitation = exc->description();
+    s->with_thermal_dtv = exc->has_thermal();
     const judder::JudderSimulation sim(qq, exc);
     auto run = std::make_shared<judder::JudderRun>(sim.run());
     for (const double x : run->series.pressure_bar)
@@ -177,9 +184,26 @@ ForwardModel::simulation(const Effects& effects) const {
                                      "pressure");
     return run;
   };
-  auto s = std::make_shared<Simulation>();
-  s->model = run_once(p);
-  std::size_t n_runs = 1;
+  // The first judder pass: from its own cache when only thermal effects changed.
+  std::size_t n_runs = 0;
+  {
+    const std::string judder_key = cache_key(effects, true);
+    const auto it = judder_cache_.find(judder_key);
+    if (it != judder_cache_.end()) {
+      s->model = it->second;
+      s->excitation = judder_excitation_[judder_key].first;
+      s->with_thermal_dtv = judder_excitation_[judder_key].second;
+    } else {
+      s->model = run_once(p);
+      n_runs = 1;
+      if (judder_cache_.size() >= std::max<std::size_t>(1, options_.cache_size)) {
+        judder_cache_.clear(); // simple bound: the loop revisits few judder inputs at a time
+        judder_excitation_.clear();
+      }
+      judder_cache_[judder_key] = s->model;
+      judder_excitation_[judder_key] = {s->excitation, s->with_thermal_dtv};
+    }
+  }
 
   bool needs_temperature = false;
   for (const auto& e : effects)
@@ -198,8 +222,19 @@ ForwardModel::simulation(const Effects& effects) const {
     for (const auto& e : effects)
       e->modify_thermal_inputs(tp);
     const ThermalSurrogate surrogate(tp);
+    // The stop, then the tail after standstill (no friction power; the disc cools by
+    // conduction into the plate, natural convection and radiation: where the thermal effects
+    // separate best), at 10 ms.
     auto thermal = [&](const judder::JudderSeries& js) {
-      return surrogate.run(js.time_s, js.speed_rpm, js.torque_Nm, options_.thermocouples);
+      std::vector<double> t = js.time_s, w = js.speed_rpm, m = js.torque_Nm;
+      const std::size_t n_tail = static_cast<std::size_t>(std::ceil(options_.tail_s / 0.01));
+      const double t_stop = t.back();
+      for (std::size_t j = 1; j <= n_tail; ++j) {
+        t.push_back(t_stop + 0.01 * j);
+        w.push_back(0.0);
+        m.push_back(0.0);
+      }
+      return surrogate.run(t, w, m, options_.thermocouples);
     };
     ThermalSurrogate::Result th = thermal(s->model->series);
     if (needs_temperature) {
@@ -283,12 +318,37 @@ ChannelTable ForwardModel::true_signals(const Effects& effects, Details* details
       x[k] = interpolate_linear(sim->thermal_time_s, v, t[k]);
     truth.add(name, std::move(x));
   }
+  std::vector<SensorPosition> displacement_sensors = options_.displacement_sensors;
+  for (const auto& g : options_.given_channels) {
+    common::require(!truth.has(g.position.channel),
+                    cat("forward model: given channel '", g.position.channel,
+                        "' is also simulated (a thermocouple or displacement sensor)"));
+    common::require(g.time_s.size() == g.values.size() && !g.time_s.empty(),
+                    cat("forward model: given channel '", g.position.channel, "' has ",
+                        g.time_s.size(), " instants and ", g.values.size(), " values"));
+    const bool disp = g.position.channel.rfind("disp_", 0) == 0;
+    std::vector<double> x(t.size());
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      x[k] = interpolate_linear(g.time_s, g.values, t[k]);
+      if (disp && g.add_cold_runout) {
+        const double phi = a[k] - g.position.angle_deg;
+        x[k] += g.position.face == "inner"
+                    ? options_.cold_runout.inner_um(phi, g.position.radius_mm)
+                    : options_.cold_runout.outer_um(phi, g.position.radius_mm);
+      }
+    }
+    truth.add(g.position.channel, std::move(x));
+    if (disp)
+      displacement_sensors.push_back(g.position);
+  }
   for (const auto& e : effects) {
-    e->set_displacement_sensors(options_.displacement_sensors);
+    e->set_displacement_sensors(displacement_sensors);
     e->modify_true_signals(truth);
   }
   if (details) {
     details->model = sim->model;
+    details->excitation = sim->excitation;
+    details->with_thermal_dtv = sim->with_thermal_dtv;
     details->second_pass = sim->second_pass;
     details->temperatures_simulated = sim->temperatures;
     details->thermal_time_s = sim->thermal_time_s;

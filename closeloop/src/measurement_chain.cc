@@ -174,10 +174,15 @@ ChannelTable MeasurementChain::apply(const ChannelTable& truth,
       continue;
     }
     const double s = noise_std(name);
+    // The speed comes from encoder pulse timing: a standing disc gives no pulses and reads
+    // exactly 0 (no noise; clipping noise at 0 instead would bias the tail's mean speed by
+    // 0.4 sigma, a trend no physical effect explains).
+    const bool speed = name == "speed_rpm";
     if (s > 0)
       for (double& x : v)
-        x += s * gauss(rng);
-    if (name == "speed_rpm" || name == "pressure_bar")
+        if (!speed || x > 0)
+          x += s * gauss(rng);
+    if (speed || name == "pressure_bar")
       for (double& x : v)
         x = std::max(x, 0.0);
   }

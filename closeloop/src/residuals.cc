@@ -221,9 +221,13 @@ void ResidualFeatures::noise_from(const ChannelTable& sim) {
         r[s.rows[i]] -= fit;
       }
     }
+    // Triples of exactly equal readings carry no noise information (a sensor that reads an
+    // exact constant: the speed of a standing disc, no encoder pulses); left in, they would pull
+    // the median towards 0 on a run with a long tail after standstill.
     std::vector<double> d;
     for (std::size_t k = 1; k + 1 < r.size(); ++k)
-      if (std::isfinite(r[k - 1]) && std::isfinite(r[k]) && std::isfinite(r[k + 1]))
+      if (std::isfinite(r[k - 1]) && std::isfinite(r[k]) && std::isfinite(r[k + 1]) &&
+          !(y[k - 1] == y[k] && y[k] == y[k + 1]))
         d.push_back(std::abs(r[k + 1] - 2 * r[k] + r[k - 1]));
     double sigma = d.empty() ? NAN : 1.4826 * median(d) / std::sqrt(6.0);
     // A floor for channels without noise (exact synthetic data, quantised values): 1e-6 of the

@@ -23,8 +23,9 @@ const char* usage =
     "                          [--set \"Section/Entry=value\"]... [--print-parameters] "
     "[--quiet]\n\n"
     "Simulates one stop with the 8-DOF judder model (all judder parameters apply; DTV0 from\n"
-    "harmonics or --dtv, DTV_T from --dtvT, temperatures and displacements from the thermal\n"
-    "stage's virtual sensors --sensors) and writes it as a measured run in the format\n"
+    "harmonics or --dtv, DTV_T from --dtvT; thermocouples from the disc-thermal surrogate, or\n"
+    "temperatures and displacements from the thermal stage's virtual sensors --sensors) and\n"
+    "writes it as a measured run in the format\n"
     "brake-dyno-run/1 (run.json, channels.csv, dtv0.csv) with measurement artefacts: sampling\n"
     "with jitter, noise, transducer gain/offset, dropouts, omitted channels, the data tail\n"
     "after standstill. The ground truth (parameters.prm/.json, truth.json and the true signals\n"
@@ -78,17 +79,6 @@ int synth_command(const std::vector<std::string>& args) {
   const auto options = SyntheticRun::Options::from_parameters(prm);
   // Every effect of the library, each at its parameters (neutral by default: identity).
   std::vector<std::shared_ptr<Effect>> effects = make_effects(prm, jp);
-  {
-    // Effects that move the displacement sensors (hub run-out) need their rig positions.
-    std::vector<SensorPosition> disp;
-    for (const char* face : {"inner", "outer"})
-      for (int k = 1; k <= 3; ++k)
-        if (const auto pos = default_sensor_position(common::cat("disp_", face, "_", k, "_um")))
-          disp.push_back(*pos);
-    for (const auto& e : effects)
-      e->set_displacement_sensors(disp);
-  }
-
   SyntheticRun synth(jp, options, chain, effects);
   if (cl.has("--sensors"))
     synth.set_virtual_sensors(common::read_csv(cl.value("--sensors")));

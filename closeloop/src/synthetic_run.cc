@@ -1,5 +1,8 @@
 #include "closeloop/synthetic_run.h"
 
+#include "closeloop/forward_model.h"
+#include "closeloop/thermal_surrogate.h"
+
 #include "common/errors.h"
 #include "common/parameters.h"
 
@@ -43,6 +46,10 @@ void SyntheticRun::Options::declare_parameters(dealii::ParameterHandler& prm) {
   prm.declare_entry("Cold displacement channels", "false", Bool(),
                     "[-] without --sensors: write disp_<face>_<k>_um of the paper rig from the "
                     "cold run-out alone (no thermal growth)");
+  prm.declare_entry("Thermocouples", "surrogate", Selection("surrogate|none"),
+                    "[-] without --sensors: temp_inner_C / temp_outer_C of the paper rig from "
+                    "the close-loop's disc-thermal surrogate on the stop's friction power "
+                    "(thermal effects b-f act on it), or no thermocouples");
   prm.declare_entry("Add cold run-out to sensor displacements", "true", Bool(),
                     "[-] the virtual sensors' disp_* (thermal, minus the cold ring mean) plus "
                     "the cold run-out at the angle the sensor sees, a(t) - theta");
@@ -81,6 +88,7 @@ SyntheticRun::Options SyntheticRun::Options::from_parameters(dealii::ParameterHa
   o.midplane_runout = common::parse_harmonics(prm.get("Mid-plane run-out harmonics"),
                                               "Measured run/Mid-plane run-out harmonics");
   o.cold_displacement_channels = prm.get_bool("Cold displacement channels");
+  o.surrogate_thermocouples = prm.get("Thermocouples") == "surrogate";
   o.add_cold_runout_to_sensors = prm.get_bool("Add cold run-out to sensor displacements");
   o.declare_omitted_channels = prm.get_bool("Declare omitted channels");
   o.seed = static_cast<unsigned long>(prm.get_integer("Seed"));
@@ -204,90 +212,65 @@ std::vector<std::array<double, 4>> SyntheticRun::dtv0_rows() const {
   return rows;
 }
 
-ChannelTable SyntheticRun::true_signals(const judder::JudderRun& run,
-                                        const common::FaceRunout& cold) const {
-  const judder::JudderSeries& s = run.series;
-  const std::size_t n = s.size();
-  common::require(n >= 2, "synth: the judder run produced fewer than 2 samples");
-  std::vector<double> t = s.time_s, speed = s.speed_rpm, p = s.pressure_bar, m = s.torque_Nm,
-                      acc = s.caliper_accel_ms2, a(n);
-  for (std::size_t k = 0; k < n; ++k)
-    a[k] = judder_.initial_angle_deg + 360.0 * s.revolutions[k];
-  // The data tail after standstill: the disc stands (speed 0, angle fixed), the line pressure
-  // stays applied (the last pressure is held), the dynamometer no longer drives the disc, so
-  // the brake reacts no torque; the caliper is at rest.
-  if (options_.tail_s > 0) {
-    const double dt = 1.0 / options_.model_output_rate_Hz;
-    const double t_stop = t.back();
-    for (double tk = t_stop + dt; tk <= t_stop + options_.tail_s + 1e-12; tk += dt) {
-      t.push_back(tk);
-      speed.push_back(0.0);
-      p.push_back(p.back());
-      m.push_back(0.0);
-      acc.push_back(0.0);
-      a.push_back(a.back());
-    }
-  }
-  ChannelTable truth(t);
-  truth.add("speed_rpm", speed);
-  truth.add("pressure_bar", p);
-  truth.add("torque_Nm", m);
-  truth.add("caliper_accel_ms2", acc);
-  truth.add("angle_unwrapped_deg", a);
+namespace {
+// True if the effect knobs of the surrogate's inputs (the fields thermal effects set) are equal.
+bool same_thermal_inputs(const ThermalSurrogateParameters& a, const ThermalSurrogateParameters& b) {
+  return a.heat_share_scale == b.heat_share_scale && a.convection_scale == b.convection_scale &&
+         a.emissivity == b.emissivity && a.conductivity_slope_per_K == b.conductivity_slope_per_K &&
+         a.specific_heat_slope_per_K == b.specific_heat_slope_per_K &&
+         a.property_reference_temperature_C == b.property_reference_temperature_C;
+}
+} // namespace
 
-  // Temperatures and displacements: interpolated from the virtual sensors (held outside their
-  // time range), the displacements plus the cold run-out under the sensor.
-  std::vector<std::string> disp_names;
+SyntheticRun::Result SyntheticRun::generate() const {
+  // The true signals come from the close-loop's forward model (the same data path the loop
+  // simulates: effects -> judder -> thermal surrogate -> true signals -> effects), with the
+  // synth's own sensors: the paper rig's thermocouples through the surrogate, or the FE's
+  // virtual sensors as given channels; displacements from the cold run-out.
+  ForwardModel::Options fo;
+  fo.model_output_rate_Hz = options_.model_output_rate_Hz;
+  fo.tail_s = options_.tail_s;
+  fo.ambient_temperature_C = options_.ambient_temperature_C;
+  fo.cold_runout = cold_runout(judder_, options_.midplane_runout);
+  fo.cache_size = 1;
+  auto rig = [](const std::string& channel) { return *default_sensor_position(channel); };
   if (sensors_) {
     const auto ts = sensors_->column_values("time_s");
     for (const auto& h : sensors_->header) {
       const auto pos = sensor_position(h);
       if (!pos)
         continue;
-      const auto v = sensors_->column_values(h);
-      std::vector<double> x(t.size());
-      for (std::size_t k = 0; k < t.size(); ++k)
-        x[k] = interpolate_linear(ts, v, t[k]);
-      truth.add(h, x);
-      if (h.rfind("disp_", 0) == 0 && options_.add_cold_runout_to_sensors)
-        disp_names.push_back(h);
+      fo.given_channels.push_back(
+          {*pos, ts, sensors_->column_values(h), options_.add_cold_runout_to_sensors});
     }
-  } else if (options_.cold_displacement_channels) {
-    for (const char* face : {"inner", "outer"})
-      for (int k = 1; k <= 3; ++k) {
-        const std::string h = cat("disp_", face, "_", k, "_um");
-        truth.add(h, std::vector<double>(t.size(), 0.0));
-        disp_names.push_back(h);
-      }
-  }
-  for (const auto& h : disp_names) {
-    const auto pos = *sensor_position(h);
-    auto& x = truth.values(h);
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      const double phi = a[k] - pos.angle_deg; // the spec: a sensor at theta sees a(t) - theta
-      x[k] += pos.face == "inner" ? cold.inner_um(phi, pos.radius_mm)
-                                  : cold.outer_um(phi, pos.radius_mm);
+    fo.simulate_temperatures = false;
+    // Thermal effects act on the surrogate's temperatures; the FE's are given as they are.
+    for (const auto& e : effects_) {
+      ThermalSurrogateParameters probe, neutral;
+      e->modify_thermal_inputs(probe);
+      common::require(!e->is_active() || same_thermal_inputs(probe, neutral),
+                      cat("synth: effect '", e->name(),
+                          "' changes the disc's thermal inputs, but the temperatures come from "
+                          "--sensors (the FE's virtual sensors), which no effect can change; "
+                          "drop --sensors to use the thermal surrogate"));
     }
+  } else {
+    if (options_.surrogate_thermocouples)
+      for (const char* c : {"temp_inner_C", "temp_outer_C"})
+        fo.thermocouples.push_back(rig(c));
+    if (options_.cold_displacement_channels)
+      for (const char* face : {"inner", "outer"})
+        for (int k = 1; k <= 3; ++k)
+          fo.displacement_sensors.push_back(rig(cat("disp_", face, "_", k, "_um")));
   }
-  return truth;
-}
-
-SyntheticRun::Result SyntheticRun::generate() const {
+  const ForwardModel forward(judder_, fo);
+  ForwardModel::Details details;
+  const ChannelTable truth = forward.true_signals(effects_, &details);
+  Result r;
+  r.model = *details.model;
   judder::JudderRunParameters params = judder_;
   for (const auto& e : effects_)
     e->modify_model_inputs(params);
-  const auto excitation = judder::make_excitation(params);
-  const judder::JudderSimulation sim(params, excitation);
-  Result r;
-  r.model = sim.run();
-  for (const double x : r.model.series.pressure_bar)
-    if (!std::isfinite(x))
-      throw common::NumericalError("synth: the judder model produced a non-finite pressure");
-
-  const common::FaceRunout cold = cold_runout(params, options_.midplane_runout);
-  ChannelTable truth = true_signals(r.model, cold);
-  for (const auto& e : effects_)
-    e->modify_true_signals(truth);
 
   std::mt19937_64 rng(options_.seed);
   std::vector<const Effect*> eff;
@@ -324,8 +307,12 @@ SyntheticRun::Result SyntheticRun::generate() const {
   rec["run_name"] = c.name;
   rec["stop_time_s"] = r.model.stop_time_s;
   rec["stopped"] = r.model.stopped;
-  rec["excitation"] = excitation->description();
-  rec["with_thermo_mechanical_coupling"] = excitation->has_thermal();
+  rec["excitation"] = details.excitation;
+  rec["with_thermo_mechanical_coupling"] = details.with_thermal_dtv;
+  rec["temperatures"] = sensors_                         ? "virtual sensors (--sensors)"
+                        : details.temperatures_simulated ? "thermal surrogate"
+                                                         : "none";
+  rec["second_judder_pass"] = details.second_pass;
   rec["virtual_sensors"] = sensors_ ? sensors_->file : "";
   rec["initial_disc_angle_deg"] = params.initial_angle_deg;
   rec["seed"] = options_.seed;

@@ -162,7 +162,8 @@ TEST(CloseLoop, RunWithoutDisplacementsOrTemperaturesWorksAndSaysWhatItCouldNotT
   const auto j =
       synth_and_close("nodisp",
                       " --set \"Measured run/Omitted channels=disp_inner_1_um, disp_inner_2_um, "
-                      "disp_inner_3_um, disp_outer_1_um, disp_outer_2_um, disp_outer_3_um\""
+                      "disp_inner_3_um, disp_outer_1_um, disp_outer_2_um, disp_outer_3_um, "
+                      "temp_inner_C, temp_outer_C\""
                       " --set \"Measured run/Declare omitted channels=false\""
                       " --set \"Effects/Transducer gain offset/Torque gain=0.95\"",
                       "--effects g,h,j");

@@ -149,8 +149,52 @@ TEST(SynthCommand, RoundTripRecoversNoiseDropoutsAndTransducerGainOffset) {
   EXPECT_NEAR(ch.time_s().back(), t_stop + 0.2, 2e-3);
   // Cold displacement channels: the mid-plane run-out (1:20:30 default) dominates the inner face.
   EXPECT_TRUE(run.has_displacements());
-  EXPECT_FALSE(run.has_temperatures());
-  EXPECT_TRUE(any_contains(run.missing_information(), "no thermocouple channels"));
+  // Thermocouples from the thermal surrogate (the default without --sensors), with their noise.
+  ASSERT_TRUE(run.has_temperatures());
+  const double n_T = rec["artefacts"]["noise_std"]["temp_inner_C"];
+  EXPECT_NEAR(residual_std(ch.values("temp_inner_C"), truth.column_values("temp_inner_C")), n_T,
+              0.08 * n_T);
+  EXPECT_EQ(rec["temperatures"], "thermal surrogate");
+}
+
+TEST(SynthCommand, SurrogateThermocouplesHeatDuringTheStopAndCoolInTheTail) {
+  // A 600 rpm stop from 50 C with a 3 s tail: the face heats while braking (heat in
+  // eta M_b omega), peaks, and after standstill cools by conduction into the plate; both faces
+  // read the same (symmetric surrogate); the heat-share effect scales the rise.
+  auto rise = [&](const std::string& tag, const std::string& extra, double* t_peak) {
+    const fs::path out = out_dir(tag);
+    fs::remove_all(out);
+    const Result r = run_synth("--output " + out.string() +
+                                   " --quiet --set \"Stop/Initial speed=600\""
+                                   " --set \"Measured run/Tail after standstill=3\""
+                                   " --set \"Measured run/Sample rate=500\""
+                                   " --set \"Measured run/Model output rate=4000\"" +
+                                   extra,
+                               tag);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const common::CsvTable truth =
+        common::read_csv(fs::path(out.string() + ".synth") / "truth_channels.csv");
+    const auto t = truth.column_values("time_s");
+    const auto Ti = truth.column_values("temp_inner_C");
+    const auto To = truth.column_values("temp_outer_C");
+    std::size_t k_peak = 0;
+    for (std::size_t k = 0; k < Ti.size(); ++k) {
+      EXPECT_NEAR(Ti[k], To[k], 1e-9);
+      if (Ti[k] > Ti[k_peak])
+        k_peak = k;
+    }
+    EXPECT_NEAR(Ti.front(), 50.0, 0.5);
+    EXPECT_LT(Ti.back(), Ti[k_peak] - 1.0); // cools in the tail
+    *t_peak = t[k_peak];
+    return Ti[k_peak] - Ti.front();
+  };
+  double tp0 = 0, tp1 = 0;
+  const double r0 = rise("tc-neutral", "", &tp0);
+  const double r1 = rise("tc-share", " --set \"Effects/Heat share error/Scale=0.8\"", &tp1);
+  EXPECT_GT(r0, 10.0);
+  EXPECT_GT(tp0, 0.5);
+  // Linear conduction, with h and radiation small: the rise scales with the heat share.
+  EXPECT_NEAR(r1 / r0, 0.8, 0.02);
 }
 
 TEST(SynthCommand, SameSeedReproducesTheRunByteForByte) {

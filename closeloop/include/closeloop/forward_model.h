@@ -26,6 +26,8 @@
 // (acts_before_simulation() == false: run-out added to the signals, mounting resonance,
 // transducer errors) reuse a cached simulation, keyed on the parameter values of the effects
 // that do act before it; so finite-difference sensitivities of those effects cost no judder run.
+// Thermal effects (changes_judder_inputs() == false) reuse the cached first judder pass and rerun
+// only the thermal surrogate.
 #include "closeloop/channel_table.h"
 #include "closeloop/effect.h"
 #include "closeloop/measured_run.h"
@@ -59,7 +61,18 @@ public:
     std::vector<SensorPosition> thermocouples;        ///< temp_* channels to simulate
     std::vector<SensorPosition> displacement_sensors; ///< disp_* channels to simulate
     bool simulate_temperatures = true; ///< thermocouples through the thermal surrogate
-    std::size_t cache_size = 6;        ///< judder runs kept (least recently used dropped)
+    /// A sensor channel given as a time series instead of simulated (the FE stage's virtual
+    /// sensors, `brake-judder synth --sensors`): interpolated linearly at the model's instants
+    /// (held outside its time range); a disp_* channel with add_cold_runout also gets the cold
+    /// run-out under the sensor, at a(t) - theta. Added before the effects' true-signal hooks
+    /// (a hub run-out moves given displacement sensors too).
+    struct GivenChannel {
+      SensorPosition position;
+      std::vector<double> time_s, values;
+      bool add_cold_runout = false;
+    };
+    std::vector<GivenChannel> given_channels;
+    std::size_t cache_size = 6; ///< judder runs kept (least recently used dropped)
 
     /// The close-loop's screening resolution: model output at 2 kHz (at least the run's sample
     /// rate), integrator tolerance 1e-4. The judder stage's default is 1e-6 at 10 kHz.
@@ -69,6 +82,8 @@ public:
   /// What one forward evaluation produced besides the channels (for reports and tests).
   struct Details {
     std::shared_ptr<const judder::JudderRun> model; ///< the (last) judder pass
+    std::string excitation;                         ///< its excitation's description
+    bool with_thermal_dtv = false;                  ///< its excitation has a DTV_T table
     bool second_pass = false;                       ///< temperature fed back into the judder
     bool temperatures_simulated = false;
     std::vector<double> thermal_time_s;     ///< surrogate instants [s] (if run)
@@ -109,7 +124,9 @@ public:
 private:
   struct Simulation; // judder pass(es) and thermal result of one set of pre-simulation inputs
   std::shared_ptr<const Simulation> simulation(const Effects& effects) const;
-  std::string cache_key(const Effects& effects) const;
+  /// The active pre-simulation effects' parameter values; judder_only: of those that change
+  /// the judder inputs (the first pass's key).
+  std::string cache_key(const Effects& effects, bool judder_only) const;
 
   judder::JudderRunParameters judder_;
   Options options_;
@@ -117,6 +134,8 @@ private:
 
   mutable std::map<std::string, std::shared_ptr<const Simulation>> cache_;
   mutable std::vector<std::string> cache_order_;
+  mutable std::map<std::string, std::shared_ptr<const judder::JudderRun>> judder_cache_;
+  mutable std::map<std::string, std::pair<std::string, bool>> judder_excitation_;
   mutable std::size_t n_judder_runs_ = 0;
 };
 

@@ -7,7 +7,8 @@
 //      each channel interpolated linearly in time at t_k (the model's rate is higher);
 //   2. instrument effects (Effect::modify_measurement: transducer gain/offset, ...);
 //   3. additive white Gaussian noise, one standard deviation per channel type;
-//      speed and pressure sensors read >= 0 (clipped), the encoder angle is quantised;
+//      speed and pressure sensors read >= 0 (clipped), a standing disc reads speed 0 exactly (no
+//      encoder pulses, no noise), the encoder angle is quantised;
 //   4. dropouts: per channel, a Poisson process of `dropout_rate_per_s` events per second,
 //      each a run of NaN samples of exponentially distributed duration (mean
 //      `dropout_mean_length_s`, at least one sample);

@@ -6,10 +6,13 @@
 //   synth.set_virtual_sensors(common::read_csv("thermal/sensors.csv"));   // optional
 //   const SyntheticRun::Result r = synth.generate();   // r.run.write(folder)
 //
-// The data's path: effects modify the model inputs -> JudderSimulation::run() -> true signals at
-// the model's output rate (+ the data tail after standstill, + temperatures and displacements
-// from the thermal stage's virtual sensors and the cold run-out) -> effects on the true signals
-// -> MeasurementChain (sampling with jitter, instrument effects, noise, dropouts, omissions).
+// The data's path is the close-loop's forward model (ForwardModel::true_signals): effects modify
+// the model inputs -> JudderSimulation::run() -> (thermal surrogate on the friction power, for
+// the thermocouples and for effects that feed the temperature back, with a second judder pass)
+// -> true signals at the model's output rate (+ the data tail after standstill, displacements
+// from the cold run-out, or temperatures and displacements from the thermal stage's virtual
+// sensors) -> effects on the true signals; then the MeasurementChain (sampling with jitter,
+// instrument effects, noise, dropouts, omissions).
 #include "closeloop/effect.h"
 #include "closeloop/measured_run.h"
 #include "closeloop/measurement_chain.h"
@@ -44,6 +47,7 @@ public:
     std::vector<double> runout_radii_mm = {80, 95.7, 115}; ///< radii of dtv0.csv (harmonics)
     std::vector<common::Harmonic> midplane_runout;         ///< LRO of the mid-plane [um]
     bool cold_displacement_channels = false; ///< disp_* from the cold run-out alone (no sensors)
+    bool surrogate_thermocouples = true;     ///< temp_* from the thermal surrogate (no sensors)
     bool add_cold_runout_to_sensors = true;  ///< virtual-sensor disp_* + cold run-out
     bool declare_omitted_channels = true;    ///< run.json still lists omitted sensors
     unsigned long seed = 1;
@@ -81,8 +85,6 @@ public:
   std::vector<std::array<double, 4>> dtv0_rows() const;
 
 private:
-  ChannelTable true_signals(const judder::JudderRun& run, const common::FaceRunout& cold) const;
-
   judder::JudderRunParameters judder_;
   Options options_;
   MeasurementChain chain_;

@@ -126,13 +126,13 @@ public:
 private:
   struct Column; // the 1-D grid of one radius
   Energy run_column(double radius_m,
-                            const std::vector<double>& time_s,
-                            const std::vector<double>& power_W,
-                            const std::vector<double>& omega,
-                            double depth_m,
-                            std::vector<double>& temperature_C,
-                            std::vector<double>* depth_out,
-                            std::vector<double>* profile_out) const;
+                    const std::vector<double>& time_s,
+                    const std::vector<double>& power_W,
+                    const std::vector<double>& omega,
+                    double depth_m,
+                    std::vector<double>& temperature_C,
+                    std::vector<double>* depth_out,
+                    std::vector<double>* profile_out) const;
 
   ThermalSurrogateParameters params_;
   double eta_;
