@@ -60,7 +60,9 @@ EffectFit EffectFitter::fit(const ForwardModel::Effects& current,
   r.n_parameters = k;
   r.rss_before = z0.squaredNorm();
 
-  const bool cheap = !candidate->acts_before_simulation();
+  // Cheap: no judder run per evaluation (post-simulation effects; thermal effects rerun only the
+  // surrogate, on a cached judder pass).
+  const bool cheap = !candidate->changes_judder_inputs();
   auto jacobian = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& z) {
     Eigen::MatrixXd J(n, k);
     for (int j = 0; j < k; ++j) {
@@ -68,7 +70,7 @@ EffectFit EffectFitter::fit(const ForwardModel::Effects& current,
       // Effects that change the model's inputs go through the adaptive integrator, whose
       // result is only smooth in the parameters to about its tolerance: a larger step (1e-2 of
       // the range) keeps that noise out of the derivative.
-      const double step = candidate->acts_before_simulation() ? 1e-2 : 1e-3;
+      const double step = candidate->changes_judder_inputs() ? 1e-2 : 1e-3;
       const double h = (x(j) + step <= 1.0) ? step : -step;
       xp(j) += h;
       J.col(j) = (eval(xp) - z) / h;
@@ -77,7 +79,10 @@ EffectFit EffectFitter::fit(const ForwardModel::Effects& current,
   };
 
   std::vector<Eigen::VectorXd> starts = {x_neutral};
-  if (cheap && options_.grid_points > 0 && k <= 3) {
+  // Multi-start: cheap effects, and expensive ones whose residual is multimodal in the
+  // parameter (Effect::multimodal_residual: friction fade, whose slower deceleration drifts the
+  // model's angle against the data's, so the order features wrap in phase).
+  if ((cheap || candidate->multimodal_residual()) && options_.grid_points > 0 && k <= 3) {
     // (k >= 4: the transducer's gains and offsets, linear; a grid would only cost time.)
     // Interior grid (1/(g+1), ..., g/(g+1) of each range), all combinations.
     const int g = options_.grid_points;

@@ -40,6 +40,7 @@ public:
     return {"torque_Nm", "speed_rpm", "temp_inner_C", "temp_outer_C"};
   }
   bool needs_disc_temperature() const override { return gamma_ != 0.0; }
+  bool multimodal_residual() const override { return true; }
   /// Sets params.friction_scale_time_s / friction_scale from the face temperature history
   /// (T_ref = params.initial_disc_temperature_C). Pre: equal lengths >= 2, time increasing.
   void modify_model_inputs_with_temperature(

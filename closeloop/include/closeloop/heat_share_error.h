@@ -33,6 +33,7 @@ public:
     return {"temp_inner_C", "temp_outer_C"};
   }
   void modify_thermal_inputs(ThermalSurrogateParameters& params) const override;
+  bool changes_judder_inputs() const override { return false; }
 
 private:
   double scale_;
