@@ -3,7 +3,7 @@
 
 usage: fe_crosscheck.py RUN_DIR FE_DTVT_CSV CLOSE_LOOP_SUMMARY_JSON OUT_PREFIX [COMMIT]
 
-Writes OUT_PREFIX.json and OUT_PREFIX.md. Nothing is fitted here; all numbers come from the three
+Writes OUT_PREFIX.json, OUT_PREFIX.md and (with matplotlib) OUT_PREFIX.png. Nothing is fitted here; all numbers come from the three
 inputs:
 
 - the FE's DTV_T(t, phi) table (format brake-judder-dtvT/1, the table the chain's with-T-M judder
@@ -178,8 +178,30 @@ def main():
         gf = h["g_um"] / h["f"] if h["f"] > 0.05 else float("nan")
         md.append(f"| {h['time_s']:.2f} | {h['f']:.3f} | {h['g_um']:.4f} | {h['q_um']:.4f} | "
                   f"{gf:.4f} |")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4), dpi=100)
+        ax.plot(times, g, "k-", lw=1.5, label="FE: 2nd-order DTV_T in phase with DTV0, g(t)")
+        ax.plot(times, q, "k:", lw=1, label="FE: quadrature, q(t)")
+        if fit:
+            a = fit["value_um"]
+            ax.plot(times, a * f, "r--", lw=1.5,
+                    label=f"effect (a) fitted by the close-loop: A f(t), A = {a:.3f} um")
+        ax.axhline(a_end, color="0.6", lw=0.8, ls="-.", label=f"A_end = {a_end:.3f} um")
+        ax.set_xlabel("time [s]")
+        ax.set_ylabel("2nd-order amplitude [um]")
+        ax.set_title("T-M in the data (FE) vs the close-loop's effect (a)", fontsize=10)
+        ax.legend(fontsize=8, loc="lower right")
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(prefix + ".png")
+        md_fig = [f"", f"![FE vs effect (a)]({prefix.split('/')[-1]}.png)"]
+    except ImportError:
+        md_fig = ["", "(figure not drawn: matplotlib missing)"]
     with open(prefix + ".md", "w") as o:
-        o.write("\n".join(md) + "\n")
+        o.write("\n".join(md + md_fig) + "\n")
     print("\n".join(md[4:]), file=sys.stderr)
 
 
