@@ -7,48 +7,28 @@
 
 namespace closeloop {
 
-FrictionFade::FrictionFade(double gamma) {
-  set_parameters({gamma});
-}
+FrictionFade::FrictionFade(double gamma)
+    : ScalarEffect("friction_fade",
+                   {"fade_coefficient", "1/K", gamma, 0.0, max_gamma, 0.0},
+                   {"torque_Nm", "speed_rpm", "temp_inner_C", "temp_outer_C"},
+                   "") {}
 
 void FrictionFade::declare_parameters(dealii::ParameterHandler& prm) {
-  prm.enter_subsection("Effects");
-  prm.enter_subsection("Friction fade");
-  prm.declare_entry("Coefficient", "0", dealii::Patterns::Double(0, max_gamma),
-                    "[1/K] gamma in mu = (1 - gamma (T_face - T_initial)) mu_magic-formula, "
-                    "T_face the disc face temperature at R_e (thermal surrogate); 0 = no fade, "
-                    "as in the paper");
-  prm.leave_subsection();
-  prm.leave_subsection();
+  declare_entry(prm, "Friction fade", "Coefficient", "0", 0, max_gamma,
+                "[1/K] gamma in mu = (1 - gamma (T_face - T_initial)) mu_magic-formula, "
+                "T_face the disc face temperature at R_e (thermal surrogate); 0 = no fade, "
+                "as in the paper");
 }
 
 FrictionFade FrictionFade::from_parameters(dealii::ParameterHandler& prm) {
-  prm.enter_subsection("Effects");
-  prm.enter_subsection("Friction fade");
-  FrictionFade e(prm.get_double("Coefficient"));
-  prm.leave_subsection();
-  prm.leave_subsection();
-  return e;
-}
-
-std::vector<EffectParameter> FrictionFade::parameters() const {
-  return {{"fade_coefficient", "1/K", gamma_, 0.0, max_gamma, 0.0}};
-}
-
-void FrictionFade::set_parameters(const std::vector<double>& v) {
-  common::require(v.size() == 1,
-                  common::cat("friction_fade: ", v.size(), " parameters given, 1 expected"));
-  common::require(v[0] >= 0.0 && v[0] <= max_gamma,
-                  common::cat("friction_fade: fade_coefficient = ", v[0],
-                              " 1/K outside its range [0, ", max_gamma, "]"));
-  gamma_ = v[0];
+  return FrictionFade(get_entry(prm, "Friction fade", "Coefficient"));
 }
 
 void FrictionFade::modify_model_inputs_with_temperature(
     judder::JudderRunParameters& params,
     const std::vector<double>& time_s,
     const std::vector<double>& face_temperature_C) const {
-  if (gamma_ == 0.0)
+  if (value() == 0.0)
     return;
   common::require(time_s.size() == face_temperature_C.size() && time_s.size() >= 2,
                   common::cat("friction_fade: ", time_s.size(), " instants and ",
@@ -68,7 +48,7 @@ void FrictionFade::modify_model_inputs_with_temperature(
         common::cat("friction_fade: face temperature at t = ", time_s[k], " s is not finite"));
     params.friction_scale_time_s.push_back(time_s[k]);
     params.friction_scale.push_back(
-        std::max(min_scale, 1.0 - gamma_ * (face_temperature_C[k] - t_ref)));
+        std::max(min_scale, 1.0 - value() * (face_temperature_C[k] - t_ref)));
     last = time_s[k];
   }
 }

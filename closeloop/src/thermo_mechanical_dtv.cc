@@ -18,41 +18,20 @@ constexpr double a_max = 150.0;
 constexpr int n_times = 61, n_angles = 72;
 } // namespace
 
-ThermoMechanicalDtv::ThermoMechanicalDtv(double amplitude_um) {
-  set_parameters({amplitude_um});
-}
+ThermoMechanicalDtv::ThermoMechanicalDtv(double amplitude_um)
+    : ScalarEffect("thermo_mechanical_dtv",
+                   {"dtvT_2nd_order_amplitude", "um", amplitude_um, -a_max, a_max, 0.0},
+                   {"pressure_bar", "torque_Nm", "caliper_accel_ms2"}) {}
 
 void ThermoMechanicalDtv::declare_parameters(dealii::ParameterHandler& prm) {
-  prm.enter_subsection("Effects");
-  prm.enter_subsection("Thermo-mechanical DTV");
-  prm.declare_entry("Amplitude", "0", dealii::Patterns::Double(-a_max, a_max),
-                    "[um] 2nd-order DTV_T amplitude at the end of the stop (A in A f(t) "
-                    "cos(2 phi - psi_2), in phase with DTV0's 2nd order, growing with the "
-                    "dissipated energy fraction f(t)); 0: no T-M growth");
-  prm.leave_subsection();
-  prm.leave_subsection();
+  declare_entry(prm, "Thermo-mechanical DTV", "Amplitude", "0", -a_max, a_max,
+                "[um] 2nd-order DTV_T amplitude at the end of the stop (A in A f(t) "
+                "cos(2 phi - psi_2), in phase with DTV0's 2nd order, growing with the "
+                "dissipated energy fraction f(t)); 0: no T-M growth");
 }
 
 ThermoMechanicalDtv ThermoMechanicalDtv::from_parameters(dealii::ParameterHandler& prm) {
-  prm.enter_subsection("Effects");
-  prm.enter_subsection("Thermo-mechanical DTV");
-  ThermoMechanicalDtv e(prm.get_double("Amplitude"));
-  prm.leave_subsection();
-  prm.leave_subsection();
-  return e;
-}
-
-std::vector<EffectParameter> ThermoMechanicalDtv::parameters() const {
-  return {{"dtvT_2nd_order_amplitude", "um", amplitude_um_, -a_max, a_max, 0.0}};
-}
-
-void ThermoMechanicalDtv::set_parameters(const std::vector<double>& v) {
-  common::require(v.size() == 1, common::cat("thermo_mechanical_dtv: ", v.size(),
-                                             " parameters given, 1 expected"));
-  common::require(std::abs(v[0]) <= a_max,
-                  common::cat("thermo_mechanical_dtv: dtvT_2nd_order_amplitude = ", v[0],
-                              " um outside its range [", -a_max, ", ", a_max, "]"));
-  amplitude_um_ = v[0];
+  return ThermoMechanicalDtv(get_entry(prm, "Thermo-mechanical DTV", "Amplitude"));
 }
 
 std::vector<double> ThermoMechanicalDtv::energy_fraction(const judder::JudderRunParameters& p,
@@ -117,7 +96,7 @@ double ThermoMechanicalDtv::dtv0_second_order_phase_deg(const judder::JudderRunP
 }
 
 void ThermoMechanicalDtv::modify_model_inputs(judder::JudderRunParameters& p) const {
-  if (amplitude_um_ == 0.0)
+  if (value() == 0.0)
     return;
   const double psi = dtv0_second_order_phase_deg(p) * M_PI / 180.0;
   double t_stop = 0;
@@ -142,7 +121,7 @@ void ThermoMechanicalDtv::modify_model_inputs(judder::JudderRunParameters& p) co
     for (std::size_t j = 0; j < angles.size(); ++j) {
       const double phi = angles[j] * M_PI / 180.0;
       values[i][j] =
-          amplitude_um_ * f[i] * std::cos(2 * phi - psi) + (base ? base->values_um()[i][j] : 0.0);
+          value() * f[i] * std::cos(2 * phi - psi) + (base ? base->values_um()[i][j] : 0.0);
       if (j + 1 == angles.size())
         values[i][j] = values[i][0]; // the closing column repeats the first exactly
     }

@@ -8,13 +8,13 @@
 // it still acts after the stop through the natural-convection floor), unlike radiation (b),
 // which grows as T^4 and is speed-independent; early in the stop (T close to T_amb) it is nearly
 // invisible, where the heat-share error (e) already acts: see docs/closeloop.md, identifiability.
-#include "closeloop/effect.h"
+#include "closeloop/scalar_effect.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 namespace closeloop {
 
-class ConvectionError : public Effect {
+class ConvectionError : public ScalarEffect {
 public:
   static constexpr double min_scale = 0.3, max_scale = 3.0; ///< prior range
 
@@ -25,17 +25,10 @@ public:
   static void declare_parameters(dealii::ParameterHandler& prm);
   static ConvectionError from_parameters(dealii::ParameterHandler& prm);
 
-  std::string name() const override { return "convection_error"; }
-  std::vector<EffectParameter> parameters() const override;
-  void set_parameters(const std::vector<double>& values) override;
-  std::vector<std::string> affected_channels() const override {
-    return {"temp_inner_C", "temp_outer_C"};
-  }
   void modify_thermal_inputs(ThermalSurrogateParameters& params) const override;
   bool changes_judder_inputs() const override { return false; }
 
 private:
-  double scale_;
 };
 
 } // namespace closeloop

@@ -7,13 +7,13 @@
 // temperature unless friction fade is also on). Its signature: a loss growing as T^4, i.e. late
 // in the stop and after it, at the hottest instants, independent of the speed (the convection
 // error (d) scales with h(omega) (T - T_amb) and is largest early, at high speed).
-#include "closeloop/effect.h"
+#include "closeloop/scalar_effect.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 namespace closeloop {
 
-class DiscRadiation : public Effect {
+class DiscRadiation : public ScalarEffect {
 public:
   static constexpr double max_emissivity = 0.9; ///< prior upper bound (oxidised cast iron)
 
@@ -24,17 +24,10 @@ public:
   static void declare_parameters(dealii::ParameterHandler& prm);
   static DiscRadiation from_parameters(dealii::ParameterHandler& prm);
 
-  std::string name() const override { return "disc_radiation"; }
-  std::vector<EffectParameter> parameters() const override;
-  void set_parameters(const std::vector<double>& values) override;
-  std::vector<std::string> affected_channels() const override {
-    return {"temp_inner_C", "temp_outer_C"};
-  }
   void modify_thermal_inputs(ThermalSurrogateParameters& params) const override;
   bool changes_judder_inputs() const override { return false; }
 
 private:
-  double emissivity_;
 };
 
 } // namespace closeloop

@@ -13,13 +13,13 @@
 // the caliper's second-order coupling. Its signature: a torque deficit that grows with the
 // temperature rise, i.e. over the stop, at constant pressure; the transducer torque gain (j)
 // is constant over the stop, and a pressure-dependent pad stiffness (i) does not grow.
-#include "closeloop/effect.h"
+#include "closeloop/scalar_effect.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 namespace closeloop {
 
-class FrictionFade : public Effect {
+class FrictionFade : public ScalarEffect {
 public:
   static constexpr double max_gamma = 2e-3; ///< [1/K] prior upper bound
   /// The friction-scale history keeps s >= this floor (only reached outside the prior's use:
@@ -33,13 +33,7 @@ public:
   static void declare_parameters(dealii::ParameterHandler& prm);
   static FrictionFade from_parameters(dealii::ParameterHandler& prm);
 
-  std::string name() const override { return "friction_fade"; }
-  std::vector<EffectParameter> parameters() const override;
-  void set_parameters(const std::vector<double>& values) override;
-  std::vector<std::string> affected_channels() const override {
-    return {"torque_Nm", "speed_rpm", "temp_inner_C", "temp_outer_C"};
-  }
-  bool needs_disc_temperature() const override { return gamma_ != 0.0; }
+  bool needs_disc_temperature() const override { return value() != 0.0; }
   bool multimodal_residual() const override { return true; }
   /// Sets params.friction_scale_time_s / friction_scale from the face temperature history
   /// (T_ref = params.initial_disc_temperature_C). Pre: equal lengths >= 2, time increasing.
@@ -49,7 +43,6 @@ public:
       const std::vector<double>& face_temperature_C) const override;
 
 private:
-  double gamma_;
 };
 
 } // namespace closeloop

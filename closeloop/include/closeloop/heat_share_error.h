@@ -7,13 +7,13 @@
 // factor from the first instant of the stop (the flux itself is scaled), whereas a convection
 // error (d) acts only once the disc is hot, and a temperature-dependent effusivity (f) only
 // once the temperature has moved from the reference.
-#include "closeloop/effect.h"
+#include "closeloop/scalar_effect.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 namespace closeloop {
 
-class HeatShareError : public Effect {
+class HeatShareError : public ScalarEffect {
 public:
   static constexpr double min_scale = 0.7; ///< prior lower bound
   /// Prior upper bound: min(1.2, 1 / eta) with eta the Table 2 effusivity partition.
@@ -26,17 +26,10 @@ public:
   static void declare_parameters(dealii::ParameterHandler& prm);
   static HeatShareError from_parameters(dealii::ParameterHandler& prm);
 
-  std::string name() const override { return "heat_share_error"; }
-  std::vector<EffectParameter> parameters() const override;
-  void set_parameters(const std::vector<double>& values) override;
-  std::vector<std::string> affected_channels() const override {
-    return {"temp_inner_C", "temp_outer_C"};
-  }
   void modify_thermal_inputs(ThermalSurrogateParameters& params) const override;
   bool changes_judder_inputs() const override { return false; }
 
 private:
-  double scale_;
 };
 
 } // namespace closeloop

@@ -10,13 +10,13 @@
 // identifies only k_p at its own pressure, i.e. the product beta (P0 - P_ref); a run at
 // P0 = P_ref cannot see beta at all (the close-loop then reports it as unidentified). Several
 // runs at different pressures are needed to separate k_p,ref and beta.
-#include "closeloop/effect.h"
+#include "closeloop/scalar_effect.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 namespace closeloop {
 
-class PadStiffnessPressure : public Effect {
+class PadStiffnessPressure : public ScalarEffect {
 public:
   explicit PadStiffnessPressure(double sensitivity_per_bar = 0.0,
                                 double reference_pressure_bar = 45.0);
@@ -25,18 +25,12 @@ public:
   static void declare_parameters(dealii::ParameterHandler& prm);
   static PadStiffnessPressure from_parameters(dealii::ParameterHandler& prm);
 
-  std::string name() const override { return "pad_stiffness_pressure"; }
-  std::vector<EffectParameter> parameters() const override;
-  void set_parameters(const std::vector<double>& values) override;
-  std::vector<std::string> affected_channels() const override {
-    return {"pressure_bar", "torque_Nm", "caliper_accel_ms2"};
-  }
   void modify_model_inputs(judder::JudderRunParameters& params) const override;
 
   double reference_pressure_bar() const { return reference_bar_; }
 
 private:
-  double beta_ = 0.0, reference_bar_ = 45.0;
+  double reference_bar_ = 45.0;
 };
 
 } // namespace closeloop

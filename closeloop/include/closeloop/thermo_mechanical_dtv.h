@@ -12,13 +12,13 @@
 // (the judder model's deceleration law without DTV). A is the 2nd-order DTV_T amplitude at the
 // end of the stop [um] (peak-to-peak 2A). The table goes to the judder model through
 // JudderRunParameters::thermal_table (added to a table the baseline already has).
-#include "closeloop/effect.h"
+#include "closeloop/scalar_effect.h"
 
 #include <deal.II/base/parameter_handler.h>
 
 namespace closeloop {
 
-class ThermoMechanicalDtv : public Effect {
+class ThermoMechanicalDtv : public ScalarEffect {
 public:
   explicit ThermoMechanicalDtv(double amplitude_um = 0.0);
 
@@ -26,12 +26,6 @@ public:
   static void declare_parameters(dealii::ParameterHandler& prm);
   static ThermoMechanicalDtv from_parameters(dealii::ParameterHandler& prm);
 
-  std::string name() const override { return "thermo_mechanical_dtv"; }
-  std::vector<EffectParameter> parameters() const override;
-  void set_parameters(const std::vector<double>& values) override;
-  std::vector<std::string> affected_channels() const override {
-    return {"pressure_bar", "torque_Nm", "caliper_accel_ms2"};
-  }
   void modify_model_inputs(judder::JudderRunParameters& params) const override;
 
   /// f(t) at the instants times_s for the stop of params (quasi-static, see above).
@@ -40,9 +34,6 @@ public:
                                              double* stop_time_s = nullptr);
   /// Phase psi_2 [deg] of DTV0's 2nd order in params (harmonics or file at the DTV0 radius).
   static double dtv0_second_order_phase_deg(const judder::JudderRunParameters& params);
-
-private:
-  double amplitude_um_ = 0.0;
 };
 
 } // namespace closeloop
