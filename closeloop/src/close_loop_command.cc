@@ -40,7 +40,7 @@ const char* usage =
     "the information criterion (BIC) and adds the significant ones one at a time. Writes\n"
     "report.md (+ PNG figures when python3/matplotlib is available), summary.json,\n"
     "fitted_effects.prm and the used parameters to DIR. --fast: screening resolution (model at\n"
-    "2 kHz, integrator tolerance 1e-4).\n";
+    "2 kHz, integrator tolerance 1e-5).\n";
 
 struct LoopSettings {
   double min_delta_bic = 10, significance = 3, noise_excess = 0.5;
@@ -71,8 +71,8 @@ void declare(dealii::ParameterHandler& prm) {
                     "[Hz] judder output rate of the forward model (--fast: max(2000, the run's "
                     "sample rate))");
   prm.declare_entry("Relative tolerance", "0", Double(0, 1),
-                    "[-] judder integrator tolerance of the forward model; 0: Integrator/Relative "
-                    "tolerance (--fast: 1e-4)");
+                    "[-] judder integrator tolerance of the forward model, also with --fast; 0: "
+                    "Integrator/Relative tolerance (--fast: 1e-5)");
   prm.declare_entry("Plots", "true", Bool(),
                     "[-] draw the report's PNG figures with closeloop/scripts/plot_close_loop.py "
                     "(python3 + matplotlib); the report is written without them otherwise");
@@ -276,10 +276,10 @@ int close_loop_command(const std::vector<std::string>& args) {
   ForwardModel::Options fo = cl.flag("--fast")
                                  ? ForwardModel::Options::fast(run.conditions().sample_rate_Hz)
                                  : ForwardModel::Options{};
-  if (!cl.flag("--fast")) {
+  if (!cl.flag("--fast"))
     fo.model_output_rate_Hz = ls.output_rate;
+  if (ls.tolerance > 0 || !cl.flag("--fast")) // a tolerance set explicitly applies to --fast too
     fo.relative_tolerance = ls.tolerance;
-  }
   ForwardModel fm = ForwardModel::for_run(run, jp, fo);
   std::vector<std::string> not_tested = run.missing_information();
   if (run.angle_source() == AngleSource::unknown) {

@@ -99,6 +99,18 @@ EffectFit EffectFitter::fit(const ForwardModel::Effects& current,
       starts.push_back(x);
     }
   }
+  if (!cheap && starts.size() > 1) {
+    // Expensive and multimodal: screen the starts by their residual (one evaluation each) and
+    // run the local fit from the best only; a full fit from every start would cost ~4x.
+    std::size_t best = 0;
+    double best_start_rss = z0.squaredNorm();
+    for (std::size_t i = 1; i < starts.size(); ++i) {
+      const double rss = eval(starts[i]).squaredNorm();
+      if (rss < best_start_rss)
+        best = i, best_start_rss = rss;
+    }
+    starts = {starts[best]};
+  }
   const int max_it = cheap ? options_.max_iterations : options_.max_iterations_expensive;
 
   Eigen::VectorXd best_x = x_neutral;

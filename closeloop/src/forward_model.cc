@@ -26,7 +26,7 @@ struct ForwardModel::Simulation {
 ForwardModel::Options ForwardModel::Options::fast(double run_sample_rate_Hz) {
   Options o;
   o.model_output_rate_Hz = std::max(2000.0, run_sample_rate_Hz);
-  o.relative_tolerance = 1e-4;
+  o.relative_tolerance = 1e-5;
   return o;
 }
 

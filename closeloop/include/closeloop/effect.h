@@ -83,11 +83,11 @@ public:
   /// (a fraction of a second), and the fit treats the effect as cheap. Default:
   /// acts_before_simulation().
   virtual bool changes_judder_inputs() const { return acts_before_simulation(); }
-  /// True if the residual is multimodal in the effect's parameters, so that its fit needs
-  /// several starts even when every evaluation is a judder stop. Friction fade: a change of mu
-  /// changes the deceleration, the model's disc angle drifts against the data's, and the order
-  /// features wrap in phase (measured: from gamma = 0 the fit of a 1e-3 /K fade stalls at 0, from
-  /// 5e-4 at 3.4e-4, from 1e-3 at the truth). Default: false.
+  /// True if the residual is multimodal in the effect's parameters, so that its fit screens
+  /// several starts (and fits from the best) even when every evaluation is a judder stop. Friction
+  /// fade: a change of mu changes the deceleration, the model's disc angle drifts against the
+  /// data's, and the order features wrap in phase (measured: from gamma = 0 the fit of a 1e-3 /K
+  /// fade stalls at 0, from 5e-4 at 3.4e-4, from 1e-3 at the truth). Default: false.
   virtual bool multimodal_residual() const { return false; }
   /// The displacement sensors of the run (rig positions), given by the forward model before
   /// modify_true_signals, for effects that move them (hub run-out). Default: ignored.

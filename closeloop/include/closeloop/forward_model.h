@@ -75,7 +75,7 @@ public:
     std::size_t cache_size = 6; ///< judder runs kept (least recently used dropped)
 
     /// The close-loop's screening resolution: model output at 2 kHz (at least the run's sample
-    /// rate), integrator tolerance 1e-4. The judder stage's default is 1e-6 at 10 kHz.
+    /// rate), integrator tolerance 1e-5 (the judder stage's default, at 10 kHz).
     static Options fast(double run_sample_rate_Hz);
   };
 
