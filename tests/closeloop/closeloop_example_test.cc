@@ -8,6 +8,8 @@
 //
 // The expected amplitude is computed here from the committed FE table and the run, not stored:
 // the lead regenerates the example after merging other changes, and the test follows.
+#include "closeloop_test_support.h"
+
 #include "closeloop/measured_run.h"
 #include "common/thermal_dtv_table.h"
 #include "judder/thickness_excitation.h"
@@ -30,20 +32,7 @@ namespace {
 const fs::path example_dir =
     fs::path(BRAKE_SOURCE_DIR) / "closeloop" / "examples" / "synthetic-stop-45bar-1200rpm";
 
-int run_exe(const std::string& args, const fs::path& log) {
-  fs::create_directories(log.parent_path());
-  const std::string cmd =
-      std::string(BRAKE_JUDDER_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using closeloop_test::slurp;
 
 // 2nd-order Fourier coefficient a + i b of a periodic piecewise-linear ring (values at the
 // angles, closing point excluded): v = |c| cos(2 phi - arg c).
@@ -120,10 +109,11 @@ TEST(CloseLoopExample, ShippedRunWithFeThermoMechanicalCouplingIsExplainedByEffe
   // Every candidate of the library, as a user would run it (b, d, e, f are reported as not
   // testable: no thermocouples). Measured: ~25 s wall for the loop on this 2-core machine
   // (docs/closeloop-example.md), inside the 90 s budget, so the candidates are not restricted.
-  const int status = run_exe("close-loop " + example_dir.string() + " --output " + out.string() +
-                                 " --fast --quiet --set \"Close loop/Plots=false\"",
-                             tmp / "loop.log");
-  ASSERT_EQ(status, 0) << slurp(tmp / "loop.log");
+  const closeloop_test::ExeResult r =
+      closeloop_test::run_exe("close-loop " + example_dir.string() + " --output " + out.string() +
+                                  " --fast --quiet --set \"Close loop/Plots=false\"",
+                              "closeloop-example/loop");
+  ASSERT_EQ(r.status, 0) << r.output;
   nlohmann::json j;
   {
     std::ifstream in(out / "summary.json");

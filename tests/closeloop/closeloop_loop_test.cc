@@ -4,6 +4,8 @@
 // in noise units) to at most a third. Clean data: nothing added. Two effects: both found. A run
 // without displacement sensors: works, says what it could not test. Bad input: exit 2 naming the
 // culprit.
+#include "closeloop_test_support.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,22 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run_exe(const std::string& args, const std::string& tag) {
-  const fs::path log = fs::path(BRAKE_TEST_TMP) / ("closeloop-" + tag + ".log");
-  fs::create_directories(log.parent_path());
-  const std::string cmd =
-      std::string(BRAKE_JUDDER_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
-}
+using closeloop_test::fitted;
+using closeloop_test::run_exe;
+using Result = closeloop_test::ExeResult;
 
 const std::string short_stop = " --quiet --set \"Stop/Initial speed=300\""
                                " --set \"Measured run/Tail after standstill=0.2\""
@@ -48,25 +37,7 @@ fs::path dir(const std::string& tag) {
 nlohmann::json synth_and_close(const std::string& tag,
                                const std::string& effect_args,
                                const std::string& loop_args = "--effects a,g,h,i,j") {
-  const fs::path run = dir(tag) / "run";
-  fs::remove_all(dir(tag));
-  const Result s =
-      run_exe("synth --output " + run.string() + short_stop + effect_args, tag + "-synth");
-  EXPECT_EQ(s.status, 0) << s.output;
-  const fs::path out = dir(tag) / "loop";
-  const Result c = run_exe("close-loop " + run.string() + " --output " + out.string() +
-                               " --fast --quiet --set \"Close loop/Plots=false\" " + loop_args,
-                           tag + "-loop");
-  EXPECT_EQ(c.status, 0) << c.output;
-  std::ifstream in(out / "summary.json");
-  nlohmann::json j;
-  if (in)
-    in >> j;
-  return j;
-}
-
-double fitted(const nlohmann::json& added, const std::string& parameter) {
-  return added["parameters"][parameter]["value"].get<double>();
+  return closeloop_test::synth_and_close(dir(tag), short_stop + effect_args, loop_args);
 }
 
 void expect_first_and_error_cut(const nlohmann::json& j, const std::string& effect) {
@@ -184,7 +155,8 @@ TEST(CloseLoop, RunWithoutDisplacementsOrTemperaturesWorksAndSaysWhatItCouldNotT
 
 TEST(CloseLoopBadInput, MissingRunFolderExitsTwoNamingIt) {
   const Result r =
-      run_exe("close-loop /nonexistent/run-42 --output " + (dir("bad1") / "out").string(), "bad1");
+      run_exe("close-loop /nonexistent/run-42 --output " + (dir("bad1") / "out").string(),
+              "closeloop-bad1");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("/nonexistent/run-42"), std::string::npos) << r.output;
 }
@@ -194,7 +166,7 @@ TEST(CloseLoopBadInput, UnknownEffectNameExitsTwoNamingIt) {
       fs::path(BRAKE_SOURCE_DIR) / "closeloop/examples/synthetic-stop-45bar-1200rpm";
   const Result r = run_exe("close-loop " + run.string() + " --output " +
                                (dir("bad2") / "out").string() + " --effects h,warp_drive",
-                           "bad2");
+                           "closeloop-bad2");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("warp_drive"), std::string::npos) << r.output;
 }
@@ -210,7 +182,7 @@ TEST(CloseLoopBadInput, BadBaselineParameterFileExitsTwoNamingTheEntry) {
       fs::path(BRAKE_SOURCE_DIR) / "closeloop/examples/synthetic-stop-45bar-1200rpm";
   const Result r = run_exe("close-loop " + run.string() + " " + prm.string() + " --output " +
                                (dir("bad3") / "out").string(),
-                           "bad3");
+                           "closeloop-bad3");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("Line presure"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir("bad3") / "out" / "summary.json"));

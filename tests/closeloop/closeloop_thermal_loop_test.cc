@@ -18,35 +18,19 @@
 // the transducer j (an instrument fault must not be taken for physics). The fade test uses
 // c, e, j: with fade in the model every thermal candidate's evaluation is a judder stop (the
 // fade feeds the temperature back), which the test budget does not allow for all four.
+#include "closeloop_test_support.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run_exe(const std::string& args, const std::string& tag) {
-  const fs::path log = fs::path(BRAKE_TEST_TMP) / ("closeloop-thermal-" + tag + ".log");
-  fs::create_directories(log.parent_path());
-  const std::string cmd =
-      std::string(BRAKE_JUDDER_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
-}
+using closeloop_test::fitted;
 
 std::string hot_stop(double initial_temperature_C) {
   std::ostringstream s;
@@ -65,24 +49,7 @@ fs::path dir(const std::string& tag) {
 nlohmann::json synth_and_close(const std::string& tag,
                                const std::string& synth_args,
                                const std::string& loop_args = "--effects b,d,e,f,j") {
-  const fs::path run = dir(tag) / "run";
-  fs::remove_all(dir(tag));
-  const Result s = run_exe("synth --output " + run.string() + synth_args, tag + "-synth");
-  EXPECT_EQ(s.status, 0) << s.output;
-  const fs::path out = dir(tag) / "loop";
-  const Result c = run_exe("close-loop " + run.string() + " --output " + out.string() +
-                               " --fast --quiet --set \"Close loop/Plots=false\" " + loop_args,
-                           tag + "-loop");
-  EXPECT_EQ(c.status, 0) << c.output;
-  std::ifstream in(out / "summary.json");
-  nlohmann::json j;
-  if (in)
-    in >> j;
-  return j;
-}
-
-double fitted(const nlohmann::json& added, const std::string& parameter) {
-  return added["parameters"][parameter]["value"].get<double>();
+  return closeloop_test::synth_and_close(dir(tag), synth_args, loop_args);
 }
 
 void expect_first_alone_and_error_cut(const nlohmann::json& j, const std::string& effect) {

@@ -4,6 +4,8 @@
 #include "closeloop/measured_run.h"
 #include "common/csv_table.h"
 
+#include "closeloop_test_support.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,21 +20,11 @@ using closeloop::MeasuredRun;
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using closeloop_test::slurp;
+using Result = closeloop_test::ExeResult;
 
 Result run_synth(const std::string& args, const std::string& tag) {
-  const fs::path log = fs::path(BRAKE_TEST_TMP) / ("synth-" + tag + ".log");
-  fs::create_directories(log.parent_path());
-  const std::string cmd =
-      std::string(BRAKE_JUDDER_EXE) + " synth " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+  return closeloop_test::run_exe("synth " + args, "synth-" + tag);
 }
 
 fs::path out_dir(const std::string& tag) {
@@ -42,13 +34,6 @@ fs::path out_dir(const std::string& tag) {
 const std::string short_stop = " --quiet --set \"Stop/Initial speed=300\""
                                " --set \"Measured run/Tail after standstill=0.2\""
                                " --set \"Measured run/Model output rate=8000\"";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 double residual_std(const std::vector<double>& m,
                     const std::vector<double>& t,
