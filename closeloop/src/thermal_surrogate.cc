@@ -134,15 +134,14 @@ double interpolate_depth(const std::vector<double>& x, const std::vector<double>
 
 } // namespace
 
-ThermalSurrogate::Energy
-ThermalSurrogate::run_column(double radius_m,
-                             const std::vector<double>& time_s,
-                             const std::vector<double>& power_W,
-                             const std::vector<double>& omega,
-                             double depth_m,
-                             std::vector<double>& temperature_C,
-                             std::vector<double>* depth_out,
-                             std::vector<double>* profile_out) const {
+ThermalSurrogate::Energy ThermalSurrogate::run_column(double radius_m,
+                                                      const std::vector<double>& time_s,
+                                                      const std::vector<double>& power_W,
+                                                      const std::vector<double>& omega,
+                                                      double depth_m,
+                                                      std::vector<double>& temperature_C,
+                                                      std::vector<double>* depth_out,
+                                                      std::vector<double>* profile_out) const {
   const auto& p = params_;
   // ---- grid: graded plate (finest at the face), then the half vane (uniform)
   std::vector<double> x = {0.0};
