@@ -457,7 +457,8 @@ TEST(MeasuredRunReader, ShippedSyntheticExampleRunReadsCleanly) {
   EXPECT_EQ(run.angle_source(), AngleSource::encoder);
   EXPECT_DOUBLE_EQ(run.conditions().sample_rate_Hz, 1000.0);
   EXPECT_TRUE(run.has_displacements());
-  EXPECT_FALSE(run.has_temperatures());
+  // The paper rig's two thermocouples, from the synth's thermal surrogate (since 6b4097b).
+  EXPECT_TRUE(run.has_temperatures());
   // 6.40 s stop + 0.5 s tail at 1 kHz.
   EXPECT_NEAR(run.channels().time_s().back(), 6.905, 2e-3);
   // The disc turned 1200 rpm -> 0 in 6.4 s: roughly 60 revolutions.
