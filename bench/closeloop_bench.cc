@@ -11,8 +11,9 @@
 // the loop's verdict. CPU time is the process's (MeasureProcessCPUTime), wall time the real one.
 #include "closeloop/close_loop_command.h"
 
+#include "mpi_benchmark_main.h"
+
 #include <benchmark/benchmark.h>
-#include <deal.II/base/mpi.h>
 #include <nlohmann/json.hpp>
 
 #include <exception>
@@ -79,10 +80,4 @@ BENCHMARK(BM_CloseLoopDefault)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 
-int main(int argc, char** argv) {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+BRAKE_MPI_BENCHMARK_MAIN()

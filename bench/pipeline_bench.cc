@@ -4,8 +4,9 @@
 #include "pipeline/case_parameters.h"
 #include "pipeline/case_run.h"
 
+#include "mpi_benchmark_main.h"
+
 #include <benchmark/benchmark.h>
-#include <deal.II/base/mpi.h>
 
 #include <filesystem>
 #include <iostream>
@@ -29,10 +30,4 @@ static void BM_DefaultRun(benchmark::State& state) {
 }
 BENCHMARK(BM_DefaultRun)->Unit(benchmark::kSecond)->Iterations(1);
 
-int main(int argc, char** argv) {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+BRAKE_MPI_BENCHMARK_MAIN()

@@ -8,8 +8,9 @@
 #include "fe_thermal/annular_disc.h"
 #include "fe_thermal/thermal_problem.h"
 
-#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
+
+#include "mpi_benchmark_main.h"
 
 #include <benchmark/benchmark.h>
 
@@ -94,10 +95,4 @@ BENCHMARK(BM_DefaultCase)->Unit(benchmark::kSecond)->Iterations(1);
 
 } // namespace
 
-int main(int argc, char** argv) {
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+BRAKE_MPI_BENCHMARK_MAIN()
