@@ -304,6 +304,21 @@ TEST(SynthCommand, UnknownSensorColumnInSensorsFileIsAnErrorNamingIt) {
   EXPECT_NE(r.output.find("temp_hub_C"), std::string::npos) << r.output;
 }
 
+TEST(SynthCommand, ThermalEffectWithFeSensorsIsAnErrorNamingTheEffect) {
+  // The FE's virtual-sensor temperatures are given, not simulated: a thermal effect could not
+  // act on them, so asking for both must fail rather than silently write the effect-free data.
+  const fs::path sensors = fs::path(BRAKE_TEST_TMP) / "synth-fe-sensors.csv";
+  std::ofstream(sensors) << "time_s,temp_inner_C,temp_outer_C\n0,50,50\n1,60,60\n";
+  const Result r =
+      run_synth("--output " + out_dir("bad3").string() + " --sensors " + sensors.string() +
+                    short_stop + " --set \"Effects/Disc radiation/Emissivity=0.5\"",
+                "bad3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("disc_radiation"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--sensors"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out_dir("bad3") / "channels.csv"));
+}
+
 TEST(SynthCommand, OutputIsRequiredAndParametersArePrinted) {
   const Result r = run_synth("--quiet", "no-output");
   EXPECT_EQ(r.status, 2);
