@@ -190,18 +190,15 @@ ForwardModel::simulation(const Effects& effects) const {
     const std::string judder_key = cache_key(effects, true);
     const auto it = judder_cache_.find(judder_key);
     if (it != judder_cache_.end()) {
-      s->model = it->second;
-      s->excitation = judder_excitation_[judder_key].first;
-      s->with_thermal_dtv = judder_excitation_[judder_key].second;
+      s->model = it->second.model;
+      s->excitation = it->second.excitation;
+      s->with_thermal_dtv = it->second.with_thermal_dtv;
     } else {
       s->model = run_once(p);
       n_runs = 1;
-      if (judder_cache_.size() >= std::max<std::size_t>(1, options_.cache_size)) {
+      if (judder_cache_.size() >= std::max<std::size_t>(1, options_.cache_size))
         judder_cache_.clear(); // simple bound: the loop revisits few judder inputs at a time
-        judder_excitation_.clear();
-      }
-      judder_cache_[judder_key] = s->model;
-      judder_excitation_[judder_key] = {s->excitation, s->with_thermal_dtv};
+      judder_cache_[judder_key] = {s->model, s->excitation, s->with_thermal_dtv};
     }
   }
 

@@ -134,8 +134,12 @@ private:
 
   mutable std::map<std::string, std::shared_ptr<const Simulation>> cache_;
   mutable std::vector<std::string> cache_order_;
-  mutable std::map<std::string, std::shared_ptr<const judder::JudderRun>> judder_cache_;
-  mutable std::map<std::string, std::pair<std::string, bool>> judder_excitation_;
+  struct JudderPass { // the first judder pass of a Simulation, reused by thermal-only changes
+    std::shared_ptr<const judder::JudderRun> model;
+    std::string excitation;
+    bool with_thermal_dtv = false;
+  };
+  mutable std::map<std::string, JudderPass> judder_cache_;
   mutable std::size_t n_judder_runs_ = 0;
 };
 
