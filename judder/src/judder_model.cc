@@ -191,7 +191,7 @@ void JudderModel::jacobian(double t,
 void JudderModel::time_derivative(double t,
                                   const Eigen::Ref<const Vector>& x,
                                   Eigen::Ref<Vector> dfdt) const {
-  if (!excitation_->has_thermal() && p_.friction_scale_time_s.empty()) {
+  if (!excitation_->has_thermal() && p_.friction_scale_time_s.empty() && !p_.kinematics) {
     dfdt.setZero();
     return;
   }
@@ -214,7 +214,11 @@ void JudderModel::evaluate(
   using Lin = judder::Lin<std::conditional_t<with_jacobian, Row, NoGradient>>;
   using G = decltype(Lin::g);
   const Parameters& p = p_;
-  const double a = x(angle_index), omega = x(speed_index);
+  // With prescribed kinematics the speed is an input, not a state: no derivative with respect to
+  // the speed state anywhere below.
+  const bool prescribed = p.kinematics != nullptr;
+  const double a = x(angle_index);
+  const double omega = prescribed ? p.kinematics->omega_radps(t) : x(speed_index);
   auto Q = [&](int i) { return state<G>(x, i); };
   auto V = [&](int i) { return state<G>(x, n_dofs + i); };
 
@@ -228,7 +232,8 @@ void JudderModel::evaluate(
     set_gradient(xin[j].g, angle_index, 0.5e-6 * S.h_phi);
     vin[j].v = 0.5e-6 * (S.h_phi * omega + S.h_t);
     set_gradient(vin[j].g, angle_index, 0.5e-6 * (S.h_phiphi * omega + S.h_phit));
-    set_gradient(vin[j].g, speed_index, 0.5e-6 * S.h_phi);
+    if (!prescribed)
+      set_gradient(vin[j].g, speed_index, 0.5e-6 * S.h_phi);
   }
 
   // ---- pad kinematics u_z = x_n + X theta at X = -L1, 0, +L1 (P1..P3), -L2, +L2 (P4, P5)
@@ -270,7 +275,8 @@ void JudderModel::evaluate(
     const double pc = std::clamp(pb, p_lo_bar_, p_hi_bar_);
     const auto ev = friction_->evaluate(dxdw * omega, pc);
     mu.v = ev.mu;
-    set_gradient(mu.g, speed_index, ev.dmu_dx * dxdw);
+    if (!prescribed)
+      set_gradient(mu.g, speed_index, ev.dmu_dx * dxdw);
     if (inst && pb == pc)
       mu.g += (ev.dmu_dp / 1e5) * P_b.g;
   }
@@ -326,7 +332,7 @@ void JudderModel::evaluate(
       (*dxdt)(n_dofs + i) = R[i].v / mass[i];
     }
     (*dxdt)(angle_index) = omega;
-    (*dxdt)(speed_index) = -M_b.v / p.inertia;
+    (*dxdt)(speed_index) = prescribed ? p.kinematics->omega_dot_radps2(t) : -M_b.v / p.inertia;
   }
   if constexpr (with_jacobian) {
     J->setZero();
@@ -334,8 +340,10 @@ void JudderModel::evaluate(
       (*J)(i, n_dofs + i) = 1.0;
       J->row(n_dofs + i) = R[i].g / mass[i];
     }
-    (*J)(angle_index, speed_index) = 1.0;
-    J->row(speed_index) = -M_b.g / p.inertia;
+    if (!prescribed) {
+      (*J)(angle_index, speed_index) = 1.0;
+      J->row(speed_index) = -M_b.g / p.inertia;
+    }
   }
   if (out) {
     out->pressure_Pa = P_b.v;

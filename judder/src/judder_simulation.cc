@@ -50,6 +50,17 @@ JudderSimulation::JudderSimulation(const JudderRunParameters& params,
     , excitation_(std::move(excitation)) {
   params_.model.friction_scale_time_s = params_.friction_scale_time_s;
   params_.model.friction_scale = params_.friction_scale;
+  params_.model.kinematics = params_.kinematics;
+  if (params_.kinematics) {
+    const auto& k = *params_.kinematics;
+    common::require(k.stop_time_s() > 0 && k.initial_speed_rpm() > params_.standstill_speed_rpm,
+                    common::cat("judder: the prescribed kinematics start at ",
+                                k.initial_speed_rpm(), " rpm and stand at t = ", k.stop_time_s(),
+                                " s: no stop to simulate (Stop/Standstill speed = ",
+                                params_.standstill_speed_rpm, " rpm)"));
+    params_.initial_speed_rpm = k.initial_speed_rpm();
+    params_.initial_angle_deg = k.angle_deg(0.0);
+  }
   if (!params_.model.constant_mu)
     friction_ = std::make_shared<MagicFormulaFriction>(params_.friction);
   model_ = std::make_unique<JudderModel>(params_.model, friction_, excitation_);
@@ -169,7 +180,11 @@ JudderRun JudderSimulation::run() const {
   const double omega_stop = params_.standstill_speed_rpm * rpm;
   const double a0 = x(JudderModel::angle_index);
   const double dt_out = 1.0 / params_.sample_rate_Hz;
-  const double t_max = params_.max_duration_s;
+  // Prescribed kinematics end the stop at their standstill (the speed is an input, so the
+  // standstill event below does not apply).
+  const common::DiscKinematics* kin = params_.kinematics.get();
+  const double t_max =
+      kin ? std::min(params_.max_duration_s, kin->stop_time_s()) : params_.max_duration_s;
 
   run.kinetic_energy_J = 0.5 * model.parameters().inertia * omega0 * omega0;
   JudderSeries& s = run.series;
@@ -188,7 +203,7 @@ JudderRun JudderSimulation::run() const {
     const auto o = model.outputs(t, xs);
     const double a = xs(JudderModel::angle_index);
     s.time_s.push_back(t);
-    s.speed_rpm.push_back(xs(JudderModel::speed_index) / rpm);
+    s.speed_rpm.push_back(kin ? kin->speed_rpm(t) : xs(JudderModel::speed_index) / rpm);
     s.angle_deg.push_back(common::wrap_degrees(a / deg));
     s.revolutions.push_back((a - a0) / (2 * M_PI));
     s.pressure_bar.push_back(o.pressure_Pa / 1e5);
@@ -220,7 +235,8 @@ JudderRun JudderSimulation::run() const {
   // A rough stop-time estimate for the progress display only.
   const auto o0 = model.outputs(0.0, x);
   const double t_est =
-      std::min(t_max, model.parameters().inertia * omega0 / std::max(o0.torque_Nm, 1e-9));
+      kin ? t_max
+          : std::min(t_max, model.parameters().inertia * omega0 / std::max(o0.torque_Nm, 1e-9));
   common::Progress progress("judder", t_est, 1.0, params_.quiet);
 
   double t = 0;
@@ -243,7 +259,7 @@ JudderRun JudderSimulation::run() const {
       continue;
     }
     const double w_new = x(JudderModel::speed_index);
-    if (w_new < omega_stop - speed_tol) {
+    if (!kin && w_new < omega_stop - speed_tol) {
       // Overshot standstill: repeat the step with the secant estimate of the crossing.
       const double w_old = x_old(JudderModel::speed_index);
       x = x_old;
@@ -264,15 +280,17 @@ JudderRun JudderSimulation::run() const {
     }
     progress.update(integrator.n_accepted(), std::min(t, t_est),
                     common::cat("speed = ", x(JudderModel::speed_index) / rpm, " rpm"));
-    if (w_new <= omega_stop + speed_tol) {
+    if (!kin && w_new <= omega_stop + speed_tol) {
       run.stopped = true;
       break;
     }
-    if (t >= t_max * (1 - 1e-12))
+    if (t >= t_max * (1 - 1e-12)) {
+      run.stopped = kin && t_max == kin->stop_time_s();
       break;
+    }
   }
   run.stop_time_s = t;
-  run.final_speed_rpm = x(JudderModel::speed_index) / rpm;
+  run.final_speed_rpm = kin ? kin->speed_rpm(t) : x(JudderModel::speed_index) / rpm;
   run.n_steps = integrator.n_accepted();
   run.n_rejected = integrator.n_rejected();
   run.n_rhs = integrator.n_rhs();

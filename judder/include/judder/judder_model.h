@@ -17,6 +17,8 @@
 #include "judder/rosenbrock_integrator.h"
 #include "judder/thickness_excitation.h"
 
+#include "common/disc_kinematics.h"
+
 #include <Eigen/Dense>
 
 #include <memory>
@@ -74,6 +76,13 @@ public:
     // load and disc
     double P0 = 45e5;      ///< applied line pressure [Pa]
     double inertia = 34.1; ///< rotating inertia [kg m^2] (m_v R_t^2 or given)
+    /// Prescribed disc kinematics (the close-loop's measured angle and speed). If set, the disc
+    /// speed in the friction law and the contact velocities is kinematics->omega_radps(t)
+    /// instead of the state's, the angle state integrates that speed (so it follows the measured
+    /// angle without drift) and the speed state its derivative (I omega' = -M_b is not solved:
+    /// the speed balance becomes a check of the data, not part of the model). Null: the paper's
+    /// free speed decay, Eq. (14).
+    std::shared_ptr<const common::DiscKinematics> kinematics;
   };
 
   /// Pre: friction must outlive the model unless constant_mu. InputError if a parameter is

@@ -6,10 +6,12 @@
 #include "judder/judder_model.h"
 #include "judder/magic_formula_friction.h"
 
+#include "common/disc_kinematics.h"
 #include "common/thermal_dtv_table.h"
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +53,13 @@ struct JudderRunParameters {
   // strictly increasing, factors [-] > 0, equal lengths (checked by JudderSimulation).
   std::vector<double> friction_scale_time_s;
   std::vector<double> friction_scale;
+
+  /// Prescribed (measured) disc kinematics (not a .prm entry: set by the close-loop, whose
+  /// forward model drives the judder with the measured angle and speed). If set, the stop
+  /// follows it: initial speed and angle are its values at t = 0, the stop ends at its
+  /// standstill, and Stop/Initial speed, Initial disc angle and the inertia do not enter the
+  /// simulation (JudderModel::Parameters::kinematics).
+  std::shared_ptr<const common::DiscKinematics> kinematics;
 
   // Integrator
   double relative_tolerance = 1e-5;
