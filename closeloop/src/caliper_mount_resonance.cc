@@ -53,9 +53,12 @@ CaliperMountResonance CaliperMountResonance::from_parameters(dealii::ParameterHa
 std::vector<EffectParameter> CaliperMountResonance::parameters() const {
   // Frequency and damping are neutral at their defaults only nominally: with C = 0 they do
   // nothing; the close-loop's significance test is on C.
-  return {{"mount_compliance", "um/kN", compliance_, 0.0, c_max, 0.0},
-          {"mount_frequency", "Hz", frequency_, f_lo, f_hi, 20.0, false},
-          {"mount_damping_ratio", "-", zeta_, z_lo, z_hi, 0.05, false}};
+  return {{"mount_compliance", "um/kN", compliance_, 0.0, c_max, 0.0, true, 0.0, c_max,
+           "a knuckle or rig fixture of 20-200 kN/mm in the clamp direction: up to 50 um/kN"},
+          {"mount_frequency", "Hz", frequency_, f_lo, f_hi, 20.0, false, NAN, NAN,
+           "any frequency of the band", false, true},
+          {"mount_damping_ratio", "-", zeta_, z_lo, z_hi, 0.05, false, NAN, NAN,
+           "structural damping of a mount: a few percent to heavily damped", false, true}};
 }
 
 void CaliperMountResonance::set_parameters(const std::vector<double>& v) {
@@ -105,7 +108,7 @@ std::vector<double> CaliperMountResonance::mount_acceleration(const std::vector<
   return acc;
 }
 
-void CaliperMountResonance::modify_true_signals(ChannelTable& s) const {
+void CaliperMountResonance::modify_true_signals(ChannelTable& s, const TrueSignalContext&) const {
   if (compliance_ == 0.0 || !s.has("caliper_accel_ms2") || !s.has("torque_Nm"))
     return;
   std::vector<double> force = s.values("torque_Nm");

@@ -1,10 +1,13 @@
 #include "closeloop/close_loop_command.h"
 
+#include "closeloop/campaign.h"
 #include "closeloop/effect_library.h"
-#include "closeloop/effect_ranking.h"
 #include "closeloop/forward_model.h"
 #include "closeloop/measured_run.h"
+#include "closeloop/model_search.h"
 #include "closeloop/residuals.h"
+#include "closeloop/rig_calibration.h"
+#include "closeloop/thermo_mechanical_dtv.h"
 #include "common/atomic_file.h"
 #include "common/command_line.h"
 #include "common/csv_table.h"
@@ -16,11 +19,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 namespace closeloop {
@@ -30,23 +35,29 @@ using common::cat;
 
 namespace {
 const char* usage =
-    "usage: brake-judder close-loop <run-folder> [baseline.prm|.json] --output DIR [--fast]\n"
-    "                               [--effects a,g,h,i,j] [--set \"Section/Entry=value\"]...\n"
-    "                               [--print-parameters] [--quiet]\n\n"
-    "Simulates the measured run (brake-dyno-run/1) with the baseline model (the judder\n"
-    "parameters of baseline.prm, the run's conditions, its dtv0 and phase), decomposes the\n"
-    "residual per channel into per-revolution trend and 1st-3rd order components, fits each\n"
-    "candidate effect of the library to it (Levenberg-Marquardt, noise-weighted), ranks them by\n"
-    "the information criterion (BIC) and adds the significant ones one at a time. Writes\n"
-    "report.md (+ PNG figures when python3/matplotlib is available), summary.json,\n"
-    "fitted_effects.prm and the used parameters to DIR. --fast: screening resolution (model at\n"
-    "2 kHz, integrator tolerance 1e-5).\n";
+    "usage: brake-judder close-loop <run-folder> [<run-folder> ...] [baseline.prm|.json]\n"
+    "                               --output DIR [--fast] [--effects a,g,h,i,j]\n"
+    "                               [--set \"Section/Entry=value\"]... [--print-parameters]\n"
+    "                               [--print-priors] [--quiet]\n\n"
+    "Holds the model against measured runs (brake-dyno-run/1) and finds what it misses. The\n"
+    "measured kinematics (disc angle and speed) drive the judder model, so it cannot drift in\n"
+    "phase against the data. First the baseline is calibrated to the rig (friction curve,\n"
+    "caliper stiffness, inertia if run.json does not declare it); then every candidate effect of\n"
+    "the library is fitted to what the calibration cannot explain, and one is added only if it is\n"
+    "identifiable, significant, physically plausible and predicts held-out revolutions better.\n"
+    "Several run folders form a campaign: rig parameters are shared, per-stop ones per run.\n"
+    "Writes report.md (+ PNG figures when python3/matplotlib is available), summary.json,\n"
+    "calibrated_baseline.prm, fitted_effects.prm and the used parameters to DIR. --fast:\n"
+    "screening resolution (model at 2 kHz, integrator tolerance 1e-5). --print-priors: every\n"
+    "calibrated and candidate parameter with its search box, physical range and source.\n";
 
 struct LoopSettings {
-  double min_delta_bic = 10, significance = 3, noise_excess = 0.5;
-  int max_effects = 3, max_order = 3;
+  ModelSearch::Options search;
+  int max_order = 3, validation_windows = 16;
   double output_rate = 10000, tolerance = 0;
-  bool plots = true;
+  bool plots = true, measured_kinematics = true;
+  double knot_spacing_s = 0.1, balance_block_s = 0.2;
+  double fe_reference_um = 1.3, fe_reference_dtv0_um = 46, fe_reference_energy_J = 269e3;
 };
 
 void declare(dealii::ParameterHandler& prm) {
@@ -57,14 +68,45 @@ void declare(dealii::ParameterHandler& prm) {
   prm.enter_subsection("Close loop");
   prm.declare_entry("Minimum delta BIC", "10", Double(0, 1e9),
                     "[-] an effect is added only if it lowers the BIC (n ln(RSS/n) + k ln n on "
-                    "the weighted feature vector) by more than this (10: very strong evidence)");
+                    "the weighted features of the fit windows) by more than this (10: very "
+                    "strong evidence)");
   prm.declare_entry("Significance", "3", Double(0, 100),
-                    "[sigma] ... and a fitted parameter lies more than this many standard "
-                    "deviations from its neutral value");
+                    "[sigma] ... and a fitted magnitude lies more than this many (cluster-robust) "
+                    "standard deviations from its neutral value");
   prm.declare_entry("Maximum effects", "3", Integer(0, 10), "[-] effects added at most");
   prm.declare_entry("Noise excess", "0.5", Double(0, 100),
                     "[-] residual feature excess sqrt(mean(z^2) - 1) below which the residual is "
                     "called noise");
+  prm.declare_entry("Minimum own signature", "0.2", Double(0, 1),
+                    "[-] a candidate with less than this share of its sensitivity outside the "
+                    "calibration's (and the added effects') is not identifiable from the runs");
+  prm.declare_entry("Held-out margin", "2", Double(0, 100),
+                    "[-] the held-out weighted RSS must fall by more than this times the "
+                    "candidate's parameter count (in units of the held-out reduced chi^2)");
+  prm.declare_entry("Validation windows", "16", Integer(2, 200),
+                    "[-] equal time windows of each run: the clusters of the robust "
+                    "uncertainty (the fit and held-out sets alternate segment by segment)");
+  prm.declare_entry("Calibrate friction curve", "true", Bool(),
+                    "[-] fit the rig's friction curve (level, asymptote, velocity scale, "
+                    "curvature of the magic formula) before the search");
+  prm.declare_entry("Calibrate caliper stiffness", "true", Bool(),
+                    "[-] fit the inner (piston-caliper) and outer (pad-finger) path stiffness "
+                    "scales before the search");
+  prm.declare_entry("Calibrate inertia", "true", Bool(),
+                    "[-] fit the rotating inertia of runs whose run.json does not declare "
+                    "inertia_kgm2 (a declared inertia is taken as known)");
+  prm.declare_entry("Calibrate angle offset", "true", Bool(),
+                    "[-] fit each run's angle reference against dtv0.csv's (encoder zero, the "
+                    "half count a truncating encoder lags)");
+  prm.declare_entry("Measured kinematics", "true", Bool(),
+                    "[-] drive the judder model with the run's measured disc angle and speed "
+                    "(false: the model's own speed decay, which drifts in phase when the "
+                    "friction level differs)");
+  prm.declare_entry("Kinematics knot spacing", "0.1", Double(1e-3, 10),
+                    "[s] knot spacing of the least-squares spline of the measured angle");
+  prm.declare_entry("Speed balance block", "0.2", Double(1e-3, 10),
+                    "[s] block length of the speed balance (measured torque against -I "
+                    "domega/dt)");
   prm.declare_entry("Maximum order", "3", Integer(1, 10),
                     "[-] orders 1..N of the per-revolution decomposition");
   prm.declare_entry("Model output rate", "10000", Double(100, 1e6),
@@ -73,6 +115,15 @@ void declare(dealii::ParameterHandler& prm) {
   prm.declare_entry("Relative tolerance", "0", Double(0, 1),
                     "[-] judder integrator tolerance of the forward model, also with --fast; 0: "
                     "Integrator/Relative tolerance (--fast: 1e-5)");
+  prm.declare_entry("FE reference DTV_T amplitude", "1.3", Double(0, 1e3),
+                    "[um] 2nd-order DTV_T amplitude (half peak-to-peak) at the end of the FE "
+                    "stage's default T-M stop (docs/fe_thermal.md: 2.6 um peak-to-peak at 45 bar, "
+                    "1200 rpm, DTV0 2:46:0); the report scales it to a run's conditions beside a "
+                    "fitted effect (a)");
+  prm.declare_entry("FE reference DTV0 amplitude", "46", Double(1e-3, 1e4),
+                    "[um] 2nd-order DTV0 amplitude of that FE run");
+  prm.declare_entry("FE reference energy", "269e3", Double(1, 1e9),
+                    "[J] kinetic energy of that FE run's stop");
   prm.declare_entry("Plots", "true", Bool(),
                     "[-] draw the report's PNG figures with closeloop/scripts/plot_close_loop.py "
                     "(python3 + matplotlib); the report is written without them otherwise");
@@ -82,13 +133,26 @@ void declare(dealii::ParameterHandler& prm) {
 LoopSettings settings(dealii::ParameterHandler& prm) {
   LoopSettings s;
   prm.enter_subsection("Close loop");
-  s.min_delta_bic = prm.get_double("Minimum delta BIC");
-  s.significance = prm.get_double("Significance");
-  s.max_effects = prm.get_integer("Maximum effects");
-  s.noise_excess = prm.get_double("Noise excess");
+  s.search.min_delta_bic = prm.get_double("Minimum delta BIC");
+  s.search.significance = prm.get_double("Significance");
+  s.search.max_effects = prm.get_integer("Maximum effects");
+  s.search.noise_excess = prm.get_double("Noise excess");
+  s.search.min_own_signature = prm.get_double("Minimum own signature");
+  s.search.held_out_margin = prm.get_double("Held-out margin");
+  s.search.calibrate_friction = prm.get_bool("Calibrate friction curve");
+  s.search.calibrate_stiffness = prm.get_bool("Calibrate caliper stiffness");
+  s.search.calibrate_inertia = prm.get_bool("Calibrate inertia");
+  s.search.calibrate_angle = prm.get_bool("Calibrate angle offset");
+  s.validation_windows = prm.get_integer("Validation windows");
+  s.measured_kinematics = prm.get_bool("Measured kinematics");
+  s.knot_spacing_s = prm.get_double("Kinematics knot spacing");
+  s.balance_block_s = prm.get_double("Speed balance block");
   s.max_order = prm.get_integer("Maximum order");
   s.output_rate = prm.get_double("Model output rate");
   s.tolerance = prm.get_double("Relative tolerance");
+  s.fe_reference_um = prm.get_double("FE reference DTV_T amplitude");
+  s.fe_reference_dtv0_um = prm.get_double("FE reference DTV0 amplitude");
+  s.fe_reference_energy_J = prm.get_double("FE reference energy");
   s.plots = prm.get_bool("Plots");
   prm.leave_subsection();
   return s;
@@ -112,9 +176,12 @@ std::string fmt(double x, int digits = 4) {
   return os.str();
 }
 
+nlohmann::json num(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
+}
+
 nlohmann::json errors_json(const RunErrors& e) {
   nlohmann::json j;
-  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   for (const auto& c : e.channels)
     j["channels"][c.channel] = {{"rms", num(c.rms)},
                                 {"range", num(c.range)},
@@ -136,29 +203,81 @@ nlohmann::json errors_json(const RunErrors& e) {
   return j;
 }
 
-nlohmann::json fit_json(const EffectFit& f) {
-  nlohmann::json j;
-  j["effect"] = f.effect;
-  const EffectEntry* entry = find_effect_entry(f.effect);
-  j["letter"] = entry ? entry->letter : "";
-  for (std::size_t i = 0; i < f.parameters.size(); ++i) {
-    const auto& p = f.parameters[i];
-    j["parameters"][p.name] = {
-        {"value", p.value},
-        {"sigma", std::isfinite(f.sigma[i]) ? nlohmann::json(f.sigma[i]) : nlohmann::json()},
-        {"unit", p.unit},
-        {"neutral", p.neutral},
-        {"lower", p.lower},
-        {"upper", p.upper}};
+nlohmann::json fold_errors_json(const FoldErrors& e) {
+  return {{"all", errors_json(e.all)},
+          {"fit", errors_json(e.fit)},
+          {"held_out", errors_json(e.held_out)}};
+}
+
+nlohmann::json estimate_json(const ParameterEstimate& e) {
+  return {{"effect", e.effect},
+          {"parameter", e.parameter},
+          {"unit", e.unit},
+          {"run", e.run},
+          {"value", e.value},
+          {"sigma", num(e.sigma)},
+          {"sigma_classical", num(e.sigma_classical)},
+          {"sigma_robust", num(e.sigma_robust)},
+          {"sigma_split", num(e.sigma_split)},
+          {"neutral", e.neutral},
+          {"lower", e.lower},
+          {"upper", e.upper},
+          {"plausible", {e.plausible_lower, e.plausible_upper}},
+          {"prior_source", e.prior_source},
+          {"unidentified", e.unidentified},
+          {"note", e.note}};
+}
+
+// The added effects in the shape of the first format (summary.json "added"): one object per
+// effect with "parameters": {name: {value, sigma, ...}}.
+nlohmann::json added_json(const SearchResult& r) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& name : r.added) {
+    nlohmann::json j;
+    j["effect"] = name;
+    const EffectEntry* entry = find_effect_entry(name);
+    j["letter"] = entry ? entry->letter : "";
+    for (const auto& e : r.added_parameters)
+      if (e.effect == name) {
+        const std::string key = e.run.empty() ? e.parameter : e.parameter + "[" + e.run + "]";
+        j["parameters"][key] = estimate_json(e);
+      }
+    out.push_back(j);
   }
-  j["rss_before"] = f.rss_before;
-  j["rss_after"] = f.rss_after;
-  j["explained_fraction"] = f.explained_fraction;
-  j["delta_bic"] = f.delta_bic;
-  j["significant"] = f.significant;
-  j["n_features"] = f.n_features;
-  j["n_evaluations"] = f.n_evaluations;
-  j["reduction_by_channel"] = f.reduction_by_channel;
+  return out;
+}
+
+nlohmann::json candidate_json(const CandidateAssessment& a) {
+  nlohmann::json j;
+  j["effect"] = a.effect;
+  const EffectEntry* entry = find_effect_entry(a.effect);
+  j["letter"] = entry ? entry->letter : "";
+  for (const auto& e : a.parameters) {
+    const std::string key = e.run.empty() ? e.parameter : e.parameter + "[" + e.run + "]";
+    j["parameters"][key] = estimate_json(e);
+  }
+  j["delta_bic"] = a.delta_bic;
+  j["explained_fraction"] = a.explained_fraction;
+  j["rss_before"] = a.rss_before;
+  j["rss_after"] = a.rss_after;
+  j["n_features"] = a.n_features;
+  j["significant"] = a.significant;
+  j["plausible"] = a.plausible;
+  j["implausible_reason"] = a.implausible_reason;
+  j["own_signature"] = a.own_signature;
+  j["confounded_with"] = a.confounded_with;
+  j["identifiable"] = a.identifiable;
+  j["signature_tested"] = a.signature_tested;
+  j["signature_ok"] = a.signature_ok;
+  j["signature_note"] = a.signature_note;
+  j["held_out_tested"] = a.held_out_tested;
+  j["held_out_ok"] = a.held_out_ok;
+  j["held_out_rss_before"] = a.held_out_rss_before;
+  j["held_out_rss_after"] = a.held_out_rss_after;
+  j["reduction_by_channel"] = a.reduction_by_channel;
+  j["dominant_component"] = a.dominant_component;
+  j["outcome"] = a.outcome;
+  j["n_evaluations"] = a.n_evaluations;
   return j;
 }
 
@@ -168,36 +287,36 @@ fs::path plot_script() {
                             : fs::path();
 }
 
-// The series the figures draw: measured, simulated before and after, at most ~20000 rows.
+// The series the figures draw: measured, simulated before (calibrated baseline) and after (with
+// the added effects), at most ~20000 rows.
 void write_series(const fs::path& file,
                   const MeasuredRun& run,
-                  const std::vector<std::string>& channels,
+                  const ResidualFeatures& f,
                   const ChannelTable& before,
                   const ChannelTable& after) {
   const auto& t = run.channels().time_s();
   const std::size_t stride = std::max<std::size_t>(1, t.size() / 20000 + 1);
   std::vector<std::string> header = {"time_s", "angle_deg"};
-  for (const auto& c : channels)
+  for (const auto& c : f.channels())
     for (const char* s : {"measured", "before", "after"})
       header.push_back(c + ":" + s);
   std::vector<std::vector<double>> rows;
   for (std::size_t k = 0; k < t.size(); k += stride) {
     std::vector<double> row = {t[k], run.disc_angle_deg()[k]};
-    for (const auto& c : channels) {
-      row.push_back(run.channels().values(c)[k]);
+    for (const auto& c : f.channels()) {
+      row.push_back(run.channels().values(f.data_column(c))[k]);
       row.push_back(before.values(c)[k]);
       row.push_back(after.values(c)[k]);
     }
     rows.push_back(std::move(row));
   }
   common::write_csv(file, header, rows,
-                    {"close-loop: measured and simulated channels (before: baseline; after: with "
-                     "the added effects)"},
+                    {"close-loop: measured and simulated channels (before: calibrated baseline; "
+                     "after: with the added effects); speed_balance_Nm: measured torque against "
+                     "-I domega/dt"},
                     8);
 }
 
-// Per segment and component: the residual features before and after (unweighted and in noise
-// units), for the envelope figures.
 void write_features(const fs::path& file,
                     const ResidualFeatures& f,
                     const Eigen::VectorXd& r0,
@@ -208,23 +327,76 @@ void write_features(const fs::path& file,
     const auto& l = f.labels()[i];
     rows.push_back({static_cast<double>(l.channel), f.segment_time_s()[l.segment],
                     f.segment_speed_rpm()[l.segment], static_cast<double>(l.component),
-                    f.segment_is_revolution(l.segment) ? 1.0 : 0.0, r0(i), r1(i), s(i)});
+                    f.segment_is_revolution(l.segment) ? 1.0 : 0.0, static_cast<double>(l.fold),
+                    r0(i), r1(i), s(i)});
   }
   std::vector<std::string> comments = {"residual features: component 0 trend, 2n-1 / 2n the cos / "
-                                       "sin coefficients of order n; channel index into:"};
+                                       "sin coefficients of order n; held_out 1 = a held-out "
+                                       "window; channel index into:"};
   for (std::size_t c = 0; c < f.channels().size(); ++c)
     comments.push_back(cat("channel ", c, " = ", f.channels()[c]));
-  common::write_csv(
-      file,
-      {"channel", "time_s", "speed_rpm", "component", "revolution", "before", "after", "sigma"},
-      rows, comments, 8);
+  common::write_csv(file,
+                    {"channel", "time_s", "speed_rpm", "component", "revolution", "held_out",
+                     "before", "after", "sigma"},
+                    rows, comments, 8);
+}
+
+// The free-running check of the calibration: the quasi-static stop I omega' = -2 mu P0 s R_e
+// with the model's friction curve and inertia, without the measured kinematics.
+double free_running_stop_time(judder::JudderRunParameters p, double inertia_kgm2) {
+  p.kinematics.reset();
+  p.given_inertia_kgm2 = inertia_kgm2;
+  double t_stop = NAN;
+  try {
+    (void)ThermoMechanicalDtv::energy_fraction(p, {0.0}, &t_stop);
+  } catch (const common::InputError&) {
+  }
+  return t_stop;
+}
+
+std::string pm(const ParameterEstimate& e, int digits = 4) {
+  std::string s = fmt(e.value, digits);
+  if (std::isfinite(e.sigma))
+    s += " ± " + fmt(e.sigma, 2);
+  else
+    s += " (not separable)";
+  if (e.unit != "-")
+    s += " " + e.unit;
+  return s;
 }
 } // namespace
 
+// The table of every parameter the loop fits: the calibration's and each candidate's, with the
+// search box, the physical (plausible) range, whether a campaign shares it, and the source.
+static void print_priors(dealii::ParameterHandler& prm, std::ostream& os) {
+  const judder::JudderRunParameters jp = judder::JudderRunParameters::parse(prm);
+  dealii::ParameterHandler eprm;
+  declare_effect_parameters(eprm);
+  std::vector<std::pair<std::string, std::shared_ptr<Effect>>> rows = {
+      {"calibration", std::make_shared<FrictionCurveCalibration>()},
+      {"calibration", std::make_shared<CaliperStiffnessCalibration>()},
+      {"calibration (campaigns at several pressures; e.g. 25 bar against 45)",
+       std::make_shared<FrictionPressureLevelCalibration>(45.0, std::vector<double>{25.0})},
+      {"calibration", std::make_shared<AngleOffsetCalibration>()},
+      {"calibration (inertia not declared)", std::make_shared<InertiaCalibration>()}};
+  for (const auto& e : make_effects(eprm, jp))
+    rows.emplace_back("candidate (" + find_effect_entry(e->name())->letter + ")", e);
+  os << "| role | effect | parameter [unit] | neutral | search box | physical range | "
+        "campaign | source |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [role, e] : rows)
+    for (const auto& q : e->parameters())
+      os << "| " << role << " | " << e->name() << " | " << q.name << " [" << q.unit << "] | "
+         << fmt(q.neutral, 4) << " | [" << fmt(q.lower, 4) << ", " << fmt(q.upper, 4) << "]"
+         << (q.log_scale ? " log" : "") << " | [" << fmt(q.plausible_lo(), 4) << ", "
+         << fmt(q.plausible_hi(), 4) << "] | " << (q.per_run ? "per run" : "shared") << " | "
+         << q.prior_source << " |\n";
+}
+
 int close_loop_command(const std::vector<std::string>& args) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const common::CommandLine cl(args, {"--output", "--set", "--effects"},
-                               {"--fast", "--print-parameters", "--help", "--quiet"});
+  const common::CommandLine cl(
+      args, {"--output", "--set", "--effects"},
+      {"--fast", "--print-parameters", "--print-priors", "--help", "--quiet"});
   if (cl.flag("--help")) {
     std::cout << usage;
     return 0;
@@ -235,17 +407,32 @@ int close_loop_command(const std::vector<std::string>& args) {
     common::print_default_parameters(prm, std::cout);
     return 0;
   }
-  cl.require_at_most_positional(2, usage);
-  common::require(!cl.positional().empty(),
-                  std::string("close-loop: the run folder is required\n\n") + usage);
+  if (cl.flag("--print-priors")) {
+    print_priors(prm, std::cout);
+    return 0;
+  }
+  // Positional: run folders, and at most one parameter file.
+  std::vector<fs::path> run_dirs;
+  std::vector<std::string> prm_files;
+  for (const auto& a : cl.positional()) {
+    std::error_code ec;
+    if (fs::is_directory(a, ec))
+      run_dirs.emplace_back(a);
+    else if (fs::is_regular_file(a, ec))
+      prm_files.push_back(a);
+    else
+      throw common::InputError("close-loop: '" + a +
+                               "' is neither a run folder nor a parameter file\n\n" + usage);
+  }
+  common::require(!run_dirs.empty(),
+                  std::string("close-loop: at least one run folder is required\n\n") + usage);
+  common::require(prm_files.size() <= 1,
+                  cat("close-loop: ", prm_files.size(),
+                      " parameter files given; at most one baseline (.prm or .json)\n\n", usage));
   common::require(cl.has("--output"),
                   std::string("close-loop: --output DIR is required\n\n") + usage);
-  const fs::path run_dir = cl.positional()[0];
-  common::require(fs::is_directory(run_dir), "close-loop: run folder '" + run_dir.string() +
-                                                 "' does not exist or is not a "
-                                                 "folder");
-  if (cl.positional().size() == 2)
-    common::parse_parameter_file(prm, cl.positional()[1]);
+  if (!prm_files.empty())
+    common::parse_parameter_file(prm, prm_files.front());
   common::apply_overrides(prm, cl.values("--set"));
   prm.enter_subsection("Output");
   prm.set("Quiet", "true");
@@ -259,126 +446,278 @@ int close_loop_command(const std::vector<std::string>& args) {
 
   const judder::JudderRunParameters jp = judder::JudderRunParameters::parse(prm);
   const LoopSettings ls = settings(prm);
-  // Candidates (validated before any long computation).
   dealii::ParameterHandler eprm;
   declare_effect_parameters(eprm);
   const std::vector<std::string> selection =
       cl.has("--effects") ? split_list(cl.value("--effects")) : std::vector<std::string>{};
   common::require(!cl.has("--effects") || !selection.empty(),
                   "close-loop: --effects '" + cl.value("--effects") + "' names no effect");
-  std::vector<std::shared_ptr<Effect>> candidates = make_effects(eprm, jp, selection);
-
-  const MeasuredRun run = MeasuredRun::read(run_dir);
-  for (const auto& w : run.warnings())
-    log("reader: warning: " + w);
+  const std::vector<std::shared_ptr<Effect>> candidates = make_effects(eprm, jp, selection);
   const fs::path out = cl.value("--output");
 
-  ForwardModel::Options fo = cl.flag("--fast")
-                                 ? ForwardModel::Options::fast(run.conditions().sample_rate_Hz)
-                                 : ForwardModel::Options{};
-  if (!cl.flag("--fast"))
-    fo.model_output_rate_Hz = ls.output_rate;
-  if (ls.tolerance > 0 || !cl.flag("--fast")) // a tolerance set explicitly applies to --fast too
-    fo.relative_tolerance = ls.tolerance;
-  ForwardModel fm = ForwardModel::for_run(run, jp, fo);
-  std::vector<std::string> not_tested = run.missing_information();
-  if (run.angle_source() == AngleSource::unknown) {
-    const double a0 = fm.estimate_phase(run);
-    log(cat("phase estimated from the pressure's 2nd order: a(0) = ", a0, " deg"));
-    not_tested.push_back(cat("phase estimated from the pressure's 2nd order (a(0) = ", fmt(a0, 5),
-                             " deg): a 1st-order effect's phase is relative to it"));
+  // ---- the campaign: each run with its forward model and features ---------------------------
+  std::vector<CampaignRun> runs;
+  std::vector<std::string> not_tested;
+  std::set<std::string> names;
+  for (const auto& dir : run_dirs) {
+    auto run = std::make_shared<const MeasuredRun>(MeasuredRun::read(dir));
+    for (const auto& w : run->warnings())
+      log("reader: " + dir.string() + ": warning: " + w);
+    ForwardModel::Options fo = cl.flag("--fast")
+                                   ? ForwardModel::Options::fast(run->conditions().sample_rate_Hz)
+                                   : ForwardModel::Options{};
+    if (!cl.flag("--fast"))
+      fo.model_output_rate_Hz = ls.output_rate;
+    if (ls.tolerance > 0 || !cl.flag("--fast")) // a tolerance set explicitly applies to --fast too
+      fo.relative_tolerance = ls.tolerance;
+    fo.measured_kinematics = ls.measured_kinematics;
+    fo.kinematics.knot_spacing_s = ls.knot_spacing_s;
+    fo.cache_size = 24;
+    auto fm = std::make_shared<ForwardModel>(ForwardModel::for_run(*run, jp, fo));
+    CampaignRun cr;
+    cr.name = run->conditions().name;
+    while (names.count(cr.name))
+      cr.name += "'";
+    names.insert(cr.name);
+    cr.folder = dir.string();
+    cr.inertia_declared = run->conditions().inertia_declared;
+    for (const auto& m : run->missing_information())
+      not_tested.push_back(cr.name + ": " + m);
+    if (run->angle_source() == AngleSource::unknown) {
+      const double a0 = fm->estimate_phase(*run);
+      log(cat(cr.name, ": phase estimated from the pressure's 2nd order: a(0) = ", a0, " deg"));
+      not_tested.push_back(cat(cr.name, ": phase estimated from the pressure's 2nd order (a(0) = ",
+                               fmt(a0, 5), " deg): a 1st-order effect's phase is relative to it"));
+    }
+    ForwardModel::Details details;
+    const ChannelTable sim0 = fm->simulate_run({}, &details);
+    for (const auto& n : details.notes)
+      not_tested.push_back(cr.name + ": " + n);
+    if (fm->kinematics())
+      log(cr.name + ": " + fm->kinematics()->description());
+    ResidualFeatures::Options ro;
+    ro.max_order = ls.max_order;
+    ro.kinematics = fm->kinematics();
+    ro.inertia_kgm2 = fm->inertia_kgm2();
+    ro.speed_balance_block_s = ls.balance_block_s;
+    ro.validation_windows = ls.validation_windows;
+    auto features = std::make_shared<ResidualFeatures>(*run, ro);
+    for (const auto& c : features->restrict_to(sim0))
+      not_tested.push_back(cr.name + ": channel " + c +
+                           " not compared: the forward model does not simulate it");
+    features->noise_from(sim0);
+    cr.run = run;
+    cr.model = fm;
+    cr.features = features;
+    runs.push_back(std::move(cr));
   }
-  ForwardModel::Details details;
-  const ChannelTable sim0 = fm.simulate_run({}, &details);
-  for (const auto& n : details.notes)
-    not_tested.push_back(n);
+  Campaign campaign(std::move(runs));
+  log(cat(campaign.n_runs(), " run(s), ", campaign.n_features(Campaign::Fold::all),
+          " residual features (", campaign.n_features(Campaign::Fold::fit),
+          " in the fit windows)"));
 
-  ResidualFeatures::Options ro;
-  ro.max_order = ls.max_order;
-  ResidualFeatures features(run, ro);
-  for (const auto& c : features.restrict_to(sim0))
-    not_tested.push_back("channel " + c + " not compared: the forward model does not simulate it");
-  features.noise_from(sim0);
-  log(cat("baseline simulated (", fm.n_judder_runs(), " judder run), ", features.n_features(),
-          " residual features on ", features.channels().size(), " channels"));
-  // Candidates whose channels the run does not have cannot be tested.
+  // Candidates whose channels no run has cannot be tested.
   std::vector<std::shared_ptr<Effect>> testable;
   for (const auto& e : candidates) {
     bool seen = false;
-    for (const auto& c : e->affected_channels())
-      for (const auto& have : features.channels())
-        if (c == have || (c.back() == '*' && have.rfind(c.substr(0, c.size() - 1), 0) == 0))
-          seen = true;
-    if (seen)
+    for (std::size_t r = 0; r < campaign.n_runs(); ++r)
+      for (const auto& c : e->affected_channels())
+        for (const auto& have : campaign.run(r).features->channels())
+          if (c == have || (c.back() == '*' && have.rfind(c.substr(0, c.size() - 1), 0) == 0))
+            seen = true;
+    if (seen) {
       testable.push_back(e);
-    else {
+    } else {
       std::string chans;
       for (const auto& c : e->affected_channels())
         chans += (chans.empty() ? "" : ", ") + c;
-      not_tested.push_back("effect " + e->name() +
-                           " not tested: the run has none of its channels (" + chans + ")");
+      not_tested.push_back("effect " + e->name() + " not tested: no run has any of its channels (" +
+                           chans + ")");
     }
   }
 
-  EffectRanking::Options rk;
-  rk.min_delta_bic = ls.min_delta_bic;
-  rk.max_effects = ls.max_effects;
-  rk.noise_excess = ls.noise_excess;
-  rk.fit.significance_sigmas = ls.significance;
-  const EffectRanking ranking(fm, features, rk);
-  const LoopResult result = ranking.run(testable, log);
-  const ChannelTable sim1 = fm.simulate_run(result.added);
-  const RunErrors e0 = compute_errors(features, sim0), e1 = compute_errors(features, sim1);
-  log(result.verdict);
+  // Simulations of the default baseline (for the figures), then the search.
+  std::vector<ChannelTable> sim_default;
+  for (std::size_t r = 0; r < campaign.n_runs(); ++r)
+    sim_default.push_back(campaign.simulate(r));
+  ModelSearch search(campaign, ls.search);
+  const SearchResult result = search.run(testable, log);
+  log("verdict: " + result.verdict);
+
+  // The calibrated baseline without the added effects (figures' "before"), and the final model.
+  std::vector<ChannelTable> sim_final, sim_calibrated;
+  for (std::size_t r = 0; r < campaign.n_runs(); ++r)
+    sim_final.push_back(campaign.simulate(r));
+  {
+    // Effects are set to neutral one copy at a time; the campaign's instances are restored after.
+    std::vector<std::vector<std::vector<double>>> per_run_values;
+    for (std::size_t i = 0; i < campaign.effects().size(); ++i) {
+      std::vector<std::vector<double>> vr;
+      for (const auto& e : campaign.effects()[i].per_run) {
+        std::vector<double> v;
+        for (const auto& p : e->parameters())
+          v.push_back(p.value);
+        vr.push_back(v);
+      }
+      per_run_values.push_back(vr);
+    }
+    for (std::size_t i = 0; i < campaign.effects().size(); ++i)
+      if (!campaign.effects()[i].calibration)
+        campaign.set_neutral(i);
+    for (std::size_t r = 0; r < campaign.n_runs(); ++r)
+      sim_calibrated.push_back(campaign.simulate(r));
+    for (std::size_t i = 0; i < campaign.effects().size(); ++i)
+      for (std::size_t r = 0; r < campaign.n_runs(); ++r)
+        campaign.effects()[i].per_run[r]->set_parameters(per_run_values[i][r]);
+  }
+
+  // The calibrated judder parameters (run 1's model with the calibration applied).
+  judder::JudderRunParameters calibrated = campaign.run(0).model->judder_parameters();
+  double inertia_scale = 1.0;
+  const FrictionCurveCalibration* friction_cal = nullptr;
+  for (const auto& e : campaign.effects())
+    if (e.calibration) {
+      if (e.per_run.front()->stage() == EffectStage::judder_inputs)
+        static_cast<const JudderInputEffect&>(*e.per_run.front()).modify_model_inputs(calibrated);
+      if (e.name == "rotating_inertia")
+        for (std::size_t r = 0; r < campaign.n_runs(); ++r)
+          if (e.active_in[r])
+            inertia_scale = e.per_run[r]->parameters()[0].value;
+      if (e.name == "friction_curve")
+        friction_cal = dynamic_cast<const FrictionCurveCalibration*>(e.per_run.front().get());
+    }
 
   // ---- outputs -----------------------------------------------------------------------------
   fs::create_directories(out);
   common::write_used_parameters(prm, out, "parameters");
-  common::write_file_atomically(out / "fitted_effects.prm", [&](std::ostream& os) {
-    os << "# close-loop: the effects added to the baseline, at their fitted values\n"
-       << "# (brake-judder synth and close-loop accept this file)\n"
-       << effects_as_prm(result.added);
-  });
-  write_series(out / "channels_before_after.csv", run, features.channels(), sim0, sim1);
-  write_features(out / "residual_features.csv", features, features.residual(sim0),
-                 features.residual(sim1));
+  {
+    ForwardModel::Effects added;
+    for (const auto& e : campaign.effects())
+      if (!e.calibration)
+        added.push_back(e.per_run.front());
+    common::write_file_atomically(out / "fitted_effects.prm", [&](std::ostream& os) {
+      os << "# close-loop: the effects added to the calibrated baseline, at their fitted values\n"
+         << "# (run 1's values for per-run parameters; brake-judder synth and close-loop accept "
+            "this file)\n"
+         << effects_as_prm(added);
+    });
+  }
+  {
+    // calibrated_baseline.prm: the entries the calibration changed, as a judder parameter file.
+    const auto& f = calibrated.friction;
+    auto list = [](const std::vector<double>& v) {
+      std::ostringstream os;
+      os << std::setprecision(10);
+      for (std::size_t i = 0; i < v.size(); ++i)
+        os << (i ? ", " : "") << v[i];
+      return os.str();
+    };
+    common::write_file_atomically(out / "calibrated_baseline.prm", [&](std::ostream& os) {
+      os << std::setprecision(10)
+         << "# close-loop: the baseline calibrated to the rig (friction curve and caliper\n"
+            "# stiffness; brake-judder judder / synth / close-loop accept this file)\n"
+         << "subsection Caliper\n  set Piston-caliper stiffness = " << calibrated.model.k_hc
+         << "\n  set Pad-caliper stiffness = " << calibrated.model.k_pc << "\nend\n"
+         << "subsection Friction\n  set Table y_s = " << list(f.y_s)
+         << "\n  set Table D = " << list(f.D) << "\n  set Table E = " << list(f.E)
+         << "\n  set Table alpha = " << list(f.alpha_deg) << "\nend\n";
+      if (inertia_scale != 1.0)
+        os << "subsection Stop\n  set Rotating inertia = "
+           << inertia_scale * campaign.run(0).model->inertia_kgm2() << "\nend\n";
+    });
+  }
+  for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
+    const fs::path dir = r == 0 ? out : out / "runs" / cat(r + 1, "-", campaign.run(r).name);
+    fs::create_directories(dir);
+    const auto& f = *campaign.run(r).features;
+    write_series(dir / "channels_before_after.csv", *campaign.run(r).run, f, sim_calibrated[r],
+                 sim_final[r]);
+    write_features(dir / "residual_features.csv", f, f.residual(sim_calibrated[r]),
+                   f.residual(sim_final[r]));
+  }
 
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   nlohmann::json sj;
-  sj["format"] = "brake-judder-close-loop/1";
-  sj["run"] = run_dir.string();
-  sj["run_name"] = run.conditions().name;
+  sj["format"] = "brake-judder-close-loop/2";
+  sj["run"] = campaign.run(0).folder;
+  sj["run_name"] = campaign.run(0).name;
   sj["fast"] = cl.flag("--fast");
   sj["verdict"] = result.verdict;
-  sj["signature_before"] = result.signature_before.text;
-  sj["signature_after"] = result.signature_after.text;
-  sj["excess_before"] = result.excess_before;
-  sj["excess_after"] = result.excess_after;
-  sj["n_features"] = features.n_features();
-  sj["channels"] = features.channels();
-  sj["noise_std"] = features.noise_std();
+  sj["verdict_kind"] = result.verdict_kind;
+  sj["signature_default"] = result.signature_default.text;
+  sj["signature_before"] = result.signature_calibrated.text;
+  sj["signature_after"] = result.signature_final.text;
+  sj["excess_default"] = result.excess_default;
+  sj["excess_before"] = result.excess_calibrated;
+  sj["excess_after"] = result.excess_final;
+  sj["excess_before_held_out"] = result.excess_calibrated_held_out;
+  sj["excess_after_held_out"] = result.excess_final_held_out;
+  sj["channels"] = campaign.run(0).features->channels();
+  sj["noise_std"] = campaign.run(0).features->noise_std();
+  sj["n_features"] = campaign.n_features(Campaign::Fold::all);
   sj["not_tested"] = not_tested;
-  sj["judder_runs"] = fm.n_judder_runs();
+  sj["not_identifiable"] = result.not_identifiable;
+  sj["notes"] = result.notes;
+  sj["removed_at_neutral"] = result.removed;
+  sj["judder_runs"] = campaign.n_judder_runs();
+  sj["cost"] = {
+      {"calibration",
+       {{"judder_runs", result.judder_runs_calibration}, {"wall_s", result.wall_calibration_s}}},
+      {"screening",
+       {{"judder_runs", result.judder_runs_screening}, {"wall_s", result.wall_screening_s}}},
+      {"validation",
+       {{"judder_runs", result.judder_runs_validation}, {"wall_s", result.wall_validation_s}}},
+      {"final_fit", {{"judder_runs", result.judder_runs_final}, {"wall_s", result.wall_final_s}}}};
   sj["wall_time_s"] = wall;
-  sj["errors_before"] = errors_json(e0);
-  sj["errors_after"] = errors_json(e1);
-  nlohmann::json added = nlohmann::json::array();
-  for (const auto& f : result.added_fits)
-    added.push_back(fit_json(f));
-  sj["added"] = added;
+  nlohmann::json cal = nlohmann::json::array();
+  for (const auto& e : result.calibration)
+    cal.push_back(estimate_json(e));
+  sj["calibration"] = cal;
+  if (friction_cal)
+    sj["friction_velocity_reading"] = friction_cal->equivalent_velocity_reading(jp);
+  sj["added"] = added_json(result);
   nlohmann::json steps = nlohmann::json::array();
   for (const auto& s : result.steps) {
     nlohmann::json js;
-    js["added"] = s.added ? nlohmann::json(s.added_effect) : nlohmann::json();
-    for (const auto& f : s.candidates)
-      js["ranking"].push_back(fit_json(f));
+    js["added"] = s.added.empty() ? nlohmann::json() : nlohmann::json(s.added);
+    js["ranking"] = nlohmann::json::array();
+    for (const auto& a : s.candidates)
+      js["ranking"].push_back(candidate_json(a));
     steps.push_back(js);
   }
   sj["steps"] = steps;
+  nlohmann::json jruns = nlohmann::json::array();
+  for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
+    const auto& cr = campaign.run(r);
+    const auto& c = cr.run->conditions();
+    judder::JudderRunParameters pr = cr.model->judder_parameters();
+    const double t_meas = cr.model->kinematics() ? cr.model->kinematics()->stop_time_s() : NAN;
+    for (const auto& e : campaign.effects())
+      if (e.calibration && e.per_run[r]->stage() == EffectStage::judder_inputs)
+        static_cast<const JudderInputEffect&>(*e.per_run[r]).modify_model_inputs(pr);
+    const double inertia_r = cr.model->inertia_kgm2() * (cr.inertia_declared ? 1.0 : inertia_scale);
+    nlohmann::json j;
+    j["name"] = cr.name;
+    j["folder"] = cr.folder;
+    j["initial_speed_rpm"] = c.initial_speed_rpm;
+    j["line_pressure_bar"] = c.line_pressure_bar;
+    j["initial_disc_temperature_C"] = c.initial_disc_temperature_C;
+    j["inertia_declared"] = cr.inertia_declared;
+    j["stop_time_measured_s"] = num(t_meas);
+    j["stop_time_free_running_default_s"] =
+        num(free_running_stop_time(cr.model->judder_parameters(), cr.model->inertia_kgm2()));
+    j["stop_time_free_running_calibrated_s"] = num(free_running_stop_time(pr, inertia_r));
+    j["errors_default"] = fold_errors_json(result.errors_default[r]);
+    j["errors_before"] = fold_errors_json(result.errors_calibrated[r]);
+    j["errors_after"] = fold_errors_json(result.errors_final[r]);
+    jruns.push_back(j);
+  }
+  sj["runs"] = jruns;
+  // Compatibility with the first format's keys (run 1, all windows).
+  sj["errors_before"] = errors_json(result.errors_calibrated[0].all);
+  sj["errors_after"] = errors_json(result.errors_final[0].all);
 
-  // Figures (python + matplotlib) from the files written so far; the report says when they
-  // could not be drawn.
   sj["figures"] = false;
   common::write_file_atomically(out / "summary.json",
                                 [&](std::ostream& os) { os << sj.dump(2) << "\n"; });
@@ -404,70 +743,219 @@ int close_loop_command(const std::vector<std::string>& args) {
   }
   sj["figures"] = have_plots;
 
+  // ---- report.md ---------------------------------------------------------------------------
   std::ostringstream md;
-  md << "# Close-loop report: " << run.conditions().name << "\n\n"
-     << "Run `" << run_dir.string() << "`: " << fmt(run.conditions().initial_speed_rpm) << " rpm, "
-     << fmt(run.conditions().line_pressure_bar) << " bar, "
-     << fmt(run.conditions().initial_disc_temperature_C) << " C, " << run.channels().n_samples()
-     << " samples; phase from " << to_string(run.angle_source())
-     << ". Forward model: " << (cl.flag("--fast") ? "fast (screening)" : "default")
-     << " resolution, " << fm.n_judder_runs() << " judder runs, " << fmt(wall, 3) << " s wall.\n\n"
+  md << "# Close-loop report: " << campaign.run(0).name
+     << (campaign.n_runs() > 1 ? cat(" and ", campaign.n_runs() - 1, " more run(s)") : "")
+     << "\n\n";
+  md << "| run | speed [rpm] | pressure [bar] | disc [C] | samples | phase from | inertia | "
+        "stop [s] |\n|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
+    const auto& cr = campaign.run(r);
+    const auto& c = cr.run->conditions();
+    md << "| `" << cr.name << "` | " << fmt(c.initial_speed_rpm) << " | "
+       << fmt(c.line_pressure_bar) << " | " << fmt(c.initial_disc_temperature_C) << " | "
+       << cr.run->channels().n_samples() << " | " << to_string(cr.run->angle_source()) << " | "
+       << (cr.inertia_declared ? fmt(c.inertia_kgm2) + " kg m^2 (declared)" : "not declared")
+       << " | "
+       << fmt(jruns[r]["stop_time_measured_s"].is_null()
+                  ? NAN
+                  : jruns[r]["stop_time_measured_s"].get<double>())
+       << " |\n";
+  }
+  md << "\nForward model: " << (cl.flag("--fast") ? "fast (screening)" : "default")
+     << " resolution, "
+     << (ls.measured_kinematics ? "driven by the measured kinematics" : "free speed decay") << "; "
+     << campaign.n_judder_runs() << " judder runs, " << fmt(wall, 3) << " s wall.\n\n"
      << "**Verdict: " << result.verdict << ".**\n\n";
-  md << "## Residual of the baseline\n\n"
-     << "Feature excess (model error in noise units, 0 = noise only): " << fmt(result.excess_before)
-     << " before, " << fmt(result.excess_after) << " after.\n\n"
-     << "Signature before: " << result.signature_before.text << ".\n\n"
-     << "Signature after: " << result.signature_after.text << ".\n\n";
-  md << "Channels compared (noise std estimated from the data): ";
-  for (const auto& [c, s] : features.noise_std())
-    md << "`" << c << "` " << fmt(s, 3) << "; ";
-  md << "\n\n";
+
+  md << "## Calibrated baseline\n\n"
+     << "The quantities every rig has its own value of, fitted before any effect is searched "
+        "(fit windows), then refitted with the final model on every window. Uncertainty: the "
+        "larger of the classical and the cluster-robust (time windows) standard deviation.\n\n"
+     << "| calibration | default | calibrated |\n|---|---|---|\n";
+  for (const auto& e : result.calibration)
+    md << "| " << e.effect << "." << e.parameter << (e.run.empty() ? "" : " [" + e.run + "]")
+       << " | " << fmt(e.neutral) << " | " << pm(e) << " |\n";
+  if (friction_cal) {
+    const std::string reading = friction_cal->equivalent_velocity_reading(jp);
+    md << "\nFriction curve's velocity reading after calibration: x of Eq. (15) scaled by "
+       << fmt(std::pow(10.0, friction_cal->log10_speed_scale()), 4) << " relative to the "
+       << "baseline's (" << judder::MagicFormulaFriction::to_string(jp.friction.velocity) << ")"
+       << (reading.empty() ? "" : ": that is the reading `" + reading + "`") << ".\n";
+  }
+  md << "\nFeature excess (model error in noise units; 0 = noise only): default baseline "
+     << fmt(result.excess_default) << ", calibrated " << fmt(result.excess_calibrated)
+     << " (held-out windows " << fmt(result.excess_calibrated_held_out) << "), final "
+     << fmt(result.excess_final) << " (held-out " << fmt(result.excess_final_held_out) << ").\n\n"
+     << "Signature of the default baseline's residual: " << result.signature_default.text
+     << ".\n\nSignature after calibration: " << result.signature_calibrated.text
+     << ".\n\nSignature of the final model: " << result.signature_final.text << ".\n\n";
+  md << "Free-running check of the calibration (quasi-static stop I omega' = -2 mu P0 s R_e, "
+        "without the measured kinematics): ";
+  for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
+    const auto& j = jruns[r];
+    auto v = [&](const char* k) { return j[k].is_null() ? NAN : j[k].get<double>(); };
+    md << (r ? "; " : "") << "`" << campaign.run(r).name << "` stop "
+       << fmt(v("stop_time_measured_s")) << " s measured, "
+       << fmt(v("stop_time_free_running_default_s")) << " s default, "
+       << fmt(v("stop_time_free_running_calibrated_s")) << " s calibrated";
+  }
+  md << ".\n\n";
+
   if (!not_tested.empty()) {
     md << "## What could not be tested\n\n";
     for (const auto& s : not_tested)
       md << "- " << s << "\n";
     md << "\n";
   }
-  md << "## Ranking\n\n";
+  if (!result.not_identifiable.empty()) {
+    md << "## Not identifiable from these runs\n\n";
+    for (const auto& s : result.not_identifiable)
+      md << "- " << s << "\n";
+    md << "\n";
+  }
+
+  md << "## The search\n\n";
   for (std::size_t i = 0; i < result.steps.size(); ++i) {
     const auto& s = result.steps[i];
-    md << "Step " << i + 1 << (s.added ? " (added: " + s.added_effect + ")" : " (nothing added)")
-       << "\n\n| rank | effect | fitted parameters (± 1 sigma) | explained | delta BIC | "
-          "significant |\n|---|---|---|---|---|---|\n";
+    md << "Step " << i + 1 << (s.added.empty() ? " (nothing added)" : " (added: " + s.added + ")")
+       << "\n\n| rank | effect | fitted (± 1 sigma) | delta BIC | own signature | held-out "
+          "RSS | outcome |\n|---|---|---|---|---|---|---|\n";
     for (std::size_t r = 0; r < s.candidates.size(); ++r) {
-      const auto& f = s.candidates[r];
-      const EffectEntry* entry = find_effect_entry(f.effect);
+      const auto& a = s.candidates[r];
+      const EffectEntry* entry = find_effect_entry(a.effect);
       std::string ps;
-      for (std::size_t j = 0; j < f.parameters.size(); ++j)
-        ps += (j ? "; " : "") + f.parameters[j].name + " = " + fmt(f.parameters[j].value) + " ± " +
-              fmt(f.sigma[j], 2) + " " + f.parameters[j].unit;
-      md << "| " << r + 1 << " | (" << (entry ? entry->letter : "?") << ") " << f.effect << " | "
-         << ps << " | " << fmt(100 * f.explained_fraction, 3) << " % | " << fmt(f.delta_bic)
-         << " | " << (f.significant ? "yes" : "no") << " |\n";
+      for (std::size_t j = 0; j < a.parameters.size(); ++j)
+        ps += (j ? "; " : "") + a.parameters[j].parameter +
+              (a.parameters[j].run.empty() ? "" : "[" + a.parameters[j].run + "]") + " = " +
+              pm(a.parameters[j]);
+      md << "| " << r + 1 << " | (" << (entry ? entry->letter : "?") << ") " << a.effect << " | "
+         << ps << " | " << fmt(a.delta_bic) << " | " << fmt(a.own_signature, 2) << " | "
+         << (a.held_out_tested
+                 ? fmt(a.held_out_rss_before, 6) + " -> " + fmt(a.held_out_rss_after, 6)
+                 : "-")
+         << " | " << a.outcome << " |\n";
     }
     md << "\n";
   }
-  md << "Criterion: BIC = n ln(RSS/n) + k ln n on the n = " << features.n_features()
-     << " noise-weighted residual features; an effect is added when it lowers the BIC by more "
-     << "than " << fmt(ls.min_delta_bic) << " and a parameter lies more than "
-     << fmt(ls.significance) << " sigma from its neutral value.\n\n";
-  md << "## Errors before and after\n\n| channel | NRMSE before | NRMSE after | excess NRMSE "
-        "before | excess NRMSE after | noise std |\n|---|---|---|---|---|---|\n";
-  for (std::size_t i = 0; i < e0.channels.size(); ++i)
-    md << "| `" << e0.channels[i].channel << "` | " << fmt(e0.channels[i].nrmse, 3) << " | "
-       << fmt(e1.channels[i].nrmse, 3) << " | " << fmt(e0.channels[i].excess_nrmse, 3) << " | "
-       << fmt(e1.channels[i].excess_nrmse, 3) << " | " << fmt(e0.channels[i].noise_std, 3)
-       << " |\n";
-  md << "\n| quantity | measured | before | after |\n|---|---|---|---|\n"
-     << "| max BPV (per-revolution peak-to-peak) [bar] | " << fmt(e0.max_bpv_measured_bar) << " | "
-     << fmt(e0.max_bpv_simulated_bar) << " | " << fmt(e1.max_bpv_simulated_bar)
-     << " |\n| max BTV [N m] | " << fmt(e0.max_btv_measured_Nm) << " | "
-     << fmt(e0.max_btv_simulated_Nm) << " | " << fmt(e1.max_btv_simulated_Nm) << " |\n"
-     << "| temperature RMS error [C] | - | " << fmt(e0.temperature_rms_error_C) << " | "
-     << fmt(e1.temperature_rms_error_C) << " |\n\n"
-     << "NRMSE = RMS(measured - simulated) / measured range (0.5-99.5 % quantiles); excess "
-        "NRMSE removes the estimated noise variance. The measured BPV/BTV include the noise's "
-        "peak-to-peak.\n\n";
+  md << "Criteria: BIC = n ln(RSS/n) + k ln n on the noise-weighted residual features of the fit "
+        "windows, with the calibration (and the effects already added) profiled out; an effect "
+        "is added when delta BIC > "
+     << fmt(ls.search.min_delta_bic) << ", more than " << fmt(ls.search.min_own_signature * 100)
+     << " % of its signature is its own, a magnitude lies more than " << fmt(ls.search.significance)
+     << " sigma from neutral, every value is inside its physical prior range, an instrument "
+        "effect's gain is the same on trend and orders, and the joint refit lowers the held-out "
+        "windows' error.\n\n";
+
+  if (!result.added.empty()) {
+    md << "## Added effects (final fit on every window)\n\n| effect | parameter | value ± sigma "
+          "(robust; classical; split-sample) | physical range | source |\n|---|---|---|---|---|\n";
+    for (const auto& e : result.added_parameters)
+      md << "| " << e.effect << " | " << e.parameter << (e.run.empty() ? "" : " [" + e.run + "]")
+         << " | " << pm(e) << " (" << fmt(e.sigma_robust, 2) << "; " << fmt(e.sigma_classical, 2)
+         << "; " << fmt(e.sigma_split, 2) << ") | [" << fmt(e.plausible_lower) << ", "
+         << fmt(e.plausible_upper) << "] | " << e.prior_source
+         << (e.note.empty() ? "" : " — " + e.note) << " |\n";
+    md << "\n";
+    for (const auto& e : result.added_parameters)
+      if (e.effect == "thermo_mechanical_dtv") {
+        // Beside the FE: the FE stage's default-case growth scaled to this run (linear in the
+        // 2nd-order DTV0, proportional to the dissipated energy).
+        std::size_t r = 0;
+        for (std::size_t q = 0; q < campaign.n_runs(); ++q)
+          if (campaign.run(q).name == e.run)
+            r = q;
+        const auto& pr = campaign.run(r).model->judder_parameters();
+        const double dtv0_2 = [&] {
+          double a2 = 0;
+          if (pr.dtv0_source == "harmonics")
+            for (const auto& h : common::parse_harmonics(pr.dtv0_harmonics, "DTV0 harmonics"))
+              if (h.order == 2)
+                a2 = std::hypot(a2, h.amplitude_um);
+          return a2;
+        }();
+        const double w0 = pr.initial_speed_rpm * M_PI / 30.0;
+        const double energy = 0.5 * campaign.run(r).model->inertia_kgm2() * w0 * w0;
+        const double fe = ls.fe_reference_um * dtv0_2 / ls.fe_reference_dtv0_um * energy /
+                          ls.fe_reference_energy_J;
+        md << "Beside the FE: the fitted 2nd-order DTV_T amplitude at the end of the stop "
+           << (e.run.empty() ? "" : "of `" + e.run + "` ") << "is " << pm(e)
+           << "; the FE stage's default T-M stop (" << fmt(ls.fe_reference_um)
+           << " um at a 2nd-order DTV0 of " << fmt(ls.fe_reference_dtv0_um) << " um and "
+           << fmt(ls.fe_reference_energy_J / 1e3) << " kJ) scaled to this run (DTV0 2nd order "
+           << fmt(dtv0_2) << " um, " << fmt(energy / 1e3) << " kJ) predicts about " << fmt(fe, 3)
+           << " um (a scaling estimate, not an FE run of these conditions: `brake-judder run` "
+              "with the run's conditions gives the FE's own number).\n\n";
+      }
+  }
+  if (!result.removed.empty()) {
+    md << "Removed after the joint refit (back at neutral): ";
+    for (std::size_t i = 0; i < result.removed.size(); ++i)
+      md << (i ? ", " : "") << result.removed[i];
+    md << ".\n\n";
+  }
+  if (!result.notes.empty()) {
+    md << "Notes:\n\n";
+    for (const auto& n : result.notes)
+      md << "- " << n << "\n";
+    md << "\n";
+  }
+
+  md << "## Errors\n\nDefault baseline, calibrated baseline, final model; on the fit windows and "
+        "on the held-out windows (never fitted by a candidate; the final model's values were "
+        "refitted on every window).\n\n";
+  for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
+    const auto& d = result.errors_default[r];
+    const auto& b = result.errors_calibrated[r];
+    const auto& a = result.errors_final[r];
+    md << "### `" << campaign.run(r).name
+       << "`\n\n| channel | NRMSE default | calibrated (fit / "
+          "held-out) | final (fit / held-out) | noise std |\n|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < b.all.channels.size(); ++i) {
+      const std::string name = b.all.channels[i].channel;
+      double def = NAN;
+      for (const auto& c : d.all.channels)
+        if (c.channel == name)
+          def = c.nrmse;
+      md << "| `" << name << "` | " << fmt(def, 3) << " | " << fmt(b.fit.channels[i].nrmse, 3)
+         << " / " << fmt(b.held_out.channels[i].nrmse, 3) << " | "
+         << fmt(a.fit.channels[i].nrmse, 3) << " / " << fmt(a.held_out.channels[i].nrmse, 3)
+         << " | " << fmt(b.all.channels[i].noise_std, 3) << " |\n";
+    }
+    const auto& j = jruns[r];
+    auto v = [&](const char* k) { return j[k].is_null() ? NAN : j[k].get<double>(); };
+    md << "\n| quantity | measured | default | calibrated | final | held-out: measured / "
+          "final |\n|---|---|---|---|---|---|\n"
+       << "| max BPV (per-revolution peak-to-peak) [bar] | " << fmt(b.all.max_bpv_measured_bar)
+       << " | " << fmt(d.all.max_bpv_simulated_bar) << " | " << fmt(b.all.max_bpv_simulated_bar)
+       << " | " << fmt(a.all.max_bpv_simulated_bar) << " | " << fmt(a.held_out.max_bpv_measured_bar)
+       << " / " << fmt(a.held_out.max_bpv_simulated_bar) << " |\n"
+       << "| max BTV [N m] | " << fmt(b.all.max_btv_measured_Nm) << " | "
+       << fmt(d.all.max_btv_simulated_Nm) << " | " << fmt(b.all.max_btv_simulated_Nm) << " | "
+       << fmt(a.all.max_btv_simulated_Nm) << " | " << fmt(a.held_out.max_btv_measured_Nm) << " / "
+       << fmt(a.held_out.max_btv_simulated_Nm) << " |\n"
+       << "| temperature RMS error [C] | - | " << fmt(d.all.temperature_rms_error_C) << " | "
+       << fmt(b.all.temperature_rms_error_C) << " | " << fmt(a.all.temperature_rms_error_C)
+       << " | - |\n"
+       << "| stop time [s] (free-running check) | " << fmt(v("stop_time_measured_s")) << " | "
+       << fmt(v("stop_time_free_running_default_s")) << " | "
+       << fmt(v("stop_time_free_running_calibrated_s")) << " | - | - |\n"
+       << "| feature excess | - | " << fmt(d.all.feature_excess) << " | "
+       << fmt(b.fit.feature_excess) << " / " << fmt(b.held_out.feature_excess) << " | "
+       << fmt(a.fit.feature_excess) << " / " << fmt(a.held_out.feature_excess) << " | - |\n\n";
+  }
+  md << "NRMSE = RMS(measured - simulated) / measured range (0.5-99.5 % quantiles). The measured "
+        "BPV/BTV include the noise's peak-to-peak.\n\n";
+  md << "## Cost\n\n| phase | judder runs | wall [s] |\n|---|---|---|\n"
+     << "| calibration | " << result.judder_runs_calibration << " | "
+     << fmt(result.wall_calibration_s, 3) << " |\n"
+     << "| screening | " << result.judder_runs_screening << " | " << fmt(result.wall_screening_s, 3)
+     << " |\n"
+     << "| validation (joint refits, held-out) | " << result.judder_runs_validation << " | "
+     << fmt(result.wall_validation_s, 3) << " |\n"
+     << "| final fit | " << result.judder_runs_final << " | " << fmt(result.wall_final_s, 3)
+     << " |\n\n";
   md << "## Figures\n\n";
   if (have_plots)
     md << "![measured vs simulated](measured_vs_simulated.png)\n\n"
@@ -475,8 +963,9 @@ int close_loop_command(const std::vector<std::string>& args) {
        << "![order envelopes of the residual](residual_orders.png)\n\n";
   else
     md << plot_note << ".\n\n";
-  md << "Data: `channels_before_after.csv`, `residual_features.csv`, `summary.json`; fitted "
-        "effects: `fitted_effects.prm`.\n";
+  md << "Data: `channels_before_after.csv`, `residual_features.csv`"
+     << (campaign.n_runs() > 1 ? " (run 1; the others in `runs/`)" : "")
+     << ", `summary.json`; `calibrated_baseline.prm`, `fitted_effects.prm`.\n";
   common::write_file_atomically(out / "summary.json",
                                 [&](std::ostream& os) { os << sj.dump(2) << "\n"; });
   common::write_file_atomically(out / "report.md", [&](std::ostream& os) { os << md.str(); });

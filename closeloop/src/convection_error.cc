@@ -7,7 +7,9 @@ namespace closeloop {
 
 ConvectionError::ConvectionError(double scale)
     : ScalarEffect("convection_error",
-                   {"convection_scale", "-", scale, min_scale, max_scale, 1.0},
+                   {"convection_scale", "-", scale, min_scale, max_scale, 1.0, true, 0.5, 2.0,
+                    "published rotating-disc and vent-channel correlations differ from each other "
+                    "and from measured discs by up to a factor of about 2 (not more is plausible)"},
                    {"temp_inner_C", "temp_outer_C"},
                    "") {}
 

@@ -7,7 +7,10 @@ namespace closeloop {
 
 DiscRadiation::DiscRadiation(double emissivity)
     : ScalarEffect("disc_radiation",
-                   {"emissivity", "-", emissivity, 0.0, max_emissivity, 0.0},
+                   {"emissivity", "-", emissivity, 0.0, max_emissivity, 0.0, true, 0.0,
+                    max_emissivity,
+                    "grey cast iron: about 0.3-0.45 machined, 0.6-0.8 oxidised (handbook "
+                    "emissivity tables); above 0.9 is not a metal surface"},
                    {"temp_inner_C", "temp_outer_C"},
                    "") {}
 

@@ -7,8 +7,10 @@
 #include "closeloop/heat_share_error.h"
 #include "closeloop/hub_runout.h"
 #include "closeloop/pad_stiffness_pressure.h"
+#include "closeloop/scalar_effect.h"
 #include "closeloop/temperature_dependent_properties.h"
 #include "closeloop/thermo_mechanical_dtv.h"
+#include "closeloop/torque_transducer_lag.h"
 #include "closeloop/transducer_gain_offset.h"
 #include "common/errors.h"
 
@@ -100,6 +102,31 @@ const std::vector<EffectEntry>& effect_library() {
        [](dealii::ParameterHandler& prm, const judder::JudderRunParameters&) {
          return std::make_shared<TransducerGainOffset>(TransducerGainOffset::from_parameters(prm));
        }},
+      // Test effects outside the library (synth only).
+      {"t1",
+       "torque_transducer_lag",
+       "Torque transducer lag",
+       {"Lag"},
+       TorqueTransducerLag::declare_parameters,
+       [](dealii::ParameterHandler& prm, const judder::JudderRunParameters&) {
+         return std::make_shared<TorqueTransducerLag>(TorqueTransducerLag::from_parameters(prm));
+       },
+       false},
+      {"t2",
+       "thermo_mechanical_dtv_order3",
+       "Third-order DTV growth",
+       {"Amplitude"},
+       [](dealii::ParameterHandler& prm) {
+         declare_effect_entry(prm, "Third-order DTV growth", "Amplitude", "0", -150, 150,
+                              "[um] 3rd-order DTV_T amplitude at the end of the stop, growing "
+                              "like effect (a) in phase with DTV0's 3rd order (a test effect "
+                              "outside the close-loop's library); 0 = none");
+       },
+       [](dealii::ParameterHandler& prm, const judder::JudderRunParameters&) {
+         return std::make_shared<ThermoMechanicalDtv>(
+             get_effect_entry(prm, "Third-order DTV growth", "Amplitude"), 3);
+       },
+       false},
   };
   return list;
 }
@@ -118,7 +145,8 @@ const EffectEntry* find_effect_entry(const std::string& key) {
 
 std::vector<std::shared_ptr<Effect>> make_effects(dealii::ParameterHandler& prm,
                                                   const judder::JudderRunParameters& judder,
-                                                  const std::vector<std::string>& selection) {
+                                                  const std::vector<std::string>& selection,
+                                                  bool include_test_effects) {
   std::vector<const EffectEntry*> chosen;
   for (const auto& key : selection) {
     const EffectEntry* e = find_effect_entry(key);
@@ -128,12 +156,16 @@ std::vector<std::shared_ptr<Effect>> make_effects(dealii::ParameterHandler& prm,
         known += (known.empty() ? "" : ", ") + x.letter + " (" + x.name + ")";
       throw common::InputError("unknown effect '" + key + "'; known effects: " + known);
     }
+    if (!e->candidate && !include_test_effects)
+      throw common::InputError("effect '" + key + "' (" + e->name +
+                               ") is a test effect of the synth, not a close-loop candidate");
     if (std::find(chosen.begin(), chosen.end(), e) == chosen.end())
       chosen.push_back(e);
   }
   std::vector<std::shared_ptr<Effect>> out;
   for (const auto& e : effect_library())
-    if (selection.empty() || std::find(chosen.begin(), chosen.end(), &e) != chosen.end())
+    if ((selection.empty() && (e.candidate || include_test_effects)) ||
+        std::find(chosen.begin(), chosen.end(), &e) != chosen.end())
       out.push_back(e.make(prm, judder));
   return out;
 }

@@ -14,6 +14,13 @@ using common::cat;
 
 struct ForwardModel::Simulation {
   std::shared_ptr<const judder::JudderRun> model;
+  judder::JudderModel::Parameters model_parameters;         // after the judder-input effects
+  std::shared_ptr<const common::DiscKinematics> kinematics; // ditto (an angle offset moves it)
+  double initial_angle_deg = 0;
+  // The true signals before the true-signal effects (built on first use: every evaluation of a
+  // post-simulation effect starts from them).
+  mutable std::shared_ptr<const ChannelTable> base;
+  mutable std::vector<SensorPosition> base_displacement_sensors;
   std::string excitation;
   bool with_thermal_dtv = false;
   bool second_pass = false;
@@ -66,6 +73,17 @@ ForwardModel::for_run(const MeasuredRun& run, judder::JudderRunParameters p, Opt
     }
   p.initial_angle_deg =
       run.disc_angle_deg().empty() ? 0.0 : run.disc_angle_deg().front() - 6.0 * w0 * t.front();
+  if (options.measured_kinematics) {
+    // The measured angle and speed drive the model (no phase drift against the data whatever
+    // the friction level); the stop's initial speed and angle are the kinematics' at t = 0.
+    common::DiscKinematics::Options ko = options.kinematics;
+    ko.standstill_speed_rpm = p.standstill_speed_rpm;
+    auto k = std::make_shared<const common::DiscKinematics>(
+        common::DiscKinematics::fit(t, run.disc_angle_deg(), speed, ko));
+    p.initial_speed_rpm = k->initial_speed_rpm();
+    p.initial_angle_deg = k->angle_deg(0.0);
+    p.kinematics = std::move(k);
+  }
   // DTV0 from dtv0.csv at the radius nearest R_e (the model's contact radius).
   const double r_e = p.model.R_e * 1e3;
   const auto radii = run.dtv0().radii_mm();
@@ -128,28 +146,28 @@ ForwardModel::for_run(const MeasuredRun& run, judder::JudderRunParameters p, Opt
   return fm;
 }
 
-std::string ForwardModel::cache_key(const Effects& effects, bool judder_only) const {
-  std::string key = cat("a0=", judder_.initial_angle_deg);
-  char buf[40];
+std::string ForwardModel::cache_key(const Effects& effects,
+                                    std::initializer_list<EffectStage> stages) const {
+  std::string key = "a0=";
+  key.append(reinterpret_cast<const char*>(&judder_.initial_angle_deg),
+             sizeof judder_.initial_angle_deg);
   for (const auto& e : effects) {
-    // Effects acting after the simulation, and inactive ones (every parameter neutral: the
-    // identity by definition), do not change the judder run; thermal effects change only the
-    // surrogate's part of it.
-    if (!e->acts_before_simulation() || !e->is_active() ||
-        (judder_only && !e->changes_judder_inputs()))
+    // Inactive effects (every parameter neutral: the identity by definition) change nothing.
+    if (!e->is_active() || std::find(stages.begin(), stages.end(), e->stage()) == stages.end())
       continue;
-    key += "|" + e->name();
-    for (const auto& q : e->parameters()) {
-      std::snprintf(buf, sizeof buf, ":%.17g", q.value);
-      key += buf;
-    }
+    // The values' bytes (exact and cheap: this runs on every evaluation of a fit).
+    key += "|" + e->name() + ":";
+    for (const auto& q : e->parameters())
+      key.append(reinterpret_cast<const char*>(&q.value), sizeof q.value);
   }
   return key;
 }
 
 std::shared_ptr<const ForwardModel::Simulation>
 ForwardModel::simulation(const Effects& effects) const {
-  const std::string key = cache_key(effects, false);
+  using S = EffectStage;
+  const std::string key =
+      cache_key(effects, {S::judder_inputs, S::thermal_inputs, S::temperature_feedback});
   {
     const auto it = cache_.find(key);
     if (it != cache_.end()) {
@@ -160,10 +178,14 @@ ForwardModel::simulation(const Effects& effects) const {
   }
   judder::JudderRunParameters p = judder_;
   for (const auto& e : effects)
-    e->modify_model_inputs(p);
+    if (e->stage() == S::judder_inputs)
+      static_cast<const JudderInputEffect&>(*e).modify_model_inputs(p);
   p.model.P0 = p.line_pressure_bar * 1e5;
   p.model.inertia = p.inertia();
   auto s = std::make_shared<Simulation>();
+  s->model_parameters = p.model;
+  s->kinematics = p.kinematics;
+  s->initial_angle_deg = p.initial_angle_deg;
   auto run_once = [&](const judder::JudderRunParameters& q) {
     judder::JudderRunParameters qq = q;
     std::shared_ptr<judder::ThicknessExcitation> exc;
@@ -187,7 +209,7 @@ ForwardModel::simulation(const Effects& effects) const {
   // The first judder pass: from its own cache when only thermal effects changed.
   std::size_t n_runs = 0;
   {
-    const std::string judder_key = cache_key(effects, true);
+    const std::string judder_key = cache_key(effects, {S::judder_inputs});
     const auto it = judder_cache_.find(judder_key);
     if (it != judder_cache_.end()) {
       s->model = it->second.model;
@@ -204,7 +226,8 @@ ForwardModel::simulation(const Effects& effects) const {
 
   bool needs_temperature = false;
   for (const auto& e : effects)
-    needs_temperature = needs_temperature || e->needs_disc_temperature();
+    needs_temperature =
+        needs_temperature || (e->stage() == S::temperature_feedback && e->is_active());
   const bool want_temperatures = !options_.thermocouples.empty() && options_.simulate_temperatures;
   if (needs_temperature || want_temperatures) {
     // The disc-thermal surrogate on the friction power M_b omega of the judder pass.
@@ -217,7 +240,8 @@ ForwardModel::simulation(const Effects& effects) const {
     c.thermocouples = options_.thermocouples;
     ThermalSurrogateParameters tp = ThermalSurrogateParameters::from_run(c);
     for (const auto& e : effects)
-      e->modify_thermal_inputs(tp);
+      if (e->stage() == S::thermal_inputs)
+        static_cast<const ThermalInputEffect&>(*e).modify_thermal_inputs(tp);
     const ThermalSurrogate surrogate(tp);
     // The stop, then the tail after standstill (no friction power; the disc cools by
     // conduction into the plate, natural convection and radiation: where the thermal effects
@@ -239,7 +263,9 @@ ForwardModel::simulation(const Effects& effects) const {
       // thermal run again on that pass's friction power.
       judder::JudderRunParameters p2 = p;
       for (const auto& e : effects)
-        e->modify_model_inputs_with_temperature(p2, th.time_s, th.face_temperature_C);
+        if (e->stage() == S::temperature_feedback)
+          static_cast<const TemperatureFeedbackEffect&>(*e).modify_model_inputs_with_temperature(
+              p2, th.time_s, th.face_temperature_C);
       s->model = run_once(p2);
       ++n_runs;
       s->second_pass = true;
@@ -269,13 +295,40 @@ ForwardModel::simulation(const Effects& effects) const {
 
 ChannelTable ForwardModel::true_signals(const Effects& effects, Details* details) const {
   const auto sim = simulation(effects);
+  if (!sim->base)
+    sim->base =
+        std::make_shared<const ChannelTable>(base_signals(*sim, sim->base_displacement_sensors));
+  ChannelTable truth = *sim->base;
+  TrueSignalContext context;
+  context.displacement_sensors = &sim->base_displacement_sensors;
+  context.model = &sim->model_parameters;
+  for (const auto& e : effects)
+    if (e->stage() == EffectStage::true_signals)
+      static_cast<const TrueSignalEffect&>(*e).modify_true_signals(truth, context);
+  if (details) {
+    details->model = sim->model;
+    details->excitation = sim->excitation;
+    details->with_thermal_dtv = sim->with_thermal_dtv;
+    details->second_pass = sim->second_pass;
+    details->temperatures_simulated = sim->temperatures;
+    details->thermal_time_s = sim->thermal_time_s;
+    details->face_temperature_C = sim->face_temperature_C;
+    details->notes = sim->notes;
+  }
+  return truth;
+}
+
+ChannelTable ForwardModel::base_signals(const Simulation& simulation,
+                                        std::vector<SensorPosition>& displacement_sensors) const {
+  const Simulation* sim = &simulation;
   const judder::JudderSeries& s = sim->model->series;
   const std::size_t n = s.size();
   common::require(n >= 2, "forward model: the judder run produced fewer than 2 samples");
   std::vector<double> t = s.time_s, speed = s.speed_rpm, p = s.pressure_bar, m = s.torque_Nm,
                       acc = s.caliper_accel_ms2, a(n);
   for (std::size_t k = 0; k < n; ++k)
-    a[k] = judder_.initial_angle_deg + 360.0 * s.revolutions[k];
+    a[k] = sim->kinematics ? sim->kinematics->angle_deg(t[k])
+                           : sim->initial_angle_deg + 360.0 * s.revolutions[k];
   // The data tail after standstill: the disc stands (speed 0, angle fixed), the line pressure
   // stays applied (the last pressure held), the dynamometer no longer drives the disc, so the
   // brake reacts no torque; the caliper is at rest.
@@ -292,8 +345,20 @@ ChannelTable ForwardModel::true_signals(const Effects& effects, Details* details
       a.push_back(a.back());
     }
   }
+  // The speed balance: the torque the measured deceleration implies, -I domega/dt, compared in
+  // the close-loop with the measured torque (the balance is a check of the data and of the
+  // inertia, not part of the model once the kinematics are prescribed). 0 after standstill.
+  std::vector<double> balance;
+  if (const common::DiscKinematics* kin = sim->kinematics.get()) {
+    balance.resize(t.size());
+    const double inertia = judder_.inertia();
+    for (std::size_t k = 0; k < t.size(); ++k)
+      balance[k] = -inertia * kin->omega_dot_radps2(t[k]);
+  }
   ChannelTable truth(t);
   truth.add("speed_rpm", speed);
+  if (!balance.empty())
+    truth.add("speed_balance_Nm", std::move(balance));
   truth.add("pressure_bar", p);
   truth.add("torque_Nm", m);
   truth.add("caliper_accel_ms2", acc);
@@ -315,7 +380,7 @@ ChannelTable ForwardModel::true_signals(const Effects& effects, Details* details
       x[k] = interpolate_linear(sim->thermal_time_s, v, t[k]);
     truth.add(name, std::move(x));
   }
-  std::vector<SensorPosition> displacement_sensors = options_.displacement_sensors;
+  displacement_sensors = options_.displacement_sensors;
   for (const auto& g : options_.given_channels) {
     common::require(!truth.has(g.position.channel),
                     cat("forward model: given channel '", g.position.channel,
@@ -337,20 +402,6 @@ ChannelTable ForwardModel::true_signals(const Effects& effects, Details* details
     truth.add(g.position.channel, std::move(x));
     if (disp)
       displacement_sensors.push_back(g.position);
-  }
-  for (const auto& e : effects) {
-    e->set_displacement_sensors(displacement_sensors);
-    e->modify_true_signals(truth);
-  }
-  if (details) {
-    details->model = sim->model;
-    details->excitation = sim->excitation;
-    details->with_thermal_dtv = sim->with_thermal_dtv;
-    details->second_pass = sim->second_pass;
-    details->temperatures_simulated = sim->temperatures;
-    details->thermal_time_s = sim->thermal_time_s;
-    details->face_temperature_C = sim->face_temperature_C;
-    details->notes = sim->notes;
   }
   return truth;
 }
@@ -384,7 +435,8 @@ ChannelTable ForwardModel::simulate(const Effects& effects,
     out.add(name, std::move(x));
   }
   for (const auto& e : effects)
-    e->modify_measurement(out);
+    if (e->stage() == EffectStage::measurement)
+      static_cast<const MeasurementEffect&>(*e).modify_measurement(out);
   return out;
 }
 
@@ -444,7 +496,17 @@ double ForwardModel::estimate_phase(const MeasuredRun& run, const Effects& effec
   }
   // The model's angle must run behind the run's by delta for the signals to line up:
   // sim(a0 + delta) reproduces measured.
-  judder_.initial_angle_deg = common::wrap_degrees(judder_.initial_angle_deg - delta);
+  if (judder_.kinematics) {
+    // The kinematics carry the angle: move them (unwrapped), and the initial angle with them.
+    judder_.kinematics =
+        std::make_shared<const common::DiscKinematics>(judder_.kinematics->shifted(-delta));
+    judder_.initial_angle_deg = judder_.kinematics->angle_deg(0.0);
+  } else {
+    judder_.initial_angle_deg = common::wrap_degrees(judder_.initial_angle_deg - delta);
+  }
+  cache_.clear();
+  cache_order_.clear();
+  judder_cache_.clear();
   return judder_.initial_angle_deg;
 }
 

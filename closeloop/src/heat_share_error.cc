@@ -22,10 +22,14 @@ double HeatShareError::max_scale() {
 }
 
 HeatShareError::HeatShareError(double scale)
-    : ScalarEffect("heat_share_error",
-                   {"heat_share_scale", "-", scale, min_scale, max_scale(), 1.0},
-                   {"temp_inner_C", "temp_outer_C"},
-                   "(the upper bound keeps scale * eta <= 1)") {}
+    : ScalarEffect(
+          "heat_share_error",
+          {"heat_share_scale", "-", scale, min_scale, max_scale(), 1.0, true, min_scale,
+           max_scale(),
+           "the disc takes 70-100 % of the friction heat of a cast-iron disc against an "
+           "organic pad (effusivity partition 0.84, Table 2); it cannot take more than all"},
+          {"temp_inner_C", "temp_outer_C"},
+          "(the upper bound keeps scale * eta <= 1)") {}
 
 void HeatShareError::declare_parameters(dealii::ParameterHandler& prm) {
   declare_entry(prm, "Heat share error", "Scale", "1", min_scale, max_scale(),

@@ -14,14 +14,20 @@ constexpr double phase_lo = -180, phase_hi = 540; // wider than a turn: a fit ne
 HubRunout::HubRunout(const judder::JudderModel::Parameters& m, double amplitude, double phase)
     : model_(m) {
   set_parameters({amplitude, phase});
+  quasi_static_gains(m, dp_bar_per_um_, dn_N_per_um_);
+}
+
+void HubRunout::quasi_static_gains(const judder::JudderModel::Parameters& m,
+                                   double& dp_bar_per_um,
+                                   double& dn_N_per_um) {
   // Quasi-static stiffness chains (header); the paper's values give k_in = 2.9e7 N/m and
   // 0.149 bar per um of mid-plane motion (twice NOTES 3's 0.0746 bar per um of thickness, which
   // moves each face by half a um).
   const double k_in = 1.0 / (1.0 / (3 * m.k_p) + 1.0 / (2 * m.k_ph) + 1.0 / m.k_hc);
   const double k_out = 1.0 / (1.0 / (3 * m.k_p) + 1.0 / (2 * m.k_pc));
   const double follow = 1.0 - (k_in + k_out) / (2 * m.k_cc + k_in + k_out);
-  dp_bar_per_um_ = k_in * follow * 1e-6 / m.s / 1e5;
-  dn_N_per_um_ = (k_in - k_out) * follow * 1e-6;
+  dp_bar_per_um = k_in * follow * 1e-6 / m.s / 1e5;
+  dn_N_per_um = (k_in - k_out) * follow * 1e-6;
 }
 
 void HubRunout::declare_parameters(dealii::ParameterHandler& prm) {
@@ -47,8 +53,11 @@ HubRunout HubRunout::from_parameters(dealii::ParameterHandler& prm,
 }
 
 std::vector<EffectParameter> HubRunout::parameters() const {
-  return {{"hub_runout_amplitude", "um", amplitude_um_, 0.0, a_max, 0.0},
-          {"hub_runout_phase", "deg", phase_deg_, phase_lo, phase_hi, 0.0, false}};
+  return {{"hub_runout_amplitude", "um", amplitude_um_, 0.0, a_max, 0.0, true, 0.0, 100.0,
+           "lateral run-out tolerances of hub flanges and discs are a few tens of um at the "
+           "friction radius; beyond 0.1 mm the hub is damaged, not mis-machined"},
+          {"hub_runout_phase", "deg", phase_deg_, phase_lo, phase_hi, 0.0, false, NAN, NAN,
+           "any angle"}};
 }
 
 void HubRunout::set_parameters(const std::vector<double>& v) {
@@ -63,11 +72,15 @@ void HubRunout::set_parameters(const std::vector<double>& v) {
   amplitude_um_ = v[0], phase_deg_ = v[1];
 }
 
-void HubRunout::modify_true_signals(ChannelTable& s) const {
+void HubRunout::modify_true_signals(ChannelTable& s, const TrueSignalContext& context) const {
   if (amplitude_um_ == 0.0)
     return;
+  const judder::JudderModel::Parameters& model = context.model ? *context.model : model_;
+  double dp_bar_per_um = dp_bar_per_um_, dn_N_per_um = dn_N_per_um_;
+  if (context.model)
+    quasi_static_gains(model, dp_bar_per_um, dn_N_per_um);
   const double deg = M_PI / 180.0;
-  const double spacing = model_.contact_spacing_deg * deg;
+  const double spacing = model.contact_spacing_deg * deg;
   const double contact_mean = (1.0 + 2.0 * std::cos(spacing)) / 3.0; // mean of P1..P3, order 1
   const auto& a = s.values("angle_unwrapped_deg");
   const std::size_t n = s.n_samples();
@@ -79,14 +92,16 @@ void HubRunout::modify_true_signals(ChannelTable& s) const {
     auto& t = s.values("torque_Nm");
     for (std::size_t k = 0; k < n; ++k) {
       // mu = M_b / (2 P_b s R_e): the torque per unit normal force at this instant.
-      const double normal = 2.0 * p[k] * 1e5 * model_.s;
+      const double normal = 2.0 * p[k] * 1e5 * model.s;
       const double torque_per_N = normal > 0 ? t[k] / normal : 0.0;
-      t[k] += torque_per_N * dn_N_per_um_ * m[k];
-      p[k] += dp_bar_per_um_ * m[k];
+      t[k] += torque_per_N * dn_N_per_um * m[k];
+      p[k] += dp_bar_per_um * m[k];
     }
   }
-  const double r_e_mm = model_.R_e * 1e3;
-  for (const auto& pos : sensors_) {
+  const double r_e_mm = model.R_e * 1e3;
+  if (!context.displacement_sensors)
+    return;
+  for (const auto& pos : *context.displacement_sensors) {
     if (!s.has(pos.channel))
       continue;
     auto& x = s.values(pos.channel);

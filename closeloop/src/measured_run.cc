@@ -1,5 +1,7 @@
 #include "closeloop/measured_run.h"
 
+#include "common/disc_kinematics.h"
+
 #include "common/atomic_file.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
@@ -213,25 +215,6 @@ void require_file(const std::filesystem::path& folder, const char* name) {
                      MeasuredRun::format_id + " run holds run.json, channels.csv, dtv0.csv)");
 }
 
-// Replaces NaN samples by linear interpolation between valid neighbours (held at the ends).
-std::vector<double> fill_gaps(const std::vector<double>& t, const std::vector<double>& v) {
-  std::vector<double> out = v;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (std::isnan(v[i]))
-      out[i] = interpolate_linear(t, v, t[i]);
-  return out;
-}
-
-// Cumulative integral of the disc's angular speed in degrees: I_k = int_{t_0}^{t_k} 6 n dt,
-// n in rpm (1 rpm = 6 deg/s), by trapezoids over the samples.
-std::vector<double> integrate_speed_deg(const std::vector<double>& t,
-                                        const std::vector<double>& rpm) {
-  std::vector<double> I(t.size(), 0.0);
-  for (std::size_t k = 1; k < t.size(); ++k)
-    I[k] = I[k - 1] + 3.0 * (rpm[k - 1] + rpm[k]) * (t[k] - t[k - 1]);
-  return I;
-}
-
 } // namespace
 
 MeasuredRun::MeasuredRun(RunConditions conditions,
@@ -291,6 +274,7 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
                -273.15, 1500.0, false, "[-273.15, 1500] C");
   c.ambient_temperature_C = r.number(root, "ambient_temperature_C", "ambient_temperature_C", 25.0,
                                      -273.15, 200.0, false, "[-273.15, 200] C");
+  c.inertia_declared = root.contains("inertia_kgm2");
   c.inertia_kgm2 =
       r.number(root, "inertia_kgm2", "inertia_kgm2", 34.0, 0.0, 1e6, true, "(0, 1e6] kg m^2");
   // sample_rate_Hz is informative (time_s is the truth); if absent it is estimated from time_s
@@ -454,8 +438,8 @@ void MeasuredRun::compute_disc_angle(const std::string& file) {
   const std::size_t n = t.size();
   if (n == 0)
     return;
-  const std::vector<double> rpm = fill_gaps(t, channels_.values("speed_rpm"));
-  const std::vector<double> I = integrate_speed_deg(t, rpm);
+  const std::vector<double> rpm = common::fill_gaps(t, channels_.values("speed_rpm"));
+  const std::vector<double> I = common::integrate_speed_deg(t, rpm);
   disc_angle_deg_.assign(n, 0.0);
 
   std::vector<std::size_t> valid;
@@ -470,30 +454,9 @@ void MeasuredRun::compute_disc_angle(const std::string& file) {
     }
   }
   if (!valid.empty()) {
-    // Unwrapping. Between two valid samples i < j the disc turned by the encoder difference
-    // plus an unknown number of whole turns; the speed integral I_j - I_i predicts the advance,
-    // and the number of turns is the one that brings the difference closest to the prediction.
-    // That stays right at any sampling rate as long as the speed is known to better than half
-    // a turn per interval (with the naive (-180, 180] rule a 1200 rpm disc sampled below 40 Hz
-    // would appear to turn backwards).
-    const auto& a = channels_.values("angle_deg");
-    std::vector<double> u(n, 0.0);
-    u[valid[0]] = a[valid[0]];
-    for (std::size_t m = 1; m < valid.size(); ++m) {
-      const std::size_t i = valid[m - 1], j = valid[m];
-      const double raw = a[j] - a[i];
-      const double predicted = I[j] - I[i];
-      const double turns = std::round((predicted - raw) / 360.0);
-      u[j] = u[i] + raw + 360.0 * turns;
-      // Samples inside a dropout: shared out in proportion to the speed integral.
-      const double dI = I[j] - I[i];
-      for (std::size_t k = i + 1; k < j; ++k)
-        u[k] = u[i] + (u[j] - u[i]) * (dI > 0 ? (I[k] - I[i]) / dI : (t[k] - t[i]) / (t[j] - t[i]));
-    }
-    for (std::size_t k = 0; k < valid.front(); ++k)
-      u[k] = u[valid.front()] - (I[valid.front()] - I[k]);
-    for (std::size_t k = valid.back() + 1; k < n; ++k)
-      u[k] = u[valid.back()] + (I[k] - I[valid.back()]);
+    // Unwrapped with the speed integral as the guide (common/disc_kinematics.h: right at any
+    // sample rate while the speed is known to better than half a turn per interval).
+    std::vector<double> u = common::unwrap_encoder_angle(t, channels_.values("angle_deg"), I);
     disc_angle_deg_ = std::move(u);
     angle_source_ = AngleSource::encoder;
     return;
@@ -558,7 +521,8 @@ void MeasuredRun::write(const std::filesystem::path& folder, int digits) const {
   j["line_pressure_bar"] = c.line_pressure_bar;
   j["initial_disc_temperature_C"] = c.initial_disc_temperature_C;
   j["ambient_temperature_C"] = c.ambient_temperature_C;
-  j["inertia_kgm2"] = c.inertia_kgm2;
+  if (c.inertia_declared)
+    j["inertia_kgm2"] = c.inertia_kgm2;
   j["sample_rate_Hz"] = c.sample_rate_Hz;
   if (c.disc_angle_at_t0_deg)
     j["disc_angle_at_t0_deg"] = *c.disc_angle_at_t0_deg;

@@ -158,7 +158,8 @@ ChannelTable MeasurementChain::apply(const ChannelTable& truth,
 
   // 2. Instrument effects.
   for (const Effect* e : effects)
-    e->modify_measurement(m);
+    if (e->stage() == EffectStage::measurement)
+      static_cast<const MeasurementEffect&>(*e).modify_measurement(m);
 
   // 3. Noise, physical clipping, quantisation.
   std::normal_distribution<double> gauss(0.0, 1.0);

@@ -14,7 +14,10 @@ constexpr double beta_max = 0.02;
 
 PadStiffnessPressure::PadStiffnessPressure(double beta, double reference_bar)
     : ScalarEffect("pad_stiffness_pressure",
-                   {"pad_stiffness_sensitivity", "1/bar", beta, -beta_max, beta_max, 0.0},
+                   {"pad_stiffness_sensitivity", "1/bar", beta, -beta_max, beta_max, 0.0, true, 0.0,
+                    beta_max,
+                    "friction materials stiffen under load (compressibility curves of ISO 6310 "
+                    "are concave: the secant stiffness rises with pressure), so beta >= 0"},
                    {"pressure_bar", "torque_Nm", "caliper_accel_ms2"})
     , reference_bar_(reference_bar) {
   common::require(reference_bar > 0 && reference_bar <= 1000,

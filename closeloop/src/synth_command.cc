@@ -1,5 +1,6 @@
 #include "closeloop/synth_command.h"
 
+#include "closeloop/discrepant_truth.h"
 #include "closeloop/effect_library.h"
 #include "closeloop/synthetic_run.h"
 #include "closeloop/transducer_gain_offset.h"
@@ -36,6 +37,7 @@ void declare(dealii::ParameterHandler& prm) {
   judder::JudderRunParameters::declare(prm);
   MeasurementChain::Options::declare_parameters(prm);
   SyntheticRun::Options::declare_parameters(prm);
+  DiscrepantTruth::Options::declare_parameters(prm);
   declare_effect_parameters(prm);
 }
 } // namespace
@@ -74,15 +76,20 @@ int synth_command(const std::vector<std::string>& args) {
   prm.set("Write analysis", "false"); // the synth writes a run folder, not a judder analysis
   prm.leave_subsection();
 
-  const judder::JudderRunParameters jp = judder::JudderRunParameters::parse(prm);
+  judder::JudderRunParameters jp = judder::JudderRunParameters::parse(prm);
   const auto chain = MeasurementChain::Options::from_parameters(prm);
-  const auto options = SyntheticRun::Options::from_parameters(prm);
+  auto options = SyntheticRun::Options::from_parameters(prm);
+  // A truth that differs from the baseline the way a real rig does (off by default).
+  const DiscrepantTruth discrepant(DiscrepantTruth::Options::from_parameters(prm));
+  const nlohmann::json discrepant_record = discrepant.apply(jp);
+  options.declare_inertia = discrepant.declare_inertia();
   // Every effect of the library, each at its parameters (neutral by default: identity).
-  std::vector<std::shared_ptr<Effect>> effects = make_effects(prm, jp);
+  std::vector<std::shared_ptr<Effect>> effects = make_effects(prm, jp, {}, true);
   SyntheticRun synth(jp, options, chain, effects);
   if (cl.has("--sensors"))
     synth.set_virtual_sensors(common::read_csv(cl.value("--sensors")));
-  const SyntheticRun::Result r = synth.generate();
+  SyntheticRun::Result r = synth.generate();
+  r.record["discrepant_truth"] = discrepant_record;
 
   std::filesystem::path out = std::filesystem::path(cl.value("--output")).lexically_normal();
   if (out.filename().empty())

@@ -212,16 +212,6 @@ std::vector<std::array<double, 4>> SyntheticRun::dtv0_rows() const {
   return rows;
 }
 
-namespace {
-// True if the effect knobs of the surrogate's inputs (the fields thermal effects set) are equal.
-bool same_thermal_inputs(const ThermalSurrogateParameters& a, const ThermalSurrogateParameters& b) {
-  return a.heat_share_scale == b.heat_share_scale && a.convection_scale == b.convection_scale &&
-         a.emissivity == b.emissivity && a.conductivity_slope_per_K == b.conductivity_slope_per_K &&
-         a.specific_heat_slope_per_K == b.specific_heat_slope_per_K &&
-         a.property_reference_temperature_C == b.property_reference_temperature_C;
-}
-} // namespace
-
 SyntheticRun::Result SyntheticRun::generate() const {
   // The true signals come from the close-loop's forward model (the same data path the loop
   // simulates: effects -> judder -> thermal surrogate -> true signals -> effects), with the
@@ -246,9 +236,7 @@ SyntheticRun::Result SyntheticRun::generate() const {
     fo.simulate_temperatures = false;
     // Thermal effects act on the surrogate's temperatures; the FE's are given as they are.
     for (const auto& e : effects_) {
-      ThermalSurrogateParameters probe, neutral;
-      e->modify_thermal_inputs(probe);
-      common::require(!e->is_active() || same_thermal_inputs(probe, neutral),
+      common::require(!e->is_active() || e->stage() != EffectStage::thermal_inputs,
                       cat("synth: effect '", e->name(),
                           "' changes the disc's thermal inputs, but the temperatures come from "
                           "--sensors (the FE's virtual sensors), which no effect can change; "
@@ -270,7 +258,8 @@ SyntheticRun::Result SyntheticRun::generate() const {
   r.model = *details.model;
   judder::JudderRunParameters params = judder_;
   for (const auto& e : effects_)
-    e->modify_model_inputs(params);
+    if (e->stage() == EffectStage::judder_inputs)
+      static_cast<const JudderInputEffect&>(*e).modify_model_inputs(params);
 
   std::mt19937_64 rng(options_.seed);
   std::vector<const Effect*> eff;
@@ -290,6 +279,7 @@ SyntheticRun::Result SyntheticRun::generate() const {
   c.initial_disc_temperature_C = params.initial_disc_temperature_C;
   c.ambient_temperature_C = options_.ambient_temperature_C;
   c.inertia_kgm2 = params.inertia();
+  c.inertia_declared = options_.declare_inertia;
   c.sample_rate_Hz = chain_.options().sample_rate_Hz;
   if (options_.angle == AngleChannel::initial_angle)
     c.disc_angle_at_t0_deg = common::wrap_degrees(params.initial_angle_deg);

@@ -37,8 +37,13 @@ TemperatureDependentProperties::from_parameters(dealii::ParameterHandler& prm) {
 }
 
 std::vector<EffectParameter> TemperatureDependentProperties::parameters() const {
-  return {{"conductivity_slope", "1/K", k_slope_, min_k_slope, max_k_slope, 0.0},
-          {"specific_heat_slope", "1/K", c_slope_, min_c_slope, max_c_slope, 0.0}};
+  const char* source = "grey cast iron between 20 and 500 C: the conductivity falls and the "
+                       "specific heat rises, each by a few 1e-4 /K (material data sheets); the "
+                       "box allows either sign";
+  return {{"conductivity_slope", "1/K", k_slope_, min_k_slope, max_k_slope, 0.0, true, min_k_slope,
+           max_k_slope, source},
+          {"specific_heat_slope", "1/K", c_slope_, min_c_slope, max_c_slope, 0.0, true, min_c_slope,
+           max_c_slope, source}};
 }
 
 void TemperatureDependentProperties::set_parameters(const std::vector<double>& v) {

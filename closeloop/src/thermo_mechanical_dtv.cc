@@ -6,6 +6,7 @@
 #include "judder/magic_formula_friction.h"
 #include "judder/thickness_excitation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -20,8 +21,25 @@ constexpr int n_times = 61, n_angles = 72;
 
 ThermoMechanicalDtv::ThermoMechanicalDtv(double amplitude_um)
     : ScalarEffect("thermo_mechanical_dtv",
-                   {"dtvT_2nd_order_amplitude", "um", amplitude_um, -a_max, a_max, 0.0},
+                   {"dtvT_2nd_order_amplitude", "um", amplitude_um, -a_max, a_max, 0.0, true, 0.0,
+                    a_max,
+                    "thermal DTV grows in phase with DTV0: the thick spots rub harder, heat more "
+                    "and expand more (the FE stage's T-M coupling, docs/fe_thermal.md); a negative "
+                    "growth would cancel DTV0 and is not that mechanism; 150 um exceeds any "
+                    "thermal DTV the judder literature reports for one stop",
+                    true},
                    {"pressure_bar", "torque_Nm", "caliper_accel_ms2"}) {}
+
+ThermoMechanicalDtv::ThermoMechanicalDtv(double amplitude_um, int order)
+    : ScalarEffect(common::cat("thermo_mechanical_dtv_order", order),
+                   {common::cat("dtvT_order", order, "_amplitude"), "um", amplitude_um, -a_max,
+                    a_max, 0.0, true, 0.0, a_max,
+                    "a growth of DTV0's order in phase with it (test effect of the synth)", true},
+                   {"pressure_bar", "torque_Nm", "caliper_accel_ms2"})
+    , order_(order) {
+  common::require(order >= 1 && order <= 20,
+                  common::cat("thermo_mechanical_dtv: order ", order, " outside [1, 20]"));
+}
 
 void ThermoMechanicalDtv::declare_parameters(dealii::ParameterHandler& prm) {
   declare_entry(prm, "Thermo-mechanical DTV", "Amplitude", "0", -a_max, a_max,
@@ -37,6 +55,19 @@ ThermoMechanicalDtv ThermoMechanicalDtv::from_parameters(dealii::ParameterHandle
 std::vector<double> ThermoMechanicalDtv::energy_fraction(const judder::JudderRunParameters& p,
                                                          const std::vector<double>& times_s,
                                                          double* stop_time_s) {
+  if (const common::DiscKinematics* kin = p.kinematics.get()) {
+    // Measured kinematics: the dissipated fraction of the kinetic energy, 1 - omega^2/omega0^2,
+    // straight from the measured speed (no friction model involved).
+    const double w0 = kin->speed_rpm(0.0);
+    if (stop_time_s)
+      *stop_time_s = kin->stop_time_s();
+    std::vector<double> f(times_s.size());
+    for (std::size_t k = 0; k < times_s.size(); ++k) {
+      const double w = kin->speed_rpm(times_s[k]);
+      f[k] = times_s[k] >= kin->stop_time_s() ? 1.0 : std::clamp(1.0 - w * w / (w0 * w0), 0.0, 1.0);
+    }
+    return f;
+  }
   // Quasi-static stop: I omega' = -2 mu(omega) P0 s R_e, integrated with RK4 in 400 steps of a
   // first duration guess, continued until standstill.
   const double omega0 = p.initial_speed_rpm * M_PI / 30.0;
@@ -74,10 +105,14 @@ std::vector<double> ThermoMechanicalDtv::energy_fraction(const judder::JudderRun
 }
 
 double ThermoMechanicalDtv::dtv0_second_order_phase_deg(const judder::JudderRunParameters& p) {
+  return dtv0_order_phase_deg(p, 2);
+}
+
+double ThermoMechanicalDtv::dtv0_order_phase_deg(const judder::JudderRunParameters& p, int order) {
   std::complex<double> c = 0;
   if (p.dtv0_source == "harmonics") {
     for (const auto& h : common::parse_harmonics(p.dtv0_harmonics, "Excitation/DTV0 harmonics"))
-      if (h.order == 2)
+      if (h.order == order)
         c += std::polar(h.amplitude_um, h.phase_deg * M_PI / 180.0);
   } else if (p.dtv0_source == "file" && !p.dtv0_file.empty()) {
     const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
@@ -89,8 +124,8 @@ double ThermoMechanicalDtv::dtv0_second_order_phase_deg(const judder::JudderRunP
     }
     std::vector<double> a, b;
     double mean = 0;
-    judder::ThicknessExcitation::piecewise_linear_fourier(angles, values, 2, a, b, mean);
-    c = std::complex<double>(a[1], b[1]); // A cos(psi) + i A sin(psi)
+    judder::ThicknessExcitation::piecewise_linear_fourier(angles, values, order, a, b, mean);
+    c = std::complex<double>(a[order - 1], b[order - 1]); // A cos(psi) + i A sin(psi)
   }
   return std::abs(c) > 0 ? std::arg(c) * 180.0 / M_PI : 0.0;
 }
@@ -98,7 +133,7 @@ double ThermoMechanicalDtv::dtv0_second_order_phase_deg(const judder::JudderRunP
 void ThermoMechanicalDtv::modify_model_inputs(judder::JudderRunParameters& p) const {
   if (value() == 0.0)
     return;
-  const double psi = dtv0_second_order_phase_deg(p) * M_PI / 180.0;
+  const double psi = dtv0_order_phase_deg(p, order_) * M_PI / 180.0;
   double t_stop = 0;
   (void)energy_fraction(p, {0.0}, &t_stop);
   // An existing DTV_T (baseline with T-M) is kept and this growth added to it.
@@ -121,13 +156,13 @@ void ThermoMechanicalDtv::modify_model_inputs(judder::JudderRunParameters& p) co
     for (std::size_t j = 0; j < angles.size(); ++j) {
       const double phi = angles[j] * M_PI / 180.0;
       values[i][j] =
-          value() * f[i] * std::cos(2 * phi - psi) + (base ? base->values_um()[i][j] : 0.0);
+          value() * f[i] * std::cos(order_ * phi - psi) + (base ? base->values_um()[i][j] : 0.0);
       if (j + 1 == angles.size())
         values[i][j] = values[i][0]; // the closing column repeats the first exactly
     }
   p.thermal_file.clear();
-  p.thermal_table = common::ThermalDtvTable(p.model.R_e * 1e3, times, angles, values,
-                                            "thermo_mechanical_dtv effect");
+  p.thermal_table =
+      common::ThermalDtvTable(p.model.R_e * 1e3, times, angles, values, name() + " effect");
 }
 
 } // namespace closeloop

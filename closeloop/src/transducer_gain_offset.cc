@@ -45,10 +45,16 @@ TransducerGainOffset TransducerGainOffset::from_parameters(dealii::ParameterHand
 }
 
 std::vector<EffectParameter> TransducerGainOffset::parameters() const {
-  return {{"pressure_gain", "-", pressure_gain_, gain_lo, gain_hi, 1.0},
-          {"pressure_offset", "bar", pressure_offset_bar_, -p_off_max, p_off_max, 0.0},
-          {"torque_gain", "-", torque_gain_, gain_lo, gain_hi, 1.0},
-          {"torque_offset", "N m", torque_offset_Nm_, -m_off_max, m_off_max, 0.0}};
+  const char* gain_src = "a transducer more than 10 % off its calibration fails the rig's "
+                         "daily check; larger 'gains' absorb a model-form difference";
+  const char* off_src = "zero offsets beyond about 5 % of a typical full scale (3 bar of 60 bar, "
+                        "60 N m of 1200 N m) fail the rig's zero check";
+  return {{"pressure_gain", "-", pressure_gain_, gain_lo, gain_hi, 1.0, true, 0.9, 1.1, gain_src},
+          {"pressure_offset", "bar", pressure_offset_bar_, -p_off_max, p_off_max, 0.0, true, -3.0,
+           3.0, off_src},
+          {"torque_gain", "-", torque_gain_, gain_lo, gain_hi, 1.0, true, 0.9, 1.1, gain_src},
+          {"torque_offset", "N m", torque_offset_Nm_, -m_off_max, m_off_max, 0.0, true, -60.0, 60.0,
+           off_src}};
 }
 
 void TransducerGainOffset::set_parameters(const std::vector<double>& v) {
@@ -66,9 +72,10 @@ void TransducerGainOffset::modify_measurement(ChannelTable& signals) const {
   if (signals.has("pressure_bar"))
     for (double& x : signals.values("pressure_bar"))
       x = pressure_gain_ * x + pressure_offset_bar_;
-  if (signals.has("torque_Nm"))
-    for (double& x : signals.values("torque_Nm"))
-      x = torque_gain_ * x + torque_offset_Nm_;
+  for (const char* c : {"torque_Nm", "speed_balance_Nm"})
+    if (signals.has(c))
+      for (double& x : signals.values(c))
+        x = torque_gain_ * x + torque_offset_Nm_;
 }
 
 } // namespace closeloop

@@ -30,8 +30,10 @@ TEST(HubRunout, PressureGainIsTwiceTheNotesThicknessGainLessTheCaliperFollowing)
 
 TEST(HubRunout, AddsAFirstOrderToPressureAndMovesTheSensorsInOppositeSenses) {
   HubRunout h(judder::JudderModel::Parameters{}, 20.0, 90.0);
-  h.set_displacement_sensors(
-      {{"disp_inner_2_um", "inner", 95.7, 90.0}, {"disp_outer_2_um", "outer", 95.7, 90.0}});
+  const std::vector<SensorPosition> sensors = {{"disp_inner_2_um", "inner", 95.7, 90.0},
+                                               {"disp_outer_2_um", "outer", 95.7, 90.0}};
+  TrueSignalContext context;
+  context.displacement_sensors = &sensors;
   const std::size_t n = 720;
   std::vector<double> t(n), a(n);
   for (std::size_t k = 0; k < n; ++k)
@@ -42,7 +44,7 @@ TEST(HubRunout, AddsAFirstOrderToPressureAndMovesTheSensorsInOppositeSenses) {
   s.add("angle_unwrapped_deg", a);
   s.add("disp_inner_2_um", std::vector<double>(n, 0.0));
   s.add("disp_outer_2_um", std::vector<double>(n, 0.0));
-  h.modify_true_signals(s);
+  h.modify_true_signals(s, context);
   const double contact = (1 + 2 * std::cos(12.0 * M_PI / 180)) / 3;
   for (std::size_t k = 0; k < n; k += 37) {
     const double m = 20.0 * std::cos((a[k] - 90.0) * M_PI / 180);

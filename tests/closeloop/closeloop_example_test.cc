@@ -106,12 +106,15 @@ TEST(CloseLoopExample, ShippedRunWithFeThermoMechanicalCouplingIsExplainedByEffe
   const fs::path tmp = fs::path(BRAKE_TEST_TMP) / "closeloop-example";
   fs::remove_all(tmp);
   const fs::path out = tmp / "loop";
-  // Every candidate of the library, as a user would run it (b, d, e, f are reported as not
-  // testable: no thermocouples). Measured: ~25 s wall for the loop on this 2-core machine
-  // (docs/closeloop-example.md), inside the 90 s budget, so the candidates are not restricted.
+  // The judder-side candidates a, g, h, i, j (the paper's story: is the with-T-M difference a
+  // thermal DTV growth, a run-out, a mount, the pads or the instrument?). The thermal candidates
+  // b-f are tested on hot stops in closeloop_thermal_loop_test.cc; on this 6 s stop at 1200 rpm
+  // the whole library costs ~13 min with the calibration (docs/closeloop.md, "Cost"), beyond the
+  // suite's budget.
   const closeloop_test::ExeResult r =
       closeloop_test::run_exe("close-loop " + example_dir.string() + " --output " + out.string() +
-                                  " --fast --quiet --set \"Close loop/Plots=false\"",
+                                  " --fast --quiet --effects a,g,h,i,j"
+                                  " --set \"Close loop/Plots=false\"",
                               "closeloop-example/loop");
   ASSERT_EQ(r.status, 0) << r.output;
   nlohmann::json j;

@@ -1,6 +1,6 @@
 // Residual features: exact recovery of a known trend and order content per revolution, noise
 // level estimated from the data, feature weights that make white noise unit-variance.
-#include "closeloop/effect_fit.h"
+#include "closeloop/least_squares.h"
 #include "closeloop/measured_run.h"
 #include "closeloop/residuals.h"
 
@@ -99,10 +99,4 @@ TEST(ResidualFeatures, NoiseLevelIsEstimatedFromTheDataAndWhitensTheFeatures) {
     if (f.channels()[f.labels()[i].channel] == "pressure_bar")
       s += z(i) * z(i), ++n;
   EXPECT_NEAR(s / n, 1.0, 0.35);
-}
-
-TEST(EffectFitter, BicPenalisesParametersByLogN) {
-  EXPECT_NEAR(EffectFitter::bic(100.0, 100, 0), 0.0, 1e-12);
-  EXPECT_NEAR(EffectFitter::bic(100.0, 100, 2), 2 * std::log(100.0), 1e-12);
-  EXPECT_NEAR(EffectFitter::bic(50.0, 100, 0), 100 * std::log(0.5), 1e-12);
 }

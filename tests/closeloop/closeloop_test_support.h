@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace closeloop_test {
 
@@ -59,9 +61,57 @@ inline nlohmann::json synth_and_close(const fs::path& folder,
   return j;
 }
 
-/// The fitted value of an added effect's parameter (summary.json "added"[i]).
+/// The fitted value of an added effect's parameter (summary.json "added"[i]); a per-run
+/// parameter ("name[run]") is found by its name (the first run's).
 inline double fitted(const nlohmann::json& added, const std::string& parameter) {
-  return added["parameters"][parameter]["value"].get<double>();
+  for (auto it = added["parameters"].begin(); it != added["parameters"].end(); ++it)
+    if (it.key() == parameter || it.key().rfind(parameter + "[", 0) == 0)
+      return it.value()["value"].get<double>();
+  ADD_FAILURE() << "no parameter " << parameter << " in " << added.dump();
+  return NAN;
+}
+inline double fitted_sigma(const nlohmann::json& added, const std::string& parameter) {
+  for (auto it = added["parameters"].begin(); it != added["parameters"].end(); ++it)
+    if (it.key() == parameter || it.key().rfind(parameter + "[", 0) == 0)
+      return it.value()["sigma"].is_null() ? INFINITY : it.value()["sigma"].get<double>();
+  return NAN;
+}
+
+/// The added effect named `effect` in summary.json, or null.
+inline nlohmann::json added_effect(const nlohmann::json& summary, const std::string& effect) {
+  for (const auto& a : summary["added"])
+    if (a["effect"] == effect)
+      return a;
+  return nlohmann::json();
+}
+
+/// A campaign: `synth` once per entry of run_args (each with common_args) into
+/// <folder>/run<k>, then one `close-loop --fast` over all of them into <folder>/loop.
+inline nlohmann::json synth_campaign_and_close(const fs::path& folder,
+                                               const std::string& common_args,
+                                               const std::vector<std::string>& run_args,
+                                               const std::string& loop_args = "") {
+  fs::remove_all(folder);
+  const std::string tag = folder.filename().string();
+  std::string runs;
+  for (std::size_t k = 0; k < run_args.size(); ++k) {
+    const fs::path run = folder / ("run" + std::to_string(k + 1));
+    const ExeResult s = run_exe("synth --output " + run.string() + common_args + run_args[k] +
+                                    " --set \"Measured run/Name=run" + std::to_string(k + 1) + "\"",
+                                tag + "-synth" + std::to_string(k + 1));
+    EXPECT_EQ(s.status, 0) << s.output;
+    runs += " " + run.string();
+  }
+  const fs::path out = folder / "loop";
+  const ExeResult c = run_exe("close-loop" + runs + " --output " + out.string() +
+                                  " --fast --quiet --set \"Close loop/Plots=false\" " + loop_args,
+                              tag + "-loop");
+  EXPECT_EQ(c.status, 0) << c.output;
+  std::ifstream in(out / "summary.json");
+  nlohmann::json j;
+  if (in)
+    in >> j;
+  return j;
 }
 
 } // namespace closeloop_test

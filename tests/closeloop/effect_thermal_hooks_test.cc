@@ -51,7 +51,8 @@ enum Field { heat_share = 11, convection = 12, emissivity = 13, k_slope = 14, c_
 std::vector<std::size_t> changed_fields(const Effect& e) {
   ThermalSurrogateParameters p;
   const auto before = fields(p);
-  e.modify_thermal_inputs(p);
+  if (e.stage() == EffectStage::thermal_inputs)
+    static_cast<const ThermalInputEffect&>(e).modify_thermal_inputs(p);
   const auto after = fields(p);
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < before.size(); ++i)
@@ -60,13 +61,11 @@ std::vector<std::size_t> changed_fields(const Effect& e) {
   return out;
 }
 
-// The judder-side hooks of a thermal effect leave the judder inputs alone.
+// A thermal effect acts on the surrogate's inputs only: its stage, which decides that it never
+// reruns the judder (the forward model reuses the cached judder pass).
 void expect_no_judder_change(const Effect& e) {
-  judder::JudderRunParameters j;
-  e.modify_model_inputs(j);
-  EXPECT_TRUE(j.friction_scale.empty());
-  EXPECT_EQ(j.model.P0, judder::JudderRunParameters{}.model.P0);
-  EXPECT_FALSE(e.needs_disc_temperature());
+  EXPECT_EQ(e.stage(), EffectStage::thermal_inputs);
+  EXPECT_FALSE(e.needs_judder_pass());
 }
 
 struct Stop {
@@ -84,7 +83,7 @@ Stop short_stop() {
   return s;
 }
 
-std::vector<double> face_temperature(const std::shared_ptr<Effect>& e) {
+std::vector<double> face_temperature(const std::shared_ptr<ThermalInputEffect>& e) {
   ThermalSurrogateParameters p;
   if (e)
     e->modify_thermal_inputs(p);
@@ -146,12 +145,12 @@ TEST(EffectThermalHooks, TemperatureDependentPropertiesSetOnlyTheTwoSlopes) {
 TEST(EffectThermalHooks, FrictionFadeScalesMuWithTheFaceTemperatureRiseOnly) {
   const FrictionFade e(1e-3);
   EXPECT_TRUE(changed_fields(e).empty()); // no thermal input changes
-  EXPECT_TRUE(e.needs_disc_temperature());
+  EXPECT_EQ(e.stage(), EffectStage::temperature_feedback);
+  EXPECT_TRUE(e.needs_judder_pass());
+  EXPECT_TRUE(e.is_active());
   judder::JudderRunParameters j;
   j.initial_disc_temperature_C = 50;
   const judder::JudderRunParameters j0 = j;
-  e.modify_model_inputs(j); // nothing before the temperature is known
-  EXPECT_TRUE(j.friction_scale.empty());
   std::vector<double> t, temp;
   for (int k = 0; k <= 5000; ++k)
     t.push_back(k * 1e-3 * 0.5), temp.push_back(50 + 40 * t.back());
@@ -167,12 +166,12 @@ TEST(EffectThermalHooks, FrictionFadeScalesMuWithTheFaceTemperatureRiseOnly) {
   EXPECT_EQ(j.model.P0, j0.model.P0);
   // Neutral: no temperature needed, no history set.
   const FrictionFade off(0.0);
-  EXPECT_FALSE(off.needs_disc_temperature());
+  EXPECT_FALSE(off.is_active()); // the forward model runs no second pass for it
   judder::JudderRunParameters j2;
   off.modify_model_inputs_with_temperature(j2, t, temp);
   EXPECT_TRUE(j2.friction_scale.empty());
   EXPECT_THROW(FrictionFade(2.5e-3), common::InputError);
-  EXPECT_THROW(FrictionFade(-1e-4), common::InputError);
+  EXPECT_THROW(FrictionFade(-1.5e-3), common::InputError); // below the search box
 }
 
 TEST(EffectThermalHooks, EachThermalEffectLowersOrRaisesTheTemperatureTheWayItsPhysicsSays) {
@@ -199,7 +198,7 @@ TEST(EffectThermalHooks, RadiationAndConvectionErrorsHaveDifferentSignatures) {
   // (T - T_amb). Cosine similarity of the two change curves, and of each with the heat-share
   // change, must stay clearly below 1 for the loop to tell them apart.
   const auto base = face_temperature(nullptr);
-  auto change = [&](const std::shared_ptr<Effect>& e) {
+  auto change = [&](const std::shared_ptr<ThermalInputEffect>& e) {
     const auto t = face_temperature(e);
     std::vector<double> d(t.size());
     for (std::size_t k = 0; k < t.size(); ++k)

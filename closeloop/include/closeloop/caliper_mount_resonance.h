@@ -20,7 +20,7 @@
 
 namespace closeloop {
 
-class CaliperMountResonance : public Effect {
+class CaliperMountResonance : public TrueSignalEffect {
 public:
   explicit CaliperMountResonance(double compliance_um_per_kN = 0.0,
                                  double frequency_Hz = 20.0,
@@ -36,8 +36,10 @@ public:
   std::vector<EffectParameter> parameters() const override;
   void set_parameters(const std::vector<double>& values) override;
   std::vector<std::string> affected_channels() const override { return {"caliper_accel_ms2"}; }
-  void modify_true_signals(ChannelTable& signals) const override;
-  bool acts_before_simulation() const override { return false; }
+  void modify_true_signals(ChannelTable& signals, const TrueSignalContext& context) const override;
+  std::shared_ptr<Effect> clone() const override {
+    return std::make_shared<CaliperMountResonance>(*this);
+  }
 
   /// The mount acceleration u'' [m/s^2] for the force F(t) [N] at the instants time_s.
   std::vector<double> mount_acceleration(const std::vector<double>& time_s,

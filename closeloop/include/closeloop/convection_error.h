@@ -14,7 +14,7 @@
 
 namespace closeloop {
 
-class ConvectionError : public ScalarEffect {
+class ConvectionError : public ScalarEffect<ThermalInputEffect, ConvectionError> {
 public:
   static constexpr double min_scale = 0.3, max_scale = 3.0; ///< prior range
 
@@ -26,7 +26,6 @@ public:
   static ConvectionError from_parameters(dealii::ParameterHandler& prm);
 
   void modify_thermal_inputs(ThermalSurrogateParameters& params) const override;
-  bool changes_judder_inputs() const override { return false; }
 
 private:
 };

@@ -13,7 +13,7 @@
 
 namespace closeloop {
 
-class DiscRadiation : public ScalarEffect {
+class DiscRadiation : public ScalarEffect<ThermalInputEffect, DiscRadiation> {
 public:
   static constexpr double max_emissivity = 0.9; ///< prior upper bound (oxidised cast iron)
 
@@ -25,7 +25,6 @@ public:
   static DiscRadiation from_parameters(dealii::ParameterHandler& prm);
 
   void modify_thermal_inputs(ThermalSurrogateParameters& params) const override;
-  bool changes_judder_inputs() const override { return false; }
 
 private:
 };

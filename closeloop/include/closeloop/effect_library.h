@@ -24,6 +24,9 @@ struct EffectEntry {
   std::function<std::shared_ptr<Effect>(dealii::ParameterHandler&,
                                         const judder::JudderRunParameters&)>
       make;
+  /// False for the synth's test effects outside the library (the close-loop never fits them:
+  /// a run containing one must end "not explained").
+  bool candidate = true;
 };
 
 /// Every effect, in the order.
@@ -32,11 +35,14 @@ const std::vector<EffectEntry>& effect_library();
 /// Declares every effect's subsection.
 void declare_effect_parameters(dealii::ParameterHandler& prm);
 
-/// The effects named in `selection` (letters or names; empty: all), built from prm, in the
-/// library's order. InputError naming an unknown entry and listing the known ones.
+/// The effects named in `selection` (letters or names; empty: every candidate, plus the test
+/// effects outside the library if include_test_effects), built from prm, in the library's order.
+/// InputError naming an unknown entry and listing the known ones, or naming a test effect
+/// selected as a candidate.
 std::vector<std::shared_ptr<Effect>> make_effects(dealii::ParameterHandler& prm,
                                                   const judder::JudderRunParameters& judder,
-                                                  const std::vector<std::string>& selection = {});
+                                                  const std::vector<std::string>& selection = {},
+                                                  bool include_test_effects = false);
 
 /// "subsection Effects / subsection <s> / set <entry> = <value>" for the effects given: a
 /// parameter file that `brake-judder synth` and the close-loop's baseline accept.

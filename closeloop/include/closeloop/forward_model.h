@@ -1,40 +1,43 @@
 #pragma once
-// The forward model of the close-loop (issue 6, step 1) and of the synth: one stop simulated
-// with a list of effects switched on, giving the channels a dynamometer would record.
+// The forward model of the close-loop and of the synth: one stop simulated with a list of effects
+// switched on, giving the channels a dynamometer would record.
 //
 //   ForwardModel fm = ForwardModel::for_run(run, baseline_judder_params, options);
 //   ChannelTable sim = fm.simulate_run(effects);   // at run.channels().time_s()
 //
-// The data's path (each step an Effect hook, in the effects' order; docs/closeloop.md):
-//   1. judder inputs <- the baseline parameters, the run's conditions and DTV0;
-//      Effect::modify_model_inputs;
+// The data's path (each step one effect stage, effect.h; docs/closeloop.md):
+//   1. judder inputs <- the baseline parameters, the run's conditions and DTV0, and (for_run) the
+//      run's measured kinematics: the disc angle and speed follow the measured ones, so the
+//      model cannot drift in phase against the data; JudderInputEffect::modify_model_inputs;
 //   2. judder::JudderSimulation::run() (the judder stage's own public API);
-//   3. if an effect needs_disc_temperature() or thermocouples are to be simulated: the disc
-//      thermal surrogate on the friction power M_b omega of step 2 (Effect::modify_thermal_inputs
-//      first); if an effect needs the temperature, Effect::modify_model_inputs_with_temperature
-//      and a second judder pass;
+//   3. if thermocouples are to be simulated or a temperature-feedback effect is active: the disc
+//      thermal surrogate on the friction power M_b omega of step 2 (ThermalInputEffect first);
+//      TemperatureFeedbackEffect and a second judder pass;
 //   4. true signals at the model's output rate: speed, pressure, torque, caliper acceleration,
-//      the unwrapped angle (angle_unwrapped_deg), the data tail after standstill (speed 0, last
-//      pressure held, torque 0), displacement sensors from the cold run-out at a(t) - theta,
-//      temperatures at the thermocouples; Effect::modify_true_signals;
+//      the unwrapped angle (angle_unwrapped_deg), with measured kinematics the speed balance
+//      speed_balance_Nm = -I domega/dt (the torque the measured deceleration implies, compared
+//      with the measured torque), the data tail after standstill (speed 0, last pressure held,
+//      torque 0), displacement sensors from the cold run-out at a(t) - theta, temperatures at the
+//      thermocouples; TrueSignalEffect::modify_true_signals;
 //   5. (simulate) linear interpolation at the requested instants, then
-//      Effect::modify_measurement (instrument effects).
+//      MeasurementEffect::modify_measurement.
 // No noise, no dropouts: those belong to the measurement chain of the synth. Not thread-safe
-// (the cache is shared by the const evaluations).
+// (the cache is shared by the const evaluations); one ForwardModel per thread.
 //
-// Cost: a judder stop takes seconds. Effects that act only after the simulation
-// (acts_before_simulation() == false: run-out added to the signals, mounting resonance,
-// transducer errors) reuse a cached simulation, keyed on the parameter values of the effects
-// that do act before it; so finite-difference sensitivities of those effects cost no judder run.
-// Thermal effects (changes_judder_inputs() == false) reuse the cached first judder pass and rerun
-// only the thermal surrogate.
+// Cost: a judder stop takes a fraction of a second to seconds. The judder pass is cached keyed on
+// the parameter values of the active judder-input effects; the thermal result on those plus the
+// thermal-input and temperature-feedback effects; true-signal and measurement effects always
+// reuse the cached simulation. So the sensitivities of everything after the judder pass cost no
+// judder run.
 #include "closeloop/channel_table.h"
 #include "closeloop/effect.h"
 #include "closeloop/measured_run.h"
+#include "common/disc_kinematics.h"
 #include "common/face_runout.h"
 #include "judder/judder_parameters.h"
 #include "judder/judder_simulation.h"
 
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <optional>
@@ -73,6 +76,11 @@ public:
     };
     std::vector<GivenChannel> given_channels;
     std::size_t cache_size = 6; ///< judder runs kept (least recently used dropped)
+    /// for_run: drive the judder with the run's measured kinematics (the disc angle and speed
+    /// of the run, a least-squares spline of its unwrapped angle) instead of the free speed
+    /// decay I omega' = -M_b (the synth's stop, and the close-loop before this option).
+    bool measured_kinematics = true;
+    common::DiscKinematics::Options kinematics;
 
     /// The close-loop's screening resolution: model output at 2 kHz (at least the run's sample
     /// rate), integrator tolerance 1e-5 (the judder stage's default, at 10 kHz).
@@ -120,13 +128,19 @@ public:
   const Options& options() const { return options_; }
   /// Judder stops integrated so far (cache misses).
   std::size_t n_judder_runs() const { return n_judder_runs_; }
+  /// The measured kinematics driving the model (for_run with measured_kinematics), or null.
+  const common::DiscKinematics* kinematics() const { return judder_.kinematics.get(); }
+  /// The rotating inertia of the speed balance [kg m^2] (run.json's, or the baseline's).
+  double inertia_kgm2() const { return judder_.inertia(); }
 
 private:
   struct Simulation; // judder pass(es) and thermal result of one set of pre-simulation inputs
   std::shared_ptr<const Simulation> simulation(const Effects& effects) const;
-  /// The active pre-simulation effects' parameter values; judder_only: of those that change
-  /// the judder inputs (the first pass's key).
-  std::string cache_key(const Effects& effects, bool judder_only) const;
+  /// Step 4 without the true-signal effects (cached in the Simulation).
+  ChannelTable base_signals(const Simulation& sim,
+                            std::vector<SensorPosition>& displacement_sensors) const;
+  /// The parameter values of the active effects of the given stages (the cache keys).
+  std::string cache_key(const Effects& effects, std::initializer_list<EffectStage> stages) const;
 
   judder::JudderRunParameters judder_;
   Options options_;

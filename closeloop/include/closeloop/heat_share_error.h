@@ -13,7 +13,7 @@
 
 namespace closeloop {
 
-class HeatShareError : public ScalarEffect {
+class HeatShareError : public ScalarEffect<ThermalInputEffect, HeatShareError> {
 public:
   static constexpr double min_scale = 0.7; ///< prior lower bound
   /// Prior upper bound: min(1.2, 1 / eta) with eta the Table 2 effusivity partition.
@@ -27,7 +27,6 @@ public:
   static HeatShareError from_parameters(dealii::ParameterHandler& prm);
 
   void modify_thermal_inputs(ThermalSurrogateParameters& params) const override;
-  bool changes_judder_inputs() const override { return false; }
 
 private:
 };

@@ -24,7 +24,7 @@
 
 namespace closeloop {
 
-class HubRunout : public Effect {
+class HubRunout : public TrueSignalEffect {
 public:
   explicit HubRunout(const judder::JudderModel::Parameters& model = {},
                      double amplitude_um = 0.0,
@@ -41,13 +41,16 @@ public:
   std::vector<std::string> affected_channels() const override {
     return {"pressure_bar", "torque_Nm", "disp_*"};
   }
-  void modify_true_signals(ChannelTable& signals) const override;
-  bool acts_before_simulation() const override { return false; }
-  void set_displacement_sensors(const std::vector<SensorPosition>& sensors) override {
-    sensors_ = sensors;
-  }
+  /// Pressure and torque from the quasi-static gains of context.model (the stiffnesses the judder
+  /// pass used, calibrated ones included; the constructor's model if not given), the
+  /// displacement sensors of context.displacement_sensors.
+  void modify_true_signals(ChannelTable& signals, const TrueSignalContext& context) const override;
+  std::shared_ptr<Effect> clone() const override { return std::make_shared<HubRunout>(*this); }
 
-  /// Quasi-static gains of the model: pressure [bar/um] and normal-force sum [N/um] per um of m.
+  /// Quasi-static gains of a model: pressure [bar/um] and normal-force sum [N/um] per um of m.
+  static void quasi_static_gains(const judder::JudderModel::Parameters& model,
+                                 double& dp_bar_per_um,
+                                 double& dn_N_per_um);
   double pressure_gain_bar_per_um() const { return dp_bar_per_um_; }
   double normal_force_gain_N_per_um() const { return dn_N_per_um_; }
 
@@ -55,7 +58,6 @@ private:
   judder::JudderModel::Parameters model_;
   double amplitude_um_ = 0.0, phase_deg_ = 0.0;
   double dp_bar_per_um_ = 0.0, dn_N_per_um_ = 0.0;
-  std::vector<SensorPosition> sensors_;
 };
 
 } // namespace closeloop

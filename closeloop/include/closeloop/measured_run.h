@@ -44,6 +44,7 @@ struct RunConditions {
   double initial_disc_temperature_C = 50;
   double ambient_temperature_C = 25;
   double inertia_kgm2 = 34;
+  bool inertia_declared = true; ///< run.json gave inertia_kgm2 (else the default filled it)
   double sample_rate_Hz = 2000;
   std::optional<double> disc_angle_at_t0_deg; ///< a(0) [deg], for runs without angle_deg
   std::vector<SensorPosition> thermocouples;

@@ -5,7 +5,7 @@
 //   1. sampling at `sample_rate_Hz` with timing jitter: t_k = t_0 + k / f_s + e_k,
 //      e_k ~ N(0, sigma_j) clipped to +-0.4 / f_s (so time stays strictly increasing);
 //      each channel interpolated linearly in time at t_k (the model's rate is higher);
-//   2. instrument effects (Effect::modify_measurement: transducer gain/offset, ...);
+//   2. instrument effects (MeasurementEffect::modify_measurement: transducer gain/offset, ...);
 //   3. additive white Gaussian noise, one standard deviation per channel type;
 //      speed and pressure sensors read >= 0 (clipped), a standing disc reads speed 0 exactly (no
 //      encoder pulses, no noise), the encoder angle is quantised;

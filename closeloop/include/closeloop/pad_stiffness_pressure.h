@@ -16,7 +16,7 @@
 
 namespace closeloop {
 
-class PadStiffnessPressure : public ScalarEffect {
+class PadStiffnessPressure : public ScalarEffect<JudderInputEffect, PadStiffnessPressure> {
 public:
   explicit PadStiffnessPressure(double sensitivity_per_bar = 0.0,
                                 double reference_pressure_bar = 45.0);

@@ -19,8 +19,22 @@
 // sigma = 1.4826 median|r_{k+1} - 2 r_k + r_{k-1}| / sqrt(6), which the smooth part of a
 // residual hardly touches at the run's sample rate. The weights then stay fixed for every model
 // compared, so residual sums of squares are comparable (the information criterion needs that).
+//
+// With measured kinematics (the close-loop's default) the speed channel is not compared (the
+// model's speed is the measured one) and the speed balance takes its place: speed_balance_Nm,
+// the measured torque against -I domega/dt of the measured kinematics, as block means over
+// Options::speed_balance_block_s (revolutions are too short to resolve a change of speed); its
+// weights add the kinematics' own uncertainty (the spline's covariance) to the torque noise.
+//
+// Validation: the segments (revolution spans, then time blocks) alternate between the fit set
+// and the held-out set in the order of time (every channel of one segment in the same set; a
+// speed-balance block goes with the segment under its middle), so that even a stop of four
+// revolutions has two of them in each set. The record is also cut into
+// Options::validation_windows equal time windows, the clusters of the cluster-robust
+// covariance.
 #include "closeloop/channel_table.h"
 #include "closeloop/measured_run.h"
+#include "common/disc_kinematics.h"
 
 #include <Eigen/Dense>
 
@@ -37,13 +51,27 @@ public:
     double min_speed_rpm = 20;         ///< [rpm] slower revolutions become time blocks
     double block_s = 0.1;              ///< [s] time blocks outside revolutions
     std::vector<std::string> channels; ///< empty: every comparable channel of the run
+    /// The measured kinematics driving the model (null: free speed decay, speed compared).
+    const common::DiscKinematics* kinematics = nullptr;
+    double inertia_kgm2 = 34.0;         ///< [kg m^2] of the speed balance
+    double speed_balance_block_s = 0.2; ///< [s] blocks of the speed balance
+    int validation_windows = 16;        ///< time windows (fit / held-out alternate)
+    /// [s] with kinematics: samples this close to standstill are not compared (the stop's
+    /// timing, not the model, would dominate their residual)
+    double stop_guard_s = 0.05;
   };
 
-  /// One feature: channel index, segment index, component (0 trend, 2n-1 cos n, 2n sin n).
+  /// Which features a quantity is computed on.
+  enum class Fold { all, fit, held_out };
+
+  /// One feature: channel index, segment index, component (0 trend, 2n-1 cos n, 2n sin n), its
+  /// time window (the robust covariance's cluster) and its fold (0 fit, 1 held-out).
   struct Label {
     std::size_t channel;
     std::size_t segment;
     int component;
+    int window = 0;
+    int fold = 0;
   };
 
   /// The layout of a run (channels present, segments, projections). Channels compared:
@@ -54,6 +82,16 @@ public:
   /// Removes channels the simulation does not provide (e.g. temperatures without a thermal
   /// model); returns the names removed.
   std::vector<std::string> restrict_to(const ChannelTable& simulated);
+
+  /// Features in a fold (indices into the feature vector), and the selection of a vector.
+  const std::vector<std::size_t>& indices(Fold fold) const;
+  Eigen::VectorXd select(const Eigen::VectorXd& v, Fold fold) const;
+  /// Validation window of a sample of the run (-1 outside).
+  int sample_window(std::size_t row) const;
+  /// Fold of a sample of the run: 0 fit, 1 held-out (the fold of its segment; -1: in none).
+  int sample_fold(std::size_t row) const;
+  /// The column of the run that a compared channel is measured in (speed_balance_Nm: torque_Nm).
+  std::string data_column(const std::string& channel) const;
 
   const std::vector<std::string>& channels() const { return channels_; }
   std::size_t n_features() const { return labels_.size(); }
@@ -83,14 +121,18 @@ private:
     std::vector<std::size_t> rows; // samples of the run
     Eigen::MatrixXd projection;    // (n_comp x rows)
     Eigen::VectorXd unit_sigma;    // sqrt(diag (B^T B)^-1)
+    Eigen::VectorXd extra_sigma;   // independent of the channel noise (kinematics) [unit]
+    int window = 0, fold = 0;
   };
   struct Channel {
-    std::string name;
+    std::string name, data; // simulated column, run column
     std::vector<Segment> segments;
     std::size_t offset = 0; // first feature
   };
   void relabel();
   void update_sigma();
+  void add_speed_balance();
+  int window_of(double t) const;
 
   const MeasuredRun* run_;
   Options options_;
@@ -99,9 +141,12 @@ private:
   std::vector<Label> labels_;
   std::vector<double> seg_time_, seg_speed_;
   std::vector<bool> seg_is_rev_;
-  std::vector<int> seg_of_row_; // revolution segment of each run row, -1 if none
+  std::vector<int> seg_of_row_;                // revolution segment of each run row, -1 if none
+  std::vector<int> fold_of_seg_, fold_of_row_; // primary segments' folds; rows' (-1: none)
   std::map<std::string, double> noise_;
   Eigen::VectorXd sigma_;
+  double window_t0_ = 0, window_dt_ = 1;
+  std::vector<std::size_t> fold_indices_[3];
 };
 
 /// Error metrics of one simulation against the run (the report's error table).
@@ -129,6 +174,10 @@ struct RunErrors {
   double weighted_rss = 0;
 };
 
-RunErrors compute_errors(const ResidualFeatures& features, const ChannelTable& simulated);
+/// The errors on the samples (and features) of one fold: all, the fit windows or the held-out
+/// windows (max BPV / BTV over the revolutions whose middle lies in the fold's windows).
+RunErrors compute_errors(const ResidualFeatures& features,
+                         const ChannelTable& simulated,
+                         ResidualFeatures::Fold fold = ResidualFeatures::Fold::all);
 
 } // namespace closeloop

@@ -52,6 +52,9 @@ public:
     bool declare_omitted_channels = true;    ///< run.json still lists omitted sensors
     unsigned long seed = 1;
     int digits = 8;
+    /// run.json declares the inertia (not a .prm entry: the discrepant truth's "Declare
+    /// inertia" sets it).
+    bool declare_inertia = true;
 
     static void declare_parameters(dealii::ParameterHandler& prm);
     static Options from_parameters(dealii::ParameterHandler& prm);

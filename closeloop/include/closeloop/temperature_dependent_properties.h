@@ -15,7 +15,7 @@
 
 namespace closeloop {
 
-class TemperatureDependentProperties : public Effect {
+class TemperatureDependentProperties : public ThermalInputEffect {
 public:
   static constexpr double min_k_slope = -1.5e-3, max_k_slope = 1e-3; ///< [1/K] prior range
   static constexpr double min_c_slope = -5e-4, max_c_slope = 1.5e-3; ///< [1/K] prior range
@@ -36,7 +36,9 @@ public:
     return {"temp_inner_C", "temp_outer_C"};
   }
   void modify_thermal_inputs(ThermalSurrogateParameters& params) const override;
-  bool changes_judder_inputs() const override { return false; }
+  std::shared_ptr<Effect> clone() const override {
+    return std::make_shared<TemperatureDependentProperties>(*this);
+  }
 
 private:
   double k_slope_, c_slope_;

@@ -9,7 +9,7 @@
 
 namespace closeloop {
 
-class TransducerGainOffset : public Effect {
+class TransducerGainOffset : public MeasurementEffect {
 public:
   /// Neutral: gains 1, offsets 0.
   TransducerGainOffset() = default;
@@ -28,8 +28,13 @@ public:
   std::vector<std::string> affected_channels() const override {
     return {"pressure_bar", "torque_Nm"};
   }
+  /// pressure_bar and torque_Nm; the speed balance's torque (speed_balance_Nm, the torque the
+  /// measured deceleration implies) goes through the torque transducer's error too, since the
+  /// close-loop compares it with the measured torque.
   void modify_measurement(ChannelTable& signals) const override;
-  bool acts_before_simulation() const override { return false; }
+  std::shared_ptr<Effect> clone() const override {
+    return std::make_shared<TransducerGainOffset>(*this);
+  }
 
 private:
   double pressure_gain_ = 1.0, pressure_offset_bar_ = 0.0;
