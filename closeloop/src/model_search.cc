@@ -970,10 +970,6 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
                     "(feature excess " +
                     fmt(out.excess_final, 3) + ")";
     } else {
-      bool confounded = false;
-      for (const auto& a :
-           out.steps.empty() ? std::vector<CandidateAssessment>{} : out.steps.front().candidates)
-        confounded = confounded || (!a.identifiable && a.delta_bic > o_.min_delta_bic);
       out.verdict_kind = "not explained";
       out.verdict = "residual not explained by any candidate: " + out.signature_final.text;
       std::vector<std::string> rejected;
@@ -986,7 +982,6 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
         for (std::size_t i = 0; i < rejected.size(); ++i)
           out.verdict += (i ? "; " : "") + rejected[i];
       }
-      (void)confounded;
     }
   } else {
     std::string names;
@@ -998,8 +993,14 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
                                : "; the remaining residual is not explained by any candidate: " +
                                      out.signature_final.text);
   }
-  if (!out.not_identifiable.empty() && out.verdict_kind != "effect added" &&
-      out.verdict_kind != "calibrated baseline") {
+  // "Not identifiable" is the verdict when a candidate that the calibration confounds had the
+  // evidence to explain the residual (delta BIC above the threshold after profiling); candidates
+  // that are confounded *and* explain nothing stay in the report's list only.
+  bool confounded = false;
+  for (const auto& st : out.steps)
+    for (const auto& a : st.candidates)
+      confounded = confounded || (!a.identifiable && a.delta_bic > o_.min_delta_bic);
+  if (confounded && out.verdict_kind == "not explained") {
     out.verdict_kind = "not identifiable";
     out.verdict += "; not identifiable from these runs: ";
     for (std::size_t i = 0; i < out.not_identifiable.size(); ++i)

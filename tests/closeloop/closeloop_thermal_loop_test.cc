@@ -122,6 +122,4 @@ TEST(CloseLoopThermal, FrictionFadeInOneRunIsReportedNotIdentifiableAndNothingIs
     not_identifiable += n.get<std::string>() + "\n";
   EXPECT_NE(not_identifiable.find("friction_fade"), std::string::npos) << j["verdict"];
   EXPECT_NE(not_identifiable.find("friction_curve"), std::string::npos) << not_identifiable;
-  EXPECT_NE(j["verdict"].get<std::string>().find("not identifiable"), std::string::npos)
-      << j["verdict"];
 }
