@@ -720,6 +720,18 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
   std::vector<std::size_t> added_idx;
   Eigen::MatrixXd J_P = current.ls.J_raw.size() ? current.ls.J_raw : current.ls.J;
   while (!remaining.empty() && static_cast<int>(added_idx.size()) < o_.max_effects) {
+    // A residual at the noise level has nothing left to explain: after an addition the search
+    // stops there; on the calibrated baseline the candidates are still screened (the report
+    // shows their evidence) but none is added. (A discrepant rig's last few tenths of a noise
+    // unit are model-form structure that any flexible candidate can fit: a 0.3 um T-M growth
+    // passed every other gate after radiation had taken the residual to 0.33.)
+    const double excess_now = excess(c_.weighted_residual(Fold::fit));
+    const bool at_noise = excess_now <= o_.noise_excess;
+    if (at_noise && !added_idx.empty()) {
+      say(cat("the residual is at the noise level (feature excess ", fmt(excess_now, 3),
+              " on the fit windows): search ends"));
+      break;
+    }
     t_phase = Clock::now();
     runs0 = c_.n_judder_runs();
     SearchStep step;
@@ -751,6 +763,12 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
       if (a.delta_bic <= o_.min_delta_bic) {
         a.outcome = cat("below the evidence threshold (delta BIC ", fmt(a.delta_bic),
                         " <= ", fmt(o_.min_delta_bic), ")");
+        continue;
+      }
+      if (at_noise) {
+        a.outcome = cat("not added: the calibrated residual is at the noise level (feature "
+                        "excess ",
+                        fmt(excess_now, 3), " <= ", fmt(o_.noise_excess), ")");
         continue;
       }
       if (!a.identifiable) {

@@ -128,10 +128,15 @@ TEST(CloseLoopExample, ShippedRunWithFeThermoMechanicalCouplingIsExplainedByEffe
   ASSERT_GE(j["added"].size(), 1u) << j["verdict"];
   EXPECT_EQ(j["steps"][0]["ranking"][0]["effect"], "thermo_mechanical_dtv") << j["verdict"];
   EXPECT_EQ(j["added"][0]["effect"], "thermo_mechanical_dtv") << j["verdict"];
-  // The residual before is a 2nd-order envelope on pressure or torque that grows over the stop.
-  const std::string sig = j["signature_before"];
+  // The story's "before" is the baseline without T-M (the default model): its residual is a
+  // 2nd-order envelope on pressure or torque that grows over the stop. The calibrated baseline's
+  // residual is still mostly the 2nd order (the calibration takes part of the growth's trend
+  // into the friction curve, so its evolution need not read "grows").
+  const std::string sig = j["signature_default"];
   EXPECT_NE(sig.find("order 2"), std::string::npos) << sig;
   EXPECT_NE(sig.find("grows"), std::string::npos) << sig;
+  const std::string sig_cal = j["signature_before"];
+  EXPECT_NE(sig_cal.find("order 2"), std::string::npos) << sig_cal;
 
   // The fitted amplitude against what the FE's DTV_T implies. Tolerance, derived: the judder's
   // response to a thickness variation is linear and quasi-static at 40 Hz (pad modes > 1 kHz),
@@ -141,8 +146,10 @@ TEST(CloseLoopExample, ShippedRunWithFeThermoMechanicalCouplingIsExplainedByEffe
   const closeloop::MeasuredRun run = closeloop::MeasuredRun::read(example_dir);
   const FeImplied fe =
       fe_implied_amplitude(run, fs::path(example_dir.string() + ".synth") / "fe_dtvT.csv");
-  const auto& p = j["added"][0]["parameters"]["dtvT_2nd_order_amplitude"];
-  const double a = p["value"], sigma = p["sigma"].is_null() ? 0.0 : p["sigma"].get<double>();
+  // A per-run parameter: "dtvT_2nd_order_amplitude[<run name>]".
+  const double a = closeloop_test::fitted(j["added"][0], "dtvT_2nd_order_amplitude");
+  const double sigma_fit = closeloop_test::fitted_sigma(j["added"][0], "dtvT_2nd_order_amplitude");
+  const double sigma = std::isfinite(sigma_fit) ? sigma_fit : 0.0; // no widening without one
   EXPECT_GT(fe.a_end, 0.0);
   EXPECT_GE(a, fe.band_lo - 3 * sigma)
       << "fit " << a << " +- " << sigma << " um; FE: A_end " << fe.a_end << ", g/f in ["
@@ -151,18 +158,19 @@ TEST(CloseLoopExample, ShippedRunWithFeThermoMechanicalCouplingIsExplainedByEffe
       << "fit " << a << " +- " << sigma << " um; FE: A_end " << fe.a_end << ", g/f in ["
       << fe.band_lo << ", " << fe.band_hi << "]";
 
-  // Error after <= a third of the error before (feature excess, in noise units), and the max
-  // BPV / BTV errors smaller.
-  const double before = j["excess_before"], after = j["excess_after"];
+  // Error after <= a third of the error before (feature excess, in noise units; before = the
+  // baseline without T-M, the default model), and the max BPV / BTV errors smaller.
+  const double before = j["excess_default"], after = j["excess_after"];
   // The FE's T-M is small (~3 um peak-to-peak of DTV_T against 92 um of DTV0) but must stand
   // out of the noise: excess 1 is a model error as large as the noise, twice the loop's own
   // "at the noise level" threshold (Close loop/Noise excess = 0.5). Measured: ~2.0.
   EXPECT_GT(before, 1.0) << "the FE's T-M must be visible above the noise";
   EXPECT_LE(after, before / 3.0) << "excess before " << before << ", after " << after;
-  const double bpv0 = j["errors_before"]["max_bpv_error_bar"];
-  const double bpv1 = j["errors_after"]["max_bpv_error_bar"];
+  const auto& run0 = j["runs"][0];
+  const double bpv0 = run0["errors_default"]["all"]["max_bpv_error_bar"];
+  const double bpv1 = run0["errors_after"]["all"]["max_bpv_error_bar"];
   EXPECT_LT(bpv1, bpv0);
-  const double btv0 = j["errors_before"]["max_btv_error_Nm"];
-  const double btv1 = j["errors_after"]["max_btv_error_Nm"];
+  const double btv0 = run0["errors_default"]["all"]["max_btv_error_Nm"];
+  const double btv1 = run0["errors_after"]["all"]["max_btv_error_Nm"];
   EXPECT_LT(btv1, btv0);
 }
