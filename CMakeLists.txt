@@ -18,6 +18,25 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Hardening builds (docs/hardening.md). Both keep the Release optimisation and add debug info.
+#  BRAKE_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on every target of the project
+#                  (scripts/test.sh --sanitize runs the whole suite so).
+#  BRAKE_FUZZ:     clang only: the fuzz/ harnesses link against libFuzzer; the project's code is
+#                  instrumented for coverage and built with both sanitizers (scripts/fuzz.sh).
+option(BRAKE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(BRAKE_FUZZ "Build the fuzz harnesses against libFuzzer (clang)" OFF)
+if(BRAKE_SANITIZE OR BRAKE_FUZZ)
+  set(_san -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  if(BRAKE_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "BRAKE_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+    endif()
+    list(APPEND _san -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${_san})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
@@ -44,6 +63,7 @@ add_subdirectory(pipeline)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(fuzz)
 if(benchmark_FOUND)
   add_subdirectory(bench)
 endif()

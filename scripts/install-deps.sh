@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs, if any is missing (root or sudo).
 # Idempotent and quick when everything is there. See ../shared/guide/toolchain.md for versions.
+# Extra packages for one script may be given as arguments (scripts/fuzz.sh: clang-14, ...).
 set -euo pipefail
 
 packages=(
@@ -14,6 +15,7 @@ packages=(
   libgtest-dev googletest # tests
   libbenchmark-dev        # benchmarks
   python3 python3-numpy python3-matplotlib  # PNG figures (numbers are computed in C++)
+  "$@"
 )
 
 missing=()

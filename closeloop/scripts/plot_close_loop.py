@@ -7,13 +7,37 @@ writes measured_vs_simulated.png, residuals.png, residual_orders.png
 """
 import json
 import os
+import signal
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+    import numpy as np  # noqa: E402
+except ImportError as e:  # status 3: the caller reports "figures not drawn", not a failure
+    sys.stderr.write("plot_close_loop.py: %s (install python3-matplotlib)\n" % e)
+    sys.exit(3)
+
+
+def savefig_atomically(fig, path, **kwargs):
+    """Writes the figure under a temporary name in the same folder ("<stem>.tmp-<pid>.png", the
+    project's convention) and renames it onto path only when complete, so that an interrupted
+    or failing script never leaves a truncated PNG under the final name."""
+    stem, ext = os.path.splitext(path)
+    tmp = "%s.tmp-%d%s" % (stem, os.getpid(), ext)
+    try:
+        fig.savefig(tmp, **kwargs)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+# SIGTERM (brake-judder interrupted or gone) ends the script through SystemExit, so that the
+# finally clauses remove the temporary files.
+signal.signal(signal.SIGTERM, lambda sig, frame: sys.exit(128 + sig))
 
 
 def read_csv(path):
@@ -54,7 +78,7 @@ def main(out):
     axes[-1, 0].set_xlabel("time [s]")
     fig.suptitle("measured vs simulated: " + summary["run_name"])
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "measured_vs_simulated.png"), dpi=110)
+    savefig_atomically(fig, os.path.join(out, "measured_vs_simulated.png"), dpi=110)
     plt.close(fig)
 
     fig, axes = plt.subplots(n, 1, figsize=(10, 2.2 * n), sharex=True, squeeze=False)
@@ -67,7 +91,7 @@ def main(out):
     axes[-1, 0].set_xlabel("time [s]")
     fig.suptitle("residual (measured - simulated) before and after")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "residuals.png"), dpi=110)
+    savefig_atomically(fig, os.path.join(out, "residuals.png"), dpi=110)
     plt.close(fig)
 
     _, fh, fd = read_csv(os.path.join(out, "residual_features.csv"))
@@ -100,7 +124,7 @@ def main(out):
     axes[-1, 0].set_xlabel("time [s]")
     fig.suptitle("residual per revolution: trend and order amplitudes (solid before, dashed after)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "residual_orders.png"), dpi=110)
+    savefig_atomically(fig, os.path.join(out, "residual_orders.png"), dpi=110)
     plt.close(fig)
 
 

@@ -5,10 +5,13 @@
 #include "closeloop/forward_model.h"
 #include "closeloop/measured_run.h"
 #include "closeloop/residuals.h"
+#include "closeloop/run_requirements.h"
 #include "common/atomic_file.h"
+#include "common/child_process.h"
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
 #include "judder/judder_parameters.h"
 
@@ -269,9 +272,12 @@ int close_loop_command(const std::vector<std::string>& args) {
   std::vector<std::shared_ptr<Effect>> candidates = make_effects(eprm, jp, selection);
 
   const MeasuredRun run = MeasuredRun::read(run_dir);
+  require_usable_for_close_loop(run, run_dir, ls.max_order);
   for (const auto& w : run.warnings())
     log("reader: warning: " + w);
-  const fs::path out = cl.value("--output");
+  common::require_output_outside(run_dir, cl.value("--output"), "close-loop --output", "the run");
+  common::OutputFolder out_folder(cl.value("--output"), "close-loop");
+  const fs::path out = out_folder.path();
 
   ForwardModel::Options fo = cl.flag("--fast")
                                  ? ForwardModel::Options::fast(run.conditions().sample_rate_Hz)
@@ -390,11 +396,8 @@ int close_loop_command(const std::vector<std::string>& args) {
     if (script.empty() || !fs::exists(script, ec)) {
       plot_note = "figures not drawn: plot script " + script.string() + " not found";
     } else {
-      const std::string py = fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3";
-      const std::string cmd = py + " \"" + script.string() + "\" \"" + out.string() + "\" > \"" +
-                              (out / "plot.log").string() + "\" 2>&1";
-      const int rc = std::system(cmd.c_str());
-      have_plots = rc == 0 && fs::exists(out / "measured_vs_simulated.png", ec);
+      have_plots = common::run_plot_script(script, {out.string()}, out / "plot.log") &&
+                   fs::exists(out / "measured_vs_simulated.png", ec);
       if (!have_plots)
         plot_note = "figures not drawn: python3/matplotlib failed or is absent (see plot.log); "
                     "the numbers below are complete";
@@ -480,6 +483,7 @@ int close_loop_command(const std::vector<std::string>& args) {
   common::write_file_atomically(out / "summary.json",
                                 [&](std::ostream& os) { os << sj.dump(2) << "\n"; });
   common::write_file_atomically(out / "report.md", [&](std::ostream& os) { os << md.str(); });
+  out_folder.commit();
   if (!quiet)
     std::cout << result.verdict << "\n";
   return 0;

@@ -3,6 +3,7 @@
 #include "common/atomic_file.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/json_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -255,13 +256,9 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
 
   // ---- run.json
   const std::string jfile = (folder / "run.json").string();
-  json root;
-  try {
-    root = json::parse(read_text(folder / "run.json"));
-  } catch (const json::parse_error& e) {
-    // nlohmann's message carries "at line L, column C".
-    throw InputError(jfile + ": not valid JSON: " + e.what());
-  }
+  // Strict: syntax errors and numbers beyond a double with line and column, duplicate keys and
+  // absurd nesting by key path (common/json_file.h).
+  const json root = common::parse_json_strict(read_text(folder / "run.json"), jfile);
   if (!root.is_object())
     throw InputError(jfile + ": expected a JSON object at the top level, got " + type_name(root));
   JsonReader r(jfile, run.warnings_, run.filled_);
@@ -345,6 +342,7 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
                           "at the paper rig's positions");
   run.reconcile_sensors(t.file);
   run.compute_disc_angle(t.file);
+  run.check_complete_stop(t.file);
 
   // ---- dtv0.csv: common::FaceRunout implements the spec's rules; the rows are kept verbatim so
   // that a run can be written back unchanged.
@@ -383,6 +381,32 @@ void MeasuredRun::validate_channels(const std::string& file,
         throw InputError(loc(k, name) + ": negative value " + cat(v[k]) + " (" + name +
                          " must be >= 0)");
   }
+  // Physical plausibility: a sample beyond any brake dynamometer's range is a corrupt file, and
+  // it would turn every derived number (gains, noise levels) into inf or NaN. The limits are
+  // generous on purpose (docs/closeloop.md, "Reader"): they reject only the impossible.
+  const auto check_range = [&](const std::string& name, double lo, double hi, const char* unit) {
+    const auto& v = channels_.values(name);
+    for (std::size_t k = 0; k < n; ++k)
+      if (!std::isnan(v[k]) && !(v[k] >= lo && v[k] <= hi))
+        throw InputError(loc(k, name) + ": value " + cat(v[k]) + " " + unit +
+                         " outside the plausible range [" + cat(lo) + ", " + cat(hi) + "] " + unit +
+                         " (a corrupt sample?)");
+  };
+  for (std::size_t k = 0; k < n; ++k)
+    if (!(std::abs(time[k]) <= max_abs_time_s))
+      throw InputError(loc(k, "time_s") + ": time " + cat(time[k]) + " s outside [-" +
+                       cat(max_abs_time_s) + ", " + cat(max_abs_time_s) + "] s");
+  check_range("speed_rpm", 0.0, 1e5, "rpm");
+  check_range("pressure_bar", 0.0, 2000.0, "bar");
+  check_range("torque_Nm", -1e6, 1e6, "N m");
+  for (const auto& name : channels_.names()) {
+    if (is_temperature_channel(name))
+      check_range(name, -273.15, 3000.0, "C");
+    else if (is_displacement_channel(name))
+      check_range(name, -1e5, 1e5, "um");
+    else if (name == "caliper_accel_ms2")
+      check_range(name, -1e6, 1e6, "m/s^2");
+  }
   for (const char* name : {"speed_rpm", "pressure_bar", "torque_Nm"})
     if (channels_.missing_fraction(name) == 1.0)
       throw InputError(file + ": column '" + name + "' has no valid sample (all missing)");
@@ -400,6 +424,31 @@ void MeasuredRun::validate_channels(const std::string& file,
           throw InputError(loc(k, name) + ": temperature " + cat(v[k]) +
                            " C is below absolute zero");
     }
+}
+
+void MeasuredRun::check_complete_stop(const std::string& file) {
+  // A record that ends while the disc still turns fast under the full line pressure is a stop
+  // cut short (a truncated file, or the logger stopped): legal data, but everything after the
+  // cut is missing from the comparison. A snub (pressure released before standstill) is not
+  // flagged: its pressure has dropped at the end.
+  const auto& t = channels_.time_s();
+  const auto& speed = channels_.values("speed_rpm");
+  const auto& pressure = channels_.values("pressure_bar");
+  double last_speed = std::nan(""), last_pressure = std::nan("");
+  for (std::size_t k = t.size();
+       k-- > 0 && (std::isnan(last_speed) || std::isnan(last_pressure));) {
+    if (std::isnan(last_speed) && !std::isnan(speed[k]))
+      last_speed = speed[k];
+    if (std::isnan(last_pressure) && !std::isnan(pressure[k]))
+      last_pressure = pressure[k];
+  }
+  const double n0 = conditions_.initial_speed_rpm, p0 = conditions_.line_pressure_bar;
+  if (last_speed > cut_stop_speed_fraction * n0 && last_pressure > 0.5 * p0)
+    warnings_.push_back(cat(file, ": the record ends at t = ", t.back(), " s with the disc at ",
+                            last_speed, " rpm (", 100.0 * last_speed / n0,
+                            " % of initial_speed_rpm) and the brake still applied (", last_pressure,
+                            " bar): the stop is incomplete (file cut short?); "
+                            "only the recorded part can be compared"));
 }
 
 void MeasuredRun::reconcile_sensors(const std::string& file) {

@@ -7,8 +7,10 @@
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
 #include "judder/judder_parameters.h"
+#include "judder/physical_validity.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -83,6 +85,7 @@ int synth_command(const std::vector<std::string>& args) {
   if (cl.has("--sensors"))
     synth.set_virtual_sensors(common::read_csv(cl.value("--sensors")));
   const SyntheticRun::Result r = synth.generate();
+  judder::require_physical_results(r.model.series, jp); // a negative pressure is no measurement
 
   std::filesystem::path out = std::filesystem::path(cl.value("--output")).lexically_normal();
   if (out.filename().empty())
@@ -90,12 +93,14 @@ int synth_command(const std::vector<std::string>& args) {
   const std::filesystem::path record = cl.has("--record")
                                            ? std::filesystem::path(cl.value("--record"))
                                            : std::filesystem::path(out.string() + ".synth");
-  r.run.write(out, options.digits);
+  common::require_output_outside(out, record, "synth --record", "the run folder (--output)");
+  common::OutputFolder staged_run(out, "synth"), staged_record(record, "synth --record");
+  r.run.write(staged_run.path(), options.digits);
   // Read back what was written: the folder must pass the reader's validation.
-  const MeasuredRun check = MeasuredRun::read(out);
+  const MeasuredRun check = MeasuredRun::read(staged_run.path());
 
-  common::write_used_parameters(prm, record, "parameters");
-  common::write_file_atomically(record / "truth.json",
+  common::write_used_parameters(prm, staged_record.path(), "parameters");
+  common::write_file_atomically(staged_record.path() / "truth.json",
                                 [&](std::ostream& os) { os << r.record.dump(2) << "\n"; });
   {
     std::vector<std::string> header = {"time_s"};
@@ -107,11 +112,13 @@ int synth_command(const std::vector<std::string>& args) {
       for (const auto& n : r.truth.names())
         rows[k].push_back(r.truth.values(n)[k]);
     }
-    common::write_csv(record / "truth_channels.csv", header, rows,
+    common::write_csv(staged_record.path() / "truth_channels.csv", header, rows,
                       {"true signals at the sampling instants of channels.csv (before transducer "
                        "effects, noise, dropouts and omissions)"},
                       10);
   }
+  staged_run.commit();
+  staged_record.commit();
   if (!jp.quiet) {
     std::cerr << "[synth] wrote " << out.string() << " (" << check.channels().n_samples()
               << " samples, " << check.channels().n_channels() + 1 << " columns, stop at "

@@ -6,7 +6,9 @@
 #include "common/errors.h"
 #include "common/parameters.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <regex>
 
@@ -126,14 +128,28 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
   const std::regex tc(R"(thermocouples: radius ([-+0-9.eE]+) mm, rig angle ([-+0-9.eE]+) deg)");
   const std::regex da(R"(displacement sensors: rig angle ([-+0-9.eE]+) deg)");
   const std::regex dr(R"(disp_\*_([0-9]+)_um: radius ([-+0-9.eE]+) mm)");
+  // The regexes admit "-", "1e999" or a 30-digit index: a number that does not parse or is not
+  // finite is an InputError naming the file and the comment, not std::stod's exception.
+  const auto number = [&](const std::string& text, const std::string& comment) {
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(text.c_str(), &end);
+    common::require(end != text.c_str() && *end == '\0' && std::isfinite(v) && std::abs(v) < 1e6,
+                    sensors.file + ": comment '" + comment + "': '" + text +
+                        "' is not a finite number (mm or deg)");
+    return v;
+  };
   for (const auto& c : sensors.comments) {
     std::smatch m;
     if (std::regex_search(c, m, tc))
-      tc_radius = std::stod(m[1]), tc_angle = std::stod(m[2]);
+      tc_radius = number(m[1], c), tc_angle = number(m[2], c);
     if (std::regex_search(c, m, da))
-      disp_angle = std::stod(m[1]);
-    if (std::regex_search(c, m, dr))
-      disp_radius[std::stoi(m[1])] = std::stod(m[2]);
+      disp_angle = number(m[1], c);
+    if (std::regex_search(c, m, dr)) {
+      common::require(m[1].length() <= 2, sensors.file + ": comment '" + c + "': sensor index '" +
+                                              m[1].str() + "' is not a displacement sensor number");
+      disp_radius[std::stoi(m[1])] = number(m[2], c);
+    }
   }
   for (const auto& h : sensors.header) {
     const bool inner = h.find("_inner") != std::string::npos;
@@ -147,7 +163,8 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
     }
     std::smatch m;
     static const std::regex dk(R"(disp_(inner|outer)_([0-9]+)_um)");
-    if (std::regex_match(h, m, dk) && disp_angle && disp_radius.count(std::stoi(m[2]))) {
+    if (std::regex_match(h, m, dk) && m[2].length() <= 2 && disp_angle &&
+        disp_radius.count(std::stoi(m[2]))) {
       pos.radius_mm = disp_radius[std::stoi(m[2])], pos.angle_deg = *disp_angle;
       sensor_positions_[h] = pos;
     }

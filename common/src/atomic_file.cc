@@ -1,7 +1,9 @@
 #include "common/atomic_file.h"
 
 #include "common/errors.h"
+#include "common/interrupt.h"
 
+#include <cstring>
 #include <fstream>
 #include <system_error>
 #include <unistd.h>
@@ -26,21 +28,38 @@ void ensure_parent(const std::filesystem::path& path) {
   if (ec)
     throw InputError("cannot create output folder '" + parent.string() + "': " + ec.message());
 }
+
+// Registered with the interrupt handler while it exists.
+struct Registration {
+  explicit Registration(const std::filesystem::path& p)
+      : slot(interrupt::register_temporary(p)) {}
+  ~Registration() { interrupt::release_temporary(slot); }
+  int slot;
+};
 } // namespace
 
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& writer) {
   ensure_parent(path);
+  (void)remove_stale_temporaries_of(path);
   const auto tmp = temporary_name(path);
+  Registration reg(tmp);
   try {
     {
-      std::ofstream out(tmp);
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
       if (!out)
-        throw InputError("cannot open '" + tmp.string() + "' for writing");
+        throw InputError("cannot open '" + tmp.string() + "' for writing: " + std::strerror(errno));
       writer(out);
+      // Every byte must have reached the file: flush and close report a full disk (ENOSPC),
+      // a file-size limit (EFBIG) or an I/O error that the buffered writes did not.
       out.flush();
-      if (!out)
-        throw InputError("writing '" + path.string() + "' failed (disk full?)");
+      errno = 0;
+      out.close();
+      if (out.fail())
+        throw InputError("writing '" + path.string() + "' failed" +
+                         (errno ? std::string(" (") + std::strerror(errno) + ")"
+                                : std::string(" (disk full?)")) +
+                         "; the earlier file, if any, is left as it was");
     }
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
@@ -58,13 +77,16 @@ AtomicPath::AtomicPath(std::filesystem::path final_path)
     : final_(std::move(final_path))
     , tmp_(temporary_name(final_)) {
   ensure_parent(final_);
+  (void)remove_stale_temporaries_of(final_);
+  slot_ = interrupt::register_temporary(tmp_);
 }
 
 AtomicPath::~AtomicPath() {
   if (!committed_) {
     std::error_code ec;
-    std::filesystem::remove(tmp_, ec);
+    std::filesystem::remove_all(tmp_, ec);
   }
+  interrupt::release_temporary(slot_);
 }
 
 void AtomicPath::commit() {
@@ -76,6 +98,8 @@ void AtomicPath::commit() {
     throw InputError("cannot rename '" + tmp_.string() + "' to '" + final_.string() +
                      "': " + ec.message());
   committed_ = true;
+  interrupt::release_temporary(slot_);
+  slot_ = -1;
 }
 
 } // namespace common

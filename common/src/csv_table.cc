@@ -64,8 +64,8 @@ bool is_missing(const std::string& f) {
 }
 } // namespace
 
-CsvTable parse_csv(const std::string& text, const std::string& name,
-                   const CsvReadOptions& options) {
+CsvTable
+parse_csv(const std::string& text, const std::string& name, const CsvReadOptions& options) {
   CsvTable t;
   t.file = name;
   std::istringstream in(text);
@@ -88,7 +88,8 @@ CsvTable parse_csv(const std::string& text, const std::string& name,
         if (f.empty())
           throw InputError(location(name, line_no) + ": empty column name in the header");
         if (!seen.insert(f).second)
-          throw InputError(location(name, line_no) + ": duplicate column '" + f + "' in the header");
+          throw InputError(location(name, line_no) + ": duplicate column '" + f +
+                           "' in the header");
       }
       t.header = std::move(fields);
       have_header = true;
@@ -111,9 +112,12 @@ CsvTable parse_csv(const std::string& text, const std::string& name,
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(f.c_str(), &end);
-      if (end == f.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+      if (end == f.c_str() || *end != '\0')
+        throw InputError(location(name, line_no, t.header[j]) + ": '" + f + "' is not a number");
+      // ERANGE is also set for an underflow (1e-400 -> 0 or a subnormal): a legal tiny number.
+      if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1.0))
         throw InputError(location(name, line_no, t.header[j]) + ": '" + f +
-                         "' is not a finite number");
+                         "' is not a finite number (the magnitude limit of a double is 1.8e308)");
       row[j] = v;
     }
     t.rows.push_back(std::move(row));
@@ -128,6 +132,9 @@ CsvTable parse_csv(const std::string& text, const std::string& name,
 }
 
 CsvTable read_csv(const std::filesystem::path& path, const CsvReadOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError("'" + path.string() + "' is not a regular file (a folder or a device)");
   std::ifstream in(path);
   if (!in)
     throw InputError("cannot open '" + path.string() + "' (missing or unreadable)");
@@ -136,9 +143,11 @@ CsvTable read_csv(const std::filesystem::path& path, const CsvReadOptions& optio
   return parse_csv(ss.str(), path.string(), options);
 }
 
-void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
+void write_csv(const std::filesystem::path& path,
+               const std::vector<std::string>& header,
                const std::vector<std::vector<double>>& rows,
-               const std::vector<std::string>& comments, int digits) {
+               const std::vector<std::string>& comments,
+               int digits) {
   write_file_atomically(path, [&](std::ostream& out) {
     for (const auto& c : comments)
       out << "# " << c << '\n';

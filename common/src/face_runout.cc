@@ -154,8 +154,7 @@ FaceRunout FaceRunout::read_csv(const std::filesystem::path& file) {
   for (auto& ring : out.measured_) {
     if (ring.angle_deg.size() < 8)
       throw InputError(t.file + ": radius " + cat(ring.radius_mm) + " mm has " +
-                       std::to_string(ring.angle_deg.size()) +
-                       " angles, at least 8 are required");
+                       std::to_string(ring.angle_deg.size()) + " angles, at least 8 are required");
     std::vector<std::size_t> idx(ring.angle_deg.size());
     for (std::size_t i = 0; i < idx.size(); ++i)
       idx[i] = i;
@@ -168,7 +167,37 @@ FaceRunout FaceRunout::read_csv(const std::filesystem::path& file) {
       sorted.outer_um.push_back(ring.outer_um[i]);
     }
     ring = std::move(sorted);
+    // The profile must go round the disc: linear interpolation across a gap wider than a
+    // quarter turn cannot represent the 2nd order that drives judder (its half period is 90 deg),
+    // and a gap that wide is what a file cut short, a sector-only measurement or angles written
+    // in radians look like (the spec is silent on coverage: docs/formats.md, "dtv0.csv").
+    const auto& a = ring.angle_deg;
+    double widest = a.front() + 360.0 - a.back();
+    double widest_from = a.back();
+    for (std::size_t i = 1; i < a.size(); ++i)
+      if (a[i] - a[i - 1] > widest)
+        widest = a[i] - a[i - 1], widest_from = a[i - 1];
+    if (widest > max_angle_gap_deg) {
+      const bool radians = a.back() <= 2.0 * M_PI + 1e-9;
+      throw InputError(t.file + ": radius " + cat(ring.radius_mm) + " mm: the " +
+                       std::to_string(a.size()) + " angles span " + cat(a.front()) + " ... " +
+                       cat(a.back()) + " deg, leaving a gap of " + cat(widest) + " deg after " +
+                       cat(widest_from) + " deg; at most " + cat(max_angle_gap_deg) +
+                       " deg between neighbouring angles is accepted (the profile must cover "
+                       "the whole circle" +
+                       (radians ? "; are the angles in radians? angle_deg is in degrees"
+                                : "; is the file cut short?") +
+                       ")");
+    }
   }
+  // Rings measured on different angle grids are legal, but a cut file looks like that too.
+  for (std::size_t k = 1; k < out.measured_.size(); ++k)
+    if (out.measured_[k].angle_deg != out.measured_.front().angle_deg)
+      std::cerr << "warning: " << t.file << ": radius " << out.measured_[k].radius_mm << " mm has "
+                << out.measured_[k].angle_deg.size() << " angles, radius "
+                << out.measured_.front().radius_mm << " mm "
+                << out.measured_.front().angle_deg.size()
+                << " (or at other angles): check that the file is complete\n";
   std::sort(out.measured_.begin(), out.measured_.end(),
             [](const Ring& a, const Ring& b) { return a.radius_mm < b.radius_mm; });
   out.description_ = file.string() + " (" + std::to_string(out.measured_.size()) + " radii, " +

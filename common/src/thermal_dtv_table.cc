@@ -81,8 +81,8 @@ ThermalDtvTable ThermalDtvTable::read(const std::filesystem::path& file) {
     } else if (key == "radius_mm") {
       char* end = nullptr;
       radius = std::strtod(val.c_str(), &end);
-      if (end == val.c_str() || *end != '\0')
-        throw InputError(file.string() + ": radius_mm '" + val + "' is not a number");
+      if (end == val.c_str() || *end != '\0' || !std::isfinite(radius))
+        throw InputError(file.string() + ": radius_mm '" + val + "' is not a finite number");
     }
   }
   require(format_ok, file.string() + ": missing comment line '# format = " + format_tag + "'");
@@ -93,7 +93,7 @@ ThermalDtvTable ThermalDtvTable::read(const std::filesystem::path& file) {
   for (std::size_t j = 1; j < t.header.size(); ++j) {
     char* end = nullptr;
     const double a = std::strtod(t.header[j].c_str(), &end);
-    if (end == t.header[j].c_str() || *end != '\0')
+    if (end == t.header[j].c_str() || *end != '\0' || !std::isfinite(a))
       throw InputError(file.string() + ": header column " + std::to_string(j + 1) + " '" +
                        t.header[j] + "' is not an angle in degrees");
     angles.push_back(a);

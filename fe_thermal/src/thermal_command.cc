@@ -2,7 +2,9 @@
 
 #include "common/command_line.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
+#include "fe_thermal/problem_size.h"
 #include "fe_thermal/thermal_problem.h"
 
 #include <deal.II/base/mpi.h>
@@ -52,13 +54,17 @@ int thermal_command(const std::vector<std::string>& args) {
     prm.set("History file", cl.value("--history"));
     prm.leave_subsection();
   }
-  const std::filesystem::path out = cl.value("--output", "results/thermal");
+  common::OutputFolder out_folder(cl.value("--output", "results/thermal"), "thermal");
+  const std::filesystem::path out = out_folder.path();
+  require_problem_fits(prm); // a refinement that cannot fit: refused now, not by bad_alloc
   ThermalProblem problem(prm, MPI_COMM_WORLD);
   problem.set_output_folder(out);
   problem.set_quiet(cl.flag("--quiet"));
   const ThermalRunSummary s = problem.run();
-  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0) {
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     common::write_used_parameters(prm, out, "parameters");
+  out_folder.commit(); // collective
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0) {
     if (!cl.flag("--quiet"))
       std::cout << "thermal: peak surface temperature " << s.peak_surface_temperature_C
                 << " C, final DTV_T 2nd order " << s.final_dtv_second_order_pp_um
@@ -67,7 +73,8 @@ int thermal_command(const std::vector<std::string>& args) {
                 << s.lost_J << " J; " << s.wall_time_s << " s wall (" << s.cpu_time_s
                 << " s CPU; setup " << s.setup_s << ", pad sweep " << s.pad_sweep_s << ", heat "
                 << s.heat_s << ", mechanics " << s.mechanics_s << ", output rows " << s.rows_s
-                << ", ParaView " << s.paraview_s << ") -> " << out.string() << "\n";
+                << ", ParaView " << s.paraview_s << ") -> " << out_folder.final_path().string()
+                << "\n";
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 #include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/mesh_ids.h"
+#include "common/msh_precheck.h"
 #include "common/parameters.h"
 #include "common/progress.h"
 #include "common/thermal_dtv_table.h"
@@ -252,6 +253,7 @@ void ThermalProblem::Impl::make_grid(parallel::shared::Triangulation<3>& tria) c
     common::require(fs::is_regular_file(mesh_file) && in.good(),
                     common::cat("mesh file '", mesh_file.string(),
                                 "' does not exist or cannot be read (Mesh/File or --mesh)"));
+    common::check_msh_structure(mesh_file); // deal.II's reader trusts the file: msh_precheck.h
     GridIn<3> grid_in(tria);
     try {
       grid_in.read_msh(in);

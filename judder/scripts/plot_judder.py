@@ -12,6 +12,7 @@ here beyond reshaping for the plots).
 Exit status: 0 ok, 2 usage or missing file, 3 matplotlib/numpy not installed.
 """
 import os
+import signal
 import sys
 
 try:
@@ -65,9 +66,28 @@ def grid(path, x_name):
     return x, t[starts][:n_f], d["speed_rpm"][starts][:n_f], a, unit
 
 
+def savefig_atomically(fig, path, **kwargs):
+    """Writes the figure under a temporary name in the same folder ("<stem>.tmp-<pid>.png", the
+    project's convention) and renames it onto path only when complete, so that an interrupted
+    or failing script never leaves a truncated PNG under the final name."""
+    stem, ext = os.path.splitext(path)
+    tmp = "%s.tmp-%d%s" % (stem, os.getpid(), ext)
+    try:
+        fig.savefig(tmp, **kwargs)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+# SIGTERM (brake-judder interrupted or gone) ends the script through SystemExit, so that the
+# finally clauses remove the temporary files.
+signal.signal(signal.SIGTERM, lambda sig, frame: sys.exit(128 + sig))
+
+
 def save(fig, path):
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    savefig_atomically(fig, path, dpi=110)
     plt.close(fig)
     print("[plot] wrote %s" % path)
 

@@ -3,10 +3,12 @@
 #include "common/atomic_file.h"
 #include "common/command_line.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
 #include "judder/analysis/run_analysis.h"
 #include "judder/judder_parameters.h"
 #include "judder/judder_simulation.h"
+#include "judder/physical_validity.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -101,12 +103,14 @@ int judder_command(const std::vector<std::string>& args) {
   const JudderRunParameters params = JudderRunParameters::parse(prm);
   analysis::AnalysisOptions aopt = analysis::AnalysisOptions::from_parameters(prm);
   aopt.check();
-  const std::filesystem::path out = cl.value("--output", "results/judder");
+  common::OutputFolder out_folder(cl.value("--output", "results/judder"), "judder");
+  const std::filesystem::path out = out_folder.path();
 
   const auto excitation = make_excitation(params);
   const JudderSimulation sim(params, excitation);
   const JudderRun run = sim.run();
   require_finite(run.series);
+  require_physical_results(run.series, params); // never a negative pressure or torque
 
   // The figures first (they can fail on a too-short run), then the files.
   analysis::RunFigures figures;
@@ -213,10 +217,12 @@ int judder_command(const std::vector<std::string>& args) {
                                 [&](std::ostream& os) { os << j.dump(2) << "\n"; });
   if (params.write_analysis)
     (void)analysis::analyse_run(run.series, aopt, out / "analysis");
+  out_folder.commit();
 
   if (!params.quiet) {
     std::cerr << "[judder] stop " << (run.stopped ? "ended" : "NOT ended")
-              << " at t = " << run.stop_time_s << " s; results in " << out.string() << "\n";
+              << " at t = " << run.stop_time_s << " s; results in "
+              << out_folder.final_path().string() << "\n";
     if (have_figures)
       std::cerr << common::cat(
           "[judder] P_b ", figures.pressure_min_bar, " - ", figures.pressure_max_bar,

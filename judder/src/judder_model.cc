@@ -242,6 +242,17 @@ void JudderModel::evaluate(
     // x_i - x_pi > 0, of the outer contact x_po - x_o > 0
     f_i[j] = p.k_p * (xin[j] - xpi) + p.c_p * (vin[j] - vpi);
     f_o[j] = p.k_p * (-xin[j] - xpo) + p.c_p * (-vin[j] - vpo);
+    if (p.unilateral_contact) {
+      // Lift-off: the total compression of a contact, its static share P0 s / 3 of the clamp
+      // load (the static state of Eqs. 1-4 is the frictionless preload, erratum 6) plus the
+      // dynamic increase (f_i, -f_o), cannot become tensile. An open contact carries exactly
+      // -P0 s / 3 of dynamic force, independent of the state (zero gradient).
+      const double preload = p.P0 * p.s / 3.0;
+      if (f_i[j].v < -preload)
+        f_i[j] = constant<G>(-preload);
+      if (-f_o[j].v < -preload)
+        f_o[j] = constant<G>(preload);
+    }
     N_i = N_i + f_i[j];
     N_o = N_o - f_o[j];
   }

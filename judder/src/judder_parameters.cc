@@ -51,6 +51,11 @@ void JudderRunParameters::declare(dealii::ParameterHandler& prm) {
                       "[N/m] k_p1 = k_p2 = k_p3 = k_pd/3, each of the 3 disc contacts per pad");
     prm.declare_entry("Disc-pad damping", "1e3", Double(0, 1e8),
                       "[N s/m] c_p1 = c_p2 = c_p3 = c_pd/3");
+    prm.declare_entry("Unilateral pad contact", m.unilateral_contact ? "true" : "false", Bool(),
+                      "[-] true: a disc-pad contact opens instead of pulling when its total "
+                      "force (the preload P0 s / 3 plus the dynamic force) would become "
+                      "tensile (pad lift-off at a large DTV); false: the paper's linear "
+                      "contact, valid only while every contact stays compressed");
     prm.declare_entry("Pad-piston stiffness", "4e8", Double(1e3, 1e12),
                       "[N/m] k_ph1 = k_ph2 = k_ph/2, each of the 2 piston contacts (P4, P5)");
     prm.declare_entry("Pad-piston damping", "10", Double(0, 1e8), "[N s/m] c_ph1 = c_ph2");
@@ -224,6 +229,7 @@ JudderRunParameters JudderRunParameters::parse(dealii::ParameterHandler& prm) {
   m.m_c = prm.get_double("Caliper mass");
   m.k_p = prm.get_double("Disc-pad stiffness");
   m.c_p = prm.get_double("Disc-pad damping");
+  m.unilateral_contact = prm.get_bool("Unilateral pad contact");
   m.k_ph = prm.get_double("Pad-piston stiffness");
   m.c_ph = prm.get_double("Pad-piston damping");
   m.k_pc = prm.get_double("Pad-caliper stiffness");

@@ -4,6 +4,7 @@
 #include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/face_runout.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
 #include "mesher/disc_geometry.h"
 #include "mesher/disc_mesh_builder.h"
@@ -125,7 +126,8 @@ int mesh_command(const std::vector<std::string>& args) {
   const DiscMesh mesh = build_disc_mesh(geometry, runout);
   const MeshReport report = MeshReport::make(geometry, runout, mesh);
 
-  const std::filesystem::path out = cl.value("--output", "results/mesh");
+  common::OutputFolder out_folder(cl.value("--output", "results/mesh"), "mesh");
+  const std::filesystem::path out = out_folder.path();
   write_msh(mesh, out / "disc.msh");
   if (write_vtu_files)
     write_vtu(mesh, runout, out / "disc.vtu", out / "disc_boundary.vtu");
@@ -133,6 +135,7 @@ int mesh_command(const std::vector<std::string>& args) {
   report.write_markdown(out / "mesh_report.md");
   report.write_json(out / "mesh_report.json");
   common::write_used_parameters(prm, out, "parameters");
+  out_folder.commit();
 
   std::cout << "brake-judder mesh: " << mesh.n_cells() << " hexahedra, " << mesh.n_nodes()
             << " nodes, " << mesh.boundary.size() << " boundary faces\n"
@@ -142,7 +145,7 @@ int mesh_command(const std::vector<std::string>& args) {
             << "  run-out: " << report.runout_source << "\n"
             << "  DTV at R_e: " << report.dtv_pp_applied_um << " um peak-to-peak (input "
             << report.dtv_pp_input_um << "), max error " << report.max_dtv_error_um << " um\n"
-            << "  written to " << out.string() << "/\n";
+            << "  written to " << out_folder.final_path().string() << "/\n";
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/mesh_ids.h"
+#include "common/msh_precheck.h"
 
 #include <gmsh.h>
 
@@ -96,6 +97,15 @@ void write_msh(const DiscMesh& mesh, const std::filesystem::path& file) {
     throw common::InputError("writing '" + file.string() +
                              "' through Gmsh failed (Gmsh error; is the folder writable?)");
   }
+  // Gmsh does not report a short write (full disk): read the file back through the structural
+  // check the thermal stage applies, which notices any truncation.
+  try {
+    (void)common::check_msh_structure(out.temporary());
+  } catch (const common::InputError& e) {
+    throw common::InputError(
+        "writing '" + file.string() +
+        "' failed: the file Gmsh wrote is incomplete (disk full?): " + e.what());
+  }
   out.commit();
 }
 
@@ -131,17 +141,22 @@ void write_vtu(const DiscMesh& mesh,
     dtv->SetValue(b, d);
   }
 
+  // VTK serialises into memory; the bytes then go through write_file_atomically, which checks
+  // that every one of them reached the disk (VTK's own file output does not notice a full disk
+  // reliably: a truncated disc.vtu was renamed into place, an empty disc_boundary.vtu left).
   auto write = [&](vtkUnstructuredGrid* grid, const std::filesystem::path& path) {
-    common::AtomicPath out(path);
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetFileName(out.temporary().string().c_str());
+    writer->WriteToOutputStringOn();
     writer->SetInputData(grid);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1)
-      throw common::InputError("writing '" + path.string() + "' through VTK failed");
-    out.commit();
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+      throw common::InputError("writing '" + path.string() +
+                               "' through VTK failed (VTK error code " +
+                               std::to_string(writer->GetErrorCode()) + ")");
+    const std::string bytes = writer->GetOutputString();
+    common::write_file_atomically(path, [&](std::ostream& os) { os << bytes; });
   };
 
   {

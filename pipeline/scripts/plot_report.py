@@ -2,14 +2,16 @@
 """Thermal figures of a `brake-judder run` report and the sweep plot, drawn from the CSVs the
 C++ stages write (nothing is computed here beyond reshaping for the plots).
 
-  plot_report.py RUN_DIR        thermal/sensors.csv, thermal/dtvT.csv, thermal/face_displacement.csv
-                                -> report/fig07_temperature.png, report/fig08_thickness_radii.png,
-                                   report/fig10_dtvT.png
+  plot_report.py RUN_DIR [REPORT_DIR]
+                                thermal/sensors.csv, thermal/dtvT.csv, thermal/face_displacement.csv
+                                -> REPORT_DIR (default RUN_DIR/report)/fig07_temperature.png,
+                                   fig08_thickness_radii.png, fig10_dtvT.png
   plot_report.py sweep DIR      DIR/sweep.csv -> DIR/sweep.png
 
 Exit status: 0 ok, 2 usage or missing file, 3 matplotlib/numpy not installed.
 """
 import os
+import signal
 import sys
 
 try:
@@ -20,6 +22,25 @@ try:
 except ImportError as e:
     sys.stderr.write("plot_report.py: %s (install python3-matplotlib)\n" % e)
     sys.exit(3)
+
+
+def savefig_atomically(fig, path, **kwargs):
+    """Writes the figure under a temporary name in the same folder ("<stem>.tmp-<pid>.png", the
+    project's convention) and renames it onto path only when complete, so that an interrupted
+    or failing script never leaves a truncated PNG under the final name."""
+    stem, ext = os.path.splitext(path)
+    tmp = "%s.tmp-%d%s" % (stem, os.getpid(), ext)
+    try:
+        fig.savefig(tmp, **kwargs)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+# SIGTERM (brake-judder interrupted or gone) ends the script through SystemExit, so that the
+# finally clauses remove the temporary files.
+signal.signal(signal.SIGTERM, lambda sig, frame: sys.exit(128 + sig))
 
 
 def read(path):
@@ -35,7 +56,7 @@ def read(path):
 
 def save(fig, path):
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    savefig_atomically(fig, path, dpi=110)
     plt.close(fig)
     print("[plot] wrote %s" % path)
 
@@ -44,9 +65,9 @@ def nearest_time(times, t):
     return int(np.argmin(np.abs(times - t)))
 
 
-def run_figures(run):
+def run_figures(run, rep=None):
     th = os.path.join(run, "thermal")
-    rep = os.path.join(run, "report")
+    rep = rep or os.path.join(run, "report")
     os.makedirs(rep, exist_ok=True)
 
     # Fig. 7-like: friction-face temperature under the thermocouples over the stop.
@@ -125,10 +146,10 @@ def sweep_figure(folder):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) == 2:
-        run_figures(sys.argv[1])
-    elif len(sys.argv) == 3 and sys.argv[1] == "sweep":
+    if len(sys.argv) == 3 and sys.argv[1] == "sweep":
         sweep_figure(sys.argv[2])
+    elif len(sys.argv) in (2, 3):
+        run_figures(*sys.argv[1:])
     else:
         sys.stderr.write(__doc__)
         sys.exit(2)

@@ -94,6 +94,9 @@ void CaseRun::prepare_inputs() {
   analysis_ = copy(p_.analysis, "analysis");
 
   if (!p_.dtv0_file.empty()) {
+    // The user's file is checked by the reader itself first, so that a bad file is reported
+    // under its own name, not as the copy the stages read.
+    (void)common::FaceRunout::read_csv(p_.dtv0_file);
     // DTV0 scale applies to both faces' values: the run-out, hence DTV0, scales with it.
     common::CsvTable t = common::read_csv(p_.dtv0_file);
     for (const char* col : {"inner_um", "outer_um"}) {
@@ -169,8 +172,27 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
   mesh.args.insert(mesh.args.end(), {"--output", mesh.folder.string()});
   mesh.input_files = files_of(mesh_, dtv_files);
   mesh.outputs = {"disc.msh", "mesh_report.json", "parameters.prm"};
+  // The mesh and judder stages' messages name their own entries (Face run-out/..., Excitation/
+  // DTV0 ...) or the copy inputs/dtv0.csv, all set from the case's Inputs: say which case setting
+  // that is, so that the user knows what to change.
+  const auto run_dtv0_stage = [&](const StageSpec& spec) {
+    try {
+      return runner_.run(spec);
+    } catch (const common::InputError& e) {
+      std::string m = e.what();
+      if (m.find("Excitation/DTV0") != std::string::npos ||
+          m.find("Face run-out") != std::string::npos ||
+          (!dtv0_copy_.empty() && m.find(dtv0_copy_.string()) != std::string::npos))
+        m += dtv0_copy_.empty()
+                 ? common::cat(" [the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
+                               "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]")
+                 : common::cat(" [the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
+                               "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]");
+      throw common::InputError(m);
+    }
+  };
   mesh.command = mesher::mesh_command;
-  outcomes.push_back(runner_.run(mesh));
+  outcomes.push_back(run_dtv0_stage(mesh));
 
   // 2. Judder without T-M: DTV0 only. Its speed/pressure/friction history drives the FE stage.
   const auto judder_spec = [&](const std::string& name, const fs::path& folder,
@@ -198,7 +220,7 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
   };
   const fs::path without_dir = out_ / "judder" / "without_tm";
   const fs::path with_dir = out_ / "judder" / "with_tm";
-  outcomes.push_back(runner_.run(judder_spec("judder (without T-M)", without_dir, {})));
+  outcomes.push_back(run_dtv0_stage(judder_spec("judder (without T-M)", without_dir, {})));
 
   if (p_.thermo_mechanical) {
     // 3. Thermal FE with thermo-mechanical coupling, over the without-T-M stop.
@@ -249,7 +271,7 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
     // 4. Judder with T-M: DTV0 + DTV_T(t, phi) (Eq. 16).
     StageSpec jw = judder_spec("judder (with T-M)", with_dir, th.folder / "dtvT.csv");
     jw.upstream_fingerprints = {outcomes.back().fingerprint};
-    outcomes.push_back(runner_.run(jw));
+    outcomes.push_back(run_dtv0_stage(jw));
 
     // 5. Compare: envelopes and T-M contributions (Section 5.2, Fig. 14).
     StageSpec cmp;

@@ -3,6 +3,7 @@
 #include "closeloop/close_loop_command.h"
 #include "closeloop/synth_command.h"
 #include "common/errors.h"
+#include "common/interrupt.h"
 #include "fe_thermal/thermal_command.h"
 #include "judder/analysis/compare_command.h"
 #include "judder/judder_command.h"
@@ -14,6 +15,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <iostream>
+#include <new>
 
 namespace pipeline {
 
@@ -61,6 +63,8 @@ int main_dispatch(int argc, char** argv) {
   // MPI for the stages that can run on several ranks (`mpirun -np N brake-judder thermal ...`);
   // one thread per rank keeps runs reproducible.
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  // Ctrl-C / SIGTERM: children terminated, temporaries removed, exit 130 / 143 (interrupt.h).
+  common::install_interrupt_handlers();
 
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
@@ -79,6 +83,11 @@ int main_dispatch(int argc, char** argv) {
       return 2;
     } catch (const common::NumericalError& e) {
       std::cerr << "brake-judder " << name << ": numerical failure: " << e.what() << "\n";
+      return 1;
+    } catch (const std::bad_alloc&) {
+      std::cerr << "brake-judder " << name
+                << ": out of memory: the problem does not fit into this machine's memory "
+                   "(reduce the mesh refinement, the output rate or the stop duration)\n";
       return 1;
     } catch (const std::exception& e) {
       std::cerr << "brake-judder " << name << ": internal error: " << e.what() << "\n";

@@ -1,7 +1,9 @@
 #include "pipeline/report_writer.h"
 
 #include "common/atomic_file.h"
+#include "common/child_process.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -73,20 +75,6 @@ struct Row {
   }
 };
 
-std::string python() {
-  if (const char* env = std::getenv("BRAKE_JUDDER_PYTHON"); env && *env)
-    return env;
-  std::error_code ec;
-  return fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3";
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 } // namespace
 
 fs::path pipeline_script_folder() {
@@ -106,8 +94,10 @@ ReportWriter::ReportWriter(const CaseParameters& p, fs::path run_folder)
 
 nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
                                    double elapsed_s) const {
-  const fs::path report = out_ / "report";
-  fs::create_directories(report);
+  // The report folder is replaced as a whole once complete (figures of an earlier run that this
+  // run does not draw cannot survive beside the new report).
+  common::OutputFolder report_folder(out_ / "report", "run (report)");
+  const fs::path report = report_folder.path();
   const nlohmann::json mesh = read_json(out_ / "mesh" / "mesh_report.json");
   const nlohmann::json jwo = read_json(out_ / "judder" / "without_tm" / "summary.json");
   const bool tm = p_.thermo_mechanical;
@@ -237,8 +227,9 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     std::error_code ec;
     if (fs::exists(from, ec)) {
       fs::copy_file(from, report / to, fs::copy_options::overwrite_existing, ec);
-      if (!ec)
-        figures.emplace_back(to, caption);
+      common::require(!ec, "report: cannot copy '" + from.string() + "' to '" +
+                               (report / to).string() + "': " + ec.message());
+      figures.emplace_back(to, caption);
     }
   };
   if (p_.figures) {
@@ -261,14 +252,16 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
                "fig13_waterfall_with_tm.png", "Fig. 13-like: waterfall with T-M");
     if (tm) {
       const fs::path script = pipeline_script_folder() / "plot_report.py";
-      const std::string cmd =
-          python() + " " + quote(script.string()) + " " + quote(out_.string()) + " >&2";
-      const int rc = std::system(cmd.c_str());
-      if (rc != 0) {
+      // matplotlib missing: a warning; any other failure or an interruption: an error.
+      // Its output goes beside the report: kept when the script fails, removed when it worked.
+      const fs::path log = out_ / "report-figures.log";
+      if (!common::run_plot_script(script, {out_.string(), report.string()}, log)) {
         figure_note = common::cat("thermal figures not drawn (", script.string(),
-                                  " exited with status ", rc, "; python3-matplotlib missing?)");
+                                  ": python3-matplotlib missing)");
         std::cerr << "[run] warning: " << figure_note << "\n";
       }
+      std::error_code ec;
+      fs::remove(log, ec);
       for (const auto& [f, c] : std::vector<std::pair<std::string, std::string>>{
                {"fig07_temperature.png",
                 "Figs. 7-like: friction-face temperatures at the thermocouples over the stop"},
@@ -383,6 +376,7 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
           "(temperature on the friction face at 4 s, thickness change) to PNG.\n";
   const std::string text = md.str();
   common::write_file_atomically(report / "report.md", [&](std::ostream& os) { os << text; });
+  report_folder.commit();
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 
 #include <nlohmann/json.hpp>
 
@@ -123,13 +124,10 @@ StageOutcome StageRunner::run(const StageSpec& s) {
     }
   }
 
-  // A fresh folder: no stale files of an earlier, different run can be mistaken for results.
-  std::error_code ec;
-  fs::remove_all(s.folder, ec);
-  fs::create_directories(s.folder, ec);
-  common::require(!ec, "stage '" + s.name + "': cannot create folder '" + s.folder.string() +
-                           "': " + ec.message());
-
+  // The stage's command writes into a fresh staging folder and replaces s.folder only when it
+  // has finished (common::OutputFolder): no stale file of an earlier, different run can survive
+  // beside the new results, and a failing or interrupted stage leaves the earlier results (and
+  // their stage.json, whose fingerprint then no longer matches) as they were.
   log_ << "[run] ---- stage " << s.name << " ----\n" << std::flush;
   const auto t0 = std::chrono::steady_clock::now();
   const std::string prefix = "stage '" + s.name + "' failed: ";
@@ -167,6 +165,7 @@ StageOutcome StageRunner::run(const StageSpec& s) {
   j["elapsed_s"] = o.elapsed_s;
   j["finished_at"] = now_iso();
   common::write_file_atomically(record, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  common::OutputFolder::adopt(s.folder, {"stage.json"});
   log_ << common::cat("[run] stage ", s.name, " finished in ", o.elapsed_s, " s\n");
   return o;
 }

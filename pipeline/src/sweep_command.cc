@@ -1,6 +1,7 @@
 #include "pipeline/sweep_command.h"
 
 #include "common/atomic_file.h"
+#include "common/child_process.h"
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
@@ -12,16 +13,12 @@
 
 #include <cmath>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <spawn.h>
-#include <sys/wait.h>
+#include <memory>
 #include <unistd.h>
-
-extern char** environ;
 
 namespace pipeline {
 
@@ -46,43 +43,6 @@ std::string slug(const std::string& s) {
   while (o.find("--") != std::string::npos)
     o.erase(o.find("--"), 1);
   return o;
-}
-
-// The children are fresh singleton MPI processes: the parent's MPI/PMIx environment must not
-// leak into them (they would try to join the parent's job).
-std::vector<std::string> child_environment() {
-  std::vector<std::string> env;
-  for (char** e = environ; *e; ++e) {
-    const std::string v = *e;
-    const bool mpi =
-        v.rfind("PMIX_", 0) == 0 || (v.rfind("OMPI_", 0) == 0 && v.rfind("OMPI_ALLOW", 0) != 0 &&
-                                     v.rfind("OMPI_MCA_rmaps_base_oversubscribe", 0) != 0);
-    if (!mpi)
-      env.push_back(v);
-  }
-  return env;
-}
-
-pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
-  std::vector<char*> a;
-  for (const auto& s : argv)
-    a.push_back(const_cast<char*>(s.c_str()));
-  a.push_back(nullptr);
-  const std::vector<std::string> env = child_environment();
-  std::vector<char*> e;
-  for (const auto& s : env)
-    e.push_back(const_cast<char*>(s.c_str()));
-  e.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, a.data(), e.data());
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0)
-    throw common::InputError("sweep: cannot start '" + argv[0] + "': " + std::strerror(rc));
-  return pid;
 }
 
 double at(const nlohmann::json& j, std::initializer_list<const char*> path) {
@@ -157,30 +117,27 @@ int sweep_command(const std::vector<std::string>& args) {
     int status = -1;
   };
   std::vector<Case> cases;
+  std::map<std::string, double> seen; // case name -> value: one folder, one process per case
   for (double v : values) {
     Case c;
     c.value = v;
     c.name = base.name + "_" + slug(parameter) + "_" + common::cat(v);
     c.folder = out / c.name;
+    if (const auto it = seen.find(c.name); it != seen.end())
+      throw common::InputError(
+          common::cat("sweep --values: ", v,
+                      it->second == v ? " appears twice"
+                                      : " and " + common::cat(it->second) + " name the same case",
+                      " (case '", c.name,
+                      "'): two processes would write one case folder; give each value once"));
+    seen.emplace(c.name, v);
     cases.push_back(c);
   }
 
-  std::map<pid_t, std::size_t> running;
+  // Each case is a `brake-judder run` process in its own process group (common::ChildProcess):
+  // an interruption of the sweep terminates them all, and so does the sweep's death.
+  std::vector<std::pair<std::size_t, std::unique_ptr<common::ChildProcess>>> running;
   std::size_t next = 0;
-  const auto wait_one = [&] {
-    int st = 0;
-    const pid_t pid = waitpid(-1, &st, 0);
-    if (pid <= 0)
-      return;
-    const auto it = running.find(pid);
-    if (it == running.end())
-      return;
-    Case& c = cases[it->second];
-    c.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-    std::cerr << "[sweep] case " << c.name << (c.status == 0 ? " finished" : " FAILED")
-              << " (status " << c.status << "; log " << (c.folder / "run.log").string() << ")\n";
-    running.erase(it);
-  };
   while (next < cases.size() || !running.empty()) {
     while (next < cases.size() && static_cast<int>(running.size()) < jobs) {
       Case& c = cases[next];
@@ -195,10 +152,28 @@ int sweep_command(const std::vector<std::string>& args) {
       if (cl.flag("--force"))
         argv.push_back("--force");
       std::cerr << "[sweep] starting case " << c.name << "\n";
-      running[spawn(argv, c.folder / "run.log")] = next;
+      common::ChildOptions o;
+      o.log = c.folder / "run.log";
+      running.emplace_back(next, std::make_unique<common::ChildProcess>(argv, o));
       ++next;
     }
-    wait_one();
+    bool any = false;
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      if (it->second->poll(&status)) {
+        Case& c = cases[it->first];
+        c.status = status;
+        std::cerr << "[sweep] case " << c.name << (c.status == 0 ? " finished" : " FAILED")
+                  << " (status " << c.status << "; log " << (c.folder / "run.log").string()
+                  << ")\n";
+        it = running.erase(it);
+        any = true;
+      } else {
+        ++it;
+      }
+    }
+    if (!any && !running.empty())
+      ::usleep(100000);
   }
 
   // The summary table.
@@ -247,13 +222,9 @@ int sweep_command(const std::vector<std::string>& args) {
                     {"brake-judder sweep over " + parameter, "status: exit status of the case"});
   common::write_file_atomically(out / "sweep.json",
                                 [&](std::ostream& os) { os << js.dump(2) << "\n"; });
-  if (base.figures) {
-    const std::string cmd = "/usr/bin/python3 '" +
-                            (pipeline_script_folder() / "plot_report.py").string() + "' sweep '" +
-                            out.string() + "' >&2";
-    if (std::system(cmd.c_str()) != 0)
-      std::cerr << "[sweep] warning: sweep.png not drawn (python3-matplotlib missing?)\n";
-  }
+  if (base.figures && !common::run_plot_script(pipeline_script_folder() / "plot_report.py",
+                                               {"sweep", out.string()}))
+    std::cerr << "[sweep] warning: sweep.png not drawn (python3-matplotlib missing)\n";
   std::cerr << "[sweep] " << cases.size() - n_failed << " of " << cases.size()
             << " cases finished; table " << (out / "sweep.csv").string() << "\n";
   if (n_failed > 0) {

@@ -145,7 +145,10 @@ TEST(MeasuredRunReader, ReadsTheSpecExampleWithoutWarnings) {
   ASSERT_EQ(c.displacement_sensors.size(), 2u);
   EXPECT_EQ(c.displacement_sensors[1].face, "outer");
   EXPECT_DOUBLE_EQ(c.displacement_sensors[1].angle_deg, 90.0);
-  EXPECT_TRUE(run.warnings().empty()) << run.warnings().front();
+  // The channels are a 0.2 s excerpt of the stop (1200 -> 1160 rpm at 45 bar): the one warning
+  // is that the stop is incomplete.
+  ASSERT_EQ(run.warnings().size(), 1u) << run.warnings().front();
+  EXPECT_TRUE(any_contains(run.warnings(), "the stop is incomplete"));
   EXPECT_TRUE(run.filled_defaults().empty()) << run.filled_defaults().front();
   EXPECT_EQ(run.channels().n_samples(), 400u);
   EXPECT_TRUE(run.dtv0().is_measured());
@@ -436,7 +439,8 @@ TEST(MeasuredRunWriter, WriteThenReadGivesTheSameRun) {
   fs::remove_all(out);
   a.write(out, 12);
   const MeasuredRun b = MeasuredRun::read(out);
-  EXPECT_TRUE(b.warnings().empty());
+  ASSERT_EQ(b.warnings().size(), 1u); // the excerpt's "stop is incomplete", nothing else
+  EXPECT_TRUE(any_contains(b.warnings(), "the stop is incomplete"));
   EXPECT_EQ(b.conditions().name, a.conditions().name);
   EXPECT_EQ(b.conditions().displacement_sensors.size(), 2u);
   ASSERT_EQ(b.channels().names(), a.channels().names());

@@ -63,6 +63,11 @@ public:
   /// The required channels, in the order the writer puts them.
   static const std::array<const char*, 4> required_channels;
   static constexpr const char* format_id = "brake-dyno-run/1";
+  /// |time_s| beyond this is refused [s] (a corrupt sample, not a stop).
+  static constexpr double max_abs_time_s = 1e6;
+  /// A record ending above this fraction of initial_speed_rpm with the line pressure still
+  /// applied (> half of line_pressure_bar) gets the warning "the stop is incomplete".
+  static constexpr double cut_stop_speed_fraction = 0.05;
 
   MeasuredRun() = default;
   /// Builds a run from parts (the writer's side): the channel table must contain the required
@@ -104,6 +109,7 @@ public:
 private:
   void validate_channels(const std::string& file, const std::vector<std::size_t>& line_of_row);
   void reconcile_sensors(const std::string& file);
+  void check_complete_stop(const std::string& file);
   void compute_disc_angle(const std::string& file);
 
   RunConditions conditions_;

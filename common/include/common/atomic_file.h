@@ -1,7 +1,10 @@
 #pragma once
 // Atomic file output: a run that fails or is interrupted never leaves a half-written file under
 // the final name. Everything is written to "<name>.tmp-<pid>" in the same folder and renamed onto
-// the final name only when complete (rename(2) is atomic within one file system).
+// the final name only when complete (rename(2) is atomic within one file system). The temporary
+// is registered with the interrupt handler (common/interrupt.h), which removes it on SIGINT or
+// SIGTERM; stale temporaries of a killed process are removed the next time the same file is
+// written.
 #include <filesystem>
 #include <functional>
 #include <ostream>
@@ -9,9 +12,10 @@
 
 namespace common {
 
-/// Writes a text file atomically. `writer` fills the stream; if it throws, the temporary file is
+/// Writes a file atomically. `writer` fills the stream; if it throws, the temporary file is
 /// removed, the final file (if any) is left untouched and the exception propagates. Creates the
-/// parent folder if needed. Throws InputError if the folder or file cannot be written.
+/// parent folder if needed. Throws InputError if the folder or file cannot be written, including
+/// a write that fails only when the stream is flushed or closed (full disk, file-size limit).
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& writer);
 
@@ -35,6 +39,7 @@ private:
   std::filesystem::path final_;
   std::filesystem::path tmp_;
   bool committed_ = false;
+  int slot_ = -1; // interrupt registry
 };
 
 } // namespace common

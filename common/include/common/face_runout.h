@@ -30,13 +30,19 @@ std::vector<Harmonic> parse_harmonics(const std::string& text, const std::string
 
 class FaceRunout {
 public:
+  /// Widest accepted gap between neighbouring measured angles at one radius [deg]: half the
+  /// period of the judder-driving 2nd order.
+  static constexpr double max_angle_gap_deg = 90.0;
+
   /// Both faces exactly flat.
   FaceRunout() = default;
 
   /// Reads a dtv0.csv (columns angle_deg, radius_mm, inner_um, outer_um; other columns are
   /// ignored with a warning on stderr). Validation: every rule of the spec (numeric values, no
   /// NaN, angles in [0, 360), at least 8 distinct angles per radius, no duplicate angle at one
-  /// radius, radius > 0). Throws InputError naming file, line and column.
+  /// radius, radius > 0) and coverage: no gap wider than max_angle_gap_deg between neighbouring
+  /// angles of a radius (periodically). Throws InputError naming file, line and column (or the
+  /// radius and the gap). Radii measured at different angles are accepted with a warning.
   static FaceRunout read_csv(const std::filesystem::path& file);
 
   /// Each face its own harmonics.

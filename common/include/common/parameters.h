@@ -16,7 +16,16 @@ namespace common {
 
 /// Parses a .prm or .json parameter file into prm. Throws InputError naming the file, the line
 /// (for .prm) and the offending entry or value.
+/// Before deal.II sees the text: a .json file must be strict JSON (common/json_file.h: no
+/// duplicate key, no number beyond a double, nesting <= 32) with an object at the top; a .prm
+/// file may not use 'include'. A file that sets no entry at all is legal but suspicious: a
+/// warning on stderr says the defaults are used.
 void parse_parameter_file(dealii::ParameterHandler& prm, const std::filesystem::path& file);
+/// The same on text already in memory; `name` (its extension chooses .prm or .json) is used in
+/// messages.
+void parse_parameter_text(dealii::ParameterHandler& prm,
+                          const std::string& text,
+                          const std::string& name);
 
 /// Applies "Subsection/Sub/Entry=value" overrides (command line --set). Throws InputError if the
 /// entry does not exist or the value does not match its pattern.
@@ -25,7 +34,8 @@ void apply_overrides(dealii::ParameterHandler& prm, const std::vector<std::strin
 /// Writes prm as <stem>.prm and <stem>.json into folder (atomically): the parameters a run
 /// actually used, so that the run can be reproduced from its output folder.
 void write_used_parameters(const dealii::ParameterHandler& prm,
-                           const std::filesystem::path& folder, const std::string& stem);
+                           const std::filesystem::path& folder,
+                           const std::string& stem);
 
 /// Prints the documented default parameter file (every entry with help text) to out.
 void print_default_parameters(const dealii::ParameterHandler& prm, std::ostream& out);

@@ -56,6 +56,10 @@ public:
     double k_pci = 1.93e7, c_pci = 12; ///< inner pad-carrier (tangential)
     double k_pco = 1.93e7, c_pco = 12; ///< outer pad-carrier (tangential)
     double k_cc = 7.5e8, c_cc = 10;    ///< caliper-carrier, each of the two guides
+    /// Pad lift-off: a disc-pad contact cannot pull. Its total force, the static share P0 s / 3
+    /// plus the dynamic force k_p (...) + c_p (...), is held at >= 0 (the contact opens); false:
+    /// the paper's linear contact, which pulls the pad back when the DTV exceeds the preload.
+    bool unilateral_contact = true;
     // geometry [m]
     double L1 = 0.02, L2i = 0.0162, L2o = 0.0325, L3 = 0.0075, L4 = 0.0125, L5 = 0.064;
     double contact_spacing_deg = 12.0; ///< angle between P1, P2, P3 at R_e

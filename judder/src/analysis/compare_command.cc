@@ -4,6 +4,7 @@
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
 
 #include <cmath>
@@ -205,10 +206,12 @@ int compare_command(const std::vector<std::string>& args) {
   };
   const JudderSeries without = input("--without");
   const JudderSeries with = input("--with");
-  const std::filesystem::path out = cl.value("--output", "compare");
+  common::OutputFolder out_folder(cl.value("--output", "compare"), "compare");
+  const std::filesystem::path out = out_folder.path();
 
   const Comparison c = write_comparison(without, with, options, out);
   common::write_used_parameters(prm, out, "parameters");
+  out_folder.commit();
 
   std::cout << common::cat(
       "[compare] window ", c.with.t_begin_s, "-", c.with.t_end_s, " s, judder order ",
@@ -221,7 +224,7 @@ int compare_command(const std::vector<std::string>& args) {
       to_string(options.contribution), "): pressure C_a max ", c.pressure.max_average_pct(),
       " % (smoothed max ", c.pressure.max_smoothed_pct(), " %), torque C_a max ",
       c.torque.max_average_pct(), " % (smoothed max ", c.torque.max_smoothed_pct(), " %)\n",
-      "  results in ", out.string(), "\n");
+      "  results in ", out_folder.final_path().string(), "\n");
   return 0;
 }
 

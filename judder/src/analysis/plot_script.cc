@@ -1,5 +1,7 @@
 // Locating and running judder/scripts/plot_judder.py. The numbers are computed in C++; the script
-// only draws the CSVs, so any failure here is a warning, never an error.
+// only draws the CSVs. A missing script or matplotlib is a warning; a script that fails or is
+// interrupted is an error (common::run_plot_script): figures asked for are part of the results.
+#include "common/child_process.h"
 #include "judder/analysis/run_analysis.h"
 
 #include <cstdlib>
@@ -26,21 +28,6 @@ std::filesystem::path executable_dir() {
   return ec ? std::filesystem::path() : exe.parent_path();
 }
 
-// Debian's interpreter first: that is where python3-matplotlib installs (a python3 earlier in
-// PATH, e.g. pyenv's, usually lacks it).
-std::string python_interpreter() {
-  if (const char* env = std::getenv("BRAKE_JUDDER_PYTHON"); env && *env)
-    return env;
-  std::error_code ec;
-  return std::filesystem::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3";
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 } // namespace
 
 std::filesystem::path plot_script_path() {
@@ -61,13 +48,11 @@ bool run_plot_script(const std::string& mode, const std::filesystem::path& dir) 
               << dir.string() << " not drawn, the CSVs are complete\n";
     return false;
   }
-  // Exit status 3 = matplotlib missing (the script says so itself).
-  const std::string cmd = shell_quote(python_interpreter()) + " " + shell_quote(script.string()) +
-                          " " + shell_quote(mode) + " " + shell_quote(dir.string());
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::cerr << "warning: '" << cmd << "' failed (status " << rc
-              << "); PNGs not drawn, the CSVs are complete\n";
+  // Exit status 3 = matplotlib missing (the script says so itself): a warning. Any other failure
+  // (or an interruption) is an error: figures that were asked for are part of the results.
+  if (!common::run_plot_script(script, {mode, dir.string()})) {
+    std::cerr << "warning: python3-matplotlib missing; PNGs of " << dir.string()
+              << " not drawn, the CSVs are complete\n";
     return false;
   }
   return true;

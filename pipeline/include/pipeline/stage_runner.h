@@ -6,9 +6,11 @@
 // fingerprints of the stages upstream. After the stage succeeded, <folder>/stage.json records the
 // fingerprint, the arguments, the elapsed time and the outputs (written atomically, last). On the
 // next run a matching fingerprint with every listed output present means "reusing finished stage
-// <name> (inputs unchanged)"; anything else reruns the stage into an emptied folder. A stage
-// failing throws an error naming the stage; its folder is left without stage.json (so that a
-// rerun redoes it) and other stages' folders are untouched.
+// <name> (inputs unchanged)"; anything else reruns the stage, whose command replaces the folder
+// as a whole when it has finished (common::OutputFolder). A stage failing throws an error naming
+// the stage; its folder keeps the earlier results (if any) with their stage.json, whose
+// fingerprint does not match (so that a rerun redoes it), and other stages' folders are
+// untouched.
 #include <filesystem>
 #include <functional>
 #include <iosfwd>

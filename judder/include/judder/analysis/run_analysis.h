@@ -131,8 +131,8 @@ RunFigures analyse_run(const JudderSeries& series,
 
 /// Runs `plot_judder.py <mode> <dir>` with $BRAKE_JUDDER_PYTHON, else /usr/bin/python3 (Debian's,
 /// where python3-matplotlib lives), else python3 from PATH; returns false (after a warning on
-/// stderr naming the reason) if python3, matplotlib or the script is unavailable or the script
-/// fails.
+/// stderr naming the reason) if matplotlib or the script is unavailable. A script that fails
+/// otherwise or is killed throws common::NumericalError (common::run_plot_script).
 bool run_plot_script(const std::string& mode, const std::filesystem::path& dir);
 /// Where the plot script is: $BRAKE_JUDDER_PLOT_SCRIPT, else the source tree this binary was
 /// built from, else <executable dir>/../share/brake-judder/plot_judder.py. Empty if none exists.

@@ -1,0 +1,248 @@
+#include "common/output_folder.h"
+
+#include "common/csv_table.h"
+#include "common/errors.h"
+#include "common/interrupt.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace common {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool mpi_parallel() {
+  return dealii::Utilities::MPI::job_supports_mpi() &&
+         dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1;
+}
+
+std::set<std::string> read_manifest(const fs::path& folder) {
+  std::set<std::string> files;
+  std::ifstream in(folder / OutputFolder::manifest_name);
+  std::string line;
+  std::getline(in, line); // "brake-judder-output/1 <command>"
+  if (line.rfind("brake-judder-output/1", 0) != 0)
+    return {};
+  while (std::getline(in, line))
+    if (!line.empty())
+      files.insert(line);
+  return files;
+}
+
+std::vector<std::string> files_in(const fs::path& folder) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_directory(ec))
+      continue;
+    const std::string rel = fs::relative(it->path(), folder, ec).generic_string();
+    if (rel != OutputFolder::manifest_name)
+      out.push_back(rel);
+  }
+  std::sort(out.begin(), out.end()); // the manifest is a result file too: deterministic
+  return out;
+}
+
+void write_manifest(const fs::path& folder,
+                    const std::string& command,
+                    const std::vector<std::string>& files) {
+  const fs::path m = folder / OutputFolder::manifest_name;
+  const fs::path tmp = folder / (std::string(OutputFolder::manifest_name) + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << "brake-judder-output/1 " << command << "\n";
+    for (const auto& f : files)
+      out << f << "\n";
+    out.close();
+    if (out.fail())
+      throw InputError("writing '" + m.string() + "' failed (disk full?)");
+  }
+  std::error_code ec;
+  fs::rename(tmp, m, ec);
+  if (ec)
+    throw InputError("cannot write '" + m.string() + "': " + ec.message());
+}
+
+// Checks that replacing `final` loses nothing brake-judder did not write.
+void require_replaceable(const fs::path& final) {
+  std::error_code ec;
+  if (!fs::exists(final, ec))
+    return;
+  if (!fs::is_directory(final, ec))
+    throw InputError("output '" + final.string() + "' exists and is not a folder");
+  const auto present = files_in(final);
+  if (present.empty())
+    return;
+  const auto listed = read_manifest(final);
+  std::vector<std::string> foreign;
+  for (const auto& f : present)
+    if (!listed.count(f))
+      foreign.push_back(f);
+  if (foreign.empty())
+    return;
+  std::string names;
+  for (std::size_t i = 0; i < foreign.size() && i < 3; ++i)
+    names += (i ? ", " : "") + std::string("'") + foreign[i] + "'";
+  if (foreign.size() > 3)
+    names += common::cat(" and ", foreign.size() - 3, " more");
+  throw InputError(
+      "output folder '" + final.string() + "' holds files that brake-judder did not write (" +
+      names +
+      (listed.empty() ? "; no " + std::string(OutputFolder::manifest_name) + " record" : "") +
+      "): a run replaces its output folder as a whole and would delete them; choose a new or "
+      "empty folder for --output, or move those files");
+}
+
+// Exchanges two existing folders atomically; false if the file system cannot.
+bool exchange(const fs::path& a, const fs::path& b) {
+#ifdef RENAME_EXCHANGE
+  return ::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0;
+#else
+  (void)a, (void)b;
+  errno = EINVAL;
+  return false;
+#endif
+}
+
+} // namespace
+
+OutputFolder::OutputFolder(fs::path final_path, std::string command)
+    : final_(std::move(final_path))
+    , command_(std::move(command)) {
+  if (final_.filename().empty()) // "out/" -> "out"
+    final_ = final_.parent_path();
+  common::require(!final_.empty(), "--output: empty folder name");
+  long pid = static_cast<long>(::getpid());
+  const bool parallel = mpi_parallel();
+  if (parallel) {
+    root_ = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    pid = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, pid, 0);
+  }
+  staging_ = final_.parent_path() / (final_.filename().string() + ".tmp-" + std::to_string(pid));
+  if (root_) {
+    require_replaceable(final_);
+    (void)remove_stale_temporaries_of(final_);
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+    fs::create_directories(staging_, ec);
+    if (ec)
+      throw InputError("cannot create output folder '" + staging_.string() + "': " + ec.message());
+    slot_ = interrupt::register_temporary(staging_);
+  }
+  if (parallel)
+    MPI_Barrier(MPI_COMM_WORLD);
+}
+
+OutputFolder::~OutputFolder() {
+  if (root_ && !committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+  interrupt::release_temporary(slot_);
+}
+
+void OutputFolder::commit() {
+  const bool parallel = mpi_parallel();
+  if (parallel)
+    MPI_Barrier(MPI_COMM_WORLD);
+  if (root_) {
+    write_manifest(staging_, command_, files_in(staging_));
+    std::error_code ec;
+    if (!fs::exists(final_, ec)) {
+      fs::rename(staging_, final_, ec);
+      if (ec)
+        throw InputError("cannot rename '" + staging_.string() + "' to '" + final_.string() +
+                         "': " + ec.message());
+    } else if (exchange(staging_, final_)) {
+      // staging_ now holds the old results (still registered: an interruption removes them).
+      fs::remove_all(staging_, ec);
+    } else {
+      const fs::path old =
+          final_.parent_path() / (final_.filename().string() + ".tmp-" +
+                                  std::to_string(static_cast<long>(::getpid())) + ".old");
+      {
+        interrupt::Deferred hold; // the two renames happen together or not at all
+        fs::rename(final_, old, ec);
+        if (ec)
+          throw InputError("cannot replace '" + final_.string() + "': " + ec.message());
+        fs::rename(staging_, final_, ec);
+        if (ec) {
+          std::error_code ec2;
+          fs::rename(old, final_, ec2);
+          throw InputError("cannot rename '" + staging_.string() + "' to '" + final_.string() +
+                           "': " + ec.message());
+        }
+      }
+      fs::remove_all(old, ec);
+    }
+    committed_ = true;
+    interrupt::release_temporary(slot_);
+    slot_ = -1;
+  }
+  committed_ = true;
+  if (parallel)
+    MPI_Barrier(MPI_COMM_WORLD);
+}
+
+void OutputFolder::adopt(const fs::path& folder, const std::vector<std::string>& files) {
+  std::ifstream in(folder / manifest_name);
+  std::string first;
+  std::getline(in, first);
+  if (first.rfind("brake-judder-output/1", 0) != 0)
+    return; // not an output folder of a command: nothing to record
+  const std::string command = first.substr(std::string("brake-judder-output/1").size());
+  auto listed = read_manifest(folder);
+  for (const auto& f : files)
+    listed.insert(f);
+  write_manifest(folder, trim(command), {listed.begin(), listed.end()});
+}
+
+void require_output_outside(const fs::path& input,
+                            const fs::path& output,
+                            const std::string& output_what,
+                            const std::string& input_what) {
+  std::error_code ec;
+  auto canonical = [&](const fs::path& p) {
+    fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    if (ec)
+      c = fs::absolute(p).lexically_normal();
+    c = c.lexically_normal();
+    return c.filename().empty() ? c.parent_path() : c; // "run/" -> "run"
+  };
+  const fs::path in = canonical(input), out = canonical(output);
+  const auto inside = [](const fs::path& inner, const fs::path& outer) {
+    auto i = inner.begin(), o = outer.begin();
+    for (; o != outer.end(); ++o, ++i) {
+      if (o->empty() && std::next(o) == outer.end())
+        break; // trailing separator
+      if (i == inner.end() || *i != *o)
+        return false;
+    }
+    return true;
+  };
+  if (inside(out, in))
+    throw InputError(common::cat(output_what, " '", output.string(), "' is ",
+                                 in == out ? "" : "inside ", input_what, " '", input.string(),
+                                 "': results would be written into the input; choose a folder "
+                                 "outside it"));
+  if (inside(in, out))
+    throw InputError(common::cat(output_what, " '", output.string(), "' contains ", input_what,
+                                 " '", input.string(),
+                                 "': the output folder is replaced as a whole and would delete "
+                                 "the input; choose a folder outside it"));
+}
+
+} // namespace common

@@ -1,0 +1,37 @@
+// The FE's sensors file as `brake-judder synth --sensors` reads it: common::read_csv and
+// closeloop::SyntheticRun::set_virtual_sensors (positions from the comment lines).
+#include "closeloop/effect_library.h"
+#include "closeloop/measurement_chain.h"
+#include "closeloop/synthetic_run.h"
+#include "common/csv_table.h"
+#include "fuzz_support.h"
+#include "judder/judder_parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <memory>
+
+namespace {
+closeloop::SyntheticRun& synth() {
+  static std::unique_ptr<closeloop::SyntheticRun> s = [] {
+    dealii::ParameterHandler prm;
+    judder::JudderRunParameters::declare(prm);
+    closeloop::MeasurementChain::Options::declare_parameters(prm);
+    closeloop::SyntheticRun::Options::declare_parameters(prm);
+    closeloop::declare_effect_parameters(prm);
+    const auto jp = judder::JudderRunParameters::parse(prm);
+    return std::make_unique<closeloop::SyntheticRun>(
+        jp, closeloop::SyntheticRun::Options::from_parameters(prm),
+        closeloop::MeasurementChain::Options::from_parameters(prm),
+        closeloop::make_effects(prm, jp));
+  }();
+  return *s;
+}
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  auto& s = synth();
+  fuzz::refuse_only_with_input_error(
+      [&] { s.set_virtual_sensors(common::parse_csv(fuzz::text(data, size), "sensors.csv")); });
+  return 0;
+}

@@ -1,0 +1,308 @@
+// Hardening of the commands (docs/hardening.md): hostile inputs give a clear error or a warning,
+// a full disk or an interruption leaves no partial file, SIGINT/SIGTERM end with 130/143 and take
+// the children with them, output folders are replaced as a whole.
+#include "pipeline_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace pipeline_test;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = folder("hardening") / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+// brake-judder with the given arguments through /bin/sh (for ulimit and environment settings).
+Result sh(const std::string& prefix, const std::string& args, const fs::path& log) {
+  const std::string cmd =
+      prefix + " " + BRAKE_JUDDER_EXE + " " + args + " > '" + log.string() + "' 2>&1";
+  const int rc = std::system(("/bin/sh -c \"" + cmd + "\"").c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+}
+
+// Every path below d whose name marks a temporary ("*.tmp-<pid>*").
+std::vector<std::string> temporaries_in(const fs::path& d) {
+  std::vector<std::string> t;
+  for (const auto& e : fs::recursive_directory_iterator(d))
+    if (e.path().filename().string().find(".tmp-") != std::string::npos)
+      t.push_back(e.path().string());
+  return t;
+}
+
+// A running brake-judder, started without a shell; its output in log.
+struct Launched {
+  pid_t pid;
+  fs::path log;
+};
+
+Launched launch(const std::vector<std::string>& args,
+                const fs::path& log,
+                const std::vector<std::string>& env = {}) {
+  std::vector<std::string> all = {BRAKE_JUDDER_EXE};
+  all.insert(all.end(), args.begin(), args.end());
+  std::cout.flush();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    for (const auto& e : env)
+      putenv(const_cast<char*>(e.c_str()));
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv;
+    for (auto& a : all)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return {pid, log};
+}
+
+int wait_status(pid_t pid) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+// Polls until pred() or the timeout; true if pred() held.
+template <typename P>
+bool eventually(P&& pred, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred())
+      return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return pred();
+}
+
+bool process_gone(pid_t pid) {
+  const std::string status = slurp("/proc/" + std::to_string(pid) + "/status");
+  return status.empty() || status.find("State:\tZ") != std::string::npos;
+}
+
+// A stand-in for python3 that behaves like a slow figure script: it records its pid, writes half
+// a PNG under the final name's temporary... or, worse, in place, and then takes its time.
+fs::path slow_python(const fs::path& d) {
+  const fs::path p = d / "slow-python.sh";
+  write_text(p, "#!/bin/sh\n"
+                "# args: script mode dir\n"
+                "echo $$ > '" +
+                    (d / "plotter.pid").string() +
+                    "'\n"
+                    "printf 'half a png' > \"$3/fig12_time.png\"\n"
+                    "exec sleep 60\n");
+  fs::permissions(p, fs::perms::owner_all);
+  return p;
+}
+
+// The judder stage on a short stop (about 2 s of simulated time at 300 rpm, 1 kHz output).
+std::vector<std::string> short_judder(const fs::path& out) {
+  return {"judder",   "--quiet",
+          "--set",    "Stop/Initial speed=300",
+          "--set",    "Output/Sample rate=1000",
+          "--output", out.string()};
+}
+
+} // namespace
+
+// ------------------------------------------------------------------------------ full disk
+TEST(Hardening, MeshOnAFullDiskFailsAtTheFirstFileAndLeavesNoPartialFile) {
+  const fs::path d = fresh("full_disk");
+  // ulimit -f: every write beyond 200 kB fails (EFBIG) as on a full disk (ENOSPC).
+  const Result r = sh("ulimit -f 200; trap '' XFSZ;",
+                      std::string("mesh ") + BRAKE_SOURCE_DIR + "/meshes/paper-disc-coarse.prm" +
+                          " --output '" + (d / "mesh").string() + "'",
+                      d / "mesh.log");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("failed"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(d / "mesh")) << "a partial output folder was left";
+  EXPECT_TRUE(temporaries_in(d).empty());
+}
+
+// ------------------------------------------------------------------------------ judder validity
+TEST(Hardening, HugeDtv0IsAnErrorNamingTheSettingNeverANegativePressure) {
+  const fs::path d = fresh("huge_dtv");
+  const Result r = run_subcommand("judder", "hardening/huge_dtv/out",
+                                  " --quiet --set 'Excitation/DTV0 harmonics=2:5000:0'");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("Excitation/DTV0 harmonics = '2:5000:0'"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("outside its validity"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+TEST(Hardening, RunWithAHugeDtv0BlamesTheCaseSettingNotAnIntermediateFile) {
+  fs::remove_all(folder("hardening/huge_dtv_run"));
+  const Result r = run_subcommand("run", "hardening/huge_dtv_run",
+                                  short_case_args() + " --set 'Inputs/DTV0 harmonics=2:5000:0'");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("stage 'judder (without T-M)' failed"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("Inputs/DTV0 harmonics = '2:5000:0'"), std::string::npos) << r.log;
+  EXPECT_EQ(r.log.find("timeseries.csv"), std::string::npos) << r.log;
+}
+
+// ------------------------------------------------------------------------------ stale files
+TEST(Hardening, ARerunReplacesTheOutputFolderSoNoStaleFileSurvives) {
+  const fs::path d = fresh("stale");
+  const fs::path out = d / "judder";
+  auto args = short_judder(out);
+  ASSERT_EQ(wait_status(launch(args, d / "first.log").pid), 0) << slurp(d / "first.log");
+  ASSERT_TRUE(fs::exists(out / "analysis" / "signals.csv"));
+  args.insert(args.end(), {"--set", "Output/Write analysis=false"});
+  ASSERT_EQ(wait_status(launch(args, d / "second.log").pid), 0) << slurp(d / "second.log");
+  EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(out / "analysis")) << "analysis/ of the first run survived";
+  EXPECT_TRUE(temporaries_in(d).empty());
+}
+
+TEST(Hardening, AnOutputFolderHoldingForeignFilesIsNotReplaced) {
+  const fs::path d = fresh("foreign");
+  write_text(d / "my_notes.txt", "mine");
+  const Result r = run_subcommand("judder", "hardening/foreign", " --quiet");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("my_notes.txt"), std::string::npos) << r.log;
+  EXPECT_EQ(slurp(d / "my_notes.txt"), "mine");
+}
+
+// ------------------------------------------------------------------------------ interruption
+TEST(Hardening, SigtermDuringTheComputationEndsWith143AndKeepsThePreviousResults) {
+  const fs::path d = fresh("sigterm");
+  const fs::path out = d / "judder";
+  ASSERT_EQ(wait_status(launch(short_judder(out), d / "first.log").pid), 0);
+  const std::string before = slurp(out / "timeseries.csv");
+  // A long stop, terminated while it integrates.
+  auto args = short_judder(out);
+  args[3] = "Stop/Initial speed=3000";
+  const Launched l = launch(args, d / "second.log");
+  ASSERT_TRUE(
+      eventually([&] { return fs::exists(d / ("judder.tmp-" + std::to_string(l.pid))); }, 30));
+  kill(l.pid, SIGTERM);
+  EXPECT_EQ(wait_status(l.pid), 143) << slurp(l.log);
+  EXPECT_NE(slurp(l.log).find("interrupted by SIGTERM"), std::string::npos);
+  EXPECT_EQ(slurp(out / "timeseries.csv"), before);
+  EXPECT_TRUE(temporaries_in(d).empty());
+}
+
+TEST(Hardening, CtrlCWhileTheFiguresAreDrawnEndsWith130AndLeavesNoPartialPngOrPlotter) {
+  const fs::path d = fresh("sigint_plot");
+  const fs::path out = d / "judder";
+  const fs::path py = slow_python(d);
+  const Launched l =
+      launch(short_judder(out), d / "run.log", {"BRAKE_JUDDER_PYTHON=" + py.string()});
+  ASSERT_TRUE(eventually([&] { return fs::exists(d / "plotter.pid"); }, 60)) << slurp(l.log);
+  const pid_t plotter = std::stoi(slurp(d / "plotter.pid"));
+  kill(l.pid, SIGINT);
+  EXPECT_EQ(wait_status(l.pid), 130) << slurp(l.log);
+  EXPECT_TRUE(eventually([&] { return process_gone(plotter); }, 10)) << "the plotter still runs";
+  EXPECT_FALSE(fs::exists(out)) << "a partial output folder was left";
+  fs::remove(d / "plotter.pid");
+  EXPECT_TRUE(temporaries_in(d).empty());
+}
+
+TEST(Hardening, KillingBrakeJudderAlsoEndsItsPlotter) {
+  const fs::path d = fresh("sigkill_plot");
+  const fs::path py = slow_python(d);
+  const Launched l =
+      launch(short_judder(d / "judder"), d / "run.log", {"BRAKE_JUDDER_PYTHON=" + py.string()});
+  ASSERT_TRUE(eventually([&] { return fs::exists(d / "plotter.pid"); }, 60)) << slurp(l.log);
+  const pid_t plotter = std::stoi(slurp(d / "plotter.pid"));
+  kill(l.pid, SIGKILL);
+  wait_status(l.pid);
+  EXPECT_TRUE(eventually([&] { return process_gone(plotter); }, 10))
+      << "the orphaned plotter goes on";
+  EXPECT_FALSE(fs::exists(d / "judder"));
+}
+
+TEST(Hardening, AFailingPlotScriptIsAnErrorNotASuccess) {
+  const fs::path d = fresh("plot_fails");
+  const fs::path py = d / "failing-python.sh";
+  write_text(py, "#!/bin/sh\necho 'Traceback: something broke' >&2\nexit 1\n");
+  fs::permissions(py, fs::perms::owner_all);
+  const Launched l =
+      launch(short_judder(d / "judder"), d / "run.log", {"BRAKE_JUDDER_PYTHON=" + py.string()});
+  EXPECT_EQ(wait_status(l.pid), 1) << slurp(l.log);
+  EXPECT_NE(slurp(l.log).find("failed with status 1"), std::string::npos) << slurp(l.log);
+  EXPECT_FALSE(fs::exists(d / "judder"));
+}
+
+// ------------------------------------------------------------------------------ sweep, .prm
+TEST(Hardening, SweepWithADuplicateValueIsRejectedBeforeAnyCaseStarts) {
+  const fs::path d = fresh("sweep_dup");
+  const Result r = run_subcommand("sweep", "hardening/sweep_dup/out", " --values '45, 45'");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("45 appears twice"), std::string::npos) << r.log;
+  EXPECT_EQ(r.log.find("starting case"), std::string::npos) << r.log;
+  const Result r2 = run_subcommand("sweep", "hardening/sweep_dup/out2", " --values '45, 45.0'");
+  EXPECT_EQ(r2.status, 2) << r2.log;
+}
+
+TEST(Hardening, AnEmptyParameterFileWarnsThatTheDefaultsAreUsed) {
+  const fs::path d = fresh("empty_prm");
+  write_text(d / "empty.prm", "# nothing set here\n");
+  const Result r =
+      run_subcommand("judder", "hardening/empty_prm/out",
+                     " " + (d / "empty.prm").string() + " --quiet --set 'Stop/Initial speed=100'");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_NE(r.log.find("empty.prm' sets no parameter"), std::string::npos) << r.log;
+}
+
+// ------------------------------------------------------------------------------ thermal input
+TEST(Hardening, ThermalOnAMeshCutInsideItsNodesIsAClearErrorNotACrash) {
+  const fs::path d = fresh("msh_cut");
+  ASSERT_EQ(run_subcommand("mesh", "hardening/msh_cut/mesh",
+                           std::string(" ") + BRAKE_SOURCE_DIR + "/meshes/paper-disc-coarse.prm")
+                .status,
+            0);
+  const std::string msh = slurp(d / "mesh" / "disc.msh");
+  const std::size_t nodes = msh.find("$Nodes"), end = msh.find("$EndNodes");
+  ASSERT_NE(end, std::string::npos);
+  const std::string half = msh.substr(0, msh.size() / 2);
+  const std::string at_line = msh.substr(0, msh.rfind('\n', (nodes + end) / 2) + 1);
+  for (const auto& [name, text] :
+       std::vector<std::pair<std::string, std::string>>{{"half", half}, {"line", at_line}}) {
+    write_text(d / (name + ".msh"), text);
+    const Result r = run_subcommand("thermal", "hardening/msh_cut/out-" + name,
+                                    " --quiet --mesh " + (d / (name + ".msh")).string());
+    EXPECT_EQ(r.status, 2) << name << ": " << r.log;
+    EXPECT_NE(r.log.find(name + ".msh:"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("cut short"), std::string::npos) << r.log;
+  }
+}
+
+TEST(Hardening, AThermalRefinementThatCannotFitIsRefusedUpFront) {
+  const fs::path d = fresh("too_fine");
+  ASSERT_EQ(run_subcommand("mesh", "hardening/too_fine/mesh",
+                           std::string(" ") + BRAKE_SOURCE_DIR + "/meshes/paper-disc-coarse.prm")
+                .status,
+            0);
+  // Three refinements of degree 2: an estimated 480 GB (fe_thermal/problem_size.h). Without the
+  // up-front estimate the stage would refine and assemble for minutes and end in bad_alloc.
+  const Result r = run_subcommand("thermal", "hardening/too_fine/out",
+                                  " --quiet --mesh " + (d / "mesh" / "disc.msh").string() +
+                                      " --set 'Mesh/Global refinements=3'"
+                                      " --set 'Mesh/Finite element degree=2'");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("Mesh/Global refinements = 3"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("GB"), std::string::npos) << r.log;
+}
