@@ -25,7 +25,8 @@ const char* run_json = R"({
   "initial_speed_rpm": 600.0,
   "line_pressure_bar": 40.0,
   "initial_disc_temperature_C": 50.0,
-  "sample_rate_Hz": 500.0
+  "sample_rate_Hz": 500.0,
+  "disc_angle_at_t0_deg": 0.0
 }
 )";
 

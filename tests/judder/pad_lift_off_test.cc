@@ -66,18 +66,29 @@ TEST(PadLiftOff, AnOpenContactCarriesNoTensionAndItsJacobianIsExact) {
   // The brake torque M_b = mu (2 P0 s + N_i + N_o) R_e stays >= 0 with the inner pad lifted.
   EXPECT_GE(ou.torque_Nm, 0.0);
   EXPECT_LT(ol.torque_Nm, 0.0);
-  // Jacobian against central differences at the lifted state (away from the switch).
+  // Jacobian against central differences at a lifted state, away from the switch and from the
+  // Coulomb kinks (the state of JudderModel.JacobianMatchesCentralFiniteDifferences, inner pad
+  // pulled back): the open contacts contribute nothing, the rest is unchanged.
+  JudderModel::Vector y;
+  y << 6e-5, -1e-6, 2e-5, -4e-6, 1.5e-6, -1e-5, 2.5e-6, 1e-8, // q
+      3e-3, 5e-5, -2e-2, -2e-3, -7e-5, 3e-2, 2e-3, 1e-5,      // v
+      1.234, 110.0;
+  for (int j = 0; j < 3; ++j) // 6e-5 m: k_p x = 4440 N > the preload, every inner contact open
+    ASSERT_DOUBLE_EQ(uni.outputs(0.3, y).contact_inner[j], -preload);
   JudderModel::Matrix J;
-  uni.jacobian(0.0, x, J);
-  for (int i = 0; i < JudderModel::n_states; ++i) {
-    const double h = 1e-7 * std::max(1e-3, std::abs(x(i)));
-    JudderModel::Vector xp = x, xm = x, fp, fm;
-    xp(i) += h, xm(i) -= h;
-    uni.rhs(0.0, xp, fp);
-    uni.rhs(0.0, xm, fm);
+  uni.jacobian(0.3, y, J);
+  for (int k = 0; k < JudderModel::n_states; ++k) {
+    // A step 10x that of the model test: the lifted pad's loads are larger, and with them the
+    // rounding error of the difference quotient (the rhs of theta_i is ~1e8 here).
+    const double h = 1e-5 * std::max(std::abs(y(k)), k < 8 ? 1e-5 : (k < 16 ? 1e-3 : 1.0));
+    JudderModel::Vector yp = y, ym = y, fp, fm;
+    yp(k) += h, ym(k) -= h;
+    uni.rhs(0.3, yp, fp);
+    uni.rhs(0.3, ym, fm);
     const JudderModel::Vector fd = (fp - fm) / (2 * h);
-    for (int k = 0; k < JudderModel::n_states; ++k)
-      EXPECT_NEAR(J(k, i), fd(k), 1e-5 * (1 + std::abs(fd(k)))) << "d f_" << k << " / d x_" << i;
+    const double scale = std::max(fd.norm(), J.col(k).norm());
+    if (scale > 0)
+      EXPECT_LE((fd - J.col(k)).norm(), 1e-5 * scale) << "column " << k;
   }
 }
 

@@ -130,13 +130,16 @@ std::vector<std::string> short_judder(const fs::path& out) {
 // ------------------------------------------------------------------------------ full disk
 TEST(Hardening, MeshOnAFullDiskFailsAtTheFirstFileAndLeavesNoPartialFile) {
   const fs::path d = fresh("full_disk");
-  // ulimit -f: every write beyond 200 kB fails (EFBIG) as on a full disk (ENOSPC).
-  const Result r = sh("ulimit -f 200; trap '' XFSZ;",
+  // ulimit -f: every write beyond 200 kB fails (EFBIG) as on a full disk (ENOSPC); disc.msh of
+  // the coarse disc is 243 kB. (PMIx's shared-memory store would need larger files than the
+  // limit allows: its hash store instead.)
+  const Result r = sh("ulimit -f 200; trap '' XFSZ; PMIX_MCA_gds=hash",
                       std::string("mesh ") + BRAKE_SOURCE_DIR + "/meshes/paper-disc-coarse.prm" +
                           " --output '" + (d / "mesh").string() + "'",
                       d / "mesh.log");
   EXPECT_EQ(r.status, 2) << r.log;
-  EXPECT_NE(r.log.find("failed"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("disc.msh' failed: the file Gmsh wrote is incomplete"), std::string::npos)
+      << r.log;
   EXPECT_FALSE(fs::exists(d / "mesh")) << "a partial output folder was left";
   EXPECT_TRUE(temporaries_in(d).empty());
 }
@@ -154,8 +157,10 @@ TEST(Hardening, HugeDtv0IsAnErrorNamingTheSettingNeverANegativePressure) {
 
 TEST(Hardening, RunWithAHugeDtv0BlamesTheCaseSettingNotAnIntermediateFile) {
   fs::remove_all(folder("hardening/huge_dtv_run"));
+  // The paper's 1200 rpm (at the short case's 300 rpm the pads follow quasi-statically).
   const Result r = run_subcommand("run", "hardening/huge_dtv_run",
-                                  short_case_args() + " --set 'Inputs/DTV0 harmonics=2:5000:0'");
+                                  short_case_args() + " --set 'Stop/Initial speed=1200'" +
+                                      " --set 'Inputs/DTV0 harmonics=2:5000:0'");
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_NE(r.log.find("stage 'judder (without T-M)' failed"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("Inputs/DTV0 harmonics = '2:5000:0'"), std::string::npos) << r.log;
@@ -262,7 +267,7 @@ TEST(Hardening, AnEmptyParameterFileWarnsThatTheDefaultsAreUsed) {
   write_text(d / "empty.prm", "# nothing set here\n");
   const Result r =
       run_subcommand("judder", "hardening/empty_prm/out",
-                     " " + (d / "empty.prm").string() + " --quiet --set 'Stop/Initial speed=100'");
+                     " " + (d / "empty.prm").string() + " --quiet --set 'Stop/Initial speed=300'");
   EXPECT_EQ(r.status, 0) << r.log;
   EXPECT_NE(r.log.find("empty.prm' sets no parameter"), std::string::npos) << r.log;
 }
