@@ -134,24 +134,120 @@ private:
 
 constexpr long long max_id = 254; // deal.II: 255 is the invalid material / internal-face id
 
+MshSummary finish(const MshSummary& s, const std::string& name) {
+  if (s.n_hexahedra == 0)
+    throw InputError(name + ": no hexahedra (element type 5): not a volume mesh");
+  return s;
+}
+
+// Formats 1 ($NOD ... $ENDELM, what deal.II's GridOut writes) and 2.x: one node list and one
+// element list, read by deal.II exactly as parsed here.
+void check_legacy(Tokens& in, int version, MshSummary& s) {
+  const std::string& name = in.name();
+  const bool v1 = version == 1;
+  in.section(v1 ? "$NOD" : "$Nodes");
+  std::unordered_set<long long> nodes;
+  const std::size_t n_nodes = in.count("number of nodes", 4);
+  nodes.reserve(n_nodes);
+  for (std::size_t k = 0; k < n_nodes; ++k) {
+    const long long tag = in.integer(cat("node ", k + 1, " of ", n_nodes, ": tag"), 0, INT_MAX);
+    if (!nodes.insert(tag).second)
+      throw InputError(cat(name, ":", in.line(), ": node tag ", tag, " appears twice"));
+    for (const char* c : {"x", "y", "z"})
+      (void)in.real(cat(c, " of node ", tag));
+  }
+  in.expect(v1 ? "$ENDNOD" : "$EndNodes");
+  s.n_nodes = n_nodes;
+  in.section("");
+  in.expect(v1 ? "$ELM" : "$Elements");
+  in.section(v1 ? "$ELM" : "$Elements");
+  const std::size_t n_elements = in.count("number of elements", 3);
+  for (std::size_t k = 0; k < n_elements; ++k) {
+    const long long element = in.integer(cat("element ", k + 1, ": number"), INT_MIN, INT_MAX);
+    const long long type = in.integer(cat("element ", element, ": type"), INT_MIN, INT_MAX);
+    int n_vertices = 0;
+    switch (type) {
+    case 1:
+      n_vertices = 2;
+      break; // line: a boundary edge
+    case 3:
+      n_vertices = 4;
+      break; // quadrilateral: a boundary face
+    case 5:
+      n_vertices = 8;
+      break; // hexahedron
+    case 15:
+      n_vertices = 1;
+      break; // point
+    default:
+      throw InputError(cat(name, ":", in.line(), ": element ", element, " has type ", type,
+                           "; the thermal stage reads linear hexahedra (5) with quadrilateral "
+                           "boundary faces (3), lines (1) and points (15)"));
+    }
+    long long id = 0;
+    if (v1) {
+      id = in.integer(cat("element ", element, ": physical id"), 0, max_id);
+      (void)in.integer(cat("element ", element, ": elementary id"), INT_MIN, INT_MAX);
+      const long long n = in.integer(cat("element ", element, ": number of nodes"), 0, 64);
+      if (n != n_vertices)
+        throw InputError(cat(name, ":", in.line(), ": element ", element, " of type ", type,
+                             " lists ", n, " nodes; that type has ", n_vertices));
+    } else {
+      const long long n_tags = in.integer(cat("element ", element, ": number of tags"), 0, 64);
+      for (long long i = 0; i < n_tags; ++i) {
+        const long long tag = in.integer(cat("element ", element, ": tag"), INT_MIN, INT_MAX);
+        if (i == 0) {
+          if (tag < 0 || tag > max_id)
+            throw InputError(cat(name, ":", in.line(), ": element ", element, ": physical tag ",
+                                 tag, " outside [0, ", max_id, "]"));
+          id = tag;
+        }
+      }
+    }
+    long long v[8];
+    for (int j = 0; j < n_vertices; ++j) {
+      v[j] = in.integer(cat("element ", element, ": node"), INT_MIN, INT_MAX);
+      if (!nodes.count(v[j]))
+        throw InputError(cat(name, ":", in.line(), ": element ", element, " refers to node ", v[j],
+                             ", which is not in ", v1 ? "$NOD" : "$Nodes"));
+      for (int i = 0; i < j; ++i)
+        if (v[i] == v[j])
+          throw InputError(cat(name, ":", in.line(), ": element ", element, " lists node ", v[j],
+                               " twice (a degenerate element)"));
+    }
+    if (type == 5)
+      ++s.n_hexahedra, s.material_ids.insert(static_cast<int>(id));
+    else if (type == 3)
+      ++s.n_quadrilaterals, s.boundary_ids.insert(static_cast<int>(id));
+  }
+  in.expect(v1 ? "$ENDELM" : "$EndElements");
+}
+
 } // namespace
 
 MshSummary check_msh_structure_text(const std::string& text, const std::string& name) {
   Tokens in(text, name);
   MshSummary s;
+  bool legacy_version = false;
 
   // ---- $MeshFormat
   in.section("$MeshFormat");
   {
     const std::string first = in.next("'$MeshFormat'");
+    if (first == "$NOD") { // MSH 1.0, as deal.II's GridOut writes it
+      check_legacy(in, 1, s);
+      return finish(s, name);
+    }
     if (first != "$MeshFormat")
       throw InputError(cat(name, ":", in.line(), ": found '", Tokens::shorten(first),
-                           "' where '$MeshFormat' is expected: not a Gmsh MSH 2/4 file (the "
-                           "thermal stage reads MSH 4.1 ASCII, as `brake-judder mesh` writes)"));
+                           "' where '$MeshFormat' is expected: not a Gmsh MSH file (the "
+                           "thermal stage reads MSH 4.1 ASCII, as `brake-judder mesh` writes, or "
+                           "MSH 2.x / 1.0)"));
     const std::string version = in.next("the format version");
-    if (version != "4.1")
+    legacy_version = version == "2" || version == "2.0" || version == "2.1" || version == "2.2";
+    if (version != "4.1" && !legacy_version)
       throw InputError(cat(name, ":", in.line(), ": MSH version '", Tokens::shorten(version),
-                           "', expected 4.1 (write the mesh with `brake-judder mesh`, or "
+                           "', expected 4.1 (or 2.x; write the mesh with `brake-judder mesh`, or "
                            "`gmsh -format msh41`)"));
     if (in.integer("file type", INT_MIN, INT_MAX) != 0)
       throw InputError(cat(name, ":", in.line(),
@@ -166,6 +262,14 @@ MshSummary check_msh_structure_text(const std::string& text, const std::string& 
     in.section("$PhysicalNames");
     in.skip_section("$EndPhysicalNames");
     t = in.next("'$Nodes'");
+  }
+
+  if (legacy_version) {
+    if (t != "$Nodes")
+      throw InputError(cat(name, ":", in.line(), ": found '", Tokens::shorten(t),
+                           "' where '$Nodes' is expected (an MSH 2 file has no $Entities)"));
+    check_legacy(in, 2, s);
+    return finish(s, name);
   }
 
   // ---- $Entities: the physical tag of every entity, per dimension
@@ -304,9 +408,7 @@ MshSummary check_msh_structure_text(const std::string& text, const std::string& 
                            " elements, the $Elements header declares ", n_elements));
     in.expect("$EndElements");
   }
-  if (s.n_hexahedra == 0)
-    throw InputError(name + ": no hexahedra (element type 5): not a volume mesh");
-  return s;
+  return finish(s, name);
 }
 
 MshSummary check_msh_structure(const std::filesystem::path& file) {

@@ -14,6 +14,9 @@
 #include "common/thermal_dtv_table.h"
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_out.h>
+#include <deal.II/grid/tria.h>
 
 #include <gtest/gtest.h>
 
@@ -244,6 +247,25 @@ TEST(MshPrecheck, TheMeshersFormatPassesAndIsCounted) {
   EXPECT_EQ(s.boundary_ids, (std::set<int>{10, 16}));
 }
 
+TEST(MshPrecheck, DealIisOwnMshOutputPassesAndItsTruncationDoesNot) {
+  dealii::Triangulation<3> tria;
+  dealii::GridGenerator::hyper_cube(tria, 0, 1, /*colorize=*/true);
+  tria.refine_global(1);
+  std::ostringstream os;
+  dealii::GridOut out;
+  out.set_flags(dealii::GridOutFlags::Msh(true));
+  out.write_msh(tria, os);
+  const std::string t = os.str();
+  ASSERT_EQ(t.rfind("$NOD", 0), 0u); // MSH 1.0
+  const auto s = common::check_msh_structure_text(t, "deal.msh");
+  EXPECT_EQ(s.n_hexahedra, 8u);
+  EXPECT_EQ(s.n_quadrilaterals, 20u); // GridOut writes the faces with a non-zero id only
+  EXPECT_EQ(s.boundary_ids, (std::set<int>{1, 2, 3, 4, 5}));
+  const std::string cut = t.substr(0, t.find("$ENDNOD") - 30);
+  EXPECT_HAS(input_error_of([&] { common::check_msh_structure_text(cut, "deal.msh"); }),
+             "cut short");
+}
+
 TEST(MshPrecheck, FileCutAtHalfItsBytesIsAnIncompleteFile) {
   const std::string t = one_hex_msh();
   const auto m =
@@ -293,9 +315,9 @@ TEST(MshPrecheck, InconsistentCountsUnknownNodesAndBadIdsAreErrors) {
              }),
              "without '$EndPhysicalNames'");
   EXPECT_HAS(input_error_of([&] {
-               common::check_msh_structure_text("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n", "a.msh");
+               common::check_msh_structure_text("$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", "a.msh");
              }),
-             "MSH version '2.2', expected 4.1");
+             "MSH version '3.0', expected 4.1");
 }
 
 // ------------------------------------------------------------------------------ parameter files

@@ -9,7 +9,10 @@
 // "invalid" and a skipped section ($PhysicalNames) without its end marker loops forever. A file
 // cut inside $Nodes therefore ends in SIGSEGV without a message. This check reads the file's
 // tokens exactly as deal.II does (whitespace-separated) and verifies everything deal.II relies
-// on, so that a file which passes cannot crash or hang the reader:
+// on, so that a file which passes cannot crash or hang the reader. Formats: MSH 4.1 ASCII (what
+// `brake-judder mesh` writes), and the flat formats 2.x and 1.0 ($NOD, what deal.II's GridOut
+// writes: node list, element list with the physical id of each element, same rules as below).
+// For MSH 4.1:
 //  - $MeshFormat 4.1, ASCII (file type 0), data size 8; optional $PhysicalNames and
 //    $PartitionedEntities closed by their end markers; $Entities with at most one physical tag
 //    per entity, no entity tag twice in one dimension, physical tags in [0, 254];
