@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes every reader of the project with libFuzzer (docs/hardening.md).
 #
-#   scripts/fuzz.sh [--time SECONDS | --runs N] [harness ...]
+#   scripts/fuzz.sh [--time SECONDS | --runs N] [--no-build] [harness ...]
 #
 # Builds the harnesses of fuzz/ with clang 14, libFuzzer, AddressSanitizer (leaks included) and
 # UndefinedBehaviorSanitizer into build-fuzz/, then runs each harness (default: all, 60 s each)
@@ -15,12 +15,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 limit=(-max_total_time=60)
+build=1
 harnesses=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --time) limit=(-max_total_time="$2"); shift 2 ;;
     --runs) limit=(-runs="$2"); shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --no-build) build=0; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) harnesses+=("$1"); shift ;;
   esac
 done
@@ -29,7 +31,7 @@ all=(csv_table json dtv0 dtvT measured_run stop_history sensors msh prm paramete
 
 bash scripts/install-deps.sh clang-14 libclang-rt-14-dev
 jobs=$(nproc 2>/dev/null || echo 2)
-if [ ! -f build-fuzz/CMakeCache.txt ]; then
+if [ "$build" -eq 1 ] && [ ! -f build-fuzz/CMakeCache.txt ]; then
   cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DBRAKE_FUZZ=ON \
         -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 > build-fuzz.log 2>&1 \
     || { cat build-fuzz.log; exit 1; }
@@ -37,7 +39,7 @@ if [ ! -f build-fuzz/CMakeCache.txt ]; then
 fi
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
-cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
+[ "$build" -eq 0 ] || cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
 
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
