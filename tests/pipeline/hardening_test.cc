@@ -209,6 +209,37 @@ TEST(Hardening, SigtermDuringTheComputationEndsWith143AndKeepsThePreviousResults
   EXPECT_TRUE(temporaries_in(d).empty());
 }
 
+TEST(Hardening, CtrlCDuringRunEndsWith130AndTheRerunResumesTheFinishedStages) {
+  const fs::path d = fresh("sigint_run");
+  const fs::path out = d / "case";
+  std::vector<std::string> args = {"run", "--output", out.string()};
+  // short_case_args() as separate arguments (it is written for a shell).
+  for (const std::string& set :
+       {"Mesh/Parameter file=" + std::string(BRAKE_SOURCE_DIR) + "/meshes/paper-disc-coarse.prm",
+        std::string("Stop/Initial speed=300"),
+        std::string("Judder/Overrides=Output/Sample rate=1000"),
+        std::string("Analysis/Overrides=Analysis/Judder order=2"),
+        std::string("Thermal/Overrides=Time stepping/Time step=0.05 | Time stepping/Output "
+                    "interval=0.05 | Output/ParaView interval=0.5")})
+    args.insert(args.end(), {"--set", set});
+  const Launched l = launch(args, d / "first.log");
+  ASSERT_TRUE(
+      eventually([&] { return slurp(l.log).find("---- stage thermal") != std::string::npos; }, 120))
+      << slurp(l.log);
+  kill(l.pid, SIGINT);
+  EXPECT_EQ(wait_status(l.pid), 130) << slurp(l.log);
+  EXPECT_TRUE(temporaries_in(d).empty());
+  EXPECT_TRUE(fs::exists(out / "mesh" / "stage.json"));
+  EXPECT_TRUE(fs::exists(out / "judder" / "without_tm" / "stage.json"));
+  EXPECT_FALSE(fs::exists(out / "thermal"));
+  const Launched again = launch(args, d / "second.log");
+  ASSERT_EQ(wait_status(again.pid), 0) << slurp(again.log);
+  const std::string log = slurp(again.log);
+  EXPECT_NE(log.find("reusing finished stage mesh"), std::string::npos) << log;
+  EXPECT_NE(log.find("reusing finished stage judder (without T-M)"), std::string::npos) << log;
+  EXPECT_TRUE(fs::exists(out / "report" / "report.md"));
+}
+
 TEST(Hardening, CtrlCWhileTheFiguresAreDrawnEndsWith130AndLeavesNoPartialPngOrPlotter) {
   const fs::path d = fresh("sigint_plot");
   const fs::path out = d / "judder";
