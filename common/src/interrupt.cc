@@ -211,11 +211,12 @@ Deferred::~Deferred() {
 
 } // namespace interrupt
 
-std::size_t remove_stale_temporaries_of(const std::filesystem::path& final_path) {
+std::size_t remove_stale_temporaries_of(const std::filesystem::path& final_path, bool whole_name) {
   const std::filesystem::path folder =
       final_path.parent_path().empty() ? std::filesystem::path(".") : final_path.parent_path();
-  const std::string prefix = final_path.stem().string() + ".tmp-";
-  const std::string ext = final_path.extension().string();
+  const std::string prefix =
+      (whole_name ? final_path.filename() : final_path.stem()).string() + ".tmp-";
+  const std::string ext = whole_name ? std::string() : final_path.extension().string();
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec))
     return 0;

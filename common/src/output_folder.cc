@@ -134,7 +134,7 @@ OutputFolder::OutputFolder(fs::path final_path, std::string command)
   staging_ = final_.parent_path() / (final_.filename().string() + ".tmp-" + std::to_string(pid));
   if (root_) {
     require_replaceable(final_);
-    (void)remove_stale_temporaries_of(final_);
+    (void)remove_stale_temporaries_of(final_, /*whole_name=*/true);
     std::error_code ec;
     fs::remove_all(staging_, ec);
     fs::create_directories(staging_, ec);

@@ -433,6 +433,27 @@ TEST(OutputFolderTest, CommitReplacesTheOldResultsAsAWhole) {
   EXPECT_EQ(names_in(d), std::vector<std::string>{"out"});
 }
 
+TEST(OutputFolderTest, TheStagingFolderOfAKilledRunIsRemovedByTheNextOne) {
+  const auto d = tmp_dir("stale_staging");
+  const pid_t dead = [] {
+    const pid_t p = fork();
+    if (p == 0)
+      _exit(0);
+    waitpid(p, nullptr, 0);
+    return p;
+  }();
+  // A folder whose name has an extension ("run.synth"): its staging folder is named after the
+  // whole name.
+  const std::string stale = "run.synth.tmp-" + std::to_string(dead);
+  fs::create_directories(d / stale / "sub");
+  write_text(d / stale / "sub" / "half.csv", "1,");
+  {
+    common::OutputFolder f(d / "run.synth", "test");
+    f.commit();
+  }
+  EXPECT_EQ(names_in(d), std::vector<std::string>{"run.synth"});
+}
+
 TEST(OutputFolderTest, AnErrorBeforeCommitLeavesTheOldResultsAndNoStagingFolder) {
   const auto d = tmp_dir("failed");
   {

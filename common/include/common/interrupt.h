@@ -49,10 +49,11 @@ private:
 };
 } // namespace interrupt
 
-/// Removes the stale temporaries of `final_path`: the entries "<stem>.tmp-<pid><extension>"
-/// beside it (files or folders, as AtomicPath and OutputFolder name them) whose process no
-/// longer exists. Returns how many. Never touches a temporary of a running process or any other
-/// name.
-std::size_t remove_stale_temporaries_of(const std::filesystem::path& final_path);
+/// Removes the stale temporaries of `final_path`: the entries beside it named as AtomicPath names
+/// a file's temporary, "<stem>.tmp-<pid><extension>" (whole_name: as OutputFolder names a
+/// folder's staging folder, "<name>.tmp-<pid>"), whose process no longer exists. Returns how
+/// many. Never touches a temporary of a running process or any other name.
+std::size_t remove_stale_temporaries_of(const std::filesystem::path& final_path,
+                                        bool whole_name = false);
 
 } // namespace common
