@@ -250,7 +250,7 @@ ForwardModel::simulation(const Effects& effects) const {
     s->face_temperature_C = th.face_temperature_C;
     for (const auto& [name, v] : th.sensor_C)
       if (std::find_if(options_.thermocouples.begin(), options_.thermocouples.end(),
-                       [&](const SensorPosition& q) { return q.channel == name; }) !=
+                       [&n = name](const SensorPosition& q) { return q.channel == n; }) !=
           options_.thermocouples.end())
         s->sensor_C[name] = v;
     for (const auto& n : th.notes)
