@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -92,7 +93,16 @@ void sleep_ms(long ms) {
   }
 }
 
+pthread_t main_thread;
+
 void on_signal(int sig) {
+  // A process-directed signal may land on any thread (TBB's workers): pass it to the main thread,
+  // so that the cleanup never runs while the main thread goes on creating files. (If the main
+  // thread holds the signal back, interrupt::Deferred, it runs when released.)
+  if (!pthread_equal(pthread_self(), main_thread)) {
+    pthread_kill(main_thread, sig);
+    return;
+  }
   if (handling.exchange(1) != 0)
     return;
   const int saved_errno = errno;
@@ -142,6 +152,7 @@ const int handled_signals[] = {SIGINT, SIGTERM, SIGHUP};
 } // namespace
 
 void install_interrupt_handlers() {
+  main_thread = pthread_self();
   for (int sig : handled_signals) {
     struct sigaction old {};
     if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN)

@@ -30,6 +30,7 @@
 #include <thread>
 
 #include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -518,6 +519,15 @@ namespace {
 // to be signalled.
 int interrupted_child(const fs::path& d, int ready_fd, const fs::path& grandchild_pid_file) {
   common::install_interrupt_handlers();
+  // A worker thread (as TBB's): its id is reported so that the test can signal it directly.
+  std::thread worker([&] {
+    write_text(d / "worker.tid", std::to_string(static_cast<long>(syscall(SYS_gettid))));
+    for (;;)
+      pause();
+  });
+  worker.detach();
+  while (!fs::exists(d / "worker.tid"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   common::OutputFolder out(d / "out", "test");
   write_text(out.path() / "half.csv", "1,2");
   common::AtomicPath file(d / "table.csv");
@@ -530,8 +540,8 @@ int interrupted_child(const fs::path& d, int ready_fd, const fs::path& grandchil
     pause();
 }
 
-void expect_interrupt_cleans_up(int sig, int expected_status) {
-  const auto d = tmp_dir(common::cat("signal_", sig));
+void expect_interrupt_cleans_up(int sig, int expected_status, bool to_worker_thread = false) {
+  const auto d = tmp_dir(common::cat("signal_", sig, to_worker_thread ? "_thread" : ""));
   {
     common::OutputFolder out(d / "out", "test");
     write_text(out.path() / "previous.csv", "kept");
@@ -551,8 +561,13 @@ void expect_interrupt_cleans_up(int sig, int expected_status) {
   ASSERT_EQ(read(p[0], &c, 1), 1);
   close(p[0]);
   const pid_t grandchild = std::stoi(slurp(gpid));
+  const long tid = std::stol(slurp(d / "worker.tid"));
   fs::remove(gpid);
-  kill(pid, sig);
+  fs::remove(d / "worker.tid");
+  if (to_worker_thread)
+    syscall(SYS_tgkill, pid, tid, sig);
+  else
+    kill(pid, sig);
   int st = 0;
   waitpid(pid, &st, 0);
   ASSERT_TRUE(WIFEXITED(st));
@@ -569,6 +584,10 @@ TEST(Interruption, SigintEndsWithStatus130RemovesTemporariesAndKillsTheChildren)
 
 TEST(Interruption, SigtermEndsWithStatus143RemovesTemporariesAndKillsTheChildren) {
   expect_interrupt_cleans_up(SIGTERM, 143);
+}
+
+TEST(Interruption, ASignalCaughtByAWorkerThreadIsHandledTheSameWay) {
+  expect_interrupt_cleans_up(SIGINT, 130, /*to_worker_thread=*/true);
 }
 
 // ------------------------------------------------------------------------------ children

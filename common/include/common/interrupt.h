@@ -12,9 +12,11 @@
 //      previous results, which are only ever replaced by a complete new set, stay intact;
 //   3. prints one line to stderr and ends the process with status 128 + signal (130 for SIGINT,
 //      143 for SIGTERM, 129 for SIGHUP).
-// The handler makes only async-signal-safe calls (kill, waitpid, nanosleep, unlink, rmdir via
-// getdents64, write, _exit). A signal that was ignored when the program started (nohup, a
-// background job of a non-interactive shell) stays ignored.
+// The handler runs on the thread that installed it (a signal caught by another thread is passed
+// on with pthread_kill), so no file is created while it cleans up, and makes only
+// async-signal-safe calls (kill, waitpid, nanosleep, unlink, rmdir via getdents64, write, _exit). A
+// signal that was ignored when the program started (nohup, a background job of a non-interactive
+// shell) stays ignored.
 //
 // SIGKILL cannot be caught: a killed process leaves its temporaries ("<name>.tmp-<pid>..."),
 // which remove_stale_temporaries_of() deletes on the next run (the pid no longer exists), and its
