@@ -28,9 +28,10 @@ StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_en
     common::require(std::isfinite(t[i]) && std::isfinite(n[i]) && std::isfinite(p[i]) &&
                         std::isfinite(m[i]),
                     where + ": time_s, speed_rpm, pressure_bar and mu must be finite");
-    common::require(i == 0 || t[i] > t[i - 1],
-                    common::cat(where, ", column 'time_s': ", t[i],
-                                " s is not after the previous row's ", t[i - 1], " s"));
+    if (i > 0) // (the message reads t[i - 1]: build it only where that exists)
+      common::require(t[i] > t[i - 1],
+                      common::cat(where, ", column 'time_s': ", t[i],
+                                  " s is not after the previous row's ", t[i - 1], " s"));
     common::require(n[i] >= 0,
                     common::cat(where, ", column 'speed_rpm': ", n[i], " rpm; expected >= 0"));
     common::require(p[i] >= 0,

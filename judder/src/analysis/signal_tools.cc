@@ -12,9 +12,9 @@ void require_strictly_increasing(const std::vector<double>& x, const std::string
   for (std::size_t i = 0; i < x.size(); ++i) {
     common::require(std::isfinite(x[i]),
                     common::cat(what, ": sample ", i, " is ", x[i], ", expected a finite number"));
-    common::require(i == 0 || x[i] > x[i - 1],
-                    common::cat(what, ": not strictly increasing at sample ", i, " (", x[i - 1],
-                                " then ", x[i], ")"));
+    if (i > 0) // (the message reads x[i - 1]: build it only where that exists)
+      common::require(x[i] > x[i - 1], common::cat(what, ": not strictly increasing at sample ", i,
+                                                   " (", x[i - 1], " then ", x[i], ")"));
   }
 }
 
@@ -22,9 +22,10 @@ void require_non_decreasing(const std::vector<double>& x, const std::string& wha
   for (std::size_t i = 0; i < x.size(); ++i) {
     common::require(std::isfinite(x[i]),
                     common::cat(what, ": sample ", i, " is ", x[i], ", expected a finite number"));
-    common::require(i == 0 || x[i] >= x[i - 1],
-                    common::cat(what, ": decreasing at sample ", i, " (", x[i - 1], " then ", x[i],
-                                "), expected non-decreasing"));
+    if (i > 0)
+      common::require(x[i] >= x[i - 1],
+                      common::cat(what, ": decreasing at sample ", i, " (", x[i - 1], " then ",
+                                  x[i], "), expected non-decreasing"));
   }
 }
 
