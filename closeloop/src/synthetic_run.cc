@@ -125,9 +125,10 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
   sensor_positions_.clear();
   std::optional<double> tc_radius, tc_angle, disp_angle;
   std::map<int, double> disp_radius;
-  const std::regex tc(R"(thermocouples: radius ([-+0-9.eE]+) mm, rig angle ([-+0-9.eE]+) deg)");
-  const std::regex da(R"(displacement sensors: rig angle ([-+0-9.eE]+) deg)");
-  const std::regex dr(R"(disp_\*_([0-9]+)_um: radius ([-+0-9.eE]+) mm)");
+  static const std::regex tc(
+      R"(thermocouples: radius ([-+0-9.eE]+) mm, rig angle ([-+0-9.eE]+) deg)");
+  static const std::regex da(R"(displacement sensors: rig angle ([-+0-9.eE]+) deg)");
+  static const std::regex dr(R"(disp_\*_([0-9]+)_um: radius ([-+0-9.eE]+) mm)");
   // The regexes admit "-", "1e999" or a 30-digit index: a number that does not parse or is not
   // finite is an InputError naming the file and the comment, not std::stod's exception.
   const auto number = [&](const std::string& text, const std::string& comment) {
