@@ -125,6 +125,20 @@ OutputFolder::OutputFolder(fs::path final_path, std::string command)
   if (final_.filename().empty()) // "out/" -> "out"
     final_ = final_.parent_path();
   common::require(!final_.empty(), "--output: empty folder name");
+  {
+    // The working directory (or a folder holding it) cannot be replaced: the process would go on
+    // in a deleted folder. "--output ." is the usual way to ask for that.
+    std::error_code ec;
+    const fs::path here = fs::weakly_canonical(fs::current_path(ec), ec);
+    fs::path f = fs::weakly_canonical(fs::absolute(final_, ec), ec).lexically_normal();
+    if (f.filename().empty())
+      f = f.parent_path();
+    const auto rel = here.lexically_relative(f);
+    common::require(ec || rel.empty() || *rel.begin() == "..",
+                    "--output '" + final_.string() +
+                        "' is the working directory or contains it; a command replaces its "
+                        "output folder as a whole: give a new folder, e.g. --output results/x");
+  }
   long pid = static_cast<long>(::getpid());
   const bool parallel = mpi_parallel();
   if (parallel) {

@@ -490,6 +490,13 @@ TEST(OutputFolderTest, AFolderWithFilesBrakeJudderDidNotWriteIsNotReplaced) {
   EXPECT_NO_THROW(common::OutputFolder f(d / "ours", "test"));
 }
 
+TEST(OutputFolderTest, TheWorkingDirectoryIsNeverReplaced) {
+  EXPECT_HAS(input_error_of([] { common::OutputFolder f(".", "test"); }), "working directory");
+  EXPECT_HAS(input_error_of([] { common::OutputFolder f("..", "test"); }), "working directory");
+  EXPECT_HAS(input_error_of([] { common::OutputFolder f(fs::current_path(), "test"); }),
+             "working directory");
+}
+
 TEST(OutputFolderTest, OutputInsideOrAroundTheInputIsRefused) {
   const auto d = tmp_dir("outside");
   fs::create_directories(d / "run");
