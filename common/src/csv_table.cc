@@ -112,11 +112,12 @@ parse_csv(const std::string& text, const std::string& name, const CsvReadOptions
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(f.c_str(), &end);
-      if (end == f.c_str() || *end != '\0')
-        throw InputError(location(name, line_no, t.header[j]) + ": '" + f + "' is not a number");
+      if (end == f.c_str() || end != f.c_str() + f.size())
+        throw InputError(location(name, line_no, t.header[j]) + ": '" + printable(f) +
+                         "' is not a number");
       // ERANGE is also set for an underflow (1e-400 -> 0 or a subnormal): a legal tiny number.
       if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1.0))
-        throw InputError(location(name, line_no, t.header[j]) + ": '" + f +
+        throw InputError(location(name, line_no, t.header[j]) + ": '" + printable(f) +
                          "' is not a finite number (the magnitude limit of a double is 1.8e308)");
       row[j] = v;
     }

@@ -55,7 +55,7 @@ public:
     errno = 0;
     char* end = nullptr;
     const long long v = std::strtoll(t.c_str(), &end, 10);
-    if (end == t.c_str() || *end != '\0' || errno == ERANGE)
+    if (end == t.c_str() || end != t.c_str() + t.size() || errno == ERANGE)
       throw InputError(cat(name_, ":", line_, ": ", what, ": '", shorten(t), "' is not an integer",
                            in_section()));
     if (v < lo || v > hi)
@@ -77,7 +77,10 @@ public:
     errno = 0;
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    // Decimal notation only: strtod also reads "0x1p3" and "infinity"; deal.II's operator>>
+    // reads "0x1p3" as 0, stops at the 'x' and fails on the next number (and on every later one).
+    if (end == t.c_str() || end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v) ||
+        t.find_first_not_of("0123456789+-.eE") != std::string::npos)
       throw InputError(cat(name_, ":", line_, ": ", what, ": '", shorten(t),
                            "' is not a finite number", in_section()));
     return v;
@@ -103,7 +106,7 @@ public:
   }
 
   static std::string shorten(const std::string& t) {
-    return t.size() > 40 ? t.substr(0, 40) + "..." : t;
+    return printable(t.size() > 40 ? t.substr(0, 40) + "..." : t);
   }
 
 private:

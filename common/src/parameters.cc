@@ -202,7 +202,7 @@ std::vector<double> parse_double_list(const std::string& text, const std::string
       continue;
     char* end = nullptr;
     const double v = std::strtod(f.c_str(), &end);
-    if (end == f.c_str() || *end != '\0' || !std::isfinite(v))
+    if (end == f.c_str() || end != f.c_str() + f.size() || !std::isfinite(v))
       throw InputError(what + ": '" + f + "' is not a number (in list '" + text + "')");
     out.push_back(v);
   }

@@ -15,7 +15,8 @@ namespace {
 constexpr const char* format_tag = "brake-judder-dtvT/1";
 }
 
-ThermalDtvTable::ThermalDtvTable(double radius_mm, std::vector<double> times_s,
+ThermalDtvTable::ThermalDtvTable(double radius_mm,
+                                 std::vector<double> times_s,
                                  std::vector<double> angles_deg,
                                  std::vector<std::vector<double>> values_um,
                                  const std::string& what)
@@ -37,26 +38,25 @@ ThermalDtvTable::ThermalDtvTable(double radius_mm, std::vector<double> times_s,
   require(std::abs(angles_deg_.back() - angles_deg_.front() - 360.0) < 1e-6,
           what + ": last angle " + cat(angles_deg_.back()) +
               " must close the circle (first angle + 360)");
-  require(values_um_.size() == times_s_.size(),
-          what + ": " + std::to_string(values_um_.size()) + " value rows for " +
-              std::to_string(times_s_.size()) + " times");
+  require(values_um_.size() == times_s_.size(), what + ": " + std::to_string(values_um_.size()) +
+                                                    " value rows for " +
+                                                    std::to_string(times_s_.size()) + " times");
   for (std::size_t i = 0; i < times_s_.size(); ++i) {
-    require(std::isfinite(times_s_[i]) && times_s_[i] >= 0,
-            what + ": time " + cat(times_s_[i]) + " at row " + std::to_string(i + 1) +
-                " must be >= 0");
+    require(std::isfinite(times_s_[i]) && times_s_[i] >= 0, what + ": time " + cat(times_s_[i]) +
+                                                                " at row " + std::to_string(i + 1) +
+                                                                " must be >= 0");
     if (i > 0)
-      require(times_s_[i] > times_s_[i - 1], what + ": times not strictly increasing at row " +
-                                                 std::to_string(i + 1) + " (" +
-                                                 cat(times_s_[i - 1]) + " then " +
-                                                 cat(times_s_[i]) + " s)");
+      require(times_s_[i] > times_s_[i - 1],
+              what + ": times not strictly increasing at row " + std::to_string(i + 1) + " (" +
+                  cat(times_s_[i - 1]) + " then " + cat(times_s_[i]) + " s)");
     require(values_um_[i].size() == angles_deg_.size(),
             what + ": row " + std::to_string(i + 1) + " has " +
                 std::to_string(values_um_[i].size()) + " values, expected " +
                 std::to_string(angles_deg_.size()));
     for (double v : values_um_[i])
-      require(std::isfinite(v) && std::abs(v) < 1e5,
-              what + ": row " + std::to_string(i + 1) + " has a non-finite or absurd value " +
-                  cat(v) + " um");
+      require(std::isfinite(v) && std::abs(v) < 1e5, what + ": row " + std::to_string(i + 1) +
+                                                         " has a non-finite or absurd value " +
+                                                         cat(v) + " um");
     const double a = values_um_[i].front(), b = values_um_[i].back();
     require(std::abs(a - b) <= 1e-6 * (1.0 + std::abs(a)),
             what + ": row " + std::to_string(i + 1) + ": closing value " + cat(b) +
@@ -81,8 +81,9 @@ ThermalDtvTable ThermalDtvTable::read(const std::filesystem::path& file) {
     } else if (key == "radius_mm") {
       char* end = nullptr;
       radius = std::strtod(val.c_str(), &end);
-      if (end == val.c_str() || *end != '\0' || !std::isfinite(radius))
-        throw InputError(file.string() + ": radius_mm '" + val + "' is not a finite number");
+      if (end == val.c_str() || end != val.c_str() + val.size() || !std::isfinite(radius))
+        throw InputError(file.string() + ": radius_mm '" + printable(val) +
+                         "' is not a finite number");
     }
   }
   require(format_ok, file.string() + ": missing comment line '# format = " + format_tag + "'");
@@ -93,9 +94,10 @@ ThermalDtvTable ThermalDtvTable::read(const std::filesystem::path& file) {
   for (std::size_t j = 1; j < t.header.size(); ++j) {
     char* end = nullptr;
     const double a = std::strtod(t.header[j].c_str(), &end);
-    if (end == t.header[j].c_str() || *end != '\0' || !std::isfinite(a))
+    if (end == t.header[j].c_str() || end != t.header[j].c_str() + t.header[j].size() ||
+        !std::isfinite(a))
       throw InputError(file.string() + ": header column " + std::to_string(j + 1) + " '" +
-                       t.header[j] + "' is not an angle in degrees");
+                       printable(t.header[j]) + "' is not an angle in degrees");
     angles.push_back(a);
   }
   std::vector<double> times;
@@ -150,8 +152,7 @@ double ThermalDtvTable::row_mean(std::size_t i) const {
   return s / 360.0;
 }
 
-void ThermalDtvTable::time_bracket(double t_s, std::size_t& i0, std::size_t& i1,
-                                   double& w) const {
+void ThermalDtvTable::time_bracket(double t_s, std::size_t& i0, std::size_t& i1, double& w) const {
   if (times_s_.size() == 1 || t_s <= times_s_.front()) {
     i0 = i1 = 0, w = 0;
     return;

@@ -185,6 +185,13 @@ TEST(CsvNumbers, UnderflowIsATinyNumberOverflowAnErrorNamingTheLimit) {
   EXPECT_HAS(m, "1.8e308");
 }
 
+TEST(CsvNumbers, ANulByteInsideANumberIsAnErrorNotTheNumberBeforeIt) {
+  const std::string text = std::string("a\n1.5") + '\0' + "7\n";
+  const auto m = input_error_of([&] { common::parse_csv(text, "z.csv"); });
+  EXPECT_HAS(m, "z.csv:2, column 'a'");
+  EXPECT_HAS(m, "'1.5\\x007' is not a number");
+}
+
 TEST(CsvNumbers, AFolderOrDeviceIsNotReadAsACsv) {
   const auto d = tmp_dir("csv_folder");
   EXPECT_HAS(input_error_of([&] { common::read_csv(d); }), "not a regular file");
@@ -281,6 +288,25 @@ TEST(MshPrecheck, FileCutInsideNodesAtALineBoundaryNamesTheSection) {
   const auto m = input_error_of([&] { common::check_msh_structure_text(cut, "c.msh"); });
   EXPECT_HAS(m, "in $Nodes");
   EXPECT_HAS(m, "cut short");
+}
+
+// Found by the msh fuzz harness: strtoll stopped at the NUL and the count passed as 7, while
+// deal.II's operator>> failed on the NUL and went on with garbage (SIGSEGV in read_msh).
+TEST(MshPrecheck, ANulByteInsideACountIsAnErrorNotACrash) {
+  std::string t = one_hex_msh();
+  const auto at = t.find("$Elements\n") + 10;
+  const auto eol = t.find('\n', at);
+  t.insert(eol, std::string(3, '\0') + " 1");
+  const auto m = input_error_of([&] { common::check_msh_structure_text(t, "n.msh"); });
+  EXPECT_HAS(m, "n.msh:");
+  EXPECT_HAS(m, "\\x00\\x00\\x00' is not an integer");
+}
+
+TEST(MshPrecheck, AHexadecimalCoordinateIsAnErrorAsDealIiCannotReadIt) {
+  std::string t = one_hex_msh();
+  t.replace(t.find("1 0 0\n1 1 0"), 5, "0x1p0 0 0");
+  EXPECT_HAS(input_error_of([&] { common::check_msh_structure_text(t, "h.msh"); }),
+             "'0x1p0' is not a finite number (in $Nodes)");
 }
 
 TEST(MshPrecheck, InconsistentCountsUnknownNodesAndBadIdsAreErrors) {

@@ -28,6 +28,10 @@ public:
 /// "file:line" or "file:line, column 'name'" for messages about a location in a text file.
 std::string location(const std::string& file, std::size_t line, const std::string& column = "");
 
+/// A value read from a file as a message can show it: control bytes (a NUL, an escape, ...)
+/// written as \xNN, so that what the reader saw is visible in the message.
+std::string printable(const std::string& text);
+
 /// Throws InputError(message) unless cond holds. Always on (also in Release builds).
 inline void require(bool cond, const std::string& message) {
   if (!cond)
