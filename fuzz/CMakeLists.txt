@@ -1,4 +1,4 @@
-# Fuzz harnesses, one per reader of the project (fuzz/README.md).
+# Fuzz harnesses, one per reader of the project (docs/hardening.md, "Fuzzing").
 #
 # Normal build (GCC): each harness is linked with replay_main.cc into fuzz_<name>, and CTest runs
 # it over its committed corpus fuzz/corpus/<name>/ (seconds): a regression test for every input

@@ -39,7 +39,13 @@ if [ "$build" -eq 1 ] && [ ! -f build-fuzz/CMakeCache.txt ]; then
 fi
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
-[ "$build" -eq 0 ] || cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
+# The commit the harnesses were built from (with --no-build the binaries may be older than HEAD).
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+[ -z "$(git status --porcelain -- common closeloop fe_thermal judder fuzz 2>/dev/null)" ] || commit="$commit+changes"
+if [ "$build" -eq 1 ]; then
+  cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
+  for h in "${harnesses[@]}"; do echo "$commit" > "build-fuzz/fuzz/fuzz_$h.commit"; done
+fi
 
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
@@ -47,14 +53,13 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 mkdir -p build-fuzz/fuzz-findings
 reports=build-fuzz/fuzz-reports
 mkdir -p "$reports"
-commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-[ -z "$(git status --porcelain -- common closeloop fe_thermal judder fuzz 2>/dev/null)" ] || commit="$commit+changes"
 status=0
 for h in "${harnesses[@]}"; do
   work=build-fuzz/fuzz-work/$h
   mkdir -p "$work"
   log=build-fuzz/fuzz-$h.log
-  echo "[fuzz] $h: ${limit[*]}"
+  built=$(cat "build-fuzz/fuzz/fuzz_$h.commit" 2>/dev/null || echo "unknown")
+  echo "[fuzz] $h (built from $built): ${limit[*]}"
   start=$(date +%s)
   set +e
   build-fuzz/fuzz/fuzz_$h "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
@@ -69,7 +74,7 @@ for h in "${harnesses[@]}"; do
   findings=$(ls build-fuzz/fuzz-findings/ 2>/dev/null | grep -c "^$h-" || true)
   echo "[fuzz] $h: ${execs:-?} executions in ${seconds} s (${rate:-?}/s, peak RSS ${peak:-?} MB), status $rc, findings $findings"
   [ "$rc" -eq 0 ] && [ "$findings" -eq 0 ] || status=1
-  echo "{\"harness\": \"$h\", \"executions\": ${execs:-0}, \"seconds\": $seconds, \"exec_per_s\": ${rate:-0}, \"peak_rss_mb\": ${peak:-0}, \"status\": $rc, \"findings\": $findings, \"commit\": \"$commit\", \"finished_at\": \"$(date -u +%Y-%m-%dT%H:%M:%SZ)\"}" > "$reports/$h.json"
+  echo "{\"harness\": \"$h\", \"executions\": ${execs:-0}, \"seconds\": $seconds, \"exec_per_s\": ${rate:-0}, \"peak_rss_mb\": ${peak:-0}, \"status\": $rc, \"findings\": $findings, \"commit\": \"$built\", \"finished_at\": \"$(date -u +%Y-%m-%dT%H:%M:%SZ)\"}" > "$reports/$h.json"
 done
 echo "[fuzz] reports: $reports/<harness>.json"
 exit $status
