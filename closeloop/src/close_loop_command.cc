@@ -7,11 +7,14 @@
 #include "closeloop/model_search.h"
 #include "closeloop/residuals.h"
 #include "closeloop/rig_calibration.h"
+#include "closeloop/run_requirements.h"
 #include "closeloop/thermo_mechanical_dtv.h"
 #include "common/atomic_file.h"
+#include "common/child_process.h"
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
 #include "judder/judder_parameters.h"
 
@@ -453,7 +456,10 @@ int close_loop_command(const std::vector<std::string>& args) {
   common::require(!cl.has("--effects") || !selection.empty(),
                   "close-loop: --effects '" + cl.value("--effects") + "' names no effect");
   const std::vector<std::shared_ptr<Effect>> candidates = make_effects(eprm, jp, selection);
-  const fs::path out = cl.value("--output");
+  for (const auto& dir : run_dirs)
+    common::require_output_outside(dir, cl.value("--output"), "close-loop --output", "the run");
+  common::OutputFolder out_folder(cl.value("--output"), "close-loop");
+  const fs::path out = out_folder.path();
 
   // ---- the campaign: each run with its forward model and features ---------------------------
   std::vector<CampaignRun> runs;
@@ -461,6 +467,7 @@ int close_loop_command(const std::vector<std::string>& args) {
   std::set<std::string> names;
   for (const auto& dir : run_dirs) {
     auto run = std::make_shared<const MeasuredRun>(MeasuredRun::read(dir));
+    require_usable_for_close_loop(*run, dir, ls.max_order);
     for (const auto& w : run->warnings())
       log("reader: " + dir.string() + ": warning: " + w);
     ForwardModel::Options fo = cl.flag("--fast")
@@ -729,11 +736,8 @@ int close_loop_command(const std::vector<std::string>& args) {
     if (script.empty() || !fs::exists(script, ec)) {
       plot_note = "figures not drawn: plot script " + script.string() + " not found";
     } else {
-      const std::string py = fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3";
-      const std::string cmd = py + " \"" + script.string() + "\" \"" + out.string() + "\" > \"" +
-                              (out / "plot.log").string() + "\" 2>&1";
-      const int rc = std::system(cmd.c_str());
-      have_plots = rc == 0 && fs::exists(out / "measured_vs_simulated.png", ec);
+      have_plots = common::run_plot_script(script, {out.string()}, out / "plot.log") &&
+                   fs::exists(out / "measured_vs_simulated.png", ec);
       if (!have_plots)
         plot_note = "figures not drawn: python3/matplotlib failed or is absent (see plot.log); "
                     "the numbers below are complete";
@@ -969,6 +973,7 @@ int close_loop_command(const std::vector<std::string>& args) {
   common::write_file_atomically(out / "summary.json",
                                 [&](std::ostream& os) { os << sj.dump(2) << "\n"; });
   common::write_file_atomically(out / "report.md", [&](std::ostream& os) { os << md.str(); });
+  out_folder.commit();
   if (!quiet)
     std::cout << result.verdict << "\n";
   return 0;
