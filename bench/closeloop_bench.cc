@@ -98,7 +98,7 @@ void run_close_loop(benchmark::State& state,
     state.counters["judder runs"] = j["judder_runs"].get<double>();
     for (const char* phase : {"calibration", "screening", "validation", "final_fit"}) {
       state.counters[std::string(phase) + " runs"] = j["cost"][phase]["judder_runs"].get<double>();
-      state.counters[std::string(phase) + " s"] = j["cost"][phase]["wall_s"].get<double>();
+      state.counters[std::string(phase) + " s"] = j["cost"][phase]["wall_time_s"].get<double>();
     }
     state.counters["excess default"] = j["excess_default"].get<double>();
     state.counters["excess before"] = j["excess_before"].get<double>();

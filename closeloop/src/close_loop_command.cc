@@ -670,12 +670,12 @@ int close_loop_command(const std::vector<std::string>& args) {
   sj["judder_runs"] = campaign.n_judder_runs();
   sj["cost"] = {
       {"calibration",
-       {{"judder_runs", result.judder_runs_calibration}, {"wall_s", result.wall_calibration_s}}},
+       {{"judder_runs", result.judder_runs_calibration}, {"wall_time_s", result.wall_calibration_s}}},
       {"screening",
-       {{"judder_runs", result.judder_runs_screening}, {"wall_s", result.wall_screening_s}}},
+       {{"judder_runs", result.judder_runs_screening}, {"wall_time_s", result.wall_screening_s}}},
       {"validation",
-       {{"judder_runs", result.judder_runs_validation}, {"wall_s", result.wall_validation_s}}},
-      {"final_fit", {{"judder_runs", result.judder_runs_final}, {"wall_s", result.wall_final_s}}}};
+       {{"judder_runs", result.judder_runs_validation}, {"wall_time_s", result.wall_validation_s}}},
+      {"final_fit", {{"judder_runs", result.judder_runs_final}, {"wall_time_s", result.wall_final_s}}}};
   sj["wall_time_s"] = wall;
   nlohmann::json cal = nlohmann::json::array();
   for (const auto& e : result.calibration)
@@ -951,15 +951,15 @@ int close_loop_command(const std::vector<std::string>& args) {
   }
   md << "NRMSE = RMS(measured - simulated) / measured range (0.5-99.5 % quantiles). The measured "
         "BPV/BTV include the noise's peak-to-peak.\n\n";
-  md << "## Cost\n\n| phase | judder runs | wall [s] |\n|---|---|---|\n"
+  md << "## Cost\n\n| phase | judder runs | time |\n|---|---|---|\n"
      << "| calibration | " << result.judder_runs_calibration << " | "
-     << fmt(result.wall_calibration_s, 3) << " |\n"
+     << fmt(result.wall_calibration_s, 3) << " s wall |\n"
      << "| screening | " << result.judder_runs_screening << " | " << fmt(result.wall_screening_s, 3)
-     << " |\n"
+     << " s wall |\n"
      << "| validation (joint refits, held-out) | " << result.judder_runs_validation << " | "
-     << fmt(result.wall_validation_s, 3) << " |\n"
+     << fmt(result.wall_validation_s, 3) << " s wall |\n"
      << "| final fit | " << result.judder_runs_final << " | " << fmt(result.wall_final_s, 3)
-     << " |\n\n";
+     << " s wall |\n\n";
   md << "## Figures\n\n";
   if (have_plots)
     md << "![measured vs simulated](measured_vs_simulated.png)\n\n"
