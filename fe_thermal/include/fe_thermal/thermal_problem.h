@@ -1,11 +1,13 @@
 #pragma once
-// The thermo-mechanical FE simulation of one stop (paper Section 4): the lifecycle
-//   make_grid() -> setup_system() -> for each step { update contact pressure (T-M coupling);
-//   advance the heat equation; solve the mechanics when needed; record outputs } -> write files.
-// It wires the physics objects (pad contact, swept pad load, heat partition, convection,
-// radiation, materials) into ThermalSolver and ThermoelasticSolver, samples the faces with
-// FaceSampler, and writes dtvT.csv (common::ThermalDtvTable), face_displacement.csv,
-// sensors.csv, energy.csv, a ParaView series and summary.json. See docs/fe_thermal.md.
+// The thermo-mechanical FE simulation of one stop (paper Section 4), in the shape of deal.II's
+// step-26: run() is the lifecycle
+//   read_parameters() -> make_grid() -> setup_system() -> setup_coupling_and_outputs()
+//   -> for each step { update_contact_pressure(); advance_temperature();
+//                      solve_mechanics_if_needed(); output_results(); } -> write_outputs().
+// The pieces are their own classes: ThermalSolver (heat equation), ThermoelasticSolver
+// (mechanics), FrictionalHeatFlux (the flux boundary condition, one formula for the solve and the
+// output), ContactCoupling (the T-M pressure update), ThermalOutputs (samplers, sensors, DTV_T
+// rows, face maps, ParaView, files). See docs/fe_thermal.md.
 #include "fe_thermal/stop_history.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -25,10 +27,18 @@ struct ThermalRunSummary {
   double final_dtv_second_order_pp_um = 0.0; ///< 2nd-order DTV_T peak-to-peak at R_e, end
   double final_mean_thickness_change_um = 0.0;
   double heat_in_J = 0.0, stored_J = 0.0, lost_J = 0.0, energy_residual_J = 0.0;
+  double convected_J = 0.0, radiated_J = 0.0;
   double friction_work_J = 0.0; ///< eta int mu omega (int pbar r dA) dt over both faces
   /// Range of the factor that made the assembled flux equal the exact friction heat rate.
   double min_flux_correction = 1.0, max_flux_correction = 1.0;
   std::size_t n_thermal_dofs = 0, n_mechanical_dofs = 0, n_steps = 0, n_mechanics_solves = 0;
+  std::size_t n_cells = 0;
+  unsigned n_mpi_ranks = 1;
+  std::string coupling; ///< "thermo-mechanical" or "none"
+  std::string mesh;     ///< the mesh file, or "built-in"
+  std::string history;  ///< StopHistory::description()
+  double heat_partition_disc_share = 0.0;
+  double min_pad_contact_fraction = 1.0;
   double wall_time_s = 0.0;
   /// Where the time went [s, wall clock, this rank]: mesh and FE setup, the swept pad contact
   /// solves (T-M updates), the heat steps (flux assembly and solve), the mechanics solves, the

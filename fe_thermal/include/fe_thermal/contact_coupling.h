@@ -1,0 +1,83 @@
+#pragma once
+// The thermo-mechanical coupling: the revolution-averaged pad pressure pbar on each friction face
+// and its update from the current deformed faces (paper Section 3; docs/fe_thermal.md,
+// "Coupling modes").
+//
+// Mode `none`: pbar = F / A_swept on the pad's radial band (SweptPadLoad::uniform), recomputed
+// with every step's clamp force. Mode `thermo-mechanical`: every `Update interval` steps the face
+// position on a disc-frame polar grid (pad inner to outer radius, `Pressure grid radii` x
+// `Pressure grid angles`) is sampled -- mesh z (cold LRO/DTV in the node coordinates) plus the
+// current axial displacement, positive away from the mid-plane -- and each face's SweptPadLoad
+// solves its pad against it with the clamp force F = P_b s; between updates pbar is scaled with
+// the step's clamp force (load_scale). Face 0 is the inboard face (id 10, z < 0), 1 the outboard.
+#include "fe_thermal/face_sampler.h"
+#include "fe_thermal/swept_pad_load.h"
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/grid/tria.h>
+
+#include <memory>
+#include <vector>
+
+namespace fe_thermal {
+
+class ThermoelasticSolver;
+
+class ContactCoupling {
+public:
+  struct Settings {
+    bool thermo_mechanical = true;
+    unsigned update_interval = 5; ///< [steps]
+    unsigned n_grid_radii = 16, n_grid_angles = 108;
+  };
+  /// Declares subsection "Coupling".
+  static void declare_parameters(dealii::ParameterHandler& prm);
+  static Settings from_parameters(dealii::ParameterHandler& prm);
+
+  /// The pads and sweeps must outlive the object. The pressure-grid samplers are located on
+  /// tria's friction faces (InputError naming the grid if the pad band is off the face).
+  ContactCoupling(const Settings& settings,
+                  const dealii::Triangulation<3>& tria,
+                  MPI_Comm comm,
+                  const SweptPadLoad& sweep_inner,
+                  const SweptPadLoad& sweep_outer);
+  ~ContactCoupling();
+
+  /// pbar for the clamp force F [N] against the faces as they are now (mechanics' current
+  /// displacement): the pad sweep (T-M) or the uniform band (none).
+  void update(double clamp_force_N, const ThermoelasticSolver& mechanics);
+  /// Before step n with the step's mean clamp force F: updates pbar if due (T-M: every
+  /// update_interval steps with F > 0; none: every step with F > 0).
+  void prepare_step(unsigned n, double clamp_force_N, const ThermoelasticSolver& mechanics);
+  /// Factor of pbar for a step with clamp force F: F / F_update (T-M), 1 (none), 0 if unloaded.
+  double load_scale(double clamp_force_N) const;
+  /// T-M: the next step's update needs the mechanics after step n.
+  bool needs_mechanics_after(unsigned n) const;
+
+  /// pbar of the last update [Pa], face 0 (inner) or 1 (outer).
+  const PolarField& pressure(unsigned face) const { return pressure_[face]; }
+  double force_at_update() const { return force_at_update_; }
+  double min_contact_fraction() const { return min_contact_fraction_; }
+  bool thermo_mechanical() const { return settings_.thermo_mechanical; }
+  const Settings& settings() const { return settings_; }
+
+  /// The state a resumed run needs (pbar, the force it was computed for, the minimum contact
+  /// fraction so far).
+  struct State {
+    PolarField pressure[2];
+    double force_at_update = 0.0, min_contact_fraction = 1.0;
+  };
+  State state() const;
+  void set_state(const State& s);
+
+private:
+  Settings settings_;
+  const SweptPadLoad* sweeps_[2];
+  PolarGrid grid_;
+  std::vector<std::unique_ptr<FaceSampler>> grid_sampler_;
+  PolarField pressure_[2];
+  double force_at_update_ = 0.0;
+  double min_contact_fraction_ = 1.0;
+};
+
+} // namespace fe_thermal

@@ -1,0 +1,123 @@
+#include "fe_thermal/contact_coupling.h"
+
+#include "common/errors.h"
+#include "common/mesh_ids.h"
+#include "fe_thermal/thermoelastic_solver.h"
+
+#include <algorithm>
+
+namespace fe_thermal {
+
+using namespace dealii;
+
+void ContactCoupling::declare_parameters(ParameterHandler& prm) {
+  prm.enter_subsection("Coupling");
+  prm.declare_entry("Mode", "thermo-mechanical", Patterns::Selection("none|thermo-mechanical"),
+                    "[-] none: uniform revolution-averaged pad pressure (no T-M feedback); "
+                    "thermo-mechanical: the pads are solved against the current deformed faces");
+  prm.declare_entry("Update interval", "5", Patterns::Integer(1, 100000),
+                    "[steps] Contact pressure recomputed every k thermal steps (T-M mode; "
+                    "between updates pbar is scaled with the clamp force). Default 5 (50 ms at "
+                    "dt = 10 ms): on the default disc k = 5 and k = 10 give the same 2nd-order "
+                    "DTV_T at 6 s within 0.1 % and Tmax within 0.3 C (docs/fe_thermal.md)");
+  prm.declare_entry("Pressure grid radii", "16", Patterns::Integer(2, 1000),
+                    "[-] Radii of the disc-frame polar grid of the swept pad pressure, from the "
+                    "pad's inner to its outer radius");
+  prm.declare_entry("Pressure grid angles", "108", Patterns::Integer(8, 10000),
+                    "[-] Angles of that grid (and pad positions per revolution by default)");
+  prm.leave_subsection();
+}
+
+ContactCoupling::Settings ContactCoupling::from_parameters(ParameterHandler& prm) {
+  Settings s;
+  prm.enter_subsection("Coupling");
+  s.thermo_mechanical = prm.get("Mode") == "thermo-mechanical";
+  s.update_interval = prm.get_integer("Update interval");
+  s.n_grid_radii = prm.get_integer("Pressure grid radii");
+  s.n_grid_angles = prm.get_integer("Pressure grid angles");
+  prm.leave_subsection();
+  return s;
+}
+
+ContactCoupling::ContactCoupling(const Settings& settings,
+                                 const Triangulation<3>& tria,
+                                 MPI_Comm comm,
+                                 const SweptPadLoad& sweep_inner,
+                                 const SweptPadLoad& sweep_outer)
+    : settings_(settings)
+    , sweeps_{&sweep_inner, &sweep_outer} {
+  const PadContactModel::Geometry& pad = sweep_inner.pad().geometry();
+  grid_ = PolarGrid::uniform(pad.inner_radius_m, pad.outer_radius_m, settings_.n_grid_radii,
+                             settings_.n_grid_angles);
+  std::vector<PolarPoint> points;
+  for (const double r : grid_.radii_m)
+    for (const double a : grid_.angles_rad)
+      points.push_back({r, a});
+  const types::boundary_id face_id[2] = {mesh_ids::inboard_friction_face,
+                                         mesh_ids::outboard_friction_face};
+  const char* face_name[2] = {"inner", "outer"};
+  for (unsigned s = 0; s < 2; ++s)
+    grid_sampler_.push_back(std::make_unique<FaceSampler>(
+        tria, face_id[s], points, comm,
+        common::cat("pressure grid of the ", face_name[s], " pad (Pad contact radii)")));
+}
+
+ContactCoupling::~ContactCoupling() = default;
+
+void ContactCoupling::update(double F, const ThermoelasticSolver& mechanics) {
+  const double away[2] = {-1.0, 1.0}; // axial direction away from the mid-plane per face
+  for (unsigned s = 0; s < 2; ++s) {
+    if (!settings_.thermo_mechanical) {
+      pressure_[s] = SweptPadLoad::uniform(sweeps_[s]->pad(), F, settings_.n_grid_angles);
+      continue;
+    }
+    const FaceSampler& sampler = *grid_sampler_[s];
+    const std::vector<double> uz =
+        sampler.evaluate(mechanics.dof_handler(), mechanics.displacement(), 2);
+    Eigen::MatrixXd values(grid_.n_radii(), grid_.n_angles());
+    for (std::size_t i = 0; i < grid_.n_radii(); ++i)
+      for (std::size_t j = 0; j < grid_.n_angles(); ++j) {
+        const std::size_t k = i * grid_.n_angles() + j;
+        values(i, j) = away[s] * (sampler.mesh_z(k) + uz[k]);
+      }
+    const SweptPadLoad::Result r = sweeps_[s]->compute(PolarField(grid_, values), F);
+    pressure_[s] = r.mean_pressure;
+    min_contact_fraction_ = std::min(min_contact_fraction_, r.min_contact_fraction);
+  }
+  force_at_update_ = F;
+}
+
+void ContactCoupling::prepare_step(unsigned n, double F, const ThermoelasticSolver& mechanics) {
+  if (F <= 0)
+    return;
+  if (!settings_.thermo_mechanical || n % settings_.update_interval == 0)
+    update(F, mechanics);
+}
+
+double ContactCoupling::load_scale(double F) const {
+  if (!settings_.thermo_mechanical)
+    return F > 0 ? 1.0 : 0.0;
+  return (force_at_update_ > 0 && F > 0) ? F / force_at_update_ : 0.0;
+}
+
+bool ContactCoupling::needs_mechanics_after(unsigned n) const {
+  return settings_.thermo_mechanical && (n + 1) % settings_.update_interval == 0;
+}
+
+ContactCoupling::State ContactCoupling::state() const {
+  State s;
+  s.pressure[0] = pressure_[0];
+  s.pressure[1] = pressure_[1];
+  s.force_at_update = force_at_update_;
+  s.min_contact_fraction = min_contact_fraction_;
+  return s;
+}
+
+void ContactCoupling::set_state(const State& s) {
+  pressure_[0] = s.pressure[0];
+  pressure_[1] = s.pressure[1];
+  force_at_update_ = s.force_at_update;
+  min_contact_fraction_ = s.min_contact_fraction;
+}
+
+} // namespace fe_thermal
