@@ -1,7 +1,9 @@
 #include "mesher/disc_geometry.h"
 
 #include "common/errors.h"
+#include "common/parameters.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mesher {
@@ -97,7 +99,19 @@ void DiscGeometry::declare_parameters(dealii::ParameterHandler& prm) {
                     "[-] Axial divisions along the hat wall.");
   prm.declare_entry("Axial divisions flange", std::to_string(d.n_ax_flange), Integer(1, 256),
                     "[-] Axial divisions through the hat flange.");
-  prm.declare_entry("Refinement factor", std::to_string(d.refinement), Integer(1, 16),
+  prm.declare_entry("Plate grading", num(d.plate_grading), Double(1, 100),
+                    "[-] Axial grading of each friction plate (and the neck): thickness of its "
+                    "cell next to the vanes over that of its cell at the friction face (1 = "
+                    "uniform); the frictional heat enters at the face");
+  std::string radii;
+  for (const double r : d.ring_node_radii)
+    radii += (radii.empty() ? "" : ", ") + num(r / mm);
+  prm.declare_entry("Ring node radii", radii, dealii::Patterns::Anything(),
+                    "[mm] Extra node circles on the friction ring (comma-separated, may be "
+                    "empty), e.g. the pads' inner and outer radii where the heat input starts "
+                    "and stops; the radial divisions inside and outside R_e are spread over the "
+                    "pieces they cut");
+  prm.declare_entry("Refinement factor", num(d.refinement), Double(0.25, 16),
                     "[-] Multiplies every division count above (1 = the paper's 16 radii, 8 "
                     "heights and 108 circumferential divisions); use 1, 2, 4 for a "
                     "convergence study.");
@@ -138,7 +152,13 @@ DiscGeometry DiscGeometry::from_parameters(dealii::ParameterHandler& prm) {
   d.n_ax_vane = prm.get_integer("Axial divisions vanes");
   d.n_ax_hat_wall = prm.get_integer("Axial divisions hat wall");
   d.n_ax_flange = prm.get_integer("Axial divisions flange");
-  d.refinement = prm.get_integer("Refinement factor");
+  d.refinement = prm.get_double("Refinement factor");
+  d.plate_grading = prm.get_double("Plate grading");
+  d.ring_node_radii.clear();
+  for (const double r :
+       common::parse_double_list(prm.get("Ring node radii"), "Mesh resolution/Ring node radii"))
+    d.ring_node_radii.push_back(r * mm);
+  std::sort(d.ring_node_radii.begin(), d.ring_node_radii.end());
   prm.leave_subsection();
   d.validate();
   return d;
@@ -215,12 +235,25 @@ void DiscGeometry::validate() const {
                          {n_ax_plate, "Axial divisions per plate"},
                          {n_ax_vane, "Axial divisions vanes"},
                          {n_ax_hat_wall, "Axial divisions hat wall"},
-                         {n_ax_flange, "Axial divisions flange"},
-                         {refinement, "Refinement factor"}})
+                         {n_ax_flange, "Axial divisions flange"}})
     require(v >= 1, cat(m, name, " = ", v, ": expected at least 1"));
+  require(std::isfinite(refinement) && refinement > 0,
+          cat(m, "Refinement factor = ", refinement, ": expected a positive factor"));
+  require(std::isfinite(plate_grading) && plate_grading >= 1,
+          cat(m, "Plate grading = ", plate_grading, ": expected a ratio >= 1"));
+  for (std::size_t i = 0; i < ring_node_radii.size(); ++i) {
+    const double r = ring_node_radii[i];
+    require(std::isfinite(r) && r > ring_inner_radius && r < outer_radius &&
+                std::abs(r - effective_radius) > 1e-9 &&
+                (i == 0 || r > ring_node_radii[i - 1] + 1e-9),
+            cat(m, "Ring node radii: ", fmt_mm(r), " must lie strictly inside the friction ring (",
+                fmt_mm(ring_inner_radius), ", ", fmt_mm(outer_radius),
+                "), differ from R_e and appear once"));
+  }
   // A guard against a typo that would exhaust memory: 8 nodes of 3 doubles per cell plus ids.
-  const double n_r = refinement * double(n_rad_ring_inside + n_rad_ring_outside + n_rad_neck +
-                                         n_rad_hat_wall + n_rad_flange + n_rad_mounting);
+  const double n_r =
+      refinement * double(n_rad_ring_inside + n_rad_ring_outside + n_rad_neck +
+                          ring_node_radii.size() + n_rad_hat_wall + n_rad_flange + n_rad_mounting);
   const double n_z = refinement * double(2 * n_ax_plate + n_ax_vane + n_ax_hat_wall + n_ax_flange);
   const double n_cells_bound = n_r * n_z * n_circumferential();
   require(n_cells_bound < 2e7, cat(m, "the resolution asks for up to ", n_cells_bound,

@@ -20,6 +20,49 @@ void append_lines(std::vector<double>& lines, double b, int n) {
     lines.push_back(i == n ? b : a + (b - a) * i / n);
 }
 
+// Geometric subdivision of [a, b] into n intervals whose sizes grow by the factor
+// ratio^(1/(n-1)) from a to b (ratio = last / first size >= 1), appended to lines; with
+// fine_at_end the sizes shrink towards b instead. ratio 1: uniform.
+void append_graded_lines(
+    std::vector<double>& lines, double b, int n, double ratio, bool fine_at_end) {
+  const double a = lines.back();
+  if (n == 1 || ratio == 1.0) {
+    append_lines(lines, b, n);
+    return;
+  }
+  const double q = std::pow(ratio, 1.0 / (n - 1));
+  std::vector<double> size(n);
+  double total = 0;
+  for (int i = 0; i < n; ++i)
+    total += size[i] = std::pow(q, fine_at_end ? n - 1 - i : i);
+  double x = 0;
+  for (int i = 1; i <= n; ++i) {
+    x += size[i - 1];
+    lines.push_back(i == n ? b : a + (b - a) * x / total);
+  }
+}
+
+// The ring's radial divisions of [a, b] (n in total) spread over the sub-intervals cut by the
+// node circles inside (a, b), in proportion to their lengths, at least one each.
+std::vector<int> split_divisions(const std::vector<double>& cuts, int n) {
+  const std::size_t m = cuts.size() - 1;
+  std::vector<int> k(m, 1);
+  const double length = cuts.back() - cuts.front();
+  // Each sub-interval's share of the n divisions, n L_i / L, rounded so that they add up: the
+  // divisions beyond one each go one by one to the largest deficit.
+  std::vector<double> share(m);
+  for (std::size_t i = 0; i < m; ++i)
+    share[i] = n * (cuts[i + 1] - cuts[i]) / length;
+  for (int left = n - int(m); left > 0; --left) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < m; ++i)
+      if (share[i] - k[i] > share[best] - k[best])
+        best = i;
+    ++k[best];
+  }
+  return k;
+}
+
 // Local axial zones, counted from the plate away from the hat (z' = -h/2) towards the flange.
 enum class Zone { far_plate, vane_layer, near_plate, hat_wall, flange };
 // Radial zones, from the bore outwards.
@@ -38,37 +81,55 @@ struct Grid {
 
 Grid make_grid(const DiscGeometry& g) {
   Grid grid;
-  const int f = g.refinement;
+  const auto f = [&](int n) { return g.divisions(n); };
   const double hat_inner = g.hat_outer_radius - g.hat_wall_thickness;
   grid.r = {g.bore_radius};
   auto radial = [&](double b, int n, Ring zone) {
-    append_lines(grid.r, b, n * f);
-    grid.r_zone.insert(grid.r_zone.end(), n * f, zone);
+    append_lines(grid.r, b, f(n));
+    grid.r_zone.insert(grid.r_zone.end(), f(n), zone);
   };
   radial(g.mounting_radius, g.n_rad_mounting, Ring::mounting);
   radial(hat_inner, g.n_rad_flange, Ring::flange);
   radial(g.hat_outer_radius, g.n_rad_hat_wall, Ring::hat_wall);
   radial(g.ring_inner_radius, g.n_rad_neck, Ring::neck);
-  radial(g.effective_radius, g.n_rad_ring_inside, Ring::friction_ring);
-  radial(g.outer_radius, g.n_rad_ring_outside, Ring::friction_ring);
+  // The friction ring from its inner radius to R_e and on to the rim, cut at the extra node
+  // circles (e.g. the pad band's edges, where the heat flux starts and stops).
+  auto ring_zone = [&](double a, double b, int n) {
+    std::vector<double> cuts = {a};
+    for (const double c : g.ring_node_radii)
+      if (c > a && c < b)
+        cuts.push_back(c);
+    cuts.push_back(b);
+    const std::vector<int> k = split_divisions(cuts, f(n));
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      append_lines(grid.r, cuts[i + 1], k[i]);
+      grid.r_zone.insert(grid.r_zone.end(), k[i], Ring::friction_ring);
+    }
+  };
+  ring_zone(g.ring_inner_radius, g.effective_radius, g.n_rad_ring_inside);
+  ring_zone(g.effective_radius, g.outer_radius, g.n_rad_ring_outside);
 
   const double h = g.thickness;
   const double t_near = g.hat_side_plate_thickness();
   const double t_far = g.thickness - g.vane_height() - t_near;
   grid.z = {-0.5 * h};
   auto axial = [&](double b, int n, Zone zone) {
-    append_lines(grid.z, b, n * f);
-    grid.z_zone.insert(grid.z_zone.end(), n * f, zone);
+    append_lines(grid.z, b, f(n));
+    grid.z_zone.insert(grid.z_zone.end(), f(n), zone);
   };
-  axial(-0.5 * h + t_far, g.n_ax_plate, Zone::far_plate);
+  // The plates are graded towards their friction faces (z' = -h/2 and +h/2), where the
+  // frictional heat enters and the temperature gradient is steepest.
+  append_graded_lines(grid.z, -0.5 * h + t_far, f(g.n_ax_plate), g.plate_grading, false);
+  grid.z_zone.insert(grid.z_zone.end(), f(g.n_ax_plate), Zone::far_plate);
   axial(0.5 * h - t_near, g.n_ax_vane, Zone::vane_layer);
-  axial(0.5 * h, g.n_ax_plate, Zone::near_plate);
+  append_graded_lines(grid.z, 0.5 * h, f(g.n_ax_plate), g.plate_grading, true);
+  grid.z_zone.insert(grid.z_zone.end(), f(g.n_ax_plate), Zone::near_plate);
   axial(0.5 * h + g.hat_height - g.flange_thickness, g.n_ax_hat_wall, Zone::hat_wall);
   axial(0.5 * h + g.hat_height, g.n_ax_flange, Zone::flange);
 
   // Each pitch starts with its vane: phi in [k p, k p + w], then the channel up to (k+1) p.
   const double p = g.pitch_angle(), w = g.vane_angle;
-  const int nv = g.n_circ_vane * f, nch = g.n_circ_channel * f;
+  const int nv = f(g.n_circ_vane), nch = f(g.n_circ_channel);
   for (int k = 0; k < g.n_vanes; ++k) {
     for (int i = 0; i < nv; ++i) {
       grid.phi.push_back(k * p + w * i / nv);

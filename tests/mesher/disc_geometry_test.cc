@@ -26,7 +26,7 @@ double mesh_volume(const mesher::DiscMesh& m, int material = 0) {
 // sum(sin d_j) / sum(d_j) over the circumferential divisions it occupies.
 double discrete_volume(const DiscGeometry& g, const mesher::DiscMesh& m) {
   const auto exact = g.analytic_volume_by_material();
-  const int nv = g.n_circ_vane * g.refinement, nc = g.n_circ_channel * g.refinement;
+  const int nv = g.divisions(g.n_circ_vane), nc = g.divisions(g.n_circ_channel);
   double s_all = 0, d_all = 0, s_vane = 0, d_vane = 0;
   for (int k = 0; k < g.n_vanes; ++k)
     for (int i = 0; i < nv + nc; ++i) {

@@ -148,11 +148,11 @@ TEST(DiscMesh, BoundaryFaceCountsPerIdMatchTheStructuredLayout) {
     std::map<int, std::size_t> n;
     for (const auto& q : m.boundary)
       ++n[q.id];
-    const std::size_t f = g.refinement, n_c = g.n_circumferential();
-    const std::size_t n_ring = (g.n_rad_ring_inside + g.n_rad_ring_outside) * f;
-    const std::size_t n_vane_div = g.n_vanes * g.n_circ_vane * f;
-    const std::size_t n_chan_div = g.n_vanes * g.n_circ_channel * f;
-    const std::size_t plate_z = g.n_ax_plate * f, vane_z = g.n_ax_vane * f;
+    const std::size_t n_c = g.n_circumferential();
+    const std::size_t n_ring = g.divisions(g.n_rad_ring_inside) + g.divisions(g.n_rad_ring_outside);
+    const std::size_t n_vane_div = g.n_vanes * g.divisions(g.n_circ_vane);
+    const std::size_t n_chan_div = g.n_vanes * g.divisions(g.n_circ_channel);
+    const std::size_t plate_z = g.divisions(g.n_ax_plate), vane_z = g.divisions(g.n_ax_vane);
     EXPECT_EQ(n[mesh_ids::inboard_friction_face], n_ring * n_c);
     EXPECT_EQ(n[mesh_ids::outboard_friction_face], n_ring * n_c);
     EXPECT_EQ(n[mesh_ids::outer_rim], 2 * plate_z * n_c + vane_z * n_vane_div);
@@ -161,7 +161,7 @@ TEST(DiscMesh, BoundaryFaceCountsPerIdMatchTheStructuredLayout) {
     // Vent walls: both plates over the channels, and two sides per vane.
     EXPECT_EQ(n[mesh_ids::vent_channel_walls],
               2 * n_ring * n_chan_div + 2 * g.n_vanes * n_ring * vane_z);
-    EXPECT_EQ(n[mesh_ids::mounting_face], g.n_rad_mounting * f * n_c);
+    EXPECT_EQ(n[mesh_ids::mounting_face], g.divisions(g.n_rad_mounting) * n_c);
     EXPECT_GT(n[mesh_ids::hat_neck_surfaces], 0u);
     EXPECT_EQ(n.size(), 7u);
   }

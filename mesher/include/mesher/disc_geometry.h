@@ -29,6 +29,8 @@
 // (metres, radians); parameter files use millimetres and degrees (the engineer's units).
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -67,7 +69,16 @@ struct DiscGeometry {
   int n_ax_vane = 2;
   int n_ax_hat_wall = 2;
   int n_ax_flange = 1;
-  int refinement = 1; ///< multiplies every division count above
+  /// Multiplies every division count above (rounded to the nearest integer, at least 1): 1, 1.5,
+  /// 2, 3 ... for a convergence study.
+  double refinement = 1.0;
+  /// Axial grading of each plate (and the neck): size of its cell next to the vanes over the
+  /// size of its cell at the friction face (1: uniform; > 1: thinner cells at the face).
+  double plate_grading = 1.0;
+  /// Extra node circles of the friction ring [m] (e.g. the pad band's edges), strictly inside
+  /// (r_ring_in, r_outer) and != R_e; the ring's radial divisions inside/outside R_e are spread
+  /// over the pieces they cut (in proportion to length, at least one each).
+  std::vector<double> ring_node_radii;
 
   // ---- report only
   double density = 7200.0; ///< [kg/m^3] grey cast iron, paper Table 2 (for the mass report)
@@ -89,7 +100,11 @@ struct DiscGeometry {
   double hat_side_plate_thickness() const {
     return hat_side == HatSide::outboard ? outboard_plate_thickness : inboard_plate_thickness;
   }
-  int n_circumferential() const { return n_vanes * (n_circ_vane + n_circ_channel) * refinement; }
+  /// A division count n after the refinement factor: max(1, round(n * refinement)).
+  int divisions(int n) const { return std::max(1, static_cast<int>(std::lround(n * refinement))); }
+  int n_circumferential() const {
+    return n_vanes * (divisions(n_circ_vane) + divisions(n_circ_channel));
+  }
 
   /// Exact volume of the parametric solid (flat faces) [m^3], per material id 1..5 (index = id).
   std::vector<double> analytic_volume_by_material() const;
