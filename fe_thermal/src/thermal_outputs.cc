@@ -92,6 +92,13 @@ void ThermalOutputs::declare_parameters(ParameterHandler& prm) {
   prm.declare_entry("ParaView interval", "1", Double(0, 600),
                     "[s] Interval of the .vtu/.pvtu/.pvd series (0: none; t = 0 and the end "
                     "are always written otherwise)");
+  prm.declare_entry("ParaView fields",
+                    "temperature, displacement, von_mises, heat_flux, contact_pressure, mpi_rank",
+                    Patterns::MultipleSelection(
+                        "temperature|displacement|von_mises|heat_flux|contact_pressure|mpi_rank"),
+                    "[-] Fields of the ParaView series (comma-separated): temperature_C, "
+                    "displacement_m, von_mises_Pa (cell), heat_flux_W_m2 and contact_pressure_Pa "
+                    "(friction faces), mpi_rank (cell); fewer fields, smaller files");
   prm.leave_subsection();
 
   prm.enter_subsection("Sensors");
@@ -116,6 +123,9 @@ ThermalOutputs::Settings ThermalOutputs::from_parameters(ParameterHandler& prm, 
   s.n_angles = prm.get_integer("Angles");
   s.extra_radii_mm = common::parse_double_list(prm.get("Extra radii"), "Output/Extra radii");
   s.paraview_interval_s = prm.get_double("ParaView interval");
+  s.paraview_fields.clear();
+  for (const std::string& f : Utilities::split_string_list(prm.get("ParaView fields"), ','))
+    s.paraview_fields.insert(f);
   for (const double tm : common::parse_double_list(prm.get("Map times"), "Output/Map times")) {
     common::require(tm >= 0, common::cat("Output/Map times: ", tm, " s; expected times >= 0"));
     if (tm <= t_end * (1 + 1e-12)) // a map after the end of a shortened run is not written
@@ -200,7 +210,8 @@ std::vector<double> ThermalOutputs::dtv_angles_deg() const {
 void ThermalOutputs::record_row(double t,
                                 const ThermalSolver& thermal,
                                 const ThermoelasticSolver& mechanics,
-                                double friction_work) {
+                                double friction_work,
+                                double max_flux) {
   const unsigned n_angles = settings_.n_angles;
   // DTV_T and face displacement rings.
   std::vector<double> dtv(n_angles, 0.0);
@@ -247,7 +258,8 @@ void ThermalOutputs::record_row(double t,
 
   const EnergyBalance& e = thermal.energy();
   energy_rows_.push_back({t, e.heat_in, e.stored, e.convected, e.radiated, e.residual(),
-                          thermal.heat_input_rate(), friction_work});
+                          thermal.heat_input_rate(), friction_work, max_flux,
+                          thermal.min_temperature(), thermal.max_temperature()});
 
   // Face maps at the output row nearest each requested time.
   for (std::size_t m = 0; m < settings_.map_times_s.size(); ++m) {
@@ -278,6 +290,7 @@ void ThermalOutputs::write_paraview(unsigned step,
                                     const FrictionalHeatFlux& flux) {
   const unsigned n_ranks = Utilities::MPI::n_mpi_processes(comm_);
   const unsigned rank = Utilities::MPI::this_mpi_process(comm_);
+  const auto wanted = [&](const char* f) { return settings_.paraview_fields.count(f) > 0; };
   // Nodal surface fields on the temperature dofs: the contact pressure and the frictional flux
   // of the step, from the same FrictionalHeatFlux the solver was loaded with.
   const DoFHandler<3>& dof = thermal.dof_handler();
@@ -313,22 +326,33 @@ void ThermalOutputs::write_paraview(unsigned step,
   TrilinosWrappers::MPI::Vector p_ghost(owned, relevant, comm_), q_ghost(owned, relevant, comm_);
   p_ghost = p_owned;
   q_ghost = q_owned;
-  const Vector<float> von_mises = mechanics.von_mises_per_cell(thermal.temperature());
-  Vector<float> subdomain(tria_.n_active_cells());
-  for (const auto& cell : tria_.active_cell_iterators())
-    subdomain(cell->active_cell_index()) = cell->subdomain_id();
+  Vector<float> von_mises, subdomain;
+  if (wanted("von_mises"))
+    von_mises = mechanics.von_mises_per_cell(thermal.temperature());
+  if (wanted("mpi_rank")) {
+    subdomain.reinit(tria_.n_active_cells());
+    for (const auto& cell : tria_.active_cell_iterators())
+      subdomain(cell->active_cell_index()) = cell->subdomain_id();
+  }
 
   DataOut<3> data_out;
   data_out.attach_triangulation(tria_);
-  data_out.add_data_vector(dof, thermal.temperature(), "temperature_C");
-  data_out.add_data_vector(dof, p_ghost, "contact_pressure_Pa");
-  data_out.add_data_vector(dof, q_ghost, "heat_flux_W_m2");
-  const std::vector<std::string> u_names(3, "displacement_m");
-  const std::vector<DataComponentInterpretation::DataComponentInterpretation> u_kind(
-      3, DataComponentInterpretation::component_is_part_of_vector);
-  data_out.add_data_vector(mechanics.dof_handler(), mechanics.displacement(), u_names, u_kind);
-  data_out.add_data_vector(von_mises, "von_mises_Pa", DataOut<3>::type_cell_data);
-  data_out.add_data_vector(subdomain, "mpi_rank", DataOut<3>::type_cell_data);
+  if (wanted("temperature"))
+    data_out.add_data_vector(dof, thermal.temperature(), "temperature_C");
+  if (wanted("contact_pressure"))
+    data_out.add_data_vector(dof, p_ghost, "contact_pressure_Pa");
+  if (wanted("heat_flux"))
+    data_out.add_data_vector(dof, q_ghost, "heat_flux_W_m2");
+  if (wanted("displacement")) {
+    const std::vector<std::string> u_names(3, "displacement_m");
+    const std::vector<DataComponentInterpretation::DataComponentInterpretation> u_kind(
+        3, DataComponentInterpretation::component_is_part_of_vector);
+    data_out.add_data_vector(mechanics.dof_handler(), mechanics.displacement(), u_names, u_kind);
+  }
+  if (wanted("von_mises"))
+    data_out.add_data_vector(von_mises, "von_mises_Pa", DataOut<3>::type_cell_data);
+  if (wanted("mpi_rank"))
+    data_out.add_data_vector(subdomain, "mpi_rank", DataOut<3>::type_cell_data);
   data_out.build_patches();
   DataOutBase::VtkFlags flags(t, step);
   flags.physical_units = {{"temperature_C", "C"},
@@ -404,12 +428,15 @@ void ThermalOutputs::write_tables(const std::string& coupling, const std::string
                        "cold run-out excluded), thickness change = inner + outer"});
   common::write_csv(folder_ / "energy.csv",
                     {"time_s", "heat_in_J", "stored_J", "convected_J", "radiated_J", "residual_J",
-                     "heat_input_W", "friction_heat_J"},
+                     "heat_input_W", "friction_heat_J", "max_flux_W_m2", "min_temperature_C",
+                     "max_temperature_C"},
                     energy_rows_,
                     {"cumulative energies since t = 0; heat_in = stored + convected + "
                      "radiated + residual",
                      "friction_heat_J: eta int mu P_b s omega (R_c,inner + R_c,outer) dt from "
-                     "the history (R_c: centroid radius of the revolution-averaged pressure)"});
+                     "the history (R_c: centroid radius of the revolution-averaged pressure)",
+                     "max_flux_W_m2: largest frictional heat flux on the faces in the step ending "
+                     "at the row; min/max_temperature_C: extreme nodal temperatures of the disc"});
 }
 
 void ThermalOutputs::write_summary(const ThermalRunSummary& s) const {
@@ -426,7 +453,13 @@ void ThermalOutputs::write_summary(const ThermalRunSummary& s) const {
   j["n_mpi_ranks"] = s.n_mpi_ranks;
   j["n_steps"] = s.n_steps;
   j["n_mechanics_solves"] = s.n_mechanics_solves;
+  j["n_linear_iterations"] = {{"heat", s.n_heat_iterations},
+                              {"mechanics", s.n_mechanics_iterations}};
   j["peak_surface_temperature_C"] = s.peak_surface_temperature_C;
+  j["min_temperature"] = {{"value_C", s.min_temperature_C},
+                          {"time_s", s.min_temperature_time_s},
+                          {"radius_mm", s.min_temperature_radius_mm},
+                          {"z_mm", s.min_temperature_z_mm}};
   j["final_dtv_T_second_order_peak_to_peak_um"] = s.final_dtv_second_order_pp_um;
   j["final_mean_thickness_change_um"] = s.final_mean_thickness_change_um;
   j["heat_partition_disc_share"] = s.heat_partition_disc_share;
@@ -439,9 +472,13 @@ void ThermalOutputs::write_summary(const ThermalRunSummary& s) const {
   j["face_map_times_s"] = map_written_s_;
   j["wall_time_s"] = s.wall_time_s;
   j["cpu_time_s"] = s.cpu_time_s;
-  j["time_per_phase_s"] = {{"setup", s.setup_s},      {"pad_sweep", s.pad_sweep_s},
-                           {"heat_steps", s.heat_s},  {"mechanics", s.mechanics_s},
-                           {"output_rows", s.rows_s}, {"paraview", s.paraview_s}};
+  j["time_per_phase_s"] = {{"setup", s.setup_s},          {"pad_sweep", s.pad_sweep_s},
+                           {"heat_steps", s.heat_s},      {"mechanics", s.mechanics_s},
+                           {"output_rows", s.rows_s},     {"paraview", s.paraview_s},
+                           {"checkpoint", s.checkpoint_s}};
+  j["time_per_setup_phase_s"] = s.setup_phases_s;
+  j["resumed_from_time_s"] =
+      s.resumed_from_s >= 0 ? nlohmann::json(s.resumed_from_s) : nlohmann::json();
   common::write_file_atomically(folder_ / "summary.json",
                                 [&](std::ostream& os) { os << j.dump(2) << "\n"; });
 }

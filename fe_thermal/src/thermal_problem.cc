@@ -11,6 +11,7 @@
 #include "fe_thermal/pad_contact_model.h"
 #include "fe_thermal/radiation_model.h"
 #include "fe_thermal/swept_pad_load.h"
+#include "fe_thermal/thermal_checkpoint.h"
 #include "fe_thermal/thermal_outputs.h"
 #include "fe_thermal/thermal_solver.h"
 #include "fe_thermal/thermoelastic_solver.h"
@@ -21,12 +22,20 @@
 #include <deal.II/distributed/shared_tria.h>
 #include <deal.II/grid/grid_in.h>
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
+#include <sstream>
 
 namespace fe_thermal {
 
@@ -38,6 +47,31 @@ using Patterns::Double;
 using Patterns::Integer;
 const types::boundary_id face_id[2] = {mesh_ids::inboard_friction_face,
                                        mesh_ids::outboard_friction_face};
+
+// A PolarField as plain vectors (for the checkpoint archive).
+struct StoredField {
+  std::vector<double> radii, angles, values; // values row-major (radius, angle)
+  template <class Archive>
+  void serialize(Archive& ar, const unsigned) {
+    ar& radii& angles& values;
+  }
+  static StoredField of(const PolarField& f) {
+    StoredField s{f.grid().radii_m, f.grid().angles_rad, {}};
+    for (Eigen::Index i = 0; i < f.values().rows(); ++i)
+      for (Eigen::Index j = 0; j < f.values().cols(); ++j)
+        s.values.push_back(f.values()(i, j));
+    return s;
+  }
+  PolarField field() const {
+    if (radii.empty())
+      return PolarField();
+    Eigen::MatrixXd v(radii.size(), angles.size());
+    for (std::size_t i = 0; i < radii.size(); ++i)
+      for (std::size_t j = 0; j < angles.size(); ++j)
+        v(i, j) = values[i * angles.size() + j];
+    return PolarField(PolarGrid{radii, angles}, v);
+  }
+};
 } // namespace
 
 void ThermalProblem::declare_parameters(ParameterHandler& prm) {
@@ -85,6 +119,15 @@ void ThermalProblem::declare_parameters(ParameterHandler& prm) {
                     "[s] Interval of the DTV_T, face-displacement, sensor and energy rows");
   prm.declare_entry("Theta", "0.5", Double(0.5, 1.0),
                     "[-] Time scheme: 0.5 Crank-Nicolson (second order), 1 implicit Euler");
+  prm.declare_entry("Heat matrices", "gauss", Patterns::Selection("gauss|lumped|nodal"),
+                    "[-] Integration of the heat capacity, conductivity and convection matrices: "
+                    "gauss (consistent Galerkin), lumped (gauss with row-sum lumped capacity and "
+                    "convection), nodal (Gauss-Lobatto rule on the nodes: diagonal capacity, "
+                    "finite-difference-like conductivity; discrete maximum principle, no "
+                    "undershoot below the initial temperature; docs/fe_thermal.md)");
+  prm.declare_entry("Heat preconditioner", "amg", Patterns::Selection("amg|jacobi"),
+                    "[-] Preconditioner of the heat step's CG: ML AMG (built when theta dt "
+                    "changes) or Jacobi (the step's diagonal)");
   prm.declare_entry("Start-up implicit Euler steps", "2", Integer(0, 100),
                     "[-] Implicit Euler steps at the start (damp Crank-Nicolson's response to the "
                     "sudden heat input)");
@@ -100,6 +143,7 @@ void ThermalProblem::declare_parameters(ParameterHandler& prm) {
   prm.leave_subsection();
 
   ThermalOutputs::declare_parameters(prm);
+  ThermalCheckpoint::declare_parameters(prm);
   MaterialProperties::declare_parameters(prm);
   PadContactModel::declare_parameters(prm);
   SweptPadLoad::declare_parameters(prm);
@@ -124,15 +168,28 @@ struct ThermalProblem::Impl {
   void make_grid();
   void setup_system();
   void setup_coupling_and_outputs();
+  unsigned resume_or_start();
   void output_initial_state();
   void update_contact_pressure(unsigned n, double t);
   void advance_temperature(double t);
   void solve_mechanics_if_needed(unsigned n);
   void output_results(unsigned n, double t);
+  void write_checkpoint(unsigned next_step, double t);
   ThermalRunSummary write_outputs();
+
+  // Checkpoint and resume: what identifies the inputs, and the whole state of the stop.
+  std::string checkpoint_key() const;
+  std::string save_state() const;
+  void load_state(const std::string& bytes);
 
   bool rows_due(unsigned n) const { return n % out_every == 0 || n == n_steps; }
   bool paraview_due(unsigned n) const { return vtu_every && (n % vtu_every == 0 || n == n_steps); }
+  double max_flux() const { // largest frictional flux of the current step [W/m^2]
+    double q = 0;
+    for (const double v : flux->values_at_points())
+      q = std::max(q, v);
+    return Utilities::MPI::max(q, comm);
+  }
   double clamp_force(double t) const { // mean clamp force P_b s over [t, t + dt] [N]
     return history->mean_pressure_bar(t, t + dt) * 1e5 * piston_area;
   }
@@ -148,9 +205,13 @@ struct ThermalProblem::Impl {
   // ---- parameters (read_parameters)
   unsigned degree = 1, n_steps = 0, out_every = 1, vtu_every = 0, n_startup = 2;
   double T0 = 50, piston_area = 1.96e-3, dt = 0.01, t_end = 0, theta = 0.5;
+  ThermalSolver::Settings::Quadrature heat_quadrature = ThermalSolver::Settings::Quadrature::gauss;
+  ThermalSolver::Settings::Preconditioner heat_preconditioner =
+      ThermalSolver::Settings::Preconditioner::amg;
   ThermoelasticSolver::Settings mech_settings;
   ContactCoupling::Settings coupling_settings;
   ThermalOutputs::Settings output_settings;
+  ThermalCheckpoint::Settings checkpoint_settings;
 
   // ---- physics objects
   std::unique_ptr<MaterialProperties> materials;
@@ -169,14 +230,19 @@ struct ThermalProblem::Impl {
   std::unique_ptr<FrictionalHeatFlux> flux;
   std::unique_ptr<ContactCoupling> coupling;
   std::unique_ptr<ThermalOutputs> outputs;
+  std::unique_ptr<ThermalCheckpoint> checkpoint;
 
   // ---- run state
   double peak_T = 0.0;
+  double min_T = 0.0, min_T_time = 0.0; // lowest nodal temperature of the stop, and when
+  Point<3> min_T_point;
   double friction_work = 0.0; // eta int mu P s omega (R_c,in + R_c,out) dt, R_c: pbar's centroid
   double min_flux_correction = 1e300, max_flux_correction = 0.0;
   std::chrono::steady_clock::time_point wall_start;
   std::clock_t cpu_start = 0;
   double setup_s = 0.0;
+  double resumed_from = -1.0;          // simulated time of the checkpoint this run resumed from
+  unsigned long n_heat_iterations = 0; // CG iterations of all heat steps
   ConditionalOStream timer_stream;
   TimerOutput timer; // wall time per phase (this rank), summary.json time_per_phase_s
 };
@@ -214,28 +280,38 @@ ThermalRunSummary ThermalProblem::run() {
 ThermalRunSummary ThermalProblem::Impl::run() {
   wall_start = std::chrono::steady_clock::now();
   cpu_start = std::clock();
-  read_parameters();
-  make_grid();
+  {
+    TimerOutput::Scope scope(timer, "setup: parameters and mesh");
+    read_parameters();
+    make_grid();
+  }
   setup_system();
-  setup_coupling_and_outputs();
+  {
+    TimerOutput::Scope scope(timer, "setup: samplers");
+    setup_coupling_and_outputs();
+  }
   fs::create_directories(output);
   setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   common::Progress progress("thermal", t_end, 1.0, quiet || !root);
-  output_initial_state();
-  for (unsigned n = 0; n < n_steps; ++n) {
+  const unsigned first_step = resume_or_start();
+  for (unsigned n = first_step; n < n_steps; ++n) {
     const double t = n * dt; // step n: [t, t + dt]
     update_contact_pressure(n, t);
     advance_temperature(t);
     solve_mechanics_if_needed(n);
     output_results(n + 1, t + dt);
+    if (checkpoint->due(t, t + dt) && n + 1 < n_steps)
+      write_checkpoint(n + 1, t + dt);
     progress.update(
         n + 1, t + dt,
         common::cat("Tmax = ", std::round(thermal->max_temperature() * 10) / 10, " C  DTV_T2 = ",
                     std::round(outputs->last_dtv_second_order_pp_um() * 1000) / 1000, " um pp"));
   }
   progress.finish(common::cat("peak T = ", peak_T, " C"));
-  return write_outputs();
+  const ThermalRunSummary summary = write_outputs();
+  checkpoint->remove();
+  return summary;
 }
 
 void ThermalProblem::Impl::read_parameters() {
@@ -255,6 +331,13 @@ void ThermalProblem::Impl::read_parameters() {
   const double out_dt = prm.get_double("Output interval");
   theta = prm.get_double("Theta");
   n_startup = prm.get_integer("Start-up implicit Euler steps");
+  heat_preconditioner = prm.get("Heat preconditioner") == "jacobi"
+                            ? ThermalSolver::Settings::Preconditioner::jacobi
+                            : ThermalSolver::Settings::Preconditioner::amg;
+  const std::string matrices = prm.get("Heat matrices");
+  heat_quadrature = matrices == "nodal"    ? ThermalSolver::Settings::Quadrature::nodal
+                    : matrices == "lumped" ? ThermalSolver::Settings::Quadrature::lumped
+                                           : ThermalSolver::Settings::Quadrature::gauss;
   prm.leave_subsection();
   coupling_settings = ContactCoupling::from_parameters(prm);
   prm.enter_subsection("Mechanics");
@@ -263,6 +346,7 @@ void ThermalProblem::Impl::read_parameters() {
   mech_settings.relative_tolerance = prm.get_double("Tolerance");
   prm.leave_subsection();
   output_settings = ThermalOutputs::from_parameters(prm, t_end);
+  checkpoint_settings = ThermalCheckpoint::from_parameters(prm, output);
 
   common::require(dt > 0, common::cat("Time stepping/Time step = ", dt, " s: expected > 0"));
   n_steps = static_cast<unsigned>(std::lround(t_end / dt));
@@ -371,12 +455,17 @@ void ThermalProblem::Impl::setup_system() {
   thermal_settings.degree = degree;
   thermal_settings.theta = theta;
   thermal_settings.n_startup_steps = n_startup;
+  thermal_settings.quadrature = heat_quadrature;
+  thermal_settings.preconditioner = heat_preconditioner;
   thermal_settings.relative_tolerance = 0.1 * mech_settings.relative_tolerance;
-  thermal =
-      std::make_unique<ThermalSolver>(tria, comm, thermal_materials, boundaries, thermal_settings);
-  thermal->setup_system();
-  thermal->set_initial_temperature(T0);
-
+  {
+    TimerOutput::Scope scope(timer, "setup: heat equation");
+    thermal = std::make_unique<ThermalSolver>(tria, comm, thermal_materials, boundaries,
+                                              thermal_settings);
+    thermal->setup_system();
+    thermal->set_initial_temperature(T0);
+  }
+  TimerOutput::Scope scope(timer, "setup: mechanics");
   ThermoelasticSolver::Supports supports;
   supports.fixed = {mesh_ids::mounting_face};
   mechanics = std::make_unique<ThermoelasticSolver>(thermal->dof_handler(), comm, elastic_materials,
@@ -389,12 +478,158 @@ void ThermalProblem::Impl::setup_coupling_and_outputs() {
   coupling =
       std::make_unique<ContactCoupling>(coupling_settings, tria, comm, *sweep_in, *sweep_out);
   outputs = std::make_unique<ThermalOutputs>(output_settings, tria, comm, *history, output);
+  checkpoint = std::make_unique<ThermalCheckpoint>(checkpoint_settings, comm, checkpoint_key());
   flux = std::make_unique<FrictionalHeatFlux>(eta, *history);
   std::vector<unsigned> point_face;
   for (const auto b : thermal->flux_quadrature_boundaries())
     point_face.push_back(b == face_id[0] ? 0 : 1);
   flux->set_points(thermal->flux_quadrature_points(), point_face);
   peak_T = T0;
+  min_T = T0;
+}
+
+// The step to start from: after the checkpoint of an interrupted run with the same inputs, or
+// 0 (the initial state and its outputs).
+unsigned ThermalProblem::Impl::resume_or_start() {
+  std::string why_not;
+  const std::optional<ThermalCheckpoint::Loaded> loaded = checkpoint->load(output, &why_not);
+  if (!loaded) {
+    if (root && !quiet && why_not != "no checkpoint")
+      std::cout << "thermal: not resuming from '" << checkpoint->folder().string()
+                << "': " << why_not << "\n";
+    output_initial_state();
+    return 0;
+  }
+  load_state(loaded->state);
+  resumed_from = loaded->time_s;
+  if (root && !quiet)
+    std::cout << "thermal: resuming from the checkpoint at t = " << loaded->time_s << " s (step "
+              << loaded->next_step << " of " << n_steps << ") in '" << checkpoint->folder().string()
+              << "'\n";
+  return loaded->next_step;
+}
+
+void ThermalProblem::Impl::write_checkpoint(unsigned next_step, double t) {
+  TimerOutput::Scope scope(timer, "checkpoint");
+  const std::string state = save_state();
+  checkpoint->write(next_step, t, state, output, outputs->written_files());
+}
+
+// The inputs a checkpoint must match: the code, every parameter as used, the mesh (vertices,
+// cells, ids) and the history file's contents.
+std::string ThermalProblem::Impl::checkpoint_key() const {
+  std::ostringstream key;
+  key << "brake-judder-thermal-checkpoint/1\n" << ThermalCheckpoint::code_identity() << "\n";
+  std::ostringstream parameters;
+  prm.print_parameters(parameters, ParameterHandler::PRM);
+  key << ThermalCheckpoint::hash(parameters.str()) << "\n";
+  std::ostringstream mesh;
+  mesh.precision(17);
+  for (const auto& v : tria.get_vertices())
+    mesh << v << "\n";
+  for (const auto& cell : tria.active_cell_iterators()) {
+    mesh << int(cell->material_id());
+    for (const auto v : cell->vertex_indices())
+      mesh << " " << cell->vertex_index(v);
+    for (const auto f : cell->face_indices())
+      mesh << " " << (cell->face(f)->at_boundary() ? int(cell->face(f)->boundary_id()) : -1);
+    mesh << "\n";
+  }
+  key << ThermalCheckpoint::hash(mesh.str()) << "\n";
+  key << (history_file.empty() ? std::string("constant deceleration")
+                               : ThermalCheckpoint::file_hash(history_file))
+      << "\n";
+  return ThermalCheckpoint::hash(key.str());
+}
+
+namespace {
+// Everything a resumed stop needs, as one archive.
+struct ResumeState {
+  std::vector<double> T, T_old;
+  ThermalSolver::State thermal;
+  ThermoelasticSolver::State mechanics;
+  StoredField pressure[2];
+  double force_at_update = 0, min_contact_fraction = 1;
+  ThermalOutputs::Rows rows;
+  double peak_T = 0, min_T = 0, min_T_time = 0, friction_work = 0;
+  double min_flux_correction = 0, max_flux_correction = 0;
+  std::vector<double> min_T_point;
+  unsigned long n_heat_iterations = 0;
+
+  template <class Archive>
+  void serialize(Archive& ar, const unsigned) {
+    ar& T& T_old;
+    ar& mechanics.u& mechanics.n_solves& mechanics.n_iterations& mechanics.history_u& mechanics
+        .history_b;
+    ar& thermal.step& thermal.previous_dt& thermal.T0& thermal.last_heat_rate& thermal
+        .last_flux_correction;
+    ar& thermal.energy.heat_in& thermal.energy.stored& thermal.energy.convected& thermal.energy
+        .radiated;
+    ar& pressure[0] & pressure[1] & force_at_update& min_contact_fraction;
+    ar& rows.times& rows.dtv& rows.face& rows.sensor& rows.energy& rows.map& rows.map_written& rows
+        .pvd& rows.last_dtv2& rows.last_mean;
+    ar& peak_T& min_T& min_T_time& friction_work& min_flux_correction& max_flux_correction&
+        min_T_point& n_heat_iterations;
+  }
+};
+} // namespace
+
+std::string ThermalProblem::Impl::save_state() const {
+  ResumeState r;
+  r.T = to_cell_order(thermal->dof_handler(), thermal->owned_temperature(), comm);
+  r.T_old = to_cell_order(thermal->dof_handler(), thermal->old_owned_temperature(), comm);
+  r.thermal = thermal->state();
+  r.mechanics = mechanics->state();
+  const ContactCoupling::State c = coupling->state();
+  r.pressure[0] = StoredField::of(c.pressure[0]);
+  r.pressure[1] = StoredField::of(c.pressure[1]);
+  r.force_at_update = c.force_at_update;
+  r.min_contact_fraction = c.min_contact_fraction;
+  r.rows = outputs->rows();
+  r.peak_T = peak_T;
+  r.min_T = min_T;
+  r.min_T_time = min_T_time;
+  r.min_T_point = {min_T_point[0], min_T_point[1], min_T_point[2]};
+  r.friction_work = friction_work;
+  r.min_flux_correction = min_flux_correction;
+  r.max_flux_correction = max_flux_correction;
+  r.n_heat_iterations = n_heat_iterations;
+  std::ostringstream os(std::ios::binary);
+  {
+    boost::archive::binary_oarchive archive(os);
+    archive << r;
+  }
+  return os.str();
+}
+
+void ThermalProblem::Impl::load_state(const std::string& bytes) {
+  ResumeState r;
+  try {
+    std::istringstream is(bytes, std::ios::binary);
+    boost::archive::binary_iarchive archive(is);
+    archive >> r;
+  } catch (const std::exception& e) {
+    throw common::InputError(common::cat("checkpoint in '", checkpoint->folder().string(),
+                                         "': unreadable state (", e.what(),
+                                         "); remove the folder to start afresh"));
+  }
+  thermal->set_state(r.thermal, r.T, r.T_old);
+  mechanics->set_state(r.mechanics);
+  ContactCoupling::State c;
+  c.pressure[0] = r.pressure[0].field();
+  c.pressure[1] = r.pressure[1].field();
+  c.force_at_update = r.force_at_update;
+  c.min_contact_fraction = r.min_contact_fraction;
+  coupling->set_state(c);
+  outputs->set_rows(r.rows);
+  peak_T = r.peak_T;
+  min_T = r.min_T;
+  min_T_time = r.min_T_time;
+  min_T_point = Point<3>(r.min_T_point[0], r.min_T_point[1], r.min_T_point[2]);
+  friction_work = r.friction_work;
+  min_flux_correction = r.min_flux_correction;
+  max_flux_correction = r.max_flux_correction;
+  n_heat_iterations = r.n_heat_iterations;
 }
 
 // t = 0: the pads on the cold faces with the first step's clamp force; the first rows and files.
@@ -407,7 +642,7 @@ void ThermalProblem::Impl::output_initial_state() {
   flux->set_step(0, dt, coupling->pressure(0), coupling->pressure(1), coupling->load_scale(F));
   {
     TimerOutput::Scope scope(timer, "output rows");
-    outputs->record_row(0.0, *thermal, *mechanics, friction_work);
+    outputs->record_row(0.0, *thermal, *mechanics, friction_work, max_flux());
   }
   if (vtu_every) {
     TimerOutput::Scope scope(timer, "paraview");
@@ -445,6 +680,7 @@ void ThermalProblem::Impl::advance_temperature(double t) {
     TimerOutput::Scope scope(timer, "heat steps");
     thermal->advance(t, dt, loads);
   }
+  n_heat_iterations += thermal->n_linear_iterations();
   if (flux->heat_rate_W() > 0) {
     min_flux_correction = std::min(min_flux_correction, thermal->last_flux_correction());
     max_flux_correction = std::max(max_flux_correction, thermal->last_flux_correction());
@@ -462,9 +698,15 @@ void ThermalProblem::Impl::solve_mechanics_if_needed(unsigned n) {
 
 void ThermalProblem::Impl::output_results(unsigned n, double t) {
   peak_T = std::max(peak_T, thermal->max_temperature());
+  if (thermal->min_temperature() < min_T) {
+    const auto [value, x] = thermal->min_temperature_and_location();
+    min_T = value;
+    min_T_time = t;
+    min_T_point = x;
+  }
   if (rows_due(n)) {
     TimerOutput::Scope scope(timer, "output rows");
-    outputs->record_row(t, *thermal, *mechanics, friction_work);
+    outputs->record_row(t, *thermal, *mechanics, friction_work, max_flux());
   }
   if (paraview_due(n)) {
     TimerOutput::Scope scope(timer, "paraview");
@@ -478,6 +720,10 @@ ThermalRunSummary ThermalProblem::Impl::write_outputs() {
   const EnergyBalance& e = thermal->energy();
   ThermalRunSummary s;
   s.peak_surface_temperature_C = peak_T;
+  s.min_temperature_C = min_T;
+  s.min_temperature_time_s = min_T_time;
+  s.min_temperature_radius_mm = std::hypot(min_T_point[0], min_T_point[1]) * 1e3;
+  s.min_temperature_z_mm = min_T_point[2] * 1e3;
   s.final_dtv_second_order_pp_um = outputs->last_dtv_second_order_pp_um();
   s.final_mean_thickness_change_um = outputs->last_mean_thickness_change_um();
   s.heat_in_J = e.heat_in;
@@ -493,6 +739,8 @@ ThermalRunSummary ThermalProblem::Impl::write_outputs() {
   s.n_mechanical_dofs = mechanics->dof_handler().n_dofs();
   s.n_steps = n_steps;
   s.n_mechanics_solves = mechanics->n_solves();
+  s.n_mechanics_iterations = mechanics->n_iterations();
+  s.n_heat_iterations = n_heat_iterations;
   s.n_cells = tria.n_active_cells();
   s.n_mpi_ranks = Utilities::MPI::n_mpi_processes(comm);
   s.coupling = coupling_name;
@@ -514,6 +762,12 @@ ThermalRunSummary ThermalProblem::Impl::write_outputs() {
   s.mechanics_s = time_of("mechanics");
   s.rows_s = time_of("output rows");
   s.paraview_s = time_of("paraview");
+  s.checkpoint_s = time_of("checkpoint");
+  s.setup_phases_s = {{"parameters and mesh", time_of("setup: parameters and mesh")},
+                      {"heat equation", time_of("setup: heat equation")},
+                      {"mechanics", time_of("setup: mechanics")},
+                      {"samplers", time_of("setup: samplers")}};
+  s.resumed_from_s = resumed_from;
   s.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   s.cpu_time_s = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;

@@ -1,11 +1,13 @@
 #include "fe_thermal/thermal_solver.h"
 
 #include "common/errors.h"
+#include "fe_thermal/thermal_checkpoint.h"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
@@ -15,6 +17,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
+#include <limits>
 
 namespace fe_thermal {
 
@@ -77,8 +80,11 @@ void ThermalSolver::setup_system() {
 
   // Cell terms: M_ij = (rho c phi_j, phi_i), K_ij = (k grad phi_j, grad phi_i);
   // face terms R_b,ij = <phi_j, phi_i>_b and r_b,i = <1, phi_i>_b.
-  const QGauss<3> quadrature(fe_.degree + 1);
-  const QGauss<2> face_quadrature(fe_.degree + 1);
+  const bool nodal = settings_.quadrature == Settings::Quadrature::nodal;
+  const Quadrature<3> quadrature = nodal ? Quadrature<3>(QGaussLobatto<3>(fe_.degree + 1))
+                                         : Quadrature<3>(QGauss<3>(fe_.degree + 1));
+  const Quadrature<2> face_quadrature = nodal ? Quadrature<2>(QGaussLobatto<2>(fe_.degree + 1))
+                                              : Quadrature<2>(QGauss<2>(fe_.degree + 1));
   FEValues<3> fe_values(fe_, quadrature, update_values | update_gradients | update_JxW_values);
   FEFaceValues<3> fe_face_values(fe_, face_quadrature, update_values | update_JxW_values);
   const unsigned int n = fe_.n_dofs_per_cell();
@@ -139,9 +145,54 @@ void ThermalSolver::setup_system() {
   TrilinosWrappers::MPI::Vector ones(owned_, comm_);
   ones = 1.0;
   mass_.vmult(lumped_mass_, ones);
+  if (settings_.quadrature == Settings::Quadrature::lumped) {
+    // Row-sum lumping, M_L = diag(M 1) and R_b,L = diag(R_b 1): with a diagonal mass the step
+    // matrix M_L + theta dt A has non-positive off-diagonals wherever K has, so a heat pulse
+    // cannot push a neighbour below its old temperature (the consistent mass's positive
+    // off-diagonals do exactly that while dt < h^2 / (3 kappa)). Q1 and Q2 row sums are positive.
+    lump(mass_, lumped_mass_);
+    for (auto& [b, R] : robin_)
+      lump(R, robin_load_[b]);
+  }
   preconditioner_.reset();
   preconditioner_theta_dt_ = -1.0;
+  if (diagonal_matrices()) {
+    base_.reinit(owned_, owned_, dsp, comm_);
+    base_theta_dt_ = -1.0;
+    robin_diagonal_.reinit(owned_, comm_);
+  }
   tabulate_flux_quadrature();
+}
+
+void ThermalSolver::lump(TrilinosWrappers::SparseMatrix& matrix,
+                         const TrilinosWrappers::MPI::Vector& row_sums) {
+  matrix = 0;
+  for (const auto i : owned_)
+    matrix.set(i, i, row_sums(i));
+  matrix.compress(VectorOperation::insert);
+}
+
+bool ThermalSolver::diagonal_matrices() const {
+  return settings_.quadrature != Settings::Quadrature::gauss;
+}
+
+const TrilinosWrappers::MPI::Vector& ThermalSolver::base_diagonal() const {
+  if (base_diagonal_theta_dt_ != base_theta_dt_) {
+    base_diagonal_.reinit(owned_, comm_);
+    for (const auto i : owned_)
+      base_diagonal_(i) = base_.diag_element(i);
+    base_diagonal_.compress(VectorOperation::insert);
+    base_diagonal_theta_dt_ = base_theta_dt_;
+  }
+  return base_diagonal_;
+}
+
+void ThermalSolver::StepOperator::vmult(TrilinosWrappers::MPI::Vector& dst,
+                                        const TrilinosWrappers::MPI::Vector& src) const {
+  base.vmult(dst, src);
+  tmp = src;
+  tmp.scale(diagonal);
+  dst += tmp;
 }
 
 void ThermalSolver::tabulate_flux_quadrature() {
@@ -196,6 +247,31 @@ void ThermalSolver::set_initial_temperature(const Function<3>& T0_C) {
   energy_ = EnergyBalance();
   // Stored energy relative to the initial field: 1^T M (T - T_init) = m . T - m . T_init.
   T0_ = (lumped_mass_ * solution_) / (lumped_mass_.mean_value() * lumped_mass_.size());
+}
+
+ThermalSolver::State ThermalSolver::state() const {
+  State s;
+  s.step = step_;
+  s.previous_dt = previous_dt_;
+  s.T0 = T0_;
+  s.last_heat_rate = last_heat_rate_;
+  s.last_flux_correction = last_flux_correction_;
+  s.energy = energy_;
+  return s;
+}
+
+void ThermalSolver::set_state(const State& s,
+                              const std::vector<double>& T,
+                              const std::vector<double>& T_old) {
+  from_cell_order(dof_handler_, T, solution_);
+  from_cell_order(dof_handler_, T_old, old_solution_);
+  ghosted_ = solution_;
+  step_ = s.step;
+  previous_dt_ = s.previous_dt;
+  T0_ = s.T0;
+  last_heat_rate_ = s.last_heat_rate;
+  last_flux_correction_ = s.last_flux_correction;
+  energy_ = s.energy;
 }
 
 double ThermalSolver::mean_boundary_temperature(types::boundary_id b) const {
@@ -291,14 +367,30 @@ void ThermalSolver::advance(double t, double dt, const Loads& loads) {
   const double theta = step_ < settings_.n_startup_steps ? 1.0 : settings_.theta;
   const double t_new = t + dt;
 
-  // System matrix [M + theta dt A^{n+1}] and right-hand side.
-  system_.copy_from(mass_);
-  system_.add(theta * dt, stiffness_);
+  // System [M + theta dt A^{n+1}] and right-hand side. With diagonal M and R_b (lumped or nodal
+  // matrices, no Dirichlet rows) the system is the constant M + theta dt K plus the diagonal
+  // theta dt sum_b h_b r_b, applied as an operator: no matrix is copied or summed per step.
+  const bool diagonal = diagonal_matrices() && boundaries_.dirichlet.empty();
   TrilinosWrappers::MPI::Vector rhs(owned_, comm_), tmp(owned_, comm_);
-  mass_.vmult(rhs, solution_);
+  if (diagonal) {
+    rhs = solution_;
+    rhs.scale(lumped_mass_);
+  } else {
+    system_.copy_from(mass_);
+    system_.add(theta * dt, stiffness_);
+    mass_.vmult(rhs, solution_);
+  }
   if (theta < 1.0) {
     stiffness_.vmult(tmp, solution_);
     rhs.add(-(1.0 - theta) * dt, tmp);
+  }
+  if (diagonal) {
+    if (std::abs(base_theta_dt_ - theta * dt) > 1e-12 * theta * dt) {
+      base_.copy_from(mass_);
+      base_.add(theta * dt, stiffness_);
+      base_theta_dt_ = theta * dt;
+    }
+    robin_diagonal_ = 0;
   }
   for (auto& [b, R] : robin_) {
     const double h_old = loads.convection(b, t);
@@ -306,12 +398,22 @@ void ThermalSolver::advance(double t, double dt, const Loads& loads) {
     common::require(h_old >= 0 && h_new >= 0 && std::isfinite(h_old) && std::isfinite(h_new),
                     common::cat("convection coefficient on boundary id ", int(b), " = ", h_new,
                                 " W/(m^2 K) at t = ", t_new, " s: expected >= 0"));
-    system_.add(theta * dt * h_new, R);
-    if (theta < 1.0) {
-      R.vmult(tmp, solution_);
-      rhs.add(-(1.0 - theta) * dt * h_old, tmp);
+    const TrilinosWrappers::MPI::Vector& r = robin_load_[b];
+    if (diagonal) {
+      robin_diagonal_.add(theta * dt * h_new, r);
+      if (theta < 1.0) {
+        tmp = solution_;
+        tmp.scale(r);
+        rhs.add(-(1.0 - theta) * dt * h_old, tmp);
+      }
+    } else {
+      system_.add(theta * dt * h_new, R);
+      if (theta < 1.0) {
+        R.vmult(tmp, solution_);
+        rhs.add(-(1.0 - theta) * dt * h_old, tmp);
+      }
     }
-    rhs.add(dt * loads.ambient_C * (theta * h_new + (1.0 - theta) * h_old), robin_load_[b]);
+    rhs.add(dt * loads.ambient_C * (theta * h_new + (1.0 - theta) * h_old), r);
   }
 
   TrilinosWrappers::MPI::Vector F(owned_, comm_), Q(owned_, comm_);
@@ -352,26 +454,64 @@ void ThermalSolver::advance(double t, double dt, const Loads& loads) {
     MatrixTools::apply_boundary_values(boundary_values, system_, solution_, rhs, false);
   }
 
-  if (!preconditioner_ || std::abs(preconditioner_theta_dt_ - theta * dt) > 1e-12 * theta * dt) {
-    // The AMG hierarchy is built for [M + theta dt K] (+ the current Robin terms); the slow
-    // change of h with the speed does not make it a worse preconditioner in any way that
-    // matters, so it is rebuilt only when theta dt changes.
+  const bool jacobi = settings_.preconditioner == Settings::Preconditioner::jacobi;
+  if (jacobi) {
+    // Jacobi: the system's exact diagonal of this step (cheap: the system is mass dominated at
+    // dt kappa / h^2 ~ 1, so CG converges in a few tens of iterations without a hierarchy).
+    if (diagonal) {
+      jacobi_.get_vector() = base_diagonal();
+      jacobi_.get_vector() += robin_diagonal_;
+    } else {
+      jacobi_.get_vector().reinit(owned_, comm_);
+      for (const auto i : owned_)
+        jacobi_.get_vector()(i) = system_.diag_element(i);
+    }
+    for (const auto i : owned_)
+      jacobi_.get_vector()(i) = 1.0 / jacobi_.get_vector()(i);
+    jacobi_.get_vector().compress(VectorOperation::insert);
+  } else if (!preconditioner_ ||
+             std::abs(preconditioner_theta_dt_ - theta * dt) > 1e-12 * theta * dt) {
+    // The AMG hierarchy is built for [M + theta dt K] without the Robin terms: they are a
+    // small, slowly changing diagonal-like addition that does not make it a worse
+    // preconditioner in any way that matters, and leaving them out makes the hierarchy a
+    // function of theta dt alone, so a run resumed from a checkpoint (which rebuilds it at
+    // another step) iterates exactly as the uninterrupted run. Rebuilt when theta dt changes.
+    // With Dirichlet rows the hierarchy is built for the step's system (identity rows).
     TrilinosWrappers::PreconditionAMG::AdditionalData amg;
     amg.elliptic = true;
     amg.higher_order_elements = fe_.degree > 1;
     amg.smoother_sweeps = 2;
     amg.aggregation_threshold = 0.02;
     preconditioner_ = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-    preconditioner_->initialize(system_, amg);
+    if (diagonal) {
+      preconditioner_->initialize(base_, amg);
+    } else if (boundaries_.dirichlet.empty()) {
+      // ML keeps a pointer to the matrix: it lives as long as the hierarchy.
+      preconditioner_matrix_.copy_from(mass_);
+      preconditioner_matrix_.add(theta * dt, stiffness_);
+      preconditioner_->initialize(preconditioner_matrix_, amg);
+    } else {
+      preconditioner_->initialize(system_, amg);
+    }
     preconditioner_theta_dt_ = theta * dt;
   }
 
   const double rhs_norm = rhs.l2_norm();
   SolverControl control(2000, std::max(settings_.relative_tolerance * rhs_norm, 1e-300));
   try {
-    if (boundaries_.dirichlet.empty()) {
+    if (diagonal) {
+      const StepOperator op{base_, robin_diagonal_, tmp};
       SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-      cg.solve(system_, solution_, rhs, *preconditioner_);
+      if (jacobi)
+        cg.solve(op, solution_, rhs, jacobi_);
+      else
+        cg.solve(op, solution_, rhs, *preconditioner_);
+    } else if (boundaries_.dirichlet.empty()) {
+      SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+      if (jacobi)
+        cg.solve(system_, solution_, rhs, jacobi_);
+      else
+        cg.solve(system_, solution_, rhs, *preconditioner_);
     } else {
       // Rows of Dirichlet dofs are replaced by the identity without eliminating the columns
       // (Trilinos matrices): the system is no longer symmetric, hence GMRES.
@@ -405,6 +545,33 @@ double ThermalSolver::max_temperature() const {
 }
 double ThermalSolver::min_temperature() const {
   return solution_.min();
+}
+
+std::pair<double, Point<3>> ThermalSolver::min_temperature_and_location() const {
+  if (owned_support_points_.empty() && owned_.n_elements() > 0) {
+    std::map<types::global_dof_index, Point<3>> support;
+    DoFTools::map_dofs_to_support_points(MappingQ1<3>(), dof_handler_, support);
+    for (const auto i : owned_)
+      owned_support_points_.push_back(support.at(i));
+  }
+  struct {
+    double value;
+    int rank;
+  } local{std::numeric_limits<double>::max(), int(Utilities::MPI::this_mpi_process(comm_))}, global;
+  std::size_t k_min = 0, k = 0;
+  for (const auto i : owned_) {
+    if (solution_(i) < local.value) {
+      local.value = solution_(i);
+      k_min = k;
+    }
+    ++k;
+  }
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm_);
+  Point<3> x;
+  if (local.rank == global.rank && !owned_support_points_.empty())
+    x = owned_support_points_[k_min];
+  MPI_Bcast(&x[0], 3, MPI_DOUBLE, global.rank, comm_);
+  return {global.value, x};
 }
 
 } // namespace fe_thermal

@@ -1,6 +1,7 @@
 #include "fe_thermal/thermoelastic_solver.h"
 
 #include "common/errors.h"
+#include "fe_thermal/thermal_checkpoint.h"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
@@ -8,11 +9,20 @@
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/fe_values_extractors.h>
+#include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/vector_tools.h>
+
+#include <Amesos.h>
+#include <Amesos_BaseSolver.h>
+#include <Eigen/Dense>
+#include <Epetra_CrsMatrix.h>
+#include <Epetra_LinearProblem.h>
+#include <Epetra_MultiVector.h>
+#include <Teuchos_ParameterList.hpp>
 
 #include <cmath>
 
@@ -78,7 +88,7 @@ void ThermoelasticSolver::setup_system() {
         if (cell->face(f)->at_boundary())
           ++n_faces[cell->face(f)->boundary_id()];
   auto count = [&](types::boundary_id b) {
-    return Utilities::MPI::sum(n_faces.count(b) ? n_faces[b] : 0u, comm_);
+    return dealii::Utilities::MPI::sum(n_faces.count(b) ? n_faces[b] : 0u, comm_);
   };
   for (const auto b : supports_.fixed)
     common::require(count(b) > 0, common::cat("mechanical support: the mesh has no boundary "
@@ -180,23 +190,63 @@ void ThermoelasticSolver::setup_system() {
   ghosted_.reinit(owned_, relevant_, comm_);
 
   if (settings_.solver == "direct") {
-    direct_control_ = std::make_unique<SolverControl>(1, 0);
-    direct_ = std::make_unique<TrilinosWrappers::SolverDirect>(
-        *direct_control_, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
-    direct_->initialize(stiffness_);
+    // MUMPS through Amesos, told that K is symmetric positive definite (LDL^T, half the
+    // factor of the general LU that TrilinosWrappers::SolverDirect asks for).
+    direct_problem_ = std::make_unique<Epetra_LinearProblem>();
+    direct_problem_->SetOperator(const_cast<Epetra_CrsMatrix*>(&stiffness_.trilinos_matrix()));
+    Amesos factory;
+    direct_.reset(factory.Create("Amesos_Mumps", *direct_problem_));
+    common::require(direct_ != nullptr, "thermoelasticity: Amesos has no MUMPS solver");
+    Teuchos::ParameterList parameters;
+    parameters.set("MatrixType", "SPD");
+    direct_->SetParameters(parameters);
+    if (direct_->SymbolicFactorization() != 0 || direct_->NumericFactorization() != 0)
+      throw common::NumericalError("thermoelasticity: the MUMPS factorisation of the stiffness "
+                                   "matrix failed (is the body supported?)");
   } else {
+    // Smoothed-aggregation AMG needs the operator's near null space: the six rigid-body modes
+    // (three translations, three rotations about the axes), not only the translations; with
+    // the translations alone CG took ~100x the iterations on the graded disc.
     std::vector<std::vector<bool>> modes;
     DoFTools::extract_constant_modes(dof_handler_, ComponentMask(3, true), modes);
     TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-    amg.constant_modes = modes;
+    amg.constant_modes = modes; // sets "PDE equations" = 3
     amg.elliptic = true;
     amg.higher_order_elements = fe_.degree > 1;
     amg.smoother_sweeps = 2;
     amg.aggregation_threshold = 0.02;
+    Teuchos::ParameterList ml;
+    std::unique_ptr<Epetra_MultiVector> translations;
+    amg.set_parameters(ml, translations, stiffness_);
+    const Epetra_Map& map = stiffness_.trilinos_matrix().RowMap();
+    rigid_body_modes_ = std::make_unique<Epetra_MultiVector>(map, 6);
+    std::map<types::global_dof_index, Point<3>> support;
+    DoFTools::map_dofs_to_support_points(MappingQ1<3>(), dof_handler_, support);
+    for (unsigned int c = 0; c < 3; ++c) {
+      ComponentMask mask(3, false);
+      mask.set(c, true);
+      const IndexSet dofs_c = DoFTools::extract_dofs(dof_handler_, mask);
+      for (const auto i : dofs_c) {
+        if (!owned_.is_element(i))
+          continue;
+        const int li = map.LID(static_cast<TrilinosWrappers::types::int_type>(i));
+        const Point<3>& x = support.at(i);
+        (*rigid_body_modes_)[c][li] = 1.0;
+        // Rotations about z, x, y: u = e_z x r, e_x x r, e_y x r.
+        (*rigid_body_modes_)[3][li] = c == 0 ? -x[1] : c == 1 ? x[0] : 0.0;
+        (*rigid_body_modes_)[4][li] = c == 1 ? -x[2] : c == 2 ? x[1] : 0.0;
+        (*rigid_body_modes_)[5][li] = c == 2 ? -x[0] : c == 0 ? x[2] : 0.0;
+      }
+    }
+    ml.set("null space: type", "pre-computed");
+    ml.set("null space: dimension", 6);
+    ml.set("null space: vectors", rigid_body_modes_->Values());
     amg_ = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-    amg_->initialize(stiffness_, amg);
+    amg_->initialize(stiffness_, ml);
   }
   n_solves_ = 0;
+  history_u_.clear();
+  history_b_.clear();
 }
 
 void ThermoelasticSolver::solve(const TrilinosWrappers::MPI::Vector& T) {
@@ -207,9 +257,31 @@ void ThermoelasticSolver::solve(const TrilinosWrappers::MPI::Vector& T) {
   if (rhs.l2_norm() == 0.0) {
     solution_ = 0;
   } else if (direct_) {
-    direct_->solve(solution_, rhs);
+    direct_problem_->SetLHS(&solution_.trilinos_vector());
+    direct_problem_->SetRHS(&rhs.trilinos_vector());
+    if (direct_->Solve() != 0)
+      throw common::NumericalError("thermoelasticity: the MUMPS solve failed");
   } else {
-    // Warm start from the previous displacement: between outputs it changes little.
+    // Initial guess: the K-norm projection of the new solution onto the span of the last few
+    // (Fischer 1998, successive right-hand sides): with K u_i = b_i,
+    //   min_c |u - U c|_K  <=>  (U^T B) c = U^T b,
+    // four dot products per stored pair; the displacement follows the smooth temperature, so
+    // the guess is already close and CG needs a few iterations.
+    const std::size_t m = history_u_.size();
+    if (m > 0) {
+      Eigen::MatrixXd G(m, m);
+      Eigen::VectorXd g(m);
+      for (std::size_t i = 0; i < m; ++i) {
+        g(i) = history_u_[i] * rhs;
+        for (std::size_t j = 0; j <= i; ++j)
+          G(i, j) = G(j, i) = 0.5 * (history_u_[i] * history_b_[j] + history_u_[j] * history_b_[i]);
+      }
+      const Eigen::VectorXd c = G.completeOrthogonalDecomposition().solve(g);
+      solution_ = 0;
+      for (std::size_t i = 0; i < m; ++i)
+        if (std::isfinite(c(i)))
+          solution_.add(c(i), history_u_[i]);
+    }
     SolverControl control(5000, settings_.relative_tolerance * rhs.l2_norm());
     SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
     try {
@@ -219,10 +291,46 @@ void ThermoelasticSolver::solve(const TrilinosWrappers::MPI::Vector& T) {
                                                e.last_step, " iterations, residual ",
                                                e.last_residual, ")"));
     }
+    n_iterations_ += control.last_step();
+    // Keep the last n_history pairs (oldest dropped).
+    constexpr std::size_t n_history = 4;
+    if (history_u_.size() == n_history) {
+      history_u_.erase(history_u_.begin());
+      history_b_.erase(history_b_.begin());
+    }
+    history_u_.push_back(solution_);
+    history_b_.push_back(rhs);
   }
   constraints_.distribute(solution_);
   ghosted_ = solution_;
   ++n_solves_;
+}
+
+ThermoelasticSolver::State ThermoelasticSolver::state() const {
+  State s;
+  s.u = to_cell_order(dof_handler_, solution_, comm_);
+  s.n_solves = n_solves_;
+  s.n_iterations = n_iterations_;
+  for (std::size_t i = 0; i < history_u_.size(); ++i) {
+    s.history_u.push_back(to_cell_order(dof_handler_, history_u_[i], comm_));
+    s.history_b.push_back(to_cell_order(dof_handler_, history_b_[i], comm_));
+  }
+  return s;
+}
+
+void ThermoelasticSolver::set_state(const State& s) {
+  common::require(s.history_u.size() == s.history_b.size(),
+                  "checkpoint: the mechanics' initial-guess history is inconsistent");
+  from_cell_order(dof_handler_, s.u, solution_);
+  ghosted_ = solution_;
+  n_solves_ = s.n_solves;
+  n_iterations_ = s.n_iterations;
+  history_u_.assign(s.history_u.size(), TrilinosWrappers::MPI::Vector(owned_, comm_));
+  history_b_.assign(s.history_b.size(), TrilinosWrappers::MPI::Vector(owned_, comm_));
+  for (std::size_t i = 0; i < s.history_u.size(); ++i) {
+    from_cell_order(dof_handler_, s.history_u[i], history_u_[i]);
+    from_cell_order(dof_handler_, s.history_b[i], history_b_[i]);
+  }
 }
 
 Vector<float>
@@ -256,7 +364,7 @@ ThermoelasticSolver::von_mises_per_cell(const TrilinosWrappers::MPI::Vector& T) 
 
 double ThermoelasticSolver::max_von_mises(const TrilinosWrappers::MPI::Vector& T) const {
   const Vector<float> vm = von_mises_per_cell(T);
-  return Utilities::MPI::max(static_cast<double>(vm.linfty_norm()), comm_);
+  return dealii::Utilities::MPI::max(static_cast<double>(vm.linfty_norm()), comm_);
 }
 
 } // namespace fe_thermal

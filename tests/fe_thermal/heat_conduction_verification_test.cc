@@ -36,6 +36,20 @@ void make_bar(Triangulation<3>& tria, double L, unsigned n_z, double g = 1.0, do
     cell->set_material_id(0); // colorize also numbers the cells; one material here
 }
 
+// The two ways the heat matrices are integrated (ThermalSolver::Settings::Quadrature): every
+// verification runs with both, the consistent Galerkin matrices and the nodal (Gauss-Lobatto)
+// ones of the default stop.
+const std::vector<ThermalSolver::Settings::Quadrature> quadratures = {
+    ThermalSolver::Settings::Quadrature::gauss, ThermalSolver::Settings::Quadrature::nodal};
+const char* name(ThermalSolver::Settings::Quadrature q) {
+  return q == ThermalSolver::Settings::Quadrature::gauss ? "gauss" : "nodal";
+}
+ThermalSolver::Settings settings_with(ThermalSolver::Settings::Quadrature q) {
+  ThermalSolver::Settings s;
+  s.quadrature = q;
+  return s;
+}
+
 double value_at(const ThermalSolver& s, const Point<3>& p) {
   Vector<double> T(s.owned_temperature());
   return VectorTools::point_value(s.dof_handler(), T, p);
@@ -52,30 +66,33 @@ double semi_infinite_linear_flux(double q0, double t_s, double t, const ThermalM
 } // namespace
 
 TEST(HeatConduction, SemiInfiniteBodyUnderConstantFluxMatchesTwoQSqrtTOverPiOverE) {
-  Triangulation<3> tria;
-  make_bar(tria, 0.05, 80, 1.06); // first cell ~0.1 mm; 0.05 m >> sqrt(kappa t) = 5 mm
-  ThermalSolver::Boundaries b;
-  b.flux = {4};
-  ThermalSolver solver(tria, MPI_COMM_WORLD, {{0, grey_iron}}, b, ThermalSolver::Settings());
-  solver.setup_system();
-  solver.set_initial_temperature(50.0);
-  const double q = 2e6;
-  ThermalSolver::Loads loads;
-  loads.flux = [&](const Point<3>&, types::boundary_id, double) { return q; };
-  const double dt = 0.01;
-  const double e = std::sqrt(52.0 * 7200.0 * 535.0);
-  for (unsigned n = 0; n < 200; ++n) {
-    solver.advance(n * dt, dt, loads);
-    const double t = (n + 1) * dt;
-    if ((n + 1) % 50 == 0) {
-      const double exact = 2 * q * std::sqrt(t / M_PI) / e;
-      const double fe = value_at(solver, Point<3>(0.5e-3, 0.5e-3, 0.0)) - 50.0;
-      EXPECT_NEAR(fe, exact, 0.02 * exact) << "t = " << t;
+  for (const auto quadrature : quadratures) {
+    SCOPED_TRACE(name(quadrature));
+    Triangulation<3> tria;
+    make_bar(tria, 0.05, 80, 1.06); // first cell ~0.1 mm; 0.05 m >> sqrt(kappa t) = 5 mm
+    ThermalSolver::Boundaries b;
+    b.flux = {4};
+    ThermalSolver solver(tria, MPI_COMM_WORLD, {{0, grey_iron}}, b, settings_with(quadrature));
+    solver.setup_system();
+    solver.set_initial_temperature(50.0);
+    const double q = 2e6;
+    ThermalSolver::Loads loads;
+    loads.flux = [&](const Point<3>&, types::boundary_id, double) { return q; };
+    const double dt = 0.01;
+    const double e = std::sqrt(52.0 * 7200.0 * 535.0);
+    for (unsigned n = 0; n < 200; ++n) {
+      solver.advance(n * dt, dt, loads);
+      const double t = (n + 1) * dt;
+      if ((n + 1) % 50 == 0) {
+        const double exact = 2 * q * std::sqrt(t / M_PI) / e;
+        const double fe = value_at(solver, Point<3>(0.5e-3, 0.5e-3, 0.0)) - 50.0;
+        EXPECT_NEAR(fe, exact, 0.02 * exact) << "t = " << t;
+      }
     }
+    // The heat that entered is q A t exactly, and it is all stored (adiabatic elsewhere).
+    EXPECT_NEAR(solver.energy().heat_in, q * 1e-6 * 2.0, 1e-9 * q * 1e-6 * 2.0);
+    EXPECT_NEAR(solver.energy().stored, solver.energy().heat_in, 1e-8 * solver.energy().heat_in);
   }
-  // The heat that entered is q A t exactly, and it is all stored (adiabatic elsewhere).
-  EXPECT_NEAR(solver.energy().heat_in, q * 1e-6 * 2.0, 1e-9 * q * 1e-6 * 2.0);
-  EXPECT_NEAR(solver.energy().stored, solver.energy().heat_in, 1e-8 * solver.energy().heat_in);
 }
 
 TEST(HeatConduction, LinearlyDecreasingFluxPeaksAtHalfStopWithTheDocumentedConstant) {
@@ -83,54 +100,60 @@ TEST(HeatConduction, LinearlyDecreasingFluxPeaksAtHalfStopWithTheDocumentedConst
   // (2 sqrt(2) / (3 sqrt(pi))) q0 sqrt(t_s) / e = 0.5319 q0 sqrt(t_s) / e (docs/fe_thermal.md).
   const double constant = 2 * std::sqrt(2.0) / (3 * std::sqrt(M_PI));
   ASSERT_NEAR(constant, 0.5319, 5e-5);
-  Triangulation<3> tria;
-  make_bar(tria, 0.05, 80, 1.06);
-  ThermalSolver::Boundaries b;
-  b.flux = {4};
-  ThermalSolver solver(tria, MPI_COMM_WORLD, {{0, grey_iron}}, b, ThermalSolver::Settings());
-  solver.setup_system();
-  solver.set_initial_temperature(0.0);
-  const double q0 = 3e6, t_s = 4.0, dt = 0.01;
-  ThermalSolver::Loads loads;
-  loads.flux = [&](const Point<3>&, types::boundary_id, double t) {
-    return q0 * std::max(0.0, 1 - t / t_s);
-  };
-  double peak = 0, t_peak = 0;
-  for (unsigned n = 0; n < 400; ++n) {
-    solver.advance(n * dt, dt, loads);
-    const double T = value_at(solver, Point<3>(0.5e-3, 0.5e-3, 0.0));
-    if (T > peak) {
-      peak = T;
-      t_peak = (n + 1) * dt;
+  for (const auto quadrature : quadratures) {
+    SCOPED_TRACE(name(quadrature));
+    Triangulation<3> tria;
+    make_bar(tria, 0.05, 80, 1.06);
+    ThermalSolver::Boundaries b;
+    b.flux = {4};
+    ThermalSolver solver(tria, MPI_COMM_WORLD, {{0, grey_iron}}, b, settings_with(quadrature));
+    solver.setup_system();
+    solver.set_initial_temperature(0.0);
+    const double q0 = 3e6, t_s = 4.0, dt = 0.01;
+    ThermalSolver::Loads loads;
+    loads.flux = [&](const Point<3>&, types::boundary_id, double t) {
+      return q0 * std::max(0.0, 1 - t / t_s);
+    };
+    double peak = 0, t_peak = 0;
+    for (unsigned n = 0; n < 400; ++n) {
+      solver.advance(n * dt, dt, loads);
+      const double T = value_at(solver, Point<3>(0.5e-3, 0.5e-3, 0.0));
+      if (T > peak) {
+        peak = T;
+        t_peak = (n + 1) * dt;
+      }
     }
+    const double e = std::sqrt(52.0 * 7200.0 * 535.0);
+    const double exact_peak = constant * q0 * std::sqrt(t_s) / e;
+    EXPECT_NEAR(peak, exact_peak, 0.02 * exact_peak);
+    EXPECT_NEAR(peak, semi_infinite_linear_flux(q0, t_s, t_s / 2, grey_iron), 0.02 * exact_peak);
+    EXPECT_NEAR(t_peak, t_s / 2, 0.1); // the maximum is flat: dT'' small near t_s / 2
   }
-  const double e = std::sqrt(52.0 * 7200.0 * 535.0);
-  const double exact_peak = constant * q0 * std::sqrt(t_s) / e;
-  EXPECT_NEAR(peak, exact_peak, 0.02 * exact_peak);
-  EXPECT_NEAR(peak, semi_infinite_linear_flux(q0, t_s, t_s / 2, grey_iron), 0.02 * exact_peak);
-  EXPECT_NEAR(t_peak, t_s / 2, 0.1); // the maximum is flat: dT'' small near t_s / 2
 }
 
 TEST(HeatConduction, NafemsT3RegressionGives36Point6CelsiusAtX0Point08AndT32Seconds) {
   // NAFEMS T3 (one-dimensional transient): bar 0.1 m, k = 35 W/mK, rho c = 7200 * 440.5,
   // T(0) = 0, T(0.1) = 100 sin(pi t / 40), T(x, 0) = 0. Target 36.60 C (exact series: 36.603 C).
-  Triangulation<3> tria;
-  make_bar(tria, 0.1, 40);
-  ThermalSolver::Boundaries b;
-  b.dirichlet = {4, 5};
-  ThermalSolver solver(tria, MPI_COMM_WORLD, {{0, ThermalMaterial{35.0, 7200.0, 440.5}}}, b,
-                       ThermalSolver::Settings());
-  solver.setup_system();
-  solver.set_initial_temperature(0.0);
-  ThermalSolver::Loads loads;
-  loads.dirichlet = [](const Point<3>& x, types::boundary_id, double t) {
-    return x[2] > 0.05 ? 100 * std::sin(M_PI * t / 40) : 0.0;
-  };
-  const double dt = 0.1;
-  for (unsigned n = 0; n < 320; ++n)
-    solver.advance(n * dt, dt, loads);
-  // 40 Q1 cells, dt = 0.1 s: discretisation error well below 0.05 C.
-  EXPECT_NEAR(value_at(solver, Point<3>(0.5e-3, 0.5e-3, 0.08)), 36.603, 0.05);
+  for (const auto quadrature : quadratures) {
+    SCOPED_TRACE(name(quadrature));
+    Triangulation<3> tria;
+    make_bar(tria, 0.1, 40);
+    ThermalSolver::Boundaries b;
+    b.dirichlet = {4, 5};
+    ThermalSolver solver(tria, MPI_COMM_WORLD, {{0, ThermalMaterial{35.0, 7200.0, 440.5}}}, b,
+                         settings_with(quadrature));
+    solver.setup_system();
+    solver.set_initial_temperature(0.0);
+    ThermalSolver::Loads loads;
+    loads.dirichlet = [](const Point<3>& x, types::boundary_id, double t) {
+      return x[2] > 0.05 ? 100 * std::sin(M_PI * t / 40) : 0.0;
+    };
+    const double dt = 0.1;
+    for (unsigned n = 0; n < 320; ++n)
+      solver.advance(n * dt, dt, loads);
+    // 40 Q1 cells, dt = 0.1 s: discretisation error well below 0.05 C.
+    EXPECT_NEAR(value_at(solver, Point<3>(0.5e-3, 0.5e-3, 0.08)), 36.603, 0.05);
+  }
 }
 
 namespace {
@@ -148,7 +171,12 @@ private:
   double L_, kappa_;
 };
 
-double decaying_mode_error(unsigned n_z, unsigned degree, double dt, double t_end) {
+double decaying_mode_error(
+    unsigned n_z,
+    unsigned degree,
+    double dt,
+    double t_end,
+    ThermalSolver::Settings::Quadrature quadrature = ThermalSolver::Settings::Quadrature::gauss) {
   const double L = 0.01;
   const double kappa = 52.0 / (7200.0 * 535.0);
   Triangulation<3> tria;
@@ -158,6 +186,7 @@ double decaying_mode_error(unsigned n_z, unsigned degree, double dt, double t_en
   ThermalSolver::Settings settings;
   settings.degree = degree;
   settings.relative_tolerance = 1e-13;
+  settings.quadrature = quadrature;
   ThermalSolver solver(tria, MPI_COMM_WORLD, {{0, grey_iron}}, b, settings);
   solver.setup_system();
   DecayingMode exact(L, kappa);
@@ -177,18 +206,22 @@ double decaying_mode_error(unsigned n_z, unsigned degree, double dt, double t_en
 } // namespace
 
 TEST(HeatConduction, ObservedOrderInMeshSizeIsTwoForLinearAndThreeForQuadraticElements) {
-  for (unsigned degree : {1u, 2u}) {
-    const double e1 = decaying_mode_error(8, degree, 2e-3, 0.4);
-    const double e2 = decaying_mode_error(16, degree, 2e-3, 0.4);
-    const double order = std::log2(e1 / e2);
-    EXPECT_NEAR(order, degree + 1.0, 0.15) << "degree " << degree << ": " << e1 << " " << e2;
-  }
+  for (const auto quadrature : quadratures)
+    for (unsigned degree : {1u, 2u}) {
+      const double e1 = decaying_mode_error(8, degree, 2e-3, 0.4, quadrature);
+      const double e2 = decaying_mode_error(16, degree, 2e-3, 0.4, quadrature);
+      const double order = std::log2(e1 / e2);
+      EXPECT_NEAR(order, degree + 1.0, 0.15)
+          << name(quadrature) << ", degree " << degree << ": " << e1 << " " << e2;
+    }
 }
 
 TEST(HeatConduction, ObservedOrderInTimeStepIsTwoForCrankNicolson) {
-  const double e1 = decaying_mode_error(48, 2, 0.2, 1.2);
-  const double e2 = decaying_mode_error(48, 2, 0.1, 1.2);
-  const double e3 = decaying_mode_error(48, 2, 0.05, 1.2);
-  EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.2) << e1 << " " << e2;
-  EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.2) << e2 << " " << e3;
+  for (const auto quadrature : quadratures) {
+    const double e1 = decaying_mode_error(48, 2, 0.2, 1.2, quadrature);
+    const double e2 = decaying_mode_error(48, 2, 0.1, 1.2, quadrature);
+    const double e3 = decaying_mode_error(48, 2, 0.05, 1.2, quadrature);
+    EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.2) << name(quadrature) << ": " << e1 << " " << e2;
+    EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.2) << name(quadrature) << ": " << e2 << " " << e3;
+  }
 }

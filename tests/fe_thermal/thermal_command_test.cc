@@ -1,7 +1,7 @@
 // The `brake-judder thermal` command line: a short run writes every output; bad input is a
 // clear error with a non-zero exit that names the culprit and leaves earlier outputs intact;
 // `mpiexec -np 2` gives the serial DTV_T.
-#include "fe_thermal/annular_disc.h"
+#include "thermal_test_support.h"
 
 #include "common/thermal_dtv_table.h"
 
@@ -29,46 +29,13 @@ fs::path test_tmp() {
   return fs::path(BRAKE_TEST_TMP) / "thermal_command" / (info ? info->name() : "shared");
 }
 
-// Writes a small annular disc as a Gmsh file (material and boundary ids as physical tags).
 fs::path write_disc_mesh(const std::string& name, bool without_mounting_face = false) {
-  fs::create_directories(test_tmp());
-  dealii::Triangulation<3> tria;
-  fe_thermal::AnnularDiscGeometry g;
-  g.inner_radius_m = 0.060;
-  g.n_radial = 4;
-  g.n_circumferential = 36;
-  g.n_axial = 2;
-  g.inner_runout = [](double, double phi) { return 15e-6 * std::cos(2 * phi); };
-  g.outer_runout = [](double, double phi) { return 15e-6 * std::cos(2 * phi); };
-  fe_thermal::make_annular_disc(tria, g);
-  if (without_mounting_face)
-    for (const auto& cell : tria.active_cell_iterators())
-      for (const auto f : cell->face_indices())
-        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 16)
-          cell->face(f)->set_boundary_id(13);
-  const fs::path file = test_tmp() / name;
-  std::ofstream out(file);
-  dealii::GridOut grid_out;
-  grid_out.set_flags(dealii::GridOutFlags::Msh(true));
-  grid_out.write_msh(tria, out);
-  return file;
+  return fe_thermal_test::write_disc_mesh(test_tmp() / name, without_mounting_face);
 }
 
-struct Result {
-  int status;
-  std::string output;
-};
-
+using fe_thermal_test::Result;
 Result run(const std::string& arguments, const std::string& prefix = "") {
-  fs::create_directories(test_tmp());
-  const fs::path log = test_tmp() / "log.txt";
-  const std::string cmd = prefix + std::string(BRAKE_JUDDER_EXE) + " thermal " + arguments + " > " +
-                          log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+  return fe_thermal_test::run_thermal(arguments, test_tmp() / "log.txt", prefix);
 }
 
 const std::string short_run = " --quiet --set \"Time stepping/End time=0.2\""
@@ -153,7 +120,7 @@ TEST(ThermalCommand, HistoryNotCoveringTheStopIsAnErrorAndEarlierOutputsStayInta
   before << before_in.rdbuf();
 
   std::ofstream(test_tmp() / "short_history.csv") << "time_s,speed_rpm,pressure_bar,mu\n"
-                                              "0,1200,45,0.4\n0.1,1180,45,0.4\n";
+                                                     "0,1200,45,0.4\n0.1,1180,45,0.4\n";
   const Result r = run("--mesh " + mesh.string() + " --output " + out.string() + short_run +
                        " --history " + (test_tmp() / "short_history.csv").string());
   EXPECT_NE(r.status, 0);
@@ -181,10 +148,12 @@ TEST(ThermalCommand, TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion) {
   const std::string coupled = short_run + " --set \"Coupling/Mode=thermo-mechanical\"" +
                               " --set \"Mechanics/Tolerance=1e-12\"";
   ASSERT_EQ(
-      run("--mesh " + mesh.string() + " --output " + (test_tmp() / "serial").string() + coupled).status,
+      run("--mesh " + mesh.string() + " --output " + (test_tmp() / "serial").string() + coupled)
+          .status,
       0);
-  const Result r = run("--mesh " + mesh.string() + " --output " + (test_tmp() / "mpi2").string() + coupled,
-                       std::string(BRAKE_MPIEXEC) + " -np 2 --oversubscribe ");
+  const Result r =
+      run("--mesh " + mesh.string() + " --output " + (test_tmp() / "mpi2").string() + coupled,
+          std::string(BRAKE_MPIEXEC) + " -np 2 --oversubscribe ");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto a = common::ThermalDtvTable::read(test_tmp() / "serial" / "dtvT.csv");
   const auto b = common::ThermalDtvTable::read(test_tmp() / "mpi2" / "dtvT.csv");

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,6 +34,10 @@ public:
     std::vector<double> map_times_s; ///< only those inside the simulated time
     std::vector<double> map_radii_mm;
     double paraview_interval_s = 1.0; ///< 0: no ParaView series
+    /// Fields of the series: temperature, displacement, von_mises, heat_flux, contact_pressure,
+    /// mpi_rank.
+    std::set<std::string> paraview_fields = {"temperature", "displacement",     "von_mises",
+                                             "heat_flux",   "contact_pressure", "mpi_rank"};
     double thermocouple_radius_mm = 95.7, thermocouple_angle_deg = 0.0;
     std::vector<double> displacement_radii_mm = {80, 95.7, 115};
     double displacement_angle_deg = 90.0;
@@ -56,7 +61,8 @@ public:
   void record_row(double t,
                   const ThermalSolver& thermal,
                   const ThermoelasticSolver& mechanics,
-                  double friction_work_J);
+                  double friction_work_J,
+                  double max_flux_W_m2);
   /// The ParaView files of output number `step` at time t, and the updated thermal.pvd.
   /// flux: the step's frictional heat flux and contact pressure (the ones the solver used).
   void write_paraview(unsigned step,

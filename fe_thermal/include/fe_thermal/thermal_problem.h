@@ -15,6 +15,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ namespace fe_thermal {
 /// What a run produced, for tests and the pipeline (the files hold the full record).
 struct ThermalRunSummary {
   double peak_surface_temperature_C = 0.0;
+  /// Lowest nodal temperature over the stop [C], when [s] and where (radius, z [mm]).
+  double min_temperature_C = 0.0, min_temperature_time_s = 0.0;
+  double min_temperature_radius_mm = 0.0, min_temperature_z_mm = 0.0;
   double final_dtv_second_order_pp_um = 0.0; ///< 2nd-order DTV_T peak-to-peak at R_e, end
   double final_mean_thickness_change_um = 0.0;
   double heat_in_J = 0.0, stored_J = 0.0, lost_J = 0.0, energy_residual_J = 0.0;
@@ -33,6 +37,8 @@ struct ThermalRunSummary {
   double min_flux_correction = 1.0, max_flux_correction = 1.0;
   std::size_t n_thermal_dofs = 0, n_mechanical_dofs = 0, n_steps = 0, n_mechanics_solves = 0;
   std::size_t n_cells = 0;
+  unsigned long n_mechanics_iterations = 0; ///< CG iterations of all cg-amg mechanics solves
+  unsigned long n_heat_iterations = 0;      ///< CG iterations of all heat steps
   unsigned n_mpi_ranks = 1;
   std::string coupling; ///< "thermo-mechanical" or "none"
   std::string mesh;     ///< the mesh file, or "built-in"
@@ -45,7 +51,12 @@ struct ThermalRunSummary {
   /// output rows (face sampling) and the ParaView files; cpu_time_s: process CPU time (all
   /// threads), the figure that matters on a loaded machine.
   double setup_s = 0.0, pad_sweep_s = 0.0, heat_s = 0.0, mechanics_s = 0.0, rows_s = 0.0,
-         paraview_s = 0.0, cpu_time_s = 0.0;
+         paraview_s = 0.0, cpu_time_s = 0.0, checkpoint_s = 0.0;
+  /// The set-up's parts [s, wall]: parameters and mesh, heat equation, mechanics (matrices,
+  /// factorisation), samplers (locating every output and coupling point on the faces).
+  std::map<std::string, double> setup_phases_s;
+  /// Simulated time of the checkpoint this run resumed from [s]; < 0: it started at t = 0.
+  double resumed_from_s = -1.0;
   std::vector<double> output_times_s;
   std::vector<std::vector<double>> dtv_um; ///< rows of dtvT.csv (without the closing point)
   std::vector<double> dtv_angles_deg;

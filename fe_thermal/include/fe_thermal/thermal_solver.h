@@ -32,6 +32,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/diagonal_matrix.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -40,6 +41,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace fe_thermal {
@@ -71,6 +73,18 @@ public:
     /// Composite Gauss rule on flux faces: each face split into m x m pieces (the pad's
     /// pressure band has edges inside cells; a plain Gauss rule would misplace them).
     unsigned int flux_subdivisions = 4;
+    /// How M, K and R_b are integrated (docs/fe_thermal.md, "Monotonicity"):
+    ///  - gauss: consistent Galerkin matrices (Gauss rule of degree + 1 points);
+    ///  - lumped: as gauss, then M and R_b replaced by their row sums;
+    ///  - nodal: Gauss-Lobatto rule with the element's nodes as points, for M, K and R_b: M and
+    ///    R_b diagonal, and for Q1 on a box K is the 7-point finite-difference stencil (no
+    ///    positive off-diagonal at any aspect ratio). Still second order for Q1.
+    enum class Quadrature { gauss, lumped, nodal };
+    Quadrature quadrature = Quadrature::gauss;
+    /// Preconditioner of the step's CG: ML AMG (built when theta dt changes) or Jacobi (the
+    /// step's exact diagonal).
+    enum class Preconditioner { amg, jacobi };
+    Preconditioner preconditioner = Preconditioner::amg;
   };
 
   /// Boundary data of one step, evaluated by the solver at the times it needs.
@@ -143,10 +157,28 @@ public:
   /// Area-mean temperature of a convection boundary [C] (for film-temperature air properties).
   double mean_boundary_temperature(dealii::types::boundary_id b) const;
   double min_temperature() const;
+  /// The minimum nodal temperature [C] over all ranks and the support point where it occurs.
+  std::pair<double, dealii::Point<3>> min_temperature_and_location() const;
   const std::map<dealii::types::material_id, ThermalMaterial>& materials() const {
     return materials_;
   }
   MPI_Comm communicator() const { return comm_; }
+
+  /// What a resumed run needs besides the temperature of this and the previous level: the step
+  /// counter (start-up steps), the last dt (radiation extrapolation), the energy balance.
+  struct State {
+    unsigned int step = 0;
+    double previous_dt = 0.0, T0 = 0.0, last_heat_rate = 0.0, last_flux_correction = 1.0;
+    EnergyBalance energy;
+  };
+  State state() const;
+  const dealii::TrilinosWrappers::MPI::Vector& old_owned_temperature() const {
+    return old_solution_;
+  }
+  /// Restores a state; T and T_old in cell order (fe_thermal::to_cell_order of dof_handler()).
+  void set_state(const State& state,
+                 const std::vector<double>& T_cell_order,
+                 const std::vector<double>& T_old_cell_order);
   unsigned int n_linear_iterations() const { return last_iterations_; }
 
 private:
@@ -179,6 +211,10 @@ private:
   // The flux boundaries' quadrature, tabulated once (the mesh does not move): per flux face its
   // dof indices, and per point of that face phi_i(x_q) JxW_q; F = sum_q q(x_q) phi_i JxW_q.
   void tabulate_flux_quadrature();
+  /// matrix = diag(row_sums) on the owned rows (the sparsity pattern is kept).
+  void lump(dealii::TrilinosWrappers::SparseMatrix& matrix,
+            const dealii::TrilinosWrappers::MPI::Vector& row_sums);
+  mutable std::vector<dealii::Point<3>> owned_support_points_; // for the min location
   std::vector<dealii::Point<3>> flux_points_;
   std::vector<dealii::types::boundary_id> flux_point_boundary_;
   std::vector<dealii::types::global_dof_index> flux_face_dofs_; // n_dofs_per_cell per face
@@ -186,6 +222,25 @@ private:
   unsigned int n_flux_q_ = 0;
   std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> preconditioner_;
   double preconditioner_theta_dt_ = -1.0;
+  dealii::TrilinosWrappers::SparseMatrix preconditioner_matrix_; // M + theta dt K (gauss)
+  dealii::DiagonalMatrix<dealii::TrilinosWrappers::MPI::Vector> jacobi_;
+
+  // Diagonal M and R_b: the step's system is base_ = M + theta dt K (assembled when theta dt
+  // changes) plus the diagonal robin_diagonal_ = theta dt sum_b h_b r_b.
+  bool diagonal_matrices() const;
+  const dealii::TrilinosWrappers::MPI::Vector& base_diagonal() const;
+  struct StepOperator {
+    const dealii::TrilinosWrappers::SparseMatrix& base;
+    const dealii::TrilinosWrappers::MPI::Vector& diagonal;
+    dealii::TrilinosWrappers::MPI::Vector& tmp;
+    void vmult(dealii::TrilinosWrappers::MPI::Vector& dst,
+               const dealii::TrilinosWrappers::MPI::Vector& src) const;
+  };
+  dealii::TrilinosWrappers::SparseMatrix base_;
+  double base_theta_dt_ = -1.0;
+  dealii::TrilinosWrappers::MPI::Vector robin_diagonal_;
+  mutable dealii::TrilinosWrappers::MPI::Vector base_diagonal_;
+  mutable double base_diagonal_theta_dt_ = -2.0;
 
   double T0_ = 0.0;
   double previous_dt_ = 0.0;

@@ -25,6 +25,11 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
+
+class Amesos_BaseSolver;
+class Epetra_LinearProblem;
+class Epetra_MultiVector;
 
 namespace fe_thermal {
 
@@ -73,6 +78,22 @@ public:
   /// Max von Mises stress over the cell centres, all ranks [Pa].
   double max_von_mises(const dealii::TrilinosWrappers::MPI::Vector& T_ghosted) const;
   unsigned int n_solves() const { return n_solves_; }
+  /// CG iterations of all cg-amg solves so far (0 for direct).
+  unsigned long n_iterations() const { return n_iterations_; }
+  /// Non-ghosted (owned) displacement [m].
+  const dealii::TrilinosWrappers::MPI::Vector& owned_displacement() const { return solution_; }
+  /// What a resumed run needs besides the displacement: the counters and the cg-amg initial
+  /// guess's history (the last solutions and their right-hand sides), vectors in cell order
+  /// (fe_thermal::to_cell_order of dof_handler()).
+  struct State {
+    std::vector<double> u;
+    unsigned int n_solves = 0;
+    unsigned long n_iterations = 0;
+    std::vector<std::vector<double>> history_u, history_b;
+  };
+  /// Collective; every rank gets the whole state.
+  State state() const;
+  void set_state(const State& state);
 
 private:
   MPI_Comm comm_;
@@ -89,10 +110,14 @@ private:
   dealii::TrilinosWrappers::SparseMatrix stiffness_, coupling_;
   dealii::TrilinosWrappers::MPI::Vector reference_load_; // B 1 T_ref
   dealii::TrilinosWrappers::MPI::Vector solution_, ghosted_;
-  std::unique_ptr<dealii::SolverControl> direct_control_;
-  std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct_;
+  std::unique_ptr<Epetra_LinearProblem> direct_problem_;
+  std::unique_ptr<Amesos_BaseSolver> direct_;
   std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg_;
   unsigned int n_solves_ = 0;
+  unsigned long n_iterations_ = 0;                       // CG iterations of all cg-amg solves
+  std::unique_ptr<Epetra_MultiVector> rigid_body_modes_; // AMG near null space (cg-amg)
+  // The last solutions and their right-hand sides (cg-amg initial guess).
+  std::vector<dealii::TrilinosWrappers::MPI::Vector> history_u_, history_b_;
 };
 
 } // namespace fe_thermal

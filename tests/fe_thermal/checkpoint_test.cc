@@ -1,0 +1,178 @@
+// Checkpoint and resume of `brake-judder thermal` (issue 12): a run killed (SIGKILL, no chance
+// to clean up) after a checkpoint resumes from it on the next invocation with the same inputs
+// and gives the uninterrupted run's results; a checkpoint of other inputs is ignored; the
+// checkpoint is removed when the stage completes.
+#include "thermal_test_support.h"
+
+#include "common/csv_table.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path tmp = fs::path(BRAKE_TEST_TMP) / "checkpoint";
+
+// A T-M stop long enough to be caught mid-way: 2 s in 200 steps, checkpoints every 0.2 s.
+std::string arguments(const fs::path& mesh, const fs::path& out, const std::string& extra = "") {
+  return "--mesh " + mesh.string() + " --output " + out.string() +
+         " --set \"Time stepping/End time=2\" --set \"Stop/Stop duration=2.5\""
+         " --set \"Coupling/Pressure grid angles=36\" --set \"Output/Angles=36\""
+         " --set \"Output/ParaView interval=0.25\" --set \"Output/Map times=0.5, 1.5\""
+         " --set \"Checkpoint/Interval=0.2\"" +
+         extra;
+}
+
+double checkpoint_time(const fs::path& folder) {
+  std::ifstream in(folder / "checkpoint.json");
+  if (!in.good())
+    return -1;
+  try {
+    return nlohmann::json::parse(in).at("time_s").get<double>();
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+// Starts the command, waits for a checkpoint at t >= t_kill, SIGKILLs it. Returns false if the
+// run finished first.
+bool run_and_kill(const std::string& args,
+                  const fs::path& log,
+                  const fs::path& checkpoint,
+                  double t_kill) {
+  const std::string cmd =
+      "exec " + std::string(BRAKE_JUDDER_EXE) + " thermal " + args + " > " + log.string() + " 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  bool killed = false;
+  for (int i = 0; i < 60000; ++i) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid)
+      return false; // finished (or failed) before it could be interrupted
+    if (checkpoint_time(checkpoint) >= t_kill - 1e-9) {
+      kill(pid, SIGKILL);
+      killed = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return killed && WIFSIGNALED(status);
+}
+
+std::vector<std::vector<double>> table(const fs::path& file) {
+  return common::read_csv(file).rows;
+}
+
+double max_relative_difference(const fs::path& a, const fs::path& b) {
+  const auto x = table(a), y = table(b);
+  EXPECT_EQ(x.size(), y.size()) << a;
+  double scale = 0, diff = 0;
+  for (std::size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+    EXPECT_EQ(x[i].size(), y[i].size());
+    for (std::size_t j = 0; j < std::min(x[i].size(), y[i].size()); ++j) {
+      scale = std::max(scale, std::abs(x[i][j]));
+      diff = std::max(diff, std::abs(x[i][j] - y[i][j]));
+    }
+  }
+  return diff / std::max(scale, 1e-300);
+}
+
+} // namespace
+
+// Both mechanics solvers: the direct one, and CG + AMG whose initial guess is built from the
+// last solutions (that history is part of the checkpoint).
+class CheckpointResume : public testing::TestWithParam<std::string> {};
+
+TEST_P(CheckpointResume, AKilledRunResumesFromItsLastCheckpointAndGivesTheUninterruptedResult) {
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp / "disc.msh");
+  const std::string solver = GetParam();
+  const std::string extra = " --set \"Mechanics/Solver=" + solver + "\"";
+  const fs::path whole = tmp / ("whole_" + solver), resumed = tmp / ("resumed_" + solver);
+  const fs::path checkpoint = tmp / ("resumed_" + solver + ".checkpoint");
+  fs::remove_all(whole);
+  fs::remove_all(resumed);
+  fs::remove_all(checkpoint);
+  ASSERT_EQ(fe_thermal_test::run_thermal(arguments(mesh, whole, extra), tmp / "whole.log").status,
+            0);
+  EXPECT_FALSE(fs::exists(tmp / ("whole_" + solver + ".checkpoint")))
+      << "removed once the stage completed";
+
+  ASSERT_TRUE(run_and_kill(arguments(mesh, resumed, extra), tmp / "killed.log", checkpoint, 0.6))
+      << "the run finished before it could be interrupted: lengthen it";
+  EXPECT_FALSE(fs::exists(resumed / "summary.json"));
+  const double t_checkpoint = checkpoint_time(checkpoint);
+  ASSERT_GT(t_checkpoint, 0.5);
+  // A caller that empties the output folder before the rerun (the pipeline does) loses nothing.
+  fs::remove_all(resumed);
+
+  const auto r = fe_thermal_test::run_thermal(arguments(mesh, resumed, extra), tmp / "resumed.log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming from the checkpoint at t = "), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(checkpoint));
+  std::ifstream js(resumed / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(js);
+  EXPECT_NEAR(j.at("resumed_from_time_s").get<double>(), t_checkpoint, 1e-12);
+
+  // The resumed tables equal the uninterrupted ones digit for digit (bound 0): the state is
+  // restored bit for bit (temperatures, displacement, the CG initial-guess history, counters)
+  // and every preconditioner is a function of the step's inputs only, not of where the run
+  // started, so the solvers take the same iterations.
+  for (const char* f :
+       {"dtvT.csv", "sensors.csv", "energy.csv", "face_displacement.csv", "face_maps.csv"})
+    EXPECT_EQ(max_relative_difference(whole / f, resumed / f), 0.0) << f;
+  // The ParaView series is whole: every file the .pvd lists exists.
+  std::ifstream pvd(resumed / "thermal.pvd");
+  std::string line;
+  int n_files = 0;
+  while (std::getline(pvd, line)) {
+    const auto k = line.find("file=\"");
+    if (k == std::string::npos)
+      continue;
+    const std::string name = line.substr(k + 6, line.find('"', k + 6) - k - 6);
+    EXPECT_TRUE(fs::exists(resumed / name)) << name;
+    ++n_files;
+  }
+  EXPECT_EQ(n_files, 9); // t = 0, 0.25, ..., 2
+}
+
+INSTANTIATE_TEST_SUITE_P(MechanicsSolvers,
+                         CheckpointResume,
+                         testing::Values("direct", "cg-amg"),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           return info.param == "direct" ? std::string("Direct")
+                                                         : std::string("CgAmg");
+                         });
+
+TEST(Checkpoint, ACheckpointOfOtherInputsIsIgnored) {
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp / "disc_other.msh");
+  const fs::path out = tmp / "other";
+  fs::remove_all(out);
+  fs::remove_all(tmp / "other.checkpoint");
+  ASSERT_TRUE(
+      run_and_kill(arguments(mesh, out), tmp / "other_killed.log", tmp / "other.checkpoint", 0.4));
+  const auto r = fe_thermal_test::run_thermal(
+      arguments(mesh, out, " --set \"Convection/Coefficient multiplier=1.5\""), tmp / "other.log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("resuming from the checkpoint"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("not resuming"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("inputs differ"), std::string::npos) << r.output;
+}
