@@ -119,13 +119,13 @@ void ThermalProblem::declare_parameters(ParameterHandler& prm) {
                     "[s] Interval of the DTV_T, face-displacement, sensor and energy rows");
   prm.declare_entry("Theta", "0.5", Double(0.5, 1.0),
                     "[-] Time scheme: 0.5 Crank-Nicolson (second order), 1 implicit Euler");
-  prm.declare_entry("Heat matrices", "gauss", Patterns::Selection("gauss|lumped|nodal"),
+  prm.declare_entry("Heat matrices", "nodal", Patterns::Selection("gauss|lumped|nodal"),
                     "[-] Integration of the heat capacity, conductivity and convection matrices: "
                     "gauss (consistent Galerkin), lumped (gauss with row-sum lumped capacity and "
                     "convection), nodal (Gauss-Lobatto rule on the nodes: diagonal capacity, "
                     "finite-difference-like conductivity; discrete maximum principle, no "
                     "undershoot below the initial temperature; docs/fe_thermal.md)");
-  prm.declare_entry("Heat preconditioner", "amg", Patterns::Selection("amg|jacobi"),
+  prm.declare_entry("Heat preconditioner", "jacobi", Patterns::Selection("amg|jacobi"),
                     "[-] Preconditioner of the heat step's CG: ML AMG (built when theta dt "
                     "changes) or Jacobi (the step's diagonal)");
   prm.declare_entry("Start-up implicit Euler steps", "2", Integer(0, 100),

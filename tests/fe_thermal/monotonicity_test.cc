@@ -110,8 +110,10 @@ TEST(Monotonicity, DefaultStopOnTheDefaultDiscStaysBetweenTheConvectiveAndTheSla
     const double upper = b.T0 + q_integral / b.rho_c_L + row[q_col] * b.L_over_3k;
     EXPECT_GE(row[lo_col], lower) << "t = " << t << " s";
     EXPECT_LE(row[hi_col], upper) << "t = " << t << " s";
-    worst_low = std::min(worst_low, row[lo_col] - lower);
-    worst_high = std::min(worst_high, upper - row[hi_col]);
+    if (t > 0) { // at t = 0 both equal T0
+      worst_low = std::min(worst_low, row[lo_col] - lower);
+      worst_high = std::min(worst_high, upper - row[hi_col]);
+    }
   }
   // The bound is below 1 K for the whole stop, and the summary agrees with the table.
   EXPECT_LT(2 * b.cooling_1d_per_sqrt_s * std::sqrt(6.15), 1.0);
@@ -119,7 +121,8 @@ TEST(Monotonicity, DefaultStopOnTheDefaultDiscStaysBetweenTheConvectiveAndTheSla
   EXPECT_GT(s.peak_surface_temperature_C, 150.0); // the stop does heat the disc
   std::cout << "lowest T " << s.min_temperature_C << " C at t = " << s.min_temperature_time_s
             << " s, r = " << s.min_temperature_radius_mm << " mm, z = " << s.min_temperature_z_mm
-            << " mm; margins to the bounds: " << worst_low << " K below, " << worst_high
+            << " mm; lower bound at the end T0 - " << 2 * b.cooling_1d_per_sqrt_s * std::sqrt(6.15)
+            << " K; margins to the bounds: " << worst_low << " K below, " << worst_high
             << " K above\n";
 }
 
