@@ -41,11 +41,18 @@ double discrete_volume(const DiscGeometry& g, const mesher::DiscMesh& m) {
 
 } // namespace
 
-TEST(DiscGeometry, DefaultsDescribeThePapersDisc) {
-  const DiscGeometry g;
+TEST(DiscGeometry, DefaultsDescribeThePapersDiscWithThePapersResolutionAtTheirCounts) {
+  DiscGeometry g;
   EXPECT_EQ(g.n_vanes, 36);
   EXPECT_EQ(g.n_circumferential(), 108);
   EXPECT_DOUBLE_EQ(g.effective_radius, 0.0957);
+  // The default refines only the friction ring radially (docs/fe_thermal.md, "Mesh convergence
+  // of the default"): 8 + 8 divisions instead of the paper's 3 + 3, with node circles at the pad
+  // band's edges; 16 - 6 + 16 = 26 radii.
+  EXPECT_EQ(mesher::build_disc_mesh(g, common::FaceRunout()).radii_mm.size(), 26u);
+  // The paper's counts (meshes/paper-disc.prm).
+  g.n_rad_ring_inside = g.n_rad_ring_outside = 3;
+  g.ring_node_radii.clear();
   const auto m = mesher::build_disc_mesh(g, common::FaceRunout());
   EXPECT_EQ(m.radii_mm.size(), 16u);  // paper: 16 radii ...
   EXPECT_EQ(m.heights_mm.size(), 8u); // ... and 8 heights in the cross-section

@@ -58,7 +58,8 @@ TEST(FaceRunoutInMesh, HarmonicFaceRunoutIsAppliedAtEveryFaceNodeToTheHundredthM
   const auto runout = FaceRunout::from_harmonics(parse_harmonics("1:30:20; 2:22.5:40", "in"),
                                                  parse_harmonics("2:22.5:40; 3:5:0", "out"));
   const auto m = mesher::build_disc_mesh(g, runout);
-  ASSERT_EQ(m.inboard_face_nodes.size(), 7u * 108u); // 7 radii of the ring x 108 angles
+  // 8 + 8 ring divisions (node circles at 66 / 120 mm among them): 17 radii x 108 angles.
+  ASSERT_EQ(m.inboard_face_nodes.size(), 17u * 108u);
   for (std::size_t i = 0; i < m.inboard_face_nodes.size(); ++i) {
     const double p = m.face_angle_deg[i] * M_PI / 180;
     // Independent of FaceRunout: the harmonics written out by hand.

@@ -57,10 +57,13 @@ struct DiscGeometry {
   double mounting_radius = 0.052;    ///< outer radius of the mounting (hub contact) face
 
   // ---- resolution (divisions before the global refinement factor)
-  int n_circ_vane = 1;        ///< circumferential divisions across one vane
-  int n_circ_channel = 2;     ///< circumferential divisions across one vent channel
-  int n_rad_ring_inside = 3;  ///< radial divisions of the ring between r_ring_in and R_e
-  int n_rad_ring_outside = 3; ///< radial divisions of the ring between R_e and r_outer
+  int n_circ_vane = 1;    ///< circumferential divisions across one vane
+  int n_circ_channel = 2; ///< circumferential divisions across one vent channel
+  // The defaults are the paper's 16 radii x 8 heights x 108 circumferential divisions, refined
+  // where the FE stage's answer needs it (docs/fe_thermal.md, "Mesh convergence of the
+  // default"): 8 + 8 ring divisions instead of 3 + 3, cut at the pad band's edges.
+  int n_rad_ring_inside = 8;  ///< radial divisions of the ring between r_ring_in and R_e
+  int n_rad_ring_outside = 8; ///< radial divisions of the ring between R_e and r_outer
   int n_rad_neck = 2;
   int n_rad_hat_wall = 2;
   int n_rad_flange = 2;   ///< between the mounting face and the hat wall
@@ -78,7 +81,9 @@ struct DiscGeometry {
   /// Extra node circles of the friction ring [m] (e.g. the pad band's edges), strictly inside
   /// (r_ring_in, r_outer) and != R_e; the ring's radial divisions inside/outside R_e are spread
   /// over the pieces they cut (in proportion to length, at least one each).
-  std::vector<double> ring_node_radii;
+  /// Default: the pads' inner and outer radii of the FE stage (`Pad contact/Inner radius`,
+  /// `Outer radius`, 66 / 120 mm), where the frictional heat input starts and stops.
+  std::vector<double> ring_node_radii = {0.066, 0.120};
 
   // ---- report only
   double density = 7200.0; ///< [kg/m^3] grey cast iron, paper Table 2 (for the mass report)
