@@ -26,7 +26,7 @@ double mesh_volume(const mesher::DiscMesh& m, int material = 0) {
 // sum(sin d_j) / sum(d_j) over the circumferential divisions it occupies.
 double discrete_volume(const DiscGeometry& g, const mesher::DiscMesh& m) {
   const auto exact = g.analytic_volume_by_material();
-  const int nv = g.n_circ_vane * g.refinement, nc = g.n_circ_channel * g.refinement;
+  const int nv = g.divisions(g.n_circ_vane), nc = g.divisions(g.n_circ_channel);
   double s_all = 0, d_all = 0, s_vane = 0, d_vane = 0;
   for (int k = 0; k < g.n_vanes; ++k)
     for (int i = 0; i < nv + nc; ++i) {
@@ -41,11 +41,18 @@ double discrete_volume(const DiscGeometry& g, const mesher::DiscMesh& m) {
 
 } // namespace
 
-TEST(DiscGeometry, DefaultsDescribeThePapersDisc) {
-  const DiscGeometry g;
+TEST(DiscGeometry, DefaultsDescribeThePapersDiscWithThePapersResolutionAtTheirCounts) {
+  DiscGeometry g;
   EXPECT_EQ(g.n_vanes, 36);
   EXPECT_EQ(g.n_circumferential(), 108);
   EXPECT_DOUBLE_EQ(g.effective_radius, 0.0957);
+  // The default refines only the friction ring radially (docs/fe_thermal.md, "Mesh convergence
+  // of the default"): 8 + 8 divisions instead of the paper's 3 + 3, with node circles at the pad
+  // band's edges; 16 - 6 + 16 = 26 radii.
+  EXPECT_EQ(mesher::build_disc_mesh(g, common::FaceRunout()).radii_mm.size(), 26u);
+  // The paper's counts (meshes/paper-disc.prm).
+  g.n_rad_ring_inside = g.n_rad_ring_outside = 3;
+  g.ring_node_radii.clear();
   const auto m = mesher::build_disc_mesh(g, common::FaceRunout());
   EXPECT_EQ(m.radii_mm.size(), 16u);  // paper: 16 radii ...
   EXPECT_EQ(m.heights_mm.size(), 8u); // ... and 8 heights in the cross-section

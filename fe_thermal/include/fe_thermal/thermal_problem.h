@@ -1,11 +1,13 @@
 #pragma once
-// The thermo-mechanical FE simulation of one stop (paper Section 4): the lifecycle
-//   make_grid() -> setup_system() -> for each step { update contact pressure (T-M coupling);
-//   advance the heat equation; solve the mechanics when needed; record outputs } -> write files.
-// It wires the physics objects (pad contact, swept pad load, heat partition, convection,
-// radiation, materials) into ThermalSolver and ThermoelasticSolver, samples the faces with
-// FaceSampler, and writes dtvT.csv (common::ThermalDtvTable), face_displacement.csv,
-// sensors.csv, energy.csv, a ParaView series and summary.json. See docs/fe_thermal.md.
+// The thermo-mechanical FE simulation of one stop (paper Section 4), in the shape of deal.II's
+// step-26: run() is the lifecycle
+//   read_parameters() -> make_grid() -> setup_system() -> setup_coupling_and_outputs()
+//   -> for each step { update_contact_pressure(); advance_temperature();
+//                      solve_mechanics_if_needed(); output_results(); } -> write_outputs().
+// The pieces are their own classes: ThermalSolver (heat equation), ThermoelasticSolver
+// (mechanics), FrictionalHeatFlux (the flux boundary condition, one formula for the solve and the
+// output), ContactCoupling (the T-M pressure update), ThermalOutputs (samplers, sensors, DTV_T
+// rows, face maps, ParaView, files). See docs/fe_thermal.md.
 #include "fe_thermal/stop_history.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -13,6 +15,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,20 +25,38 @@ namespace fe_thermal {
 /// What a run produced, for tests and the pipeline (the files hold the full record).
 struct ThermalRunSummary {
   double peak_surface_temperature_C = 0.0;
+  /// Lowest nodal temperature over the stop [C], when [s] and where (radius, z [mm]).
+  double min_temperature_C = 0.0, min_temperature_time_s = 0.0;
+  double min_temperature_radius_mm = 0.0, min_temperature_z_mm = 0.0;
   double final_dtv_second_order_pp_um = 0.0; ///< 2nd-order DTV_T peak-to-peak at R_e, end
   double final_mean_thickness_change_um = 0.0;
   double heat_in_J = 0.0, stored_J = 0.0, lost_J = 0.0, energy_residual_J = 0.0;
+  double convected_J = 0.0, radiated_J = 0.0;
   double friction_work_J = 0.0; ///< eta int mu omega (int pbar r dA) dt over both faces
   /// Range of the factor that made the assembled flux equal the exact friction heat rate.
   double min_flux_correction = 1.0, max_flux_correction = 1.0;
   std::size_t n_thermal_dofs = 0, n_mechanical_dofs = 0, n_steps = 0, n_mechanics_solves = 0;
+  std::size_t n_cells = 0;
+  unsigned long n_mechanics_iterations = 0; ///< CG iterations of all cg-amg mechanics solves
+  unsigned long n_heat_iterations = 0;      ///< CG iterations of all heat steps
+  unsigned n_mpi_ranks = 1;
+  std::string coupling; ///< "thermo-mechanical" or "none"
+  std::string mesh;     ///< the mesh file, or "built-in"
+  std::string history;  ///< StopHistory::description()
+  double heat_partition_disc_share = 0.0;
+  double min_pad_contact_fraction = 1.0;
   double wall_time_s = 0.0;
   /// Where the time went [s, wall clock, this rank]: mesh and FE setup, the swept pad contact
   /// solves (T-M updates), the heat steps (flux assembly and solve), the mechanics solves, the
   /// output rows (face sampling) and the ParaView files; cpu_time_s: process CPU time (all
   /// threads), the figure that matters on a loaded machine.
   double setup_s = 0.0, pad_sweep_s = 0.0, heat_s = 0.0, mechanics_s = 0.0, rows_s = 0.0,
-         paraview_s = 0.0, cpu_time_s = 0.0;
+         paraview_s = 0.0, cpu_time_s = 0.0, checkpoint_s = 0.0;
+  /// The set-up's parts [s, wall]: parameters and mesh, heat equation, mechanics (matrices,
+  /// factorisation), samplers (locating every output and coupling point on the faces).
+  std::map<std::string, double> setup_phases_s;
+  /// Simulated time of the checkpoint this run resumed from [s]; < 0: it started at t = 0.
+  double resumed_from_s = -1.0;
   std::vector<double> output_times_s;
   std::vector<std::vector<double>> dtv_um; ///< rows of dtvT.csv (without the closing point)
   std::vector<double> dtv_angles_deg;
