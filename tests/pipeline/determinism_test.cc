@@ -1,8 +1,8 @@
 // Determinism (docs/hardening.md): two runs of a stage on the same inputs write byte-identical
 // result files, apart from named provenance fields: wall-clock and CPU times (JSON keys
-// wall_time_s, cpu_time_s, time_per_phase_s, elapsed_s, elapsed_when_run_s, finished_at), the
-// "... s wall" of close-loop's report and the generation date deal.II writes into each
-// VTU/PVTU/PVD.
+// wall_time_s, cpu_time_s, time_per_phase_s, time_per_setup_phase_s, elapsed_s,
+// elapsed_when_run_s, finished_at), the "... s wall" of close-loop's report and the generation
+// date deal.II writes into each VTU/PVTU/PVD.
 #include "pipeline_test_support.h"
 
 #include <gtest/gtest.h>
@@ -22,9 +22,9 @@ using namespace pipeline_test;
 
 namespace {
 
-const std::set<std::string> provenance_keys = {"wall_time_s",        "cpu_time_s",
-                                               "time_per_phase_s",   "elapsed_s",
-                                               "elapsed_when_run_s", "finished_at"};
+const std::set<std::string> provenance_keys = {
+    "wall_time_s",        "cpu_time_s",  "time_per_phase_s",      "elapsed_s",
+    "elapsed_when_run_s", "finished_at", "time_per_setup_phase_s"};
 
 void drop_provenance(nlohmann::json& j) {
   if (j.is_object()) {
