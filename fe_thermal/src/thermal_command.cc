@@ -59,6 +59,7 @@ int thermal_command(const std::vector<std::string>& args) {
   require_problem_fits(prm); // a refinement that cannot fit: refused now, not by bad_alloc
   ThermalProblem problem(prm, MPI_COMM_WORLD);
   problem.set_output_folder(out);
+  problem.set_final_output_folder(out_folder.final_path()); // the checkpoint's name
   problem.set_quiet(cl.flag("--quiet"));
   const ThermalRunSummary s = problem.run();
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)

@@ -201,7 +201,7 @@ struct ThermalProblem::Impl {
   MPI_Comm comm;
   bool root;
   std::function<void(Triangulation<3>&)> mesh_builder;
-  fs::path mesh_file, history_file, output = "results/thermal";
+  fs::path mesh_file, history_file, output = "results/thermal", final_output;
   bool quiet = false;
 
   // ---- parameters (read_parameters)
@@ -270,6 +270,9 @@ void ThermalProblem::set_history_file(const fs::path& f) {
 }
 void ThermalProblem::set_output_folder(const fs::path& f) {
   impl_->output = f;
+}
+void ThermalProblem::set_final_output_folder(const fs::path& f) {
+  impl_->final_output = f;
 }
 void ThermalProblem::set_quiet(bool q) {
   impl_->quiet = q;
@@ -348,7 +351,8 @@ void ThermalProblem::Impl::read_parameters() {
   mech_settings.relative_tolerance = prm.get_double("Tolerance");
   prm.leave_subsection();
   output_settings = ThermalOutputs::from_parameters(prm, t_end);
-  checkpoint_settings = ThermalCheckpoint::from_parameters(prm, output);
+  checkpoint_settings =
+      ThermalCheckpoint::from_parameters(prm, final_output.empty() ? output : final_output);
 
   common::require(dt > 0, common::cat("Time stepping/Time step = ", dt, " s: expected > 0"));
   n_steps = static_cast<unsigned>(std::lround(t_end / dt));

@@ -76,6 +76,11 @@ public:
   void set_mesh_file(const std::filesystem::path& file);
   void set_history_file(const std::filesystem::path& file);
   void set_output_folder(const std::filesystem::path& folder);
+  /// The folder the results end up in when `set_output_folder` is a staging folder (the
+  /// command's OutputFolder renames it on success): the default checkpoint folder
+  /// "<final>.checkpoint" is named after it, so that a killed run's rerun (a new staging folder)
+  /// finds it. Empty: the output folder.
+  void set_final_output_folder(const std::filesystem::path& folder);
   void set_quiet(bool quiet);
 
   /// Runs the stop and writes the outputs. InputError for bad input (before any output is
