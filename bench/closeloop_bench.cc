@@ -76,8 +76,9 @@ void run_close_loop(benchmark::State& state,
     std::vector<std::string> args;
     for (const auto& r : runs)
       args.push_back(r.string());
-    for (const std::string a :
-         {"--output", out.string().c_str(), "--quiet", "--set", "Close loop/Plots=false"})
+    // (a std::vector<std::string>: a const char* of out.string() would dangle)
+    for (const std::string& a : std::vector<std::string>{"--output", out.string(), "--quiet",
+                                                         "--set", "Close loop/Plots=false"})
       args.push_back(a);
     if (fast)
       args.push_back("--fast");
