@@ -886,7 +886,7 @@ int close_loop_command(const std::vector<std::string>& args) {
                 a2 = std::hypot(a2, h.amplitude_um);
           return a2;
         }();
-        const double w0 = pr.initial_speed_rpm * M_PI / 30.0;
+        const double w0 = pr.stop.initial_speed_rpm * M_PI / 30.0;
         const double energy = 0.5 * campaign.run(r).model->inertia_kgm2() * w0 * w0;
         const double fe = ls.fe_reference_um * dtv0_2 / ls.fe_reference_dtv0_um * energy /
                           ls.fe_reference_energy_J;

@@ -133,7 +133,6 @@ nlohmann::json DiscrepantTruth::apply(judder::JudderRunParameters& p) const {
   }
   const double fi = factor(options_.inertia_spread);
   p.given_inertia_kgm2 = p.inertia() * fi;
-  m.inertia = p.inertia();
   rec["inertia_kgm2"] = p.given_inertia_kgm2;
   rec["inertia_factor"] = fi;
   rec["inertia_declared"] = options_.declare_inertia;

@@ -76,7 +76,7 @@ const std::vector<EffectEntry>& effect_library() {
        CaliperMountResonance::declare_parameters,
        [](dealii::ParameterHandler& prm, const judder::JudderRunParameters& j) {
          return std::make_shared<CaliperMountResonance>(
-             CaliperMountResonance::from_parameters(prm, j.model.R_e));
+             CaliperMountResonance::from_parameters(prm, j.brake.effective_radius_m()));
        }},
       {"h",
        "hub_runout",
@@ -84,7 +84,7 @@ const std::vector<EffectEntry>& effect_library() {
        {"Amplitude", "Phase"},
        HubRunout::declare_parameters,
        [](dealii::ParameterHandler& prm, const judder::JudderRunParameters& j) {
-         return std::make_shared<HubRunout>(HubRunout::from_parameters(prm, j.model));
+         return std::make_shared<HubRunout>(HubRunout::from_parameters(prm, j.model_parameters()));
        }},
       {"i",
        "pad_stiffness_pressure",

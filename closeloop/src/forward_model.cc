@@ -48,18 +48,15 @@ ForwardModel::ForwardModel(judder::JudderRunParameters judder, Options options)
     judder_.relative_tolerance = options_.relative_tolerance;
   judder_.write_analysis = false;
   judder_.quiet = true;
-  // The stop conditions enter the model through P0 and the inertia (JudderRunParameters::parse
-  // does the same): keep them consistent whoever filled the struct.
-  judder_.model.P0 = judder_.line_pressure_bar * 1e5;
-  judder_.model.inertia = judder_.inertia();
 }
 
 ForwardModel
 ForwardModel::for_run(const MeasuredRun& run, judder::JudderRunParameters p, Options options) {
   const RunConditions& c = run.conditions();
-  p.initial_speed_rpm = c.initial_speed_rpm;
-  p.line_pressure_bar = c.line_pressure_bar;
-  p.initial_disc_temperature_C = c.initial_disc_temperature_C;
+  p.stop.initial_speed_rpm = c.initial_speed_rpm;
+  p.stop.line_pressure_bar = c.line_pressure_bar;
+  p.stop.initial_temperature_C = c.initial_disc_temperature_C;
+  p.stop.check(); // the run's conditions in the declared ranges of Stop/...
   p.given_inertia_kgm2 = c.inertia_kgm2;
   // a(0): the run's angle at its first sample, taken back to t = 0 with the first valid speed
   // (1 rpm = 6 deg/s).
@@ -80,32 +77,28 @@ ForwardModel::for_run(const MeasuredRun& run, judder::JudderRunParameters p, Opt
     ko.standstill_speed_rpm = p.standstill_speed_rpm;
     auto k = std::make_shared<const common::DiscKinematics>(
         common::DiscKinematics::fit(t, run.disc_angle_deg(), speed, ko));
-    p.initial_speed_rpm = k->initial_speed_rpm();
+    p.stop.initial_speed_rpm = k->initial_speed_rpm();
     p.initial_angle_deg = k->angle_deg(0.0);
     p.kinematics = std::move(k);
   }
   // DTV0 from dtv0.csv at the radius nearest R_e (the model's contact radius).
-  const double r_e = p.model.R_e * 1e3;
+  const double r_e = p.brake.effective_radius_mm;
   const auto radii = run.dtv0().radii_mm();
   double r = r_e;
   for (const double ri : radii)
     if (std::abs(ri - r_e) < std::abs(r - r_e) || r == r_e)
       r = ri;
-  // As harmonics of DTV0 (exact Fourier coefficients of the periodic linear interpolant of the
-  // ring, ThicknessExcitation::piecewise_linear_fourier, sampled at 0.05 deg as
-  // set_dtv0_runout does): effects that need DTV0's phase (thermo_mechanical_dtv) read it from
-  // the judder parameters, and the model sees the same excitation as from the file.
+  // As harmonics of DTV0 (ThicknessExcitation::runout_fourier, the conversion set_dtv0_runout
+  // uses; written with 17 digits, i.e. exactly): effects that need DTV0's phase
+  // (thermo_mechanical_dtv) read it from the judder parameters, and the model sees the same
+  // excitation as from the file.
   options.dtv0_runout.reset();
   options.dtv0_radius_mm = radii.empty() ? r_e : r;
   {
-    std::vector<double> angles, values, fa, fb;
-    for (int i = 0; i < 7200; ++i) {
-      angles.push_back(0.05 * i);
-      values.push_back(run.dtv0().dtv_um(0.05 * i, options.dtv0_radius_mm));
-    }
+    std::vector<double> fa, fb;
     double mean = 0;
-    judder::ThicknessExcitation::piecewise_linear_fourier(
-        angles, values, std::max(1, p.dtv0_file_harmonics), fa, fb, mean);
+    judder::ThicknessExcitation::runout_fourier(run.dtv0(), options.dtv0_radius_mm,
+                                                std::max(1, p.dtv0_file_harmonics), fa, fb, mean);
     std::string h;
     char buf[96];
     for (std::size_t n = 0; n < fa.size(); ++n) {
@@ -180,10 +173,8 @@ ForwardModel::simulation(const Effects& effects) const {
   for (const auto& e : effects)
     if (e->stage() == S::judder_inputs)
       static_cast<const JudderInputEffect&>(*e).modify_model_inputs(p);
-  p.model.P0 = p.line_pressure_bar * 1e5;
-  p.model.inertia = p.inertia();
   auto s = std::make_shared<Simulation>();
-  s->model_parameters = p.model;
+  s->model_parameters = p.model_parameters();
   s->kinematics = p.kinematics;
   s->initial_angle_deg = p.initial_angle_deg;
   auto run_once = [&](const judder::JudderRunParameters& q) {
@@ -232,9 +223,9 @@ ForwardModel::simulation(const Effects& effects) const {
   if (needs_temperature || want_temperatures) {
     // The disc-thermal surrogate on the friction power M_b omega of the judder pass.
     RunConditions c;
-    c.initial_speed_rpm = p.initial_speed_rpm;
-    c.line_pressure_bar = p.line_pressure_bar;
-    c.initial_disc_temperature_C = p.initial_disc_temperature_C;
+    c.initial_speed_rpm = p.stop.initial_speed_rpm;
+    c.line_pressure_bar = p.stop.line_pressure_bar;
+    c.initial_disc_temperature_C = p.stop.initial_temperature_C;
     c.ambient_temperature_C = options_.ambient_temperature_C;
     c.inertia_kgm2 = p.inertia();
     c.thermocouples = options_.thermocouples;

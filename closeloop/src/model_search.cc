@@ -351,13 +351,13 @@ void ModelSearch::prefit_friction(std::size_t effect, bool with_model_scale) {
       judder::JudderRunParameters q = c_.run(r).model->judder_parameters();
       static_cast<const JudderInputEffect&>(*c_.effects()[effect].per_run[r])
           .modify_model_inputs(q);
-      const judder::MagicFormulaFriction law(q.friction);
+      const judder::MagicFormulaFriction law(q.friction_options());
       const auto& ser = det.model->series;
       std::vector<double> factor(ser.size(), 1.0);
       for (std::size_t i = 0; i < ser.size(); ++i) {
-        const double curve =
-            law.evaluate(law.velocity_variable(ser.speed_rpm[i] * M_PI / 30.0), q.line_pressure_bar)
-                .mu;
+        const double curve = law.evaluate(law.velocity_variable(ser.speed_rpm[i] * M_PI / 30.0),
+                                          q.stop.line_pressure_bar)
+                                 .mu;
         factor[i] = curve > 1e-6 ? ser.mu[i] / curve : 1.0;
       }
       for (std::size_t i = 0; i < rows.size(); ++i)
@@ -378,12 +378,13 @@ void ModelSearch::prefit_friction(std::size_t effect, bool with_model_scale) {
         judder::JudderRunParameters q = c_.run(r).model->judder_parameters();
         static_cast<const JudderInputEffect&>(*c_.effects()[effect].per_run[r])
             .modify_model_inputs(q);
-        const judder::MagicFormulaFriction law(q.friction);
-        const double force = 2.0 * q.line_pressure_bar * 1e5 * q.model.s * q.model.R_e;
+        const judder::MagicFormulaFriction law(q.friction_options());
+        const double force =
+            2.0 * q.stop.line_pressure_Pa() * q.brake.piston_area_m2 * q.brake.effective_radius_m();
         Eigen::VectorXd zr(data[r].omega.size());
         for (std::size_t i = 0; i < data[r].omega.size(); ++i) {
           const double mu =
-              law.evaluate(law.velocity_variable(data[r].omega[i]), q.line_pressure_bar).mu;
+              law.evaluate(law.velocity_variable(data[r].omega[i]), q.stop.line_pressure_bar).mu;
           zr(static_cast<Eigen::Index>(i)) =
               (data[r].torque[i] - data[r].scale[i] * mu * force) / data[r].sigma;
         }

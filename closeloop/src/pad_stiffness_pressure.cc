@@ -40,7 +40,7 @@ PadStiffnessPressure PadStiffnessPressure::from_parameters(dealii::ParameterHand
 }
 
 void PadStiffnessPressure::modify_model_inputs(judder::JudderRunParameters& p) const {
-  const double factor = std::max(0.1, 1.0 + value() * (p.line_pressure_bar - reference_bar_));
+  const double factor = std::max(0.1, 1.0 + value() * (p.stop.line_pressure_bar - reference_bar_));
   p.model.k_p *= factor;
 }
 

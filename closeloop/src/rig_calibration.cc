@@ -59,7 +59,7 @@ void FrictionCurveCalibration::modify_model_inputs(judder::JudderRunParameters& 
 std::string
 FrictionCurveCalibration::equivalent_velocity_reading(const judder::JudderRunParameters& b) const {
   using V = judder::MagicFormulaFriction::VelocityVariable;
-  judder::MagicFormulaFriction::Options o = b.friction;
+  judder::MagicFormulaFriction::Options o = b.friction_options();
   const double r_e = o.effective_radius_m, r_t = o.rolling_radius_m;
   auto per_omega = [&](V v) {
     switch (v) {
@@ -166,7 +166,7 @@ void FrictionPressureLevelCalibration::modify_model_inputs(
     judder::JudderRunParameters& params) const {
   double level = 1.0;
   for (std::size_t i = 0; i < pressures_bar_.size(); ++i)
-    if (std::abs(params.line_pressure_bar - pressures_bar_[i]) <= 0.5)
+    if (std::abs(params.stop.line_pressure_bar - pressures_bar_[i]) <= 0.5)
       level = levels_[i];
   if (level == 1.0)
     return;

@@ -292,9 +292,9 @@ SyntheticRun::Result SyntheticRun::generate() const {
   RunConditions c;
   c.name = options_.name;
   c.description = options_.description;
-  c.initial_speed_rpm = params.initial_speed_rpm;
-  c.line_pressure_bar = params.line_pressure_bar;
-  c.initial_disc_temperature_C = params.initial_disc_temperature_C;
+  c.initial_speed_rpm = params.stop.initial_speed_rpm;
+  c.line_pressure_bar = params.stop.line_pressure_bar;
+  c.initial_disc_temperature_C = params.stop.initial_temperature_C;
   c.ambient_temperature_C = options_.ambient_temperature_C;
   c.inertia_kgm2 = params.inertia();
   c.inertia_declared = options_.declare_inertia;

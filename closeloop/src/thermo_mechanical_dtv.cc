@@ -70,18 +70,19 @@ std::vector<double> ThermoMechanicalDtv::energy_fraction(const judder::JudderRun
   }
   // Quasi-static stop: I omega' = -2 mu(omega) P0 s R_e, integrated with RK4 in 400 steps of a
   // first duration guess, continued until standstill.
-  const double omega0 = p.initial_speed_rpm * M_PI / 30.0;
+  const double omega0 = p.stop.initial_speed_rpm * M_PI / 30.0;
   const double inertia = p.inertia();
-  const double force = 2.0 * p.line_pressure_bar * 1e5 * p.model.s * p.model.R_e;
+  const double force =
+      2.0 * p.stop.line_pressure_Pa() * p.brake.piston_area_m2 * p.brake.effective_radius_m();
   std::shared_ptr<judder::MagicFormulaFriction> friction;
   if (!p.model.constant_mu)
-    friction = std::make_shared<judder::MagicFormulaFriction>(p.friction);
+    friction = std::make_shared<judder::MagicFormulaFriction>(p.friction_options());
   auto mu = [&](double w) {
-    return p.model.constant_mu
-               ? p.model.mu_constant
-               : friction
-                     ->evaluate(friction->velocity_variable(std::max(w, 0.0)), p.line_pressure_bar)
-                     .mu;
+    return p.model.constant_mu ? p.model.mu_constant
+                               : friction
+                                     ->evaluate(friction->velocity_variable(std::max(w, 0.0)),
+                                                p.stop.line_pressure_bar)
+                                     .mu;
   };
   auto rate = [&](double w) { return -force * std::max(mu(w), 1e-3) / inertia; };
   const double dt = inertia * omega0 / (force * std::max(mu(omega0), 1e-3)) / 400.0;
@@ -116,15 +117,10 @@ double ThermoMechanicalDtv::dtv0_order_phase_deg(const judder::JudderRunParamete
         c += std::polar(h.amplitude_um, h.phase_deg * M_PI / 180.0);
   } else if (p.dtv0_source == "file" && !p.dtv0_file.empty()) {
     const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
-    const double r = p.dtv0_radius_mm > 0 ? p.dtv0_radius_mm : p.model.R_e * 1e3;
-    std::vector<double> angles, values;
-    for (int i = 0; i < 7200; ++i) {
-      angles.push_back(0.05 * i);
-      values.push_back(runout.dtv_um(0.05 * i, r));
-    }
+    const double r = p.dtv0_radius_mm > 0 ? p.dtv0_radius_mm : p.brake.effective_radius_mm;
     std::vector<double> a, b;
     double mean = 0;
-    judder::ThicknessExcitation::piecewise_linear_fourier(angles, values, order, a, b, mean);
+    judder::ThicknessExcitation::runout_fourier(runout, r, order, a, b, mean);
     c = std::complex<double>(a[order - 1], b[order - 1]); // A cos(psi) + i A sin(psi)
   }
   return std::abs(c) > 0 ? std::arg(c) * 180.0 / M_PI : 0.0;
@@ -161,8 +157,8 @@ void ThermoMechanicalDtv::modify_model_inputs(judder::JudderRunParameters& p) co
         values[i][j] = values[i][0]; // the closing column repeats the first exactly
     }
   p.thermal_file.clear();
-  p.thermal_table =
-      common::ThermalDtvTable(p.model.R_e * 1e3, times, angles, values, name() + " effect");
+  p.thermal_table = common::ThermalDtvTable(p.brake.effective_radius_mm, times, angles, values,
+                                            name() + " effect");
 }
 
 } // namespace closeloop

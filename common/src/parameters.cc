@@ -226,4 +226,22 @@ std::vector<double> parse_double_list(const std::string& text, const std::string
   return out;
 }
 
+void ParameterSource::apply(dealii::ParameterHandler& prm) const {
+  if (!file.empty())
+    parse_parameter_file(prm, file);
+  apply_overrides(prm, overrides);
+}
+
+std::string ParameterSource::describe() const {
+  if (file.empty())
+    return overrides.empty() ? "the defaults" : "--set";
+  return "parameter file '" + file.string() + "'" + (overrides.empty() ? "" : " or --set");
+}
+
+std::string parameters_as_text(const dealii::ParameterHandler& prm) {
+  std::ostringstream os;
+  prm.print_parameters(os, dealii::ParameterHandler::ShortPRM);
+  return os.str();
+}
+
 } // namespace common

@@ -1,5 +1,7 @@
 #include "fe_thermal/pad_contact_model.h"
 
+#include "common/stop_conditions.h"
+
 #include "common/errors.h"
 #include "common/parameters.h"
 
@@ -314,15 +316,10 @@ Eigen::Vector3d PadContactModel::resultant(const PadContactSolution& sol) const 
 }
 
 void PadContactModel::declare_parameters(dealii::ParameterHandler& prm) {
+  common::BrakeGeometry::declare(prm); // the pads' radii (shared with the other stages)
   using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
   prm.enter_subsection("Pad contact");
-  prm.declare_entry("Inner radius", "66", Double(1.0, 1000.0),
-                    "[mm] Inner radius of the pad face. With the outer radius 120 mm the "
-                    "uniform-pressure friction radius 2/3 (ro^3 - ri^3)/(ro^2 - ri^2) is 95.6 mm, "
-                    "the paper's R_e = 95.7 mm.");
-  prm.declare_entry("Outer radius", "120", Double(1.0, 1000.0),
-                    "[mm] Outer radius of the pad face (below the disc's 128 mm).");
   prm.declare_entry("Leading half angle", "38.317", Double(0.0, 179.0),
                     "[deg] Angle from the pad centre line to the leading edge: the paper's "
                     "L5 = 64 mm as an arc at R_e = 95.7 mm.");
@@ -355,9 +352,11 @@ PadContactModel PadContactModel::from_parameters(dealii::ParameterHandler& prm,
                                                  const SolidProperties& lining,
                                                  PadSide side) {
   Options o;
+  // The pad's radial extent is shared with the other stages (common::BrakeGeometry).
+  const common::BrakeGeometry brake = common::BrakeGeometry::parse(prm);
+  o.geometry.inner_radius_m = brake.pad_inner_radius_mm * 1e-3;
+  o.geometry.outer_radius_m = brake.pad_outer_radius_mm * 1e-3;
   prm.enter_subsection("Pad contact");
-  o.geometry.inner_radius_m = prm.get_double("Inner radius") * 1e-3;
-  o.geometry.outer_radius_m = prm.get_double("Outer radius") * 1e-3;
   o.geometry.leading_angle_rad = prm.get_double("Leading half angle") * deg;
   o.geometry.trailing_angle_rad = prm.get_double("Trailing half angle") * deg;
   o.lining_thickness_m = prm.get_double("Lining thickness") * 1e-3;

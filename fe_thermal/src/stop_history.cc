@@ -50,7 +50,26 @@ StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_en
   for (std::size_t i = 0; i < n.size(); ++i)
     h.omega_[i] = n[i] * rpm_to_rad_s;
 
-  if (table.has_column("angle_deg")) {
+  if (table.has_column("angle_deg") && table.has_column("revolutions")) {
+    // The judder writes the disc angle wrapped to [0, 360) and the revolutions since t = 0
+    // (docs/formats.md): the revolutions give the number of whole turns at any speed and sample
+    // rate, angle_deg the angle within the turn (it has the finer resolution). Both columns must
+    // tell the same angle.
+    const auto a = table.column_values("angle_deg");
+    const auto rev = table.column_values("revolutions");
+    h.angle_.resize(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string where = common::location(f, table.line_of_row[i], "revolutions");
+      common::require(std::isfinite(a[i]) && std::isfinite(rev[i]),
+                      where + ": angle_deg or revolutions not finite");
+      const double from_revolutions = a[0] + 360.0 * (rev[i] - rev[0]);
+      h.angle_[i] = a[i] + 360.0 * std::round((from_revolutions - a[i]) / 360.0);
+      common::require(std::abs(h.angle_[i] - from_revolutions) < 1.0,
+                      common::cat(where, ": revolutions = ", rev[i], " puts the disc at ",
+                                  from_revolutions, " deg but angle_deg = ", a[i],
+                                  " (expected the same angle modulo 360)"));
+    }
+  } else if (table.has_column("angle_deg")) {
     // Unwrap: the angle increases with time (docs/formats.md); jumps down by ~360 are wraps.
     const auto a = table.column_values("angle_deg");
     h.angle_.resize(a.size());

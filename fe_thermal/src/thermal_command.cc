@@ -3,10 +3,8 @@
 #include "common/command_line.h"
 #include "common/errors.h"
 #include "common/mpi_session.h"
-#include "common/output_folder.h"
 #include "common/parameters.h"
-#include "fe_thermal/problem_size.h"
-#include "fe_thermal/thermal_problem.h"
+#include "fe_thermal/thermal_stage.h"
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -35,39 +33,35 @@ int thermal_command(const std::vector<std::string>& args) {
     return 0;
   }
   cl.require_at_most_positional(1, usage);
-  dealii::ParameterHandler prm;
-  ThermalProblem::declare_parameters(prm);
   if (cl.flag("--print-parameters")) {
+    dealii::ParameterHandler prm;
+    ThermalStage::declare_parameters(prm);
     if (!common::mpi::initialized() ||
         dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
       common::print_default_parameters(prm, std::cout);
     return 0;
   }
+  // The command line onto the stage's inputs: the file and --set give the stage's parameters
+  // (the shared Stop and Brake entries among them), --mesh and --history the input files.
+  ThermalStage::Inputs in;
   if (!cl.positional().empty())
-    common::parse_parameter_file(prm, cl.positional()[0]);
-  common::apply_overrides(prm, cl.values("--set"));
-  common::mpi::ensure_initialized(); // the FE's collective calls start here
-  if (cl.has("--mesh")) {
-    prm.enter_subsection("Mesh");
-    prm.set("File", cl.value("--mesh"));
-    prm.leave_subsection();
+    in.parameters.file = cl.positional()[0];
+  in.parameters.overrides = cl.values("--set");
+  {
+    dealii::ParameterHandler prm;
+    ThermalStage::declare_parameters(prm);
+    in.parameters.apply(prm);
+    in.stop = common::StopConditions::parse(prm);
+    in.brake = common::BrakeGeometry::parse(prm);
   }
-  if (cl.has("--history")) {
-    prm.enter_subsection("Stop");
-    prm.set("History file", cl.value("--history"));
-    prm.leave_subsection();
-  }
-  common::OutputFolder out_folder(cl.value("--output", "results/thermal"), "thermal");
-  const std::filesystem::path out = out_folder.path();
-  require_problem_fits(prm); // a refinement that cannot fit: refused now, not by bad_alloc
-  ThermalProblem problem(prm, MPI_COMM_WORLD);
-  problem.set_output_folder(out);
-  problem.set_final_output_folder(out_folder.final_path()); // the checkpoint's name
-  problem.set_quiet(cl.flag("--quiet"));
-  const ThermalRunSummary s = problem.run();
-  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-    common::write_used_parameters(prm, out, "parameters");
-  out_folder.commit(); // collective
+  if (cl.has("--mesh"))
+    in.mesh = std::filesystem::path(cl.value("--mesh"));
+  if (cl.has("--history"))
+    in.history = std::filesystem::path(cl.value("--history"));
+  in.output = cl.value("--output", "results/thermal");
+  in.quiet = cl.flag("--quiet");
+  const ThermalStage::Outputs out = ThermalStage::run(in);
+  const ThermalRunSummary& s = out.summary;
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0) {
     if (!cl.flag("--quiet"))
       std::cout << "thermal: peak surface temperature " << s.peak_surface_temperature_C
@@ -77,8 +71,7 @@ int thermal_command(const std::vector<std::string>& args) {
                 << s.lost_J << " J; " << s.wall_time_s << " s wall (" << s.cpu_time_s
                 << " s CPU; setup " << s.setup_s << ", pad sweep " << s.pad_sweep_s << ", heat "
                 << s.heat_s << ", mechanics " << s.mechanics_s << ", output rows " << s.rows_s
-                << ", ParaView " << s.paraview_s << ") -> " << out_folder.final_path().string()
-                << "\n";
+                << ", ParaView " << s.paraview_s << ") -> " << out.folder.string() << "\n";
   }
   return 0;
 }

@@ -5,6 +5,7 @@
 #include "common/msh_precheck.h"
 #include "common/parameters.h"
 #include "common/progress.h"
+#include "common/stop_conditions.h"
 #include "fe_thermal/contact_coupling.h"
 #include "fe_thermal/convection_model.h"
 #include "fe_thermal/frictional_heat_flux.h"
@@ -77,6 +78,10 @@ struct StoredField {
 } // namespace
 
 void ThermalProblem::declare_parameters(ParameterHandler& prm) {
+  // P0, omega0, T0 (Stop/...), R_e, s and the pads' radii (Brake/...): shared with the other
+  // stages. Without a history file the FE runs the constant-deceleration stop from P0 and omega0.
+  common::StopConditions::declare(prm);
+  common::BrakeGeometry::declare(prm);
   prm.enter_subsection("Mesh");
   prm.declare_entry("File", "disc.msh", Patterns::Anything(),
                     "[-] Gmsh MSH 4.1 ASCII all-hex disc mesh from `brake-judder mesh` (ids of "
@@ -91,25 +96,16 @@ void ThermalProblem::declare_parameters(ParameterHandler& prm) {
   prm.declare_entry("History file", "", Patterns::Anything(),
                     "[-] judder timeseries.csv (time_s, speed_rpm, pressure_bar, mu[, angle_deg]); "
                     "empty: the constant-deceleration stop below; --history overrides it");
-  prm.declare_entry("Initial speed", "1200", Double(0.1, 30000),
-                    "[rpm] Disc speed at brake application (paper: 1200 rpm)");
   prm.declare_entry("Stop duration", "6.15", Double(1e-3, 600),
                     "[s] Time to standstill of the constant-deceleration stop (paper: 6.15 s)");
-  prm.declare_entry("Line pressure", "45", Double(0.01, 500),
-                    "[bar] Constant brake pressure of the constant-deceleration stop (paper: 45)");
   prm.declare_entry(
       "Friction coefficient", "0.413", Double(0.01, 1.99),
       "[-] Pad-disc mu of the constant-deceleration stop. Default: derived, not calibrated: "
       "the mu that stops I = 34.1 kg m^2 from 1200 rpm in 6.15 s at 45 bar, "
-      "mu = I omega0 / (t_s 2 P s R_e) with s = 1.96e-3 m^2, R_e = 95.7 mm");
+      "mu = I omega0 / (t_s 2 P s R_e) with the default Brake/Piston area and Effective radius");
   prm.declare_entry("Disc angle at start", "0", Double(-1e6, 1e6),
                     "[deg] Disc-frame angle at the pad centre line at t = 0 (when the history has "
                     "no angle_deg column)");
-  prm.declare_entry("Initial temperature", "50", Double(-50, 800),
-                    "[C] Uniform disc temperature at brake application (paper: 50 C); also the "
-                    "stress-free reference temperature");
-  prm.declare_entry("Piston area", "1.96e-3", Double(1e-6, 1),
-                    "[m^2] s: the clamp force on each pad is P_b s (paper: 1.96e-3 m^2)");
   prm.leave_subsection();
 
   prm.enter_subsection("Time stepping");
@@ -320,14 +316,17 @@ ThermalRunSummary ThermalProblem::Impl::run() {
 }
 
 void ThermalProblem::Impl::read_parameters() {
+  const common::StopConditions stop = common::StopConditions::parse(prm);
+  const common::BrakeGeometry brake = common::BrakeGeometry::parse(prm);
+  T0 = stop.initial_temperature_C;
+  piston_area = brake.piston_area_m2;
+  const double speed0 = stop.initial_speed_rpm, P0 = stop.line_pressure_bar;
   prm.enter_subsection("Mesh");
   degree = prm.get_integer("Finite element degree");
   prm.leave_subsection();
   prm.enter_subsection("Stop");
-  T0 = prm.get_double("Initial temperature");
-  piston_area = prm.get_double("Piston area");
-  const double speed0 = prm.get_double("Initial speed"), t_stop = prm.get_double("Stop duration");
-  const double P0 = prm.get_double("Line pressure"), mu0 = prm.get_double("Friction coefficient");
+  const double t_stop = prm.get_double("Stop duration");
+  const double mu0 = prm.get_double("Friction coefficient");
   const double angle0 = prm.get_double("Disc angle at start");
   prm.leave_subsection();
   prm.enter_subsection("Time stepping");

@@ -1,20 +1,11 @@
 #include "judder/judder_command.h"
 
-#include "common/atomic_file.h"
 #include "common/command_line.h"
-#include "common/errors.h"
-#include "common/output_folder.h"
 #include "common/parameters.h"
-#include "judder/analysis/run_analysis.h"
-#include "judder/judder_parameters.h"
-#include "judder/judder_simulation.h"
-#include "judder/physical_validity.h"
+#include "judder/judder_stage.h"
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <nlohmann/json.hpp>
-
-#include <cmath>
 #include <iostream>
 
 namespace judder {
@@ -29,47 +20,7 @@ const char* usage =
     "Writes into DIR (default results/judder): timeseries.csv, parameters.prm/.json,\n"
     "summary.json and analysis/ (per-revolution BPV/BTV, order maps, STFT, plots).\n";
 
-// The paper's "without T-M" simulation (Section 5.2; NOTES 1), for the summary's comparison.
-struct PaperFigure {
-  const char* key;
-  const char* figure_key;
-  double value;
-};
-const PaperFigure paper_without_tm[] = {{"pressure_min_bar", "pressure_min_bar", 42.1},
-                                        {"pressure_max_bar", "pressure_max_bar", 48.9},
-                                        {"max_bpv_bar", "max_bpv_bar", 6.5},
-                                        {"torque_min_Nm", "torque_min_Nm", 464.1},
-                                        {"torque_max_Nm", "torque_max_Nm", 800.4},
-                                        {"max_btv_Nm", "max_btv_Nm", 114.2},
-                                        {"stop_time_s", "stop_time_s", 6.15}};
-
-double friction_work(const JudderSeries& s) {
-  // int M_b omega dt by trapezoids over the samples [J].
-  double w = 0;
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    const double p0 = s.torque_Nm[i - 1] * s.speed_rpm[i - 1] * M_PI / 30;
-    const double p1 = s.torque_Nm[i] * s.speed_rpm[i] * M_PI / 30;
-    w += 0.5 * (p0 + p1) * (s.time_s[i] - s.time_s[i - 1]);
-  }
-  return w;
-}
-
-void require_finite(const JudderSeries& s) {
-  const std::vector<double>* cols[] = {
-      &s.time_s,  &s.speed_rpm, &s.angle_deg, &s.revolutions,       &s.pressure_bar,
-      &s.bpv_bar, &s.torque_Nm, &s.btv_Nm,    &s.caliper_accel_ms2, &s.mu};
-  for (const auto* c : cols)
-    for (std::size_t i = 0; i < c->size(); ++i)
-      if (!std::isfinite((*c)[i]))
-        throw common::NumericalError(common::cat("judder: non-finite output at t = ", s.time_s[i],
-                                                 " s; nothing was written"));
-}
 } // namespace
-
-void declare_judder_parameters(dealii::ParameterHandler& prm) {
-  JudderRunParameters::declare(prm);
-  analysis::AnalysisOptions::declare_parameters(prm);
-}
 
 int judder_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(args, {"--output", "--set", "--dtv", "--dtvT"},
@@ -78,162 +29,38 @@ int judder_command(const std::vector<std::string>& args) {
     std::cout << usage;
     return 0;
   }
-  dealii::ParameterHandler prm;
-  declare_judder_parameters(prm);
   if (cl.flag("--print-parameters")) {
+    dealii::ParameterHandler prm;
+    JudderStage::declare_parameters(prm);
     common::print_default_parameters(prm, std::cout);
     return 0;
   }
   cl.require_at_most_positional(1, usage);
+  // The command line onto the stage's inputs: the file and --set give the stage's parameters
+  // (the shared Stop and Brake entries among them), --dtv DTV0, --dtvT the thermal table.
+  JudderStage::Inputs in;
   if (!cl.positional().empty())
-    common::parse_parameter_file(prm, cl.positional()[0]);
-  common::apply_overrides(prm, cl.values("--set"));
-  if (cl.has("--dtv")) {
-    prm.enter_subsection("Excitation");
-    prm.set("DTV0 source", "file");
-    prm.set("DTV0 file", cl.value("--dtv"));
-    prm.leave_subsection();
-  }
-  if (cl.has("--dtvT")) {
-    prm.enter_subsection("Excitation");
-    prm.set("Thermal table", cl.value("--dtvT"));
-    prm.leave_subsection();
-  }
-  if (cl.flag("--quiet")) {
-    prm.enter_subsection("Output");
-    prm.set("Quiet", "true");
-    prm.leave_subsection();
-  }
-  const JudderRunParameters params = JudderRunParameters::parse(prm);
-  analysis::AnalysisOptions aopt = analysis::AnalysisOptions::from_parameters(prm);
-  aopt.check();
-  common::OutputFolder out_folder(cl.value("--output", "results/judder"), "judder");
-  const std::filesystem::path out = out_folder.path();
-
-  const auto excitation = make_excitation(params);
-  const JudderSimulation sim(params, excitation);
-  const JudderRun run = sim.run();
-  require_finite(run.series);
-  require_physical_results(run.series, params); // never a negative pressure or torque
-
-  // The figures first (they can fail on a too-short run), then the files.
-  analysis::RunFigures figures;
-  bool have_figures = false;
-  if (params.write_analysis) {
-    figures = analysis::compute_figures(run.series, aopt);
-    have_figures = true;
-  }
-
-  std::vector<std::string> comments = {
-      "brake-judder judder: 8-DOF model time series (docs/judder.md)",
-      "excitation: " + excitation->description(),
-      common::cat("stop_time_s = ", run.stop_time_s),
-  };
-  run.series.write_csv(out / "timeseries.csv", comments);
-  common::write_used_parameters(prm, out, "parameters");
-
-  nlohmann::json j;
-  j["format"] = "brake-judder-judder-summary/1";
-  nlohmann::json in;
-  in["excitation"] = excitation->description();
-  in["dtv0_source"] = params.dtv0_source;
-  in["dtv0_file"] = params.dtv0_file;
-  in["thermal_table"] = params.thermal_file;
-  in["with_thermo_mechanical_coupling"] = !params.thermal_file.empty() || params.thermal_table;
-  in["dtv0_peak_to_peak_um"] = excitation->dtv0_peak_to_peak_um();
-  in["line_pressure_bar"] = params.line_pressure_bar;
-  in["initial_speed_rpm"] = params.initial_speed_rpm;
-  in["initial_disc_temperature_C"] = params.initial_disc_temperature_C;
-  in["rotating_inertia_kgm2"] = params.inertia();
-  in["friction_model"] = params.model.constant_mu ? "constant" : "magic formula";
-  in["friction_velocity_variable"] = MagicFormulaFriction::to_string(params.friction.velocity);
-  in["friction_pressure_source"] =
-      params.model.friction_pressure == JudderModel::FrictionPressure::applied ? "applied"
-                                                                               : "instantaneous";
-  in["auxiliary_friction"] =
-      params.model.auxiliary == JudderModel::AuxiliaryFriction::coulomb ? "coulomb" : "linear";
-  j["inputs"] = in;
-
-  // Which inputs are calibrated rather than taken from the paper.
-  nlohmann::json cal = nlohmann::json::array();
+    in.parameters.file = cl.positional()[0];
+  in.parameters.overrides = cl.values("--set");
   {
-    dealii::ParameterHandler d;
-    JudderRunParameters::declare(d);
-    d.enter_subsection("Excitation");
-    const std::string default_dtv = d.get("DTV0 harmonics");
-    d.leave_subsection();
-    const bool uses_default =
-        params.dtv0_source == "harmonics" && params.dtv0_harmonics == default_dtv;
-    cal.push_back({{"parameter", "Excitation/DTV0 harmonics"},
-                   {"value", params.dtv0_harmonics},
-                   {"used_in_this_run", uses_default},
-                   {"calibrated_against",
-                    "paper Section 5.2, without T-M: max BPV 6.5 bar (per-revolution "
-                    "peak-to-peak, 45 bar, 1200 rpm); the paper's Fig. 9 DTV0 is not available"},
-                   {"figures_affected",
-                    {"max_bpv_bar", "pressure_min_bar", "pressure_max_bar", "max_btv_Nm",
-                     "torque_min_Nm", "torque_max_Nm"}}});
+    dealii::ParameterHandler prm;
+    JudderStage::declare_parameters(prm);
+    in.parameters.apply(prm);
+    in.stop = common::StopConditions::parse(prm);
+    in.brake = common::BrakeGeometry::parse(prm);
   }
-  j["calibrated_inputs"] = cal;
-
-  nlohmann::json r;
-  r["stop_time_s"] = run.stop_time_s;
-  r["stopped"] = run.stopped;
-  r["final_speed_rpm"] = run.final_speed_rpm;
-  r["n_samples"] = run.series.size();
-  r["n_steps"] = run.n_steps;
-  r["n_rejected_steps"] = run.n_rejected;
-  r["n_startup_steps"] = run.n_startup_steps; // the revolutions at frozen speed before t = 0
-  r["n_rhs_evaluations"] = run.n_rhs;
-  r["wall_time_s"] = run.wall_time_s;
-  r["kinetic_energy_J"] = run.kinetic_energy_J;
-  r["friction_work_J"] = friction_work(run.series);
-  {
-    const char* names[18] = {"x_ni", "x_ti",    "theta_i", "x_no", "x_to",    "theta_o",
-                             "x_h",  "x_c",     "v_ni",    "v_ti", "omega_i", "v_no",
-                             "v_to", "omega_o", "v_h",     "v_c",  "angle",   "speed"};
-    nlohmann::json e;
-    for (int i = 0; i < 18; ++i)
-      if (run.error_dominated_by[i] > 0)
-        e[names[i]] = run.error_dominated_by[i];
-    r["steps_error_dominated_by"] = e;
-  }
-  j["run"] = r;
-
-  if (have_figures) {
-    j["figures"] = figures.to_json();
-    nlohmann::json cmp = nlohmann::json::array();
-    for (const auto& pf : paper_without_tm) {
-      const double v = pf.key == std::string("stop_time_s")
-                           ? run.stop_time_s
-                           : j["figures"].value(pf.figure_key, std::nan(""));
-      cmp.push_back({{"figure", pf.key},
-                     {"paper_without_tm", pf.value},
-                     {"this_run", v},
-                     {"relative_deviation", (v - pf.value) / pf.value}});
-    }
-    j["comparison_with_paper_without_tm"] = cmp;
-    j["note"] = "max_bpv_bar / max_btv_Nm: largest per-revolution peak-to-peak in the analysis "
-                "window (the paper's 'max BPV', NOTES 1); bpv_range_bar / btv_range_Nm: global "
-                "max - min";
-  }
-  common::write_file_atomically(out / "summary.json",
-                                [&](std::ostream& os) { os << j.dump(2) << "\n"; });
-  if (params.write_analysis)
-    (void)analysis::analyse_run(run.series, aopt, out / "analysis");
-  out_folder.commit();
-
-  if (!params.quiet) {
-    std::cerr << "[judder] stop " << (run.stopped ? "ended" : "NOT ended")
-              << " at t = " << run.stop_time_s << " s; results in "
-              << out_folder.final_path().string() << "\n";
-    if (have_figures)
-      std::cerr << common::cat(
-          "[judder] P_b ", figures.pressure_min_bar, " - ", figures.pressure_max_bar,
-          " bar, max BPV (per rev p-p) ", figures.max_bpv_bar, " bar; M_b ", figures.torque_min_Nm,
-          " - ", figures.torque_max_Nm, " N m, max BTV ", figures.max_btv_Nm, " N m\n");
-  }
+  if (cl.has("--dtv"))
+    in.dtv0 = common::Dtv0Input::from_file(cl.value("--dtv"));
+  if (cl.has("--dtvT"))
+    in.thermal_table = std::filesystem::path(cl.value("--dtvT"));
+  in.output = cl.value("--output", "results/judder");
+  in.quiet = cl.flag("--quiet");
+  (void)JudderStage::run(in);
   return 0;
+}
+
+void declare_judder_parameters(dealii::ParameterHandler& prm) {
+  JudderStage::declare_parameters(prm);
 }
 
 } // namespace judder

@@ -29,12 +29,39 @@ std::string list(const std::vector<double>& v) {
 }
 } // namespace
 
+JudderRunParameters::JudderRunParameters() {
+  // Derived members: model_parameters() / friction_options() fill them; NaN here so that a use
+  // of the raw copy cannot pass for a value.
+  const double nan = std::nan("");
+  model.P0 = model.R_e = model.s = model.inertia = nan;
+  friction.effective_radius_m = friction.rolling_radius_m = nan;
+}
+
+JudderModel::Parameters JudderRunParameters::model_parameters() const {
+  JudderModel::Parameters m = model;
+  m.P0 = stop.line_pressure_Pa();
+  m.R_e = brake.effective_radius_m();
+  m.s = brake.piston_area_m2;
+  m.inertia = inertia();
+  return m;
+}
+
+MagicFormulaFriction::Options JudderRunParameters::friction_options() const {
+  MagicFormulaFriction::Options f = friction;
+  f.effective_radius_m = brake.effective_radius_m();
+  f.rolling_radius_m = rolling_radius_m;
+  return f;
+}
+
 double JudderRunParameters::inertia() const {
   return given_inertia_kgm2 > 0 ? given_inertia_kgm2
                                 : quarter_vehicle_mass_kg * rolling_radius_m * rolling_radius_m;
 }
 
 void JudderRunParameters::declare(dealii::ParameterHandler& prm) {
+  // P0, omega0, T0 (Stop/...) and R_e, s (Brake/...): shared with the other stages.
+  common::StopConditions::declare(prm);
+  common::BrakeGeometry::declare(prm);
   const JudderModel::Parameters m;
   const MagicFormulaFriction::Options f;
   prm.enter_subsection("Caliper");
@@ -90,8 +117,6 @@ void JudderRunParameters::declare(dealii::ParameterHandler& prm) {
                       "[m] tangential distance from the centre line to the leading abutment lug");
     prm.declare_entry("Contact spacing", "12", Double(0, 90),
                       "[deg] disc angle between P1, P2, P3 at R_e (L1 / R_e = 11.97 deg)");
-    prm.declare_entry("Effective radius", "0.0957", Double(1e-3, 2), "[m] R_e");
-    prm.declare_entry("Piston area", "1.96e-3", Double(1e-6, 1), "[m^2] s");
   }
   prm.leave_subsection();
   prm.enter_subsection("Friction");
@@ -137,12 +162,6 @@ void JudderRunParameters::declare(dealii::ParameterHandler& prm) {
   prm.leave_subsection();
   prm.enter_subsection("Stop");
   {
-    prm.declare_entry("Initial speed", "1200", Double(1, 30000), "[rpm] disc speed at t = 0");
-    prm.declare_entry("Line pressure", "45", Double(0.1, 500),
-                      "[bar] applied, constant hydraulic pressure P0");
-    prm.declare_entry("Initial disc temperature", "50", Double(-60, 1000),
-                      "[C] disc temperature at brake application (recorded in the summary; the "
-                      "model itself is isothermal, temperature enters through DTV_T)");
     prm.declare_entry("Quarter vehicle mass", "435", Double(1, 1e5),
                       "[kg] m_v of Eq. (14) (paper: 435)");
     prm.declare_entry("Rolling radius", "0.28", Double(0.05, 5), "[m] R_t of Eq. (14)");
@@ -249,8 +268,6 @@ JudderRunParameters JudderRunParameters::parse(dealii::ParameterHandler& prm) {
   m.L4 = prm.get_double("L4");
   m.L5 = prm.get_double("L5");
   m.contact_spacing_deg = prm.get_double("Contact spacing");
-  m.R_e = prm.get_double("Effective radius");
-  m.s = prm.get_double("Piston area");
   prm.leave_subsection();
   prm.enter_subsection("Friction");
   m.constant_mu = prm.get("Disc-pad model") == "constant";
@@ -279,11 +296,9 @@ JudderRunParameters JudderRunParameters::parse(dealii::ParameterHandler& prm) {
                     : JudderModel::AuxiliaryFriction::coulomb;
   m.v_eps = prm.get_double("Coulomb regularisation velocity");
   prm.leave_subsection();
-  f.effective_radius_m = m.R_e;
+  r.stop = common::StopConditions::parse(prm);
+  r.brake = common::BrakeGeometry::parse(prm);
   prm.enter_subsection("Stop");
-  r.initial_speed_rpm = prm.get_double("Initial speed");
-  r.line_pressure_bar = prm.get_double("Line pressure");
-  r.initial_disc_temperature_C = prm.get_double("Initial disc temperature");
   r.quarter_vehicle_mass_kg = prm.get_double("Quarter vehicle mass");
   r.rolling_radius_m = prm.get_double("Rolling radius");
   r.given_inertia_kgm2 = prm.get_double("Rotating inertia");
@@ -292,12 +307,9 @@ JudderRunParameters JudderRunParameters::parse(dealii::ParameterHandler& prm) {
   r.initial_angle_deg = prm.get_double("Initial disc angle");
   r.startup_revolutions = prm.get_double("Start-up revolutions");
   prm.leave_subsection();
-  f.rolling_radius_m = r.rolling_radius_m;
-  m.P0 = r.line_pressure_bar * 1e5;
-  m.inertia = r.inertia();
-  common::require(r.standstill_speed_rpm < r.initial_speed_rpm,
+  common::require(r.standstill_speed_rpm < r.stop.initial_speed_rpm,
                   common::cat("Stop/Standstill speed = ", r.standstill_speed_rpm,
-                              " rpm must be below Stop/Initial speed = ", r.initial_speed_rpm,
+                              " rpm must be below Stop/Initial speed = ", r.stop.initial_speed_rpm,
                               " rpm"));
   prm.enter_subsection("Excitation");
   r.dtv0_source = prm.get("DTV0 source");

@@ -18,7 +18,7 @@ constexpr double deg = M_PI / 180;
 
 std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& p) {
   auto e = std::make_shared<ThicknessExcitation>();
-  const double r_mm = p.dtv0_radius_mm > 0 ? p.dtv0_radius_mm : p.model.R_e * 1e3;
+  const double r_mm = p.dtv0_radius_mm > 0 ? p.dtv0_radius_mm : p.brake.effective_radius_mm;
   if (p.dtv0_source == "harmonics") {
     e->set_dtv0_harmonics(common::parse_harmonics(p.dtv0_harmonics, "Excitation/DTV0 harmonics"));
   } else if (p.dtv0_source == "file") {
@@ -36,9 +36,10 @@ std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& 
     const auto table =
         p.thermal_table ? *p.thermal_table : common::ThermalDtvTable::read(p.thermal_file);
     const std::string name = p.thermal_table ? "in-memory DTV_T table" : p.thermal_file;
-    if (std::abs(table.radius_mm() - p.model.R_e * 1e3) > 1.0)
+    if (std::abs(table.radius_mm() - p.brake.effective_radius_mm) > 1.0)
       std::cerr << "warning: " << name << ": DTV_T at r = " << table.radius_mm()
-                << " mm, but the model's R_e is " << p.model.R_e * 1e3 << " mm\n";
+                << " mm, but the model's R_e (Brake/Effective radius) is "
+                << p.brake.effective_radius_mm << " mm\n";
     e->set_thermal_table(table, p.thermal_harmonics, p.thermal_include_mean);
   }
   return e;
@@ -48,6 +49,9 @@ JudderSimulation::JudderSimulation(const JudderRunParameters& params,
                                    std::shared_ptr<const ThicknessExcitation> excitation)
     : params_(params)
     , excitation_(std::move(excitation)) {
+  // The one place where the stop conditions and the brake geometry enter the model.
+  params_.model = params_.model_parameters();
+  params_.friction = params_.friction_options();
   params_.model.friction_scale_time_s = params_.friction_scale_time_s;
   params_.model.friction_scale = params_.friction_scale;
   params_.model.kinematics = params_.kinematics;
@@ -58,7 +62,7 @@ JudderSimulation::JudderSimulation(const JudderRunParameters& params,
                                 k.initial_speed_rpm(), " rpm and stand at t = ", k.stop_time_s(),
                                 " s: no stop to simulate (Stop/Standstill speed = ",
                                 params_.standstill_speed_rpm, " rpm)"));
-    params_.initial_speed_rpm = k.initial_speed_rpm();
+    params_.stop.initial_speed_rpm = k.initial_speed_rpm();
     params_.initial_angle_deg = k.angle_deg(0.0);
   }
   if (!params_.model.constant_mu)
@@ -90,7 +94,7 @@ private:
 JudderModel::Vector JudderSimulation::quasi_static_state(double angle_rad) const {
   JudderModel::Vector x = JudderModel::Vector::Zero();
   x(JudderModel::angle_index) = angle_rad;
-  x(JudderModel::speed_index) = params_.initial_speed_rpm * rpm;
+  x(JudderModel::speed_index) = params_.stop.initial_speed_rpm * rpm;
   // The quasi-static response to the DTV under the pads: positions K q = F(inputs) by Newton
   // on the acceleration equations (linear in q apart from the Coulomb terms); velocities: the
   // time derivative of that static response, dq/dt = -K_qq^-1 (df_v/da) omega. Two passes let
@@ -121,7 +125,7 @@ JudderModel::Vector JudderSimulation::initial_state(std::size_t* n_startup_steps
   // cycle, a start-up transient that raised the max BPV from 6.50 to 6.61 bar. So the model is
   // run at the frozen speed omega_0, with the inputs of t = 0, over Stop/Start-up revolutions
   // ending exactly at a(0); its end state is the initial state (docs/judder.md, Integrator).
-  const double omega0 = params_.initial_speed_rpm * rpm;
+  const double omega0 = params_.stop.initial_speed_rpm * rpm;
   const double a0 = params_.initial_angle_deg * deg;
   const double n_rev = params_.startup_revolutions;
   JudderModel::Vector x = quasi_static_state(a0 - 2 * M_PI * n_rev);
@@ -166,7 +170,7 @@ IntegratorOptions JudderSimulation::integrator_options() const {
     o.absolute_tolerance(8 + i) = scale[i] * w;
   }
   o.absolute_tolerance(JudderModel::angle_index) = 1e-6;
-  o.absolute_tolerance(JudderModel::speed_index) = 1e-6 * params_.initial_speed_rpm * rpm;
+  o.absolute_tolerance(JudderModel::speed_index) = 1e-6 * params_.stop.initial_speed_rpm * rpm;
   return o;
 }
 
@@ -188,7 +192,7 @@ JudderRun JudderSimulation::run() const {
 
   run.kinetic_energy_J = 0.5 * model.parameters().inertia * omega0 * omega0;
   JudderSeries& s = run.series;
-  s.line_pressure_bar = params_.line_pressure_bar;
+  s.line_pressure_bar = params_.stop.line_pressure_bar;
   const std::size_t n_est = static_cast<std::size_t>(std::min(t_max, 15.0) / dt_out) + 2;
   s.reserve(n_est);
   if (params_.extra_columns) {
@@ -207,7 +211,7 @@ JudderRun JudderSimulation::run() const {
     s.angle_deg.push_back(common::wrap_degrees(a / deg));
     s.revolutions.push_back((a - a0) / (2 * M_PI));
     s.pressure_bar.push_back(o.pressure_Pa / 1e5);
-    s.bpv_bar.push_back(o.pressure_Pa / 1e5 - params_.line_pressure_bar);
+    s.bpv_bar.push_back(o.pressure_Pa / 1e5 - params_.stop.line_pressure_bar);
     s.torque_Nm.push_back(o.torque_Nm);
     s.btv_Nm.push_back(o.btv_Nm);
     s.caliper_accel_ms2.push_back(o.caliper_accel);

@@ -29,7 +29,7 @@ void require_physical_results(const JudderSeries& s, const JudderRunParameters& 
         dtv,
         ") is too large for the clamp load of Stop/Line "
         "pressure = ",
-        p.line_pressure_bar,
+        p.stop.line_pressure_bar,
         " bar: reduce the DTV amplitude or raise the line "
         "pressure"));
   };

@@ -61,11 +61,12 @@ void ThicknessExcitation::set_dtv0_harmonics(const std::vector<common::Harmonic>
   description_ = d;
 }
 
-void ThicknessExcitation::set_dtv0_runout(const common::FaceRunout& runout,
-                                          double r_mm,
-                                          int n_orders) {
-  common::require(n_orders >= 1 && n_orders <= 500,
-                  common::cat("Excitation/File harmonics: ", n_orders, " outside [1, 500]"));
+void ThicknessExcitation::runout_fourier(const common::FaceRunout& runout,
+                                         double r_mm,
+                                         int n_orders,
+                                         std::vector<double>& a,
+                                         std::vector<double>& b,
+                                         double& mean) {
   // The run-out interpolated at r (linear across radius) is piecewise linear in phi with nodes
   // at the union of the bracketing rings' angles; a 0.05 deg sampling of it is piecewise linear
   // to within O(h^2) = 1e-6 of the profile's curvature scale, and keeps this independent of
@@ -76,8 +77,16 @@ void ThicknessExcitation::set_dtv0_runout(const common::FaceRunout& runout,
     ang[k] = k * 360.0 / m;
     val[k] = runout.dtv_um(ang[k], r_mm);
   }
+  piecewise_linear_fourier(ang, val, n_orders, a, b, mean);
+}
+
+void ThicknessExcitation::set_dtv0_runout(const common::FaceRunout& runout,
+                                          double r_mm,
+                                          int n_orders) {
+  common::require(n_orders >= 1 && n_orders <= 500,
+                  common::cat("Excitation/File harmonics: ", n_orders, " outside [1, 500]"));
   double mean;
-  piecewise_linear_fourier(ang, val, n_orders, a0_, b0_, mean);
+  runout_fourier(runout, r_mm, n_orders, a0_, b0_, mean);
   description_ = common::cat("DTV0 from ", runout.description(), " at r = ", r_mm, " mm (",
                              n_orders, " harmonics kept, ", dtv0_peak_to_peak_um(), " um p-p)");
 }

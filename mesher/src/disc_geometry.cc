@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/parameters.h"
+#include "common/stop_conditions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,8 @@ std::string fmt_mm(double v_m) {
 } // namespace
 
 void DiscGeometry::declare_parameters(dealii::ParameterHandler& prm) {
+  // R_e and the pads' radii are shared with the other stages: one declaration in common/.
+  common::BrakeGeometry::declare(prm);
   const DiscGeometry d;
   auto num = [](double v) { return common::cat(v); };
   prm.enter_subsection("Disc geometry");
@@ -29,9 +32,6 @@ void DiscGeometry::declare_parameters(dealii::ParameterHandler& prm) {
   prm.declare_entry("Friction ring inner radius", num(d.ring_inner_radius / mm), Double(0.1, 2000),
                     "[mm] Inner radius of both friction plates and of the vanes; the friction "
                     "faces span from here to the outer radius. Assumption (pads ~66-122 mm).");
-  prm.declare_entry("Effective radius", num(d.effective_radius / mm), Double(0.1, 2000),
-                    "[mm] Effective friction radius R_e (paper: 95.7 mm). The mesh has a node "
-                    "circle at R_e on both friction faces (sensors, DTV_T output).");
   prm.declare_entry("Disc thickness", num(d.thickness / mm), Double(0.1, 500),
                     "[mm] Nominal distance between the two friction faces. Assumption: 22 mm.");
   prm.declare_entry("Inboard plate thickness", num(d.inboard_plate_thickness / mm),
@@ -103,14 +103,14 @@ void DiscGeometry::declare_parameters(dealii::ParameterHandler& prm) {
                     "[-] Axial grading of each friction plate (and the neck): thickness of its "
                     "cell next to the vanes over that of its cell at the friction face (1 = "
                     "uniform); the frictional heat enters at the face");
-  std::string radii;
-  for (const double r : d.ring_node_radii)
-    radii += (radii.empty() ? "" : ", ") + num(r / mm);
-  prm.declare_entry("Ring node radii", radii, dealii::Patterns::Anything(),
+  prm.declare_entry("Node circles at the pad edges", "true", dealii::Patterns::Bool(),
+                    "[-] Put node circles on the friction ring at the pads' inner and outer radii "
+                    "(Brake/Pad inner radius, Pad outer radius), where the heat input starts and "
+                    "stops; false: the paper's plain radial divisions");
+  prm.declare_entry("Ring node radii", "", dealii::Patterns::Anything(),
                     "[mm] Extra node circles on the friction ring (comma-separated, may be "
-                    "empty), e.g. the pads' inner and outer radii where the heat input starts "
-                    "and stops; the radial divisions inside and outside R_e are spread over the "
-                    "pieces they cut");
+                    "empty) besides R_e and the pad edges; the radial divisions inside and "
+                    "outside R_e are spread over the pieces they cut");
   prm.declare_entry("Refinement factor", num(d.refinement), Double(0.25, 16),
                     "[-] Multiplies every division count above (1 = the paper's 16 radii, 8 "
                     "heights and 108 circumferential divisions); use 1, 2, 4 for a "
@@ -120,10 +120,11 @@ void DiscGeometry::declare_parameters(dealii::ParameterHandler& prm) {
 
 DiscGeometry DiscGeometry::from_parameters(dealii::ParameterHandler& prm) {
   DiscGeometry d;
+  const common::BrakeGeometry brake = common::BrakeGeometry::parse(prm);
+  d.effective_radius = brake.effective_radius_m();
   prm.enter_subsection("Disc geometry");
   d.outer_radius = prm.get_double("Outer radius") * mm;
   d.ring_inner_radius = prm.get_double("Friction ring inner radius") * mm;
-  d.effective_radius = prm.get_double("Effective radius") * mm;
   d.thickness = prm.get_double("Disc thickness") * mm;
   d.inboard_plate_thickness = prm.get_double("Inboard plate thickness") * mm;
   d.outboard_plate_thickness = prm.get_double("Outboard plate thickness") * mm;
@@ -158,8 +159,21 @@ DiscGeometry DiscGeometry::from_parameters(dealii::ParameterHandler& prm) {
   for (const double r :
        common::parse_double_list(prm.get("Ring node radii"), "Mesh resolution/Ring node radii"))
     d.ring_node_radii.push_back(r * mm);
-  std::sort(d.ring_node_radii.begin(), d.ring_node_radii.end());
+  const bool pad_edges = prm.get_bool("Node circles at the pad edges");
   prm.leave_subsection();
+  // The pad band's edges are node circles where they cut the ring (an extra circle given at the
+  // same radius is the same circle).
+  for (const double r_mm : {brake.pad_inner_radius_mm, brake.pad_outer_radius_mm}) {
+    if (!pad_edges)
+      break;
+    const double r = r_mm * mm;
+    const bool known = std::any_of(d.ring_node_radii.begin(), d.ring_node_radii.end(),
+                                   [&](double x) { return std::abs(x - r) < 1e-9; });
+    if (!known && r > d.ring_inner_radius && r < d.outer_radius &&
+        std::abs(r - d.effective_radius) > 1e-9)
+      d.ring_node_radii.push_back(r);
+  }
+  std::sort(d.ring_node_radii.begin(), d.ring_node_radii.end());
   d.validate();
   return d;
 }
@@ -196,7 +210,7 @@ void DiscGeometry::validate() const {
           cat(g, "Friction ring inner radius = ", fmt_mm(ring_inner_radius),
               " must be less than Outer radius = ", fmt_mm(outer_radius)));
   require(effective_radius > ring_inner_radius && effective_radius < outer_radius,
-          cat(g, "Effective radius = ", fmt_mm(effective_radius),
+          cat("Brake/Effective radius = ", fmt_mm(effective_radius),
               " must lie strictly inside the friction ring (", fmt_mm(ring_inner_radius), ", ",
               fmt_mm(outer_radius), ")"));
   require(hat_outer_radius < ring_inner_radius,

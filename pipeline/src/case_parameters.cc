@@ -52,11 +52,11 @@ StageInputs parse_stage(dealii::ParameterHandler& prm,
   const std::string overrides = prm.get("Overrides");
   prm.leave_subsection();
   if (!file.empty()) {
-    s.parameter_file = file;
-    if (s.parameter_file.is_relative())
-      s.parameter_file = folder / s.parameter_file;
-    common::require(std::filesystem::is_regular_file(s.parameter_file),
-                    common::cat(section, "/Parameter file: '", s.parameter_file.string(),
+    s.file = file;
+    if (s.file.is_relative())
+      s.file = folder / s.file;
+    common::require(std::filesystem::is_regular_file(s.file),
+                    common::cat(section, "/Parameter file: '", s.file.string(),
                                 "' does not exist or is not a file"));
   }
   s.overrides = split_override_list(overrides, section + "/Overrides");
@@ -105,15 +105,10 @@ void CaseParameters::declare(dealii::ParameterHandler& prm) {
                     "[-] Factor on every DTV0 amplitude (harmonics or file values), for sweeps");
   prm.leave_subsection();
 
-  prm.enter_subsection("Stop");
-  prm.declare_entry("Line pressure", "45", Double(0.1, 500),
-                    "[bar] Applied brake pressure P0, constant over the stop (paper: 45; also "
-                    "15, 25, 35)");
-  prm.declare_entry("Initial speed", "1200", Double(1, 30000),
-                    "[rpm] Disc speed at brake application (paper: 1200)");
-  prm.declare_entry("Initial disc temperature", "50", Double(-50, 800),
-                    "[C] Uniform disc temperature at brake application (paper: 50)");
-  prm.leave_subsection();
+  // Stop/Line pressure, Initial speed, Initial disc temperature and Brake/Effective radius,
+  // Piston area, Pad inner radius, Pad outer radius: one declaration for every stage.
+  common::StopConditions::declare(prm);
+  common::BrakeGeometry::declare(prm);
 
   prm.enter_subsection("Chain");
   prm.declare_entry("Coupling", "thermo-mechanical", Selection("thermo-mechanical|none"),
@@ -155,11 +150,8 @@ CaseParameters CaseParameters::parse(dealii::ParameterHandler& prm,
     (void)common::parse_harmonics(c.dtv0_harmonics, "Inputs/DTV0 harmonics"); // checks syntax
   }
 
-  prm.enter_subsection("Stop");
-  c.line_pressure_bar = prm.get_double("Line pressure");
-  c.initial_speed_rpm = prm.get_double("Initial speed");
-  c.initial_temperature_C = prm.get_double("Initial disc temperature");
-  prm.leave_subsection();
+  c.stop = common::StopConditions::parse(prm);
+  c.brake = common::BrakeGeometry::parse(prm);
 
   prm.enter_subsection("Chain");
   c.thermo_mechanical = prm.get("Coupling") == "thermo-mechanical";

@@ -6,11 +6,10 @@
 #include "common/errors.h"
 #include "common/face_runout.h"
 #include "common/parameters.h"
-#include "fe_thermal/thermal_command.h"
-#include "fe_thermal/thermal_problem.h"
+#include "fe_thermal/thermal_stage.h"
 #include "judder/analysis/compare_command.h"
-#include "judder/judder_command.h"
-#include "mesher/mesh_command.h"
+#include "judder/judder_stage.h"
+#include "mesher/mesh_stage.h"
 #include "pipeline/report_writer.h"
 
 #include <algorithm>
@@ -25,24 +24,6 @@ namespace pipeline {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string set(const std::string& entry, const std::string& value) {
-  return entry + "=" + value;
-}
-
-void append_sets(std::vector<std::string>& args, const std::vector<std::string>& sets) {
-  for (const auto& s : sets) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-}
-
-std::vector<std::string> stage_head(const StageInputs& in) {
-  std::vector<std::string> a;
-  if (!in.parameter_file.empty())
-    a.push_back(in.parameter_file.string());
-  return a;
-}
 
 nlohmann::json read_json(const fs::path& file) {
   std::ifstream in(file);
@@ -59,6 +40,32 @@ std::string read_text(const fs::path& file) {
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
+}
+
+// The parameters a stage runs with, as its fingerprint sees them: quiet or not is not an input.
+template <typename Stage>
+std::string fingerprinted_parameters(typename Stage::Inputs in) {
+  in.quiet = false;
+  return Stage::parameters_text(in);
+}
+
+// A StageSpec calling Stage::run on `in` (with the runner's quiet flag).
+template <typename Stage>
+StageSpec stage_spec(const std::string& name, const typename Stage::Inputs& in) {
+  StageSpec s;
+  s.name = name;
+  s.folder = in.output;
+  try {
+    s.parameters = fingerprinted_parameters<Stage>(in);
+  } catch (const common::InputError& e) {
+    throw common::InputError("stage '" + name + "' failed: " + e.what());
+  }
+  s.run = [in](bool quiet) {
+    typename Stage::Inputs q = in;
+    q.quiet = q.quiet || quiet;
+    (void)Stage::run(q);
+  };
+  return s;
 }
 
 } // namespace
@@ -81,10 +88,10 @@ void CaseRun::prepare_inputs() {
   const fs::path in = out_ / "inputs";
   const auto copy = [&](const StageInputs& s, const std::string& stem) {
     StageInputs c = s;
-    if (!s.parameter_file.empty()) {
-      c.parameter_file = in / (stem + s.parameter_file.extension().string());
-      const std::string text = read_text(s.parameter_file);
-      common::write_file_atomically(c.parameter_file, [&](std::ostream& os) { os << text; });
+    if (!s.file.empty()) {
+      c.file = in / (stem + s.file.extension().string());
+      const std::string text = read_text(s.file);
+      common::write_file_atomically(c.file, [&](std::ostream& os) { os << text; });
     }
     return c;
   };
@@ -107,8 +114,9 @@ void CaseRun::prepare_inputs() {
     std::vector<std::string> comments = t.comments;
     comments.push_back(common::cat("copied by brake-judder run from ", p_.dtv0_file.string(),
                                    ", values scaled by Inputs/DTV0 scale = ", p_.dtv0_scale));
-    dtv0_copy_ = in / "dtv0.csv";
-    common::write_csv(dtv0_copy_, t.header, t.rows, comments, 12);
+    const fs::path copy_path = in / "dtv0.csv";
+    common::write_csv(copy_path, t.header, t.rows, comments, 12);
+    dtv0_ = common::Dtv0Input::from_file(copy_path);
   } else if (!p_.dtv0_harmonics.empty()) {
     std::ostringstream os;
     os.precision(12);
@@ -116,32 +124,30 @@ void CaseRun::prepare_inputs() {
     for (std::size_t i = 0; i < h.size(); ++i)
       os << (i ? "; " : "") << h[i].order << ":" << h[i].amplitude_um * p_.dtv0_scale << ":"
          << h[i].phase_deg;
-    dtv0_harmonics_ = os.str();
+    dtv0_ = common::Dtv0Input::from_harmonics(os.str());
+  } else {
+    dtv0_ = common::Dtv0Input::none();
   }
 }
 
-std::vector<std::string> CaseRun::dtv0_args_mesh() const {
-  if (!dtv0_copy_.empty())
-    return {"--dtv", dtv0_copy_.string()};
-  return {"--set", set("Face run-out/Measured run-out file", ""),
-          "--set", set("Face run-out/Inboard face harmonics", ""),
-          "--set", set("Face run-out/Outboard face harmonics", ""),
-          "--set", set("Face run-out/DTV harmonics", dtv0_harmonics_)};
-}
-
-std::vector<std::string> CaseRun::dtv0_args_judder() const {
-  if (!dtv0_copy_.empty())
-    return {"--dtv", dtv0_copy_.string()};
-  if (dtv0_harmonics_.empty())
-    return {"--set", set("Excitation/DTV0 source", "none")};
-  return {"--set", set("Excitation/DTV0 source", "harmonics"), "--set",
-          set("Excitation/DTV0 harmonics", dtv0_harmonics_)};
-}
-
-std::vector<std::string> CaseRun::stop_args_judder() const {
-  return {"--set", set("Stop/Line pressure", common::cat(p_.line_pressure_bar)),
-          "--set", set("Stop/Initial speed", common::cat(p_.initial_speed_rpm)),
-          "--set", set("Stop/Initial disc temperature", common::cat(p_.initial_temperature_C))};
+StageOutcome CaseRun::run_dtv0_stage(const StageSpec& spec) {
+  // The mesh and judder stages' messages name their own entries (Face run-out/..., Excitation/
+  // DTV0 ...) or the copy inputs/dtv0.csv, all set from the case's Inputs: say which case setting
+  // that is, so that the user knows what to change.
+  const bool from_file = dtv0_.source == common::Dtv0Input::Source::file;
+  try {
+    return runner_.run(spec);
+  } catch (const common::InputError& e) {
+    std::string m = e.what();
+    if (m.find("Excitation/DTV0") != std::string::npos ||
+        m.find("Face run-out") != std::string::npos ||
+        (from_file && m.find(dtv0_.file.string()) != std::string::npos))
+      m += from_file ? common::cat(" [the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
+                                   "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]")
+                     : common::cat(" [the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
+                                   "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]");
+    throw common::InputError(m);
+  }
 }
 
 nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
@@ -152,70 +158,44 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
   prepare_inputs();
 
   std::vector<StageOutcome> outcomes;
+  // The files a stage reads: its parameter file and the given ones (their contents enter its
+  // fingerprint; its parameters text names them).
   const auto files_of = [](const StageInputs& s, std::vector<fs::path> more) {
-    if (!s.parameter_file.empty())
-      more.insert(more.begin(), s.parameter_file);
+    if (!s.file.empty())
+      more.insert(more.begin(), s.file);
     return more;
   };
   std::vector<fs::path> dtv_files;
-  if (!dtv0_copy_.empty())
-    dtv_files.push_back(dtv0_copy_);
+  if (dtv0_.source == common::Dtv0Input::Source::file)
+    dtv_files.push_back(dtv0_.file);
 
   // 1. Mesh: the paper's disc with DTV0 on its faces (the FE stage sees the run-out).
-  StageSpec mesh;
-  mesh.name = "mesh";
-  mesh.folder = out_ / "mesh";
-  mesh.args = stage_head(mesh_);
-  for (const auto& a : dtv0_args_mesh())
-    mesh.args.push_back(a);
-  append_sets(mesh.args, mesh_.overrides);
-  mesh.args.insert(mesh.args.end(), {"--output", mesh.folder.string()});
+  mesher::MeshStage::Inputs mesh_in;
+  mesh_in.parameters = mesh_;
+  mesh_in.brake = p_.brake;
+  mesh_in.dtv0 = dtv0_;
+  mesh_in.output = out_ / "mesh";
+  StageSpec mesh = stage_spec<mesher::MeshStage>("mesh", mesh_in);
   mesh.input_files = files_of(mesh_, dtv_files);
   mesh.outputs = {"disc.msh", "mesh_report.json", "parameters.prm"};
-  // The mesh and judder stages' messages name their own entries (Face run-out/..., Excitation/
-  // DTV0 ...) or the copy inputs/dtv0.csv, all set from the case's Inputs: say which case setting
-  // that is, so that the user knows what to change.
-  const auto run_dtv0_stage = [&](const StageSpec& spec) {
-    try {
-      return runner_.run(spec);
-    } catch (const common::InputError& e) {
-      std::string m = e.what();
-      if (m.find("Excitation/DTV0") != std::string::npos ||
-          m.find("Face run-out") != std::string::npos ||
-          (!dtv0_copy_.empty() && m.find(dtv0_copy_.string()) != std::string::npos))
-        m += dtv0_copy_.empty()
-                 ? common::cat(" [the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
-                               "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]")
-                 : common::cat(" [the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
-                               "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]");
-      throw common::InputError(m);
-    }
-  };
-  mesh.command = mesher::mesh_command;
   outcomes.push_back(run_dtv0_stage(mesh));
 
   // 2. Judder without T-M: DTV0 only. Its speed/pressure/friction history drives the FE stage.
   const auto judder_spec = [&](const std::string& name, const fs::path& folder,
                                const fs::path& dtvT) {
-    StageSpec j;
-    j.name = name;
-    j.folder = folder;
-    j.args = stage_head(judder_);
-    for (const auto& a : stop_args_judder())
-      j.args.push_back(a);
-    for (const auto& a : dtv0_args_judder())
-      j.args.push_back(a);
-    j.args.insert(j.args.end(), {"--set", set("Excitation/Thermal table", "")});
-    append_sets(j.args, judder_.overrides);
+    judder::JudderStage::Inputs in;
+    in.parameters = judder_;
+    in.stop = p_.stop;
+    in.brake = p_.brake;
+    in.dtv0 = dtv0_;
+    in.thermal_table = dtvT; // empty: without T-M
+    in.output = folder;
+    StageSpec j = stage_spec<judder::JudderStage>(name, in);
     std::vector<fs::path> files = dtv_files;
-    if (!dtvT.empty()) {
-      j.args.insert(j.args.end(), {"--dtvT", dtvT.string()});
+    if (!dtvT.empty())
       files.push_back(dtvT);
-    }
-    j.args.insert(j.args.end(), {"--output", folder.string()});
     j.input_files = files_of(judder_, files);
     j.outputs = {"timeseries.csv", "summary.json", "parameters.prm"};
-    j.command = judder::judder_command;
     return j;
   };
   const fs::path without_dir = out_ / "judder" / "without_tm";
@@ -225,67 +205,36 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
   if (p_.thermo_mechanical) {
     // 3. Thermal FE with thermo-mechanical coupling, over the without-T-M stop.
     const nlohmann::json js = read_json(without_dir / "summary.json");
-    const double stop_s = js.at("run").at("stop_time_s").get<double>();
-    common::require(stop_s > 0, common::cat("judder (without T-M): stop time ", stop_s,
-                                            " s is not positive; nothing for the FE to do"));
-    // The FE requires its end time to be a whole number of its time steps inside the history:
-    // end at the last step before the stop (what is lost, < one step at nearly zero speed, carries
-    // a negligible share of the heat: the friction power vanishes with the speed).
-    double end_s = stop_s;
-    try {
-      dealii::ParameterHandler tp;
-      fe_thermal::ThermalProblem::declare_parameters(tp);
-      if (!thermal_.parameter_file.empty())
-        common::parse_parameter_file(tp, thermal_.parameter_file);
-      common::apply_overrides(tp, thermal_.overrides);
-      tp.enter_subsection("Time stepping");
-      const double dt = tp.get_double("Time step");
-      tp.leave_subsection();
-      if (dt > 0)
-        end_s = std::max(dt, std::floor(stop_s / dt + 1e-6) * dt);
-    } catch (const common::InputError& e) {
-      throw common::InputError(std::string("stage 'thermal' failed: ") + e.what());
-    }
-    StageSpec th;
-    th.name = "thermal";
-    th.folder = out_ / "thermal";
-    th.args = stage_head(thermal_);
-    append_sets(th.args, {set("Stop/Initial temperature", common::cat(p_.initial_temperature_C)),
-                          set("Stop/Line pressure", common::cat(p_.line_pressure_bar)),
-                          set("Stop/Initial speed", common::cat(p_.initial_speed_rpm)),
-                          set("Stop/Stop duration", common::cat(stop_s)),
-                          set("Time stepping/End time", common::cat(end_s)),
-                          set("Coupling/Mode", "thermo-mechanical")});
-    append_sets(th.args, thermal_.overrides);
-    const fs::path msh = mesh.folder / "disc.msh";
-    const fs::path history = without_dir / "timeseries.csv";
-    th.args.insert(th.args.end(), {"--mesh", msh.string(), "--history", history.string(),
-                                   "--output", th.folder.string()});
-    th.input_files = files_of(thermal_, {msh, history});
+    fe_thermal::ThermalStage::Inputs th_in;
+    th_in.parameters = thermal_;
+    th_in.stop = p_.stop;
+    th_in.brake = p_.brake;
+    th_in.mesh = mesh_in.output / "disc.msh";
+    th_in.history = without_dir / "timeseries.csv";
+    th_in.stop_time_s = js.at("run").at("stop_time_s").get<double>();
+    th_in.thermo_mechanical = true;
+    th_in.output = out_ / "thermal";
+    StageSpec th = stage_spec<fe_thermal::ThermalStage>("thermal", th_in);
+    th.input_files = files_of(thermal_, {*th_in.mesh, *th_in.history});
     th.upstream_fingerprints = {outcomes[0].fingerprint, outcomes[1].fingerprint};
     th.outputs = {"dtvT.csv",   "summary.json", "sensors.csv",
                   "energy.csv", "thermal.pvd",  "parameters.prm"};
-    th.command = fe_thermal::thermal_command;
     outcomes.push_back(runner_.run(th));
 
     // 4. Judder with T-M: DTV0 + DTV_T(t, phi) (Eq. 16).
-    StageSpec jw = judder_spec("judder (with T-M)", with_dir, th.folder / "dtvT.csv");
+    StageSpec jw = judder_spec("judder (with T-M)", with_dir, th_in.output / "dtvT.csv");
     jw.upstream_fingerprints = {outcomes.back().fingerprint};
     outcomes.push_back(run_dtv0_stage(jw));
 
     // 5. Compare: envelopes and T-M contributions (Section 5.2, Fig. 14).
-    StageSpec cmp;
-    cmp.name = "compare";
-    cmp.folder = out_ / "compare";
-    cmp.args = stage_head(analysis_);
-    append_sets(cmp.args, analysis_.overrides);
-    cmp.args.insert(cmp.args.end(),
-                    {"--without", (without_dir / "timeseries.csv").string(), "--with",
-                     (with_dir / "timeseries.csv").string(), "--output", cmp.folder.string()});
-    cmp.input_files =
-        files_of(analysis_, {without_dir / "timeseries.csv", with_dir / "timeseries.csv"});
+    judder::analysis::CompareStage::Inputs cmp_in;
+    cmp_in.parameters = analysis_;
+    cmp_in.without = without_dir / "timeseries.csv";
+    cmp_in.with = with_dir / "timeseries.csv";
+    cmp_in.output = out_ / "compare";
+    StageSpec cmp = stage_spec<judder::analysis::CompareStage>("compare", cmp_in);
+    cmp.input_files = files_of(analysis_, {cmp_in.without, cmp_in.with});
     cmp.outputs = {"comparison.json", "contribution_pressure.csv", "contribution_torque.csv"};
-    cmp.command = judder::analysis::compare_command;
     outcomes.push_back(runner_.run(cmp));
   }
 

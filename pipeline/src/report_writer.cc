@@ -118,9 +118,10 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     if (c.value("parameter", "") == "Excitation/DTV0 harmonics" &&
         c.value("used_in_this_run", false))
       dtv0_calibrated = true;
-  const bool paper_case = std::abs(p_.line_pressure_bar - 45) < 1e-9 &&
-                          std::abs(p_.initial_speed_rpm - 1200) < 1e-9 &&
-                          std::abs(p_.initial_temperature_C - 50) < 1e-9;
+  const bool paper_case = std::abs(p_.stop.line_pressure_bar - 45) < 1e-9 &&
+                          std::abs(p_.stop.initial_speed_rpm - 1200) < 1e-9 &&
+                          std::abs(p_.stop.initial_temperature_C - 50) < 1e-9 &&
+                          p_.brake == common::BrakeGeometry(); // the paper's R_e and s
 
   std::vector<Row> rows;
   const auto add = [&](const std::string& g, const std::string& q, const std::string& u,
@@ -280,9 +281,12 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
   s["format"] = "brake-judder-run-summary/1";
   s["case"] = {{"name", p_.name},
                {"description", p_.description},
-               {"line_pressure_bar", p_.line_pressure_bar},
-               {"initial_speed_rpm", p_.initial_speed_rpm},
-               {"initial_disc_temperature_C", p_.initial_temperature_C},
+               {"line_pressure_bar", p_.stop.line_pressure_bar},
+               {"initial_speed_rpm", p_.stop.initial_speed_rpm},
+               {"initial_disc_temperature_C", p_.stop.initial_temperature_C},
+               {"effective_radius_mm", p_.brake.effective_radius_mm},
+               {"piston_area_m2", p_.brake.piston_area_m2},
+               {"pad_radii_mm", {p_.brake.pad_inner_radius_mm, p_.brake.pad_outer_radius_mm}},
                {"dtv0", p_.dtv0_file.empty() ? p_.dtv0_harmonics : p_.dtv0_file.string()},
                {"dtv0_scale", p_.dtv0_scale},
                {"coupling", tm ? "thermo-mechanical" : "none"}};
@@ -322,8 +326,9 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
   std::ostringstream md;
   md << "# Brake judder with thermo-mechanical coupling — case `" << p_.name << "`\n\n"
      << p_.description << "\n\n"
-     << "P0 = " << fmt(p_.line_pressure_bar) << " bar, initial speed " << fmt(p_.initial_speed_rpm)
-     << " rpm, initial disc temperature " << fmt(p_.initial_temperature_C) << " °C, DTV0: "
+     << "P0 = " << fmt(p_.stop.line_pressure_bar) << " bar, initial speed "
+     << fmt(p_.stop.initial_speed_rpm) << " rpm, initial disc temperature "
+     << fmt(p_.stop.initial_temperature_C) << " °C, DTV0: "
      << (p_.dtv0_file.empty() ? "harmonics `" + p_.dtv0_harmonics + "`"
                               : "file `" + p_.dtv0_file.string() + "`")
      << (p_.dtv0_scale != 1 ? " × " + fmt(p_.dtv0_scale) : std::string()) << ", DTV0 at R_e "

@@ -86,11 +86,10 @@ StageRunner::StageRunner(std::string code_version, bool force, std::ostream& log
 
 std::string StageRunner::fingerprint(const StageSpec& s) const {
   Fnv1a f;
-  f.add_field("brake-judder-stage/1");
+  f.add_field("brake-judder-stage/2");
   f.add_field(s.name);
   f.add_field(code_version_);
-  for (const auto& a : s.args)
-    f.add_field("arg:" + a);
+  f.add_field("parameters:" + s.parameters);
   for (const auto& file : s.input_files)
     f.add_field("file:" + file_hash(file));
   for (const auto& u : s.upstream_fingerprints)
@@ -131,12 +130,8 @@ StageOutcome StageRunner::run(const StageSpec& s) {
   log_ << "[run] ---- stage " << s.name << " ----\n" << std::flush;
   const auto t0 = std::chrono::steady_clock::now();
   const std::string prefix = "stage '" + s.name + "' failed: ";
-  int status = 0;
   try {
-    std::vector<std::string> args = s.args;
-    if (quiet_)
-      args.push_back("--quiet");
-    status = s.command(args);
+    s.run(quiet_);
   } catch (const common::InputError& e) {
     throw common::InputError(prefix + e.what());
   } catch (const common::NumericalError& e) {
@@ -144,8 +139,6 @@ StageOutcome StageRunner::run(const StageSpec& s) {
   } catch (const std::exception& e) {
     throw common::NumericalError(prefix + "internal error: " + e.what());
   }
-  if (status != 0)
-    throw common::InputError(prefix + common::cat("the command returned status ", status));
   for (const auto& out : s.outputs)
     if (!fs::exists(s.folder / out))
       throw common::NumericalError(prefix + "expected output '" + (s.folder / out).string() +
@@ -154,11 +147,11 @@ StageOutcome StageRunner::run(const StageSpec& s) {
   o.run_elapsed_s = o.elapsed_s;
 
   nlohmann::json j;
-  j["format"] = "brake-judder-stage/1";
+  j["format"] = "brake-judder-stage/2";
   j["stage"] = s.name;
   j["fingerprint"] = o.fingerprint;
   j["code_version"] = code_version_;
-  j["args"] = s.args;
+  j["parameters_hash"] = hash_hex(s.parameters); // the text is the stage's parameters.prm
   nlohmann::json inputs = nlohmann::json::array();
   for (const auto& file : s.input_files)
     inputs.push_back({{"file", file.string()}, {"hash", file_hash(file)}});

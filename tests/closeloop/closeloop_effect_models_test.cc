@@ -102,7 +102,7 @@ TEST(ThermoMechanicalDtv, EnergyFractionOfAConstantFrictionStopIsQuadraticInTime
   double T = 0;
   (void)ThermoMechanicalDtv::energy_fraction(p, {0.0}, &T);
   // Constant torque: omega = omega0 (1 - t / T), T = I omega0 / (2 mu P0 s R_e).
-  const double T_exact = 34 * 1200 * M_PI / 30 / (2 * 0.4 * 45e5 * p.model.s * p.model.R_e) *
+  const double T_exact = 34 * 1200 * M_PI / 30 / (2 * 0.4 * 45e5 * 1.96e-3 * 0.0957) *
                          (1 - 1.0 / 1200); // the standstill speed 1 rpm
   EXPECT_NEAR(T, T_exact, 0.01 * T_exact);
   const std::vector<double> tt = {0.25 * T, 0.5 * T, 0.9 * T, 2 * T};
@@ -132,12 +132,12 @@ TEST(ThermoMechanicalDtv, TableGrowsInPhaseWithTheSecondOrderOfDtv0) {
 
 TEST(PadStiffnessPressure, ScalesTheContactStiffnessOnlyAwayFromTheReferencePressure) {
   judder::JudderRunParameters p;
-  p.line_pressure_bar = 25;
+  p.stop.line_pressure_bar = 25;
   const double k0 = p.model.k_p;
   PadStiffnessPressure(0.01, 45).modify_model_inputs(p);
   EXPECT_NEAR(p.model.k_p, k0 * 0.8, 1e-6 * k0);
   judder::JudderRunParameters q;
-  q.line_pressure_bar = 45;
+  q.stop.line_pressure_bar = 45;
   PadStiffnessPressure(0.01, 45).modify_model_inputs(q);
   EXPECT_DOUBLE_EQ(q.model.k_p, k0);
 }

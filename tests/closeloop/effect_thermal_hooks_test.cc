@@ -149,7 +149,7 @@ TEST(EffectThermalHooks, FrictionFadeScalesMuWithTheFaceTemperatureRiseOnly) {
   EXPECT_TRUE(e.needs_judder_pass());
   EXPECT_TRUE(e.is_active());
   judder::JudderRunParameters j;
-  j.initial_disc_temperature_C = 50;
+  j.stop.initial_temperature_C = 50;
   const judder::JudderRunParameters j0 = j;
   std::vector<double> t, temp;
   for (int k = 0; k <= 5000; ++k)
@@ -162,8 +162,7 @@ TEST(EffectThermalHooks, FrictionFadeScalesMuWithTheFaceTemperatureRiseOnly) {
     EXPECT_NEAR(j.friction_scale[k], 1 - 1e-3 * 40 * tk, 1e-12);
   }
   EXPECT_EQ(j.friction_scale_time_s.back(), t.back()); // the end is kept
-  EXPECT_EQ(j.line_pressure_bar, j0.line_pressure_bar);
-  EXPECT_EQ(j.model.P0, j0.model.P0);
+  EXPECT_TRUE(j.stop == j0.stop);
   // Neutral: no temperature needed, no history set.
   const FrictionFade off(0.0);
   EXPECT_FALSE(off.is_active()); // the forward model runs no second pass for it

@@ -19,7 +19,7 @@ judder::JudderRunParameters defaults() {
   return judder::testing::parameters();
 }
 double mu(const judder::JudderRunParameters& p, double omega, double pressure = 45) {
-  const judder::MagicFormulaFriction law(p.friction);
+  const judder::MagicFormulaFriction law(p.friction_options());
   return law.evaluate(law.velocity_variable(omega), pressure).mu;
 }
 } // namespace
@@ -55,7 +55,7 @@ TEST(FrictionCurveCalibration, VelocityScaleReproducesTheAngularReadingExactly) 
   // Baseline x = omega R_e [m/s]; 10^kappa = 1 / R_e turns it into x = omega [rad/s].
   FrictionCurveCalibration c;
   auto p = defaults();
-  c.set_parameters({1.0, 1.0, std::log10(1.0 / p.model.R_e), 0.0});
+  c.set_parameters({1.0, 1.0, std::log10(1.0 / p.brake.effective_radius_m()), 0.0});
   auto angular = defaults();
   angular.friction.velocity = judder::MagicFormulaFriction::VelocityVariable::angular_speed_radps;
   c.modify_model_inputs(p);
@@ -137,7 +137,7 @@ TEST(FrictionPressureLevelCalibration, ScalesMuOnlyInTheRunsAtItsPressure) {
   for (const auto& [pressure, level] :
        std::vector<std::pair<double, double>>{{25.0, 0.8}, {35.0, 1.1}, {45.0, 1.0}}) {
     auto p = defaults();
-    p.line_pressure_bar = pressure;
+    p.stop.line_pressure_bar = pressure;
     const auto q = p;
     c.modify_model_inputs(p);
     for (const double w : {1.0, 10.0, 60.0})

@@ -107,7 +107,6 @@ TEST(JudderKinematics, WithPrescribedKinematicsTheInertiaDoesNotEnter) {
   q.kinematics = kinematics_of(free, 30.0);
   auto heavy = q;
   heavy.given_inertia_kgm2 = 3 * p.inertia();
-  heavy.model.inertia = heavy.inertia();
   const auto a = run(q), b = run(heavy);
   ASSERT_EQ(a.series.size(), b.series.size());
   for (std::size_t k = 0; k < a.series.size(); k += 50)

@@ -18,13 +18,14 @@ namespace {
 using judder::JudderModel;
 
 JudderModel::Parameters paper_parameters() {
-  return judder::testing::parameters().model;
+  return judder::testing::parameters().model_parameters();
 }
 
 // The model with the paper's parameters and the default magic-formula friction law.
 JudderModel paper_model() {
   const auto rp = judder::testing::parameters();
-  return JudderModel(rp.model, std::make_shared<judder::MagicFormulaFriction>(rp.friction),
+  return JudderModel(rp.model_parameters(),
+                     std::make_shared<judder::MagicFormulaFriction>(rp.friction_options()),
                      nullptr);
 }
 

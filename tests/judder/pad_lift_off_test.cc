@@ -33,7 +33,8 @@ std::vector<std::string> stop(const std::string& dtv, bool unilateral) {
 JudderModel model(bool unilateral) {
   auto rp = judder::testing::parameters();
   rp.model.unilateral_contact = unilateral;
-  return JudderModel(rp.model, std::make_shared<judder::MagicFormulaFriction>(rp.friction),
+  return JudderModel(rp.model_parameters(),
+                     std::make_shared<judder::MagicFormulaFriction>(rp.friction_options()),
                      nullptr);
 }
 

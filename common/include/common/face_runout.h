@@ -28,6 +28,20 @@ struct Harmonic {
 /// InputError naming `what` if malformed.
 std::vector<Harmonic> parse_harmonics(const std::string& text, const std::string& what);
 
+/// Where a stage takes the initial run-out DTV0 from (typed, so that `run` gives the mesher and
+/// the judder model one DTV0): nothing, a harmonic spec (Eq. 13 syntax of parse_harmonics), or a
+/// measured dtv0.csv.
+struct Dtv0Input {
+  enum class Source { none, harmonics, file };
+  Source source = Source::none;
+  std::string harmonics;      ///< "order:amplitude_um:phase_deg; ..." (Source::harmonics)
+  std::filesystem::path file; ///< dtv0.csv (Source::file)
+
+  static Dtv0Input none() { return {}; }
+  static Dtv0Input from_harmonics(std::string h) { return {Source::harmonics, std::move(h), {}}; }
+  static Dtv0Input from_file(std::filesystem::path f) { return {Source::file, {}, std::move(f)}; }
+};
+
 class FaceRunout {
 public:
   /// Widest accepted gap between neighbouring measured angles at one radius [deg]: half the

@@ -31,6 +31,23 @@ void parse_parameter_text(dealii::ParameterHandler& prm,
 /// entry does not exist or the value does not match its pattern.
 void apply_overrides(dealii::ParameterHandler& prm, const std::vector<std::string>& overrides);
 
+/// A stage's own parameters as its user gave them: a parameter file (may be empty: the stage's
+/// defaults) and "Section/Entry=value" overrides applied after it (--set, or a case file's
+/// <Stage>/Overrides). The typed inputs a program sets (common::StopConditions, files) are not
+/// in here: they are fields of the stage's Inputs.
+struct ParameterSource {
+  std::filesystem::path file;
+  std::vector<std::string> overrides;
+
+  /// Parses the file (if any) and applies the overrides.
+  void apply(dealii::ParameterHandler& prm) const;
+  /// How messages name it: "parameter file 'x.prm' / --set", "--set", "the defaults".
+  std::string describe() const;
+};
+
+/// The parameters as deal.II's short .prm text (no help): the echo a fingerprint is taken of.
+std::string parameters_as_text(const dealii::ParameterHandler& prm);
+
 /// Writes prm as <stem>.prm and <stem>.json into folder (atomically): the parameters a run
 /// actually used, so that the run can be reproduced from its output folder.
 void write_used_parameters(const dealii::ParameterHandler& prm,

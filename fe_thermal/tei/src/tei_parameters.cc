@@ -1,6 +1,7 @@
 #include "tei/tei_parameters.h"
 
 #include "common/errors.h"
+#include "common/stop_conditions.h"
 
 #include <cmath>
 #include <string>
@@ -72,15 +73,13 @@ void TeiParameters::declare(dealii::ParameterHandler& prm) {
   prm.declare_entry("Lining thickness", "10", Double(0.1, 100.0),
                     "[mm] Friction material thickness (default: the thermal stage's 'Pad "
                     "contact/Lining thickness'); unused for the half-plane pad");
-  prm.declare_entry("Effective radius", "95.7", Double(1.0, 1000.0),
-                    "[mm] R_e: order n has the wavenumber m = n / R_e and the sliding speed is "
-                    "Omega R_e (paper: 95.7 mm; mesher 'Effective radius')");
   prm.leave_subsection();
 
+  // R_e (Brake/Effective radius: order n has the wavenumber m = n / R_e, the sliding speed is
+  // Omega R_e) and Stop/Initial speed are shared with the other stages (common/stop_conditions.h).
+  common::StopConditions::declare(prm);
+  common::BrakeGeometry::declare(prm);
   prm.enter_subsection("Stop");
-  prm.declare_entry("Initial speed", "1200", Double(0.1, 30000),
-                    "[rpm] Disc speed at brake application (default: the thermal stage's "
-                    "'Stop/Initial speed', paper: 1200 rpm)");
   prm.declare_entry("Stop duration", "6.15", Double(1e-3, 600),
                     "[s] Time to standstill at constant deceleration (default: the thermal "
                     "stage's 'Stop/Stop duration', paper: 6.15 s)");
@@ -124,11 +123,11 @@ TeiParameters TeiParameters::parse(dealii::ParameterHandler& prm) {
   prm.enter_subsection("Geometry");
   p.configuration.disc_thickness = prm.get_double("Disc thickness") * 1e-3;
   p.configuration.lining_thickness = prm.get_double("Lining thickness") * 1e-3;
-  p.stop.effective_radius = prm.get_double("Effective radius") * 1e-3;
   prm.leave_subsection();
 
+  p.stop.effective_radius = common::BrakeGeometry::parse(prm).effective_radius_m();
+  p.stop.initial_speed = common::StopConditions::parse(prm).initial_speed_rad_s();
   prm.enter_subsection("Stop");
-  p.stop.initial_speed = prm.get_double("Initial speed") * M_PI / 30.0;
   p.stop.duration = prm.get_double("Stop duration");
   p.configuration.friction = prm.get_double("Friction coefficient");
   prm.leave_subsection();

@@ -7,6 +7,7 @@
 #include "judder/magic_formula_friction.h"
 
 #include "common/disc_kinematics.h"
+#include "common/stop_conditions.h"
 #include "common/thermal_dtv_table.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -19,13 +20,20 @@
 namespace judder {
 
 struct JudderRunParameters {
+  /// The caliper/pad model's own parameters. Its stop- and geometry-derived members (P0, R_e, s,
+  /// inertia) are NOT kept here: they are NaN in this copy and filled from `stop`, `brake` and
+  /// inertia() by model_parameters(), the one place that derives them.
   JudderModel::Parameters model;
+  /// The friction law; its effective and rolling radii are NaN here and filled by
+  /// friction_options() from `brake` and rolling_radius_m.
   MagicFormulaFriction::Options friction;
 
-  // Stop
-  double initial_speed_rpm = 1200;
-  double line_pressure_bar = 45;
-  double initial_disc_temperature_C = 50; ///< recorded in the summary (the cold case's state)
+  /// P0, omega0, T0 (T0 is recorded in the summary: the model is isothermal) and R_e, s: the
+  /// quantities shared with the other stages, declared once in common/stop_conditions.h.
+  common::StopConditions stop;
+  common::BrakeGeometry brake;
+
+  // Stop (the judder's own entries)
   double quarter_vehicle_mass_kg = 435;
   double rolling_radius_m = 0.28;
   double given_inertia_kgm2 = 0; ///< 0: use m_v R_t^2
@@ -73,8 +81,14 @@ struct JudderRunParameters {
   bool write_analysis = true;
   bool quiet = false;
 
+  JudderRunParameters();
+
   /// Rotating inertia actually used [kg m^2].
   double inertia() const;
+  /// `model` with P0 = stop's line pressure, R_e and s = brake's, inertia = inertia().
+  JudderModel::Parameters model_parameters() const;
+  /// `friction` with R_e = brake's and the rolling radius.
+  MagicFormulaFriction::Options friction_options() const;
 
   static void declare(dealii::ParameterHandler& prm);
   /// Reads every entry; InputError for inconsistent combinations (naming the entries).

@@ -63,6 +63,17 @@ public:
                                        std::vector<double>& b,
                                        double& mean);
 
+  /// The Fourier coefficients of a face run-out's DTV at radius r_mm [um]: the periodic linear
+  /// interpolant sampled at 0.05 deg (common::FaceRunout::dtv_um), its first n_orders harmonics.
+  /// The one conversion of a measured run-out to a series (set_dtv0_runout and the close-loop
+  /// use it).
+  static void runout_fourier(const common::FaceRunout& runout,
+                             double r_mm,
+                             int n_orders,
+                             std::vector<double>& a,
+                             std::vector<double>& b,
+                             double& mean);
+
 private:
   static void add_series(const std::vector<double>& a,
                          const std::vector<double>& b,

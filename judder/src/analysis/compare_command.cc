@@ -169,34 +169,28 @@ Comparison write_comparison(const JudderSeries& without,
   return c;
 }
 
-int compare_command(const std::vector<std::string>& args) {
-  const std::string usage =
-      "usage: brake-judder compare [analysis.prm|.json] --without A/timeseries.csv "
-      "--with B/timeseries.csv [--output DIR] [--set \"Analysis/Entry=value\"] "
-      "[--print-parameters] [--quiet]";
-  const common::CommandLine cl(args, {"--without", "--with", "--output", "--set"},
-                               {"--print-parameters", "--help", "--quiet"});
-  dealii::ParameterHandler prm;
+void CompareStage::declare_parameters(dealii::ParameterHandler& prm) {
   AnalysisOptions::declare_parameters(prm);
-  if (cl.flag("--help")) {
-    std::cout << usage << "\n";
-    return 0;
-  }
-  if (cl.flag("--print-parameters")) {
-    common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
-  cl.require_at_most_positional(1, usage);
-  if (!cl.positional().empty())
-    common::parse_parameter_file(prm, cl.positional().front());
-  common::apply_overrides(prm, cl.values("--set"));
-  const AnalysisOptions options = AnalysisOptions::from_parameters(prm);
+}
 
-  const auto input = [&](const std::string& option) {
-    common::require(cl.has(option), "missing " + option + " <timeseries.csv>; " + usage);
-    const std::filesystem::path file = cl.value(option);
+void CompareStage::resolve_parameters(const Inputs& in, dealii::ParameterHandler& prm) {
+  declare_parameters(prm);
+  in.parameters.apply(prm);
+}
+
+std::string CompareStage::parameters_text(const Inputs& in) {
+  dealii::ParameterHandler prm;
+  resolve_parameters(in, prm);
+  return common::parameters_as_text(prm);
+}
+
+CompareStage::Outputs CompareStage::run(const Inputs& in) {
+  dealii::ParameterHandler prm;
+  resolve_parameters(in, prm);
+  const AnalysisOptions options = AnalysisOptions::from_parameters(prm);
+  const auto input = [&](const std::filesystem::path& file, const std::string& option) {
     std::error_code ec;
-    common::require(std::filesystem::is_regular_file(file, ec),
+    common::require(!file.empty() && std::filesystem::is_regular_file(file, ec),
                     option + ": file '" + file.string() + "' not found");
     try {
       return JudderSeries::read_csv(file);
@@ -204,16 +198,54 @@ int compare_command(const std::vector<std::string>& args) {
       throw common::InputError(option + ": " + e.what());
     }
   };
-  const JudderSeries without = input("--without");
-  const JudderSeries with = input("--with");
-  common::OutputFolder out_folder(cl.value("--output", "compare"), "compare");
+  const JudderSeries without = input(in.without, "--without");
+  const JudderSeries with = input(in.with, "--with");
+  common::OutputFolder out_folder(in.output, "compare");
   const std::filesystem::path out = out_folder.path();
-
-  const Comparison c = write_comparison(without, with, options, out);
+  Outputs o;
+  o.comparison = write_comparison(without, with, options, out);
   common::write_used_parameters(prm, out, "parameters");
   out_folder.commit();
+  o.folder = out_folder.final_path();
+  return o;
+}
 
-  if (cl.flag("--quiet"))
+int compare_command(const std::vector<std::string>& args) {
+  const std::string usage =
+      "usage: brake-judder compare [analysis.prm|.json] --without A/timeseries.csv "
+      "--with B/timeseries.csv [--output DIR] [--set \"Analysis/Entry=value\"] "
+      "[--print-parameters] [--quiet]";
+  const common::CommandLine cl(args, {"--without", "--with", "--output", "--set"},
+                               {"--print-parameters", "--help", "--quiet"});
+  if (cl.flag("--help")) {
+    std::cout << usage << "\n";
+    return 0;
+  }
+  if (cl.flag("--print-parameters")) {
+    dealii::ParameterHandler prm;
+    CompareStage::declare_parameters(prm);
+    common::print_default_parameters(prm, std::cout);
+    return 0;
+  }
+  cl.require_at_most_positional(1, usage);
+  CompareStage::Inputs in;
+  if (!cl.positional().empty())
+    in.parameters.file = cl.positional().front();
+  in.parameters.overrides = cl.values("--set");
+  for (const char* option : {"--without", "--with"})
+    common::require(cl.has(option),
+                    std::string("missing ") + option + " <timeseries.csv>; " + usage);
+  in.without = cl.value("--without");
+  in.with = cl.value("--with");
+  in.output = cl.value("--output", "compare");
+  in.quiet = cl.flag("--quiet");
+  const CompareStage::Outputs out = CompareStage::run(in);
+  const Comparison& c = out.comparison;
+  dealii::ParameterHandler prm;
+  CompareStage::resolve_parameters(in, prm);
+  const AnalysisOptions options = AnalysisOptions::from_parameters(prm);
+
+  if (in.quiet)
     return 0;
   std::cout << common::cat(
       "[compare] window ", c.with.t_begin_s, "-", c.with.t_end_s, " s, judder order ",
@@ -226,7 +258,7 @@ int compare_command(const std::vector<std::string>& args) {
       to_string(options.contribution), "): pressure C_a max ", c.pressure.max_average_pct(),
       " % (smoothed max ", c.pressure.max_smoothed_pct(), " %), torque C_a max ",
       c.torque.max_average_pct(), " % (smoothed max ", c.torque.max_smoothed_pct(), " %)\n",
-      "  results in ", out_folder.final_path().string(), "\n");
+      "  results in ", out.folder.string(), "\n");
   return 0;
 }
 

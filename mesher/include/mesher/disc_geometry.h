@@ -81,8 +81,9 @@ struct DiscGeometry {
   /// Extra node circles of the friction ring [m] (e.g. the pad band's edges), strictly inside
   /// (r_ring_in, r_outer) and != R_e; the ring's radial divisions inside/outside R_e are spread
   /// over the pieces they cut (in proportion to length, at least one each).
-  /// Default: the pads' inner and outer radii of the FE stage (`Pad contact/Inner radius`,
-  /// `Outer radius`, 66 / 120 mm), where the frictional heat input starts and stops.
+  /// from_parameters: the pads' inner and outer radii (common::BrakeGeometry, Brake/Pad inner
+  /// radius, Pad outer radius, 66 / 120 mm), where the frictional heat input starts and stops,
+  /// plus Mesh resolution/Ring node radii.
   std::vector<double> ring_node_radii = {0.066, 0.120};
 
   // ---- report only

@@ -5,8 +5,9 @@
 //   subsection Case       name, description (name = default results folder results/<name>)
 //   subsection Inputs     DTV0 (file or harmonics), shared by the mesher AND the judder model so
 //                         that both see one run-out; an amplitude scale for sweeps
-//   subsection Stop       line pressure, initial speed, initial disc temperature (shared by the
-//                         judder and thermal stages)
+//   subsection Stop       line pressure, initial speed, initial disc temperature  } shared by
+//   subsection Brake      effective radius, piston area, pad radii               } every stage
+//                         (common::StopConditions, common::BrakeGeometry: declared once there)
 //   subsection Chain      coupling mode, figures
 //   subsection Mesh | Thermal | Judder | Analysis
 //                         per-stage parameter file (relative to the case file) and overrides
@@ -14,6 +15,9 @@
 //
 // The embedded default (no case file) is the paper's case: its disc, 45 bar, 1200 rpm, 50 C and
 // the judder stage's calibrated DTV0; it needs no file at run time.
+#include "common/parameters.h"
+#include "common/stop_conditions.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <filesystem>
@@ -22,11 +26,8 @@
 
 namespace pipeline {
 
-/// One stage's inputs from the case file.
-struct StageInputs {
-  std::filesystem::path parameter_file; ///< empty: the stage's own defaults
-  std::vector<std::string> overrides;   ///< "Section/Entry=value", applied after the file
-};
+/// One stage's own parameters from the case file: its parameter file and overrides.
+using StageInputs = common::ParameterSource;
 
 struct CaseParameters {
   std::string name = "default";
@@ -36,9 +37,8 @@ struct CaseParameters {
   std::string dtv0_harmonics;      ///< "order:amplitude_um:phase_deg; ..." (DTV, Eq. 13)
   double dtv0_scale = 1.0;         ///< [-] multiplies every DTV0 amplitude (file or harmonics)
 
-  double line_pressure_bar = 45;
-  double initial_speed_rpm = 1200;
-  double initial_temperature_C = 50;
+  common::StopConditions stop; ///< P0, omega0, T0 for every stage
+  common::BrakeGeometry brake; ///< R_e, s, pad radii for every stage
 
   bool thermo_mechanical = true; ///< false: mesh + judder without T-M only
   bool figures = true;           ///< PNGs through python3/matplotlib

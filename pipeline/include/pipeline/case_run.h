@@ -13,6 +13,7 @@
 //                           with the stage's own parameters.prm/.json and stage.json
 //   report/report.md + PNGs, summary.json (key figures, per-stage wall-clock)
 // Finished stages whose inputs did not change are reused (StageRunner).
+#include "common/face_runout.h"
 #include "pipeline/case_parameters.h"
 #include "pipeline/stage_runner.h"
 
@@ -41,18 +42,16 @@ public:
   void set_quiet(bool quiet) { runner_.set_quiet(quiet); }
 
 private:
-  std::vector<std::string> dtv0_args_mesh() const;
-  std::vector<std::string> dtv0_args_judder() const;
-  std::vector<std::string> stop_args_judder() const;
   void prepare_inputs();
+  /// runner_.run(spec), a DTV0 error annotated with the case setting it came from.
+  StageOutcome run_dtv0_stage(const StageSpec& spec);
 
   CaseParameters p_;
   std::string case_text_;
   std::filesystem::path out_;
   std::ostream& log_;
   StageRunner runner_;
-  std::filesystem::path dtv0_copy_;                ///< inputs/dtv0.csv (scaled) if a file is used
-  std::string dtv0_harmonics_;                     ///< scaled harmonics if harmonics are used
+  common::Dtv0Input dtv0_; ///< the case's DTV0, scaled: inputs/dtv0.csv or harmonics
   StageInputs mesh_, thermal_, judder_, analysis_; ///< with parameter files copied to inputs/
 };
 

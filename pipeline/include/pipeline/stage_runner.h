@@ -1,10 +1,12 @@
 #pragma once
 // Runs one stage of the chain into its own folder, or reuses the folder's earlier result.
 //
-// A stage's fingerprint is a hash of: its name, the code version (a hash of the running
-// executable), its effective arguments, the contents of every input file it reads and the
-// fingerprints of the stages upstream. After the stage succeeded, <folder>/stage.json records the
-// fingerprint, the arguments, the elapsed time and the outputs (written atomically, last). On the
+// A stage is called through its typed API (MeshStage::run, JudderStage::run, ...; the spec holds
+// the call). Its fingerprint is a hash of: its name, the code version (a hash of the running
+// executable), the parameters it runs with (the text its parameters.prm will hold, i.e. its
+// resolved Inputs), the contents of every input file it reads and the fingerprints of the stages
+// upstream. After the stage succeeded, <folder>/stage.json records the fingerprint, the
+// parameters' hash, the elapsed time and the outputs (written atomically, last). On the
 // next run a matching fingerprint with every listed output present means "reusing finished stage
 // <name> (inputs unchanged)"; anything else reruns the stage, whose command replaces the folder
 // as a whole when it has finished (common::OutputFolder). A stage failing throws an error naming
@@ -20,13 +22,15 @@
 namespace pipeline {
 
 struct StageSpec {
-  std::string name;              ///< e.g. "thermal", "judder (with T-M)"
-  std::filesystem::path folder;  ///< output folder of the stage (emptied before a rerun)
-  std::vector<std::string> args; ///< arguments of the stage command (without the command name)
+  std::string name;             ///< e.g. "thermal", "judder (with T-M)"
+  std::filesystem::path folder; ///< output folder of the stage (emptied before a rerun)
+  /// The stage's resolved parameters (<Stage>::parameters_text of its Inputs, quiet off).
+  std::string parameters;
   std::vector<std::filesystem::path> input_files; ///< files whose contents enter the fingerprint
   std::vector<std::string> upstream_fingerprints;
   std::vector<std::string> outputs; ///< paths relative to folder that must exist for reuse
-  std::function<int(const std::vector<std::string>&)> command;
+  /// Runs the stage into `folder` (its typed API); quiet: no progress lines.
+  std::function<void(bool quiet)> run;
 };
 
 struct StageOutcome {
@@ -49,8 +53,8 @@ public:
   /// The fingerprint spec would have (no side effects).
   std::string fingerprint(const StageSpec& spec) const;
 
-  /// quiet: each stage command gets --quiet (not part of the fingerprint: a quiet run reuses the
-  /// stages of a talkative one) and the runner's own lines are not written.
+  /// quiet: each stage runs quietly (not part of the fingerprint: a quiet run reuses the stages
+  /// of a talkative one) and the runner's own lines are not written.
   void set_quiet(bool quiet) { quiet_ = quiet; }
 
 private:

@@ -10,6 +10,7 @@
 // envelopes_pressure.csv, envelopes_torque.csv, contribution_pressure.csv,
 // contribution_torque.csv, comparison.json (both runs' figures and the contributions under every
 // definition), parameters.prm/.json, and the PNGs of judder/scripts/plot_judder.py.
+#include "common/parameters.h"
 #include "judder/analysis/tm_contribution.h"
 #include "judder/judder_series.h"
 
@@ -39,6 +40,28 @@ Comparison write_comparison(const JudderSeries& without,
                             const JudderSeries& with,
                             const AnalysisOptions& options,
                             const std::filesystem::path& out_dir);
+
+/// The compare stage as a typed API (docs/architecture.md "Stage API"): `brake-judder compare`
+/// maps its command line onto CompareStage::Inputs, `brake-judder run` fills them from the two
+/// judder stages, both call CompareStage::run.
+struct CompareStage {
+  struct Inputs {
+    common::ParameterSource parameters; ///< the Analysis entries (file and overrides)
+    std::filesystem::path without;      ///< timeseries.csv of the stop without T-M
+    std::filesystem::path with;         ///< timeseries.csv of the stop with T-M
+    std::filesystem::path output = "compare";
+    bool quiet = false;
+  };
+  struct Outputs {
+    std::filesystem::path folder;
+    Comparison comparison;
+  };
+  static void declare_parameters(dealii::ParameterHandler& prm);
+  static void resolve_parameters(const Inputs& in, dealii::ParameterHandler& prm);
+  static std::string parameters_text(const Inputs& in);
+  /// Reads both series (InputError naming the file), compares them, writes the folder.
+  static Outputs run(const Inputs& in);
+};
 
 /// The subcommand; returns the exit status, throws common::InputError for bad input.
 int compare_command(const std::vector<std::string>& args);

@@ -1,0 +1,82 @@
+#include "fe_thermal/thermal_stage.h"
+
+#include "common/errors.h"
+#include "common/mpi_session.h"
+#include "common/output_folder.h"
+#include "fe_thermal/problem_size.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+
+namespace fe_thermal {
+
+void ThermalStage::declare_parameters(dealii::ParameterHandler& prm) {
+  ThermalProblem::declare_parameters(prm); // also the shared Stop and Brake entries
+}
+
+void ThermalStage::resolve_parameters(const Inputs& in, dealii::ParameterHandler& prm) {
+  declare_parameters(prm);
+  in.stop.write(prm);
+  in.brake.write(prm);
+  in.parameters.apply(prm);
+  common::require_shared_quantities_unchanged(prm, &in.stop, &in.brake,
+                                              "thermal: " + in.parameters.describe());
+  if (in.mesh) {
+    prm.enter_subsection("Mesh");
+    prm.set("File", in.mesh->string());
+    prm.leave_subsection();
+  }
+  prm.enter_subsection("Stop");
+  if (in.history)
+    prm.set("History file", in.history->string());
+  if (in.stop_time_s) {
+    common::require(std::isfinite(*in.stop_time_s) && *in.stop_time_s > 0,
+                    common::cat("thermal: the stop time ", *in.stop_time_s,
+                                " s of the history is not positive; nothing for the FE to do"));
+    prm.set("Stop duration", common::cat(*in.stop_time_s));
+  }
+  prm.leave_subsection();
+  if (in.stop_time_s) {
+    // The FE's end time is a whole number of its time steps inside the history.
+    prm.enter_subsection("Time stepping");
+    const double dt = prm.get_double("Time step");
+    if (dt > 0)
+      prm.set("End time", common::cat(std::max(dt, std::floor(*in.stop_time_s / dt + 1e-6) * dt)));
+    prm.leave_subsection();
+  }
+  if (in.thermo_mechanical) {
+    prm.enter_subsection("Coupling");
+    prm.set("Mode", *in.thermo_mechanical ? "thermo-mechanical" : "none");
+    prm.leave_subsection();
+  }
+}
+
+std::string ThermalStage::parameters_text(const Inputs& in) {
+  dealii::ParameterHandler prm;
+  resolve_parameters(in, prm);
+  return common::parameters_as_text(prm);
+}
+
+ThermalStage::Outputs ThermalStage::run(const Inputs& in) {
+  dealii::ParameterHandler prm;
+  resolve_parameters(in, prm);
+  common::mpi::ensure_initialized(); // the FE's collective calls start here
+  common::OutputFolder out_folder(in.output, "thermal");
+  const std::filesystem::path out = out_folder.path();
+  require_problem_fits(prm); // a refinement that cannot fit: refused now, not by bad_alloc
+  ThermalProblem problem(prm, MPI_COMM_WORLD);
+  problem.set_output_folder(out);
+  problem.set_final_output_folder(out_folder.final_path()); // the checkpoint's name
+  problem.set_quiet(in.quiet);
+  Outputs o;
+  o.summary = problem.run();
+  if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    common::write_used_parameters(prm, out, "parameters");
+  out_folder.commit(); // collective
+  o.folder = out_folder.final_path();
+  o.dtvT = o.folder / "dtvT.csv";
+  return o;
+}
+
+} // namespace fe_thermal

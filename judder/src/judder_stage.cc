@@ -1,0 +1,235 @@
+#include "judder/judder_stage.h"
+
+#include "common/atomic_file.h"
+#include "common/errors.h"
+#include "common/output_folder.h"
+#include "judder/analysis/run_analysis.h"
+#include "judder/judder_parameters.h"
+#include "judder/judder_simulation.h"
+#include "judder/physical_validity.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace judder {
+
+namespace {
+// The paper's "without T-M" simulation (Section 5.2; NOTES 1), for the summary's comparison.
+struct PaperFigure {
+  const char* key;
+  const char* figure_key;
+  double value;
+};
+const PaperFigure paper_without_tm[] = {{"pressure_min_bar", "pressure_min_bar", 42.1},
+                                        {"pressure_max_bar", "pressure_max_bar", 48.9},
+                                        {"max_bpv_bar", "max_bpv_bar", 6.5},
+                                        {"torque_min_Nm", "torque_min_Nm", 464.1},
+                                        {"torque_max_Nm", "torque_max_Nm", 800.4},
+                                        {"max_btv_Nm", "max_btv_Nm", 114.2},
+                                        {"stop_time_s", "stop_time_s", 6.15}};
+
+double friction_work(const JudderSeries& s) {
+  // int M_b omega dt by trapezoids over the samples [J].
+  double w = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const double p0 = s.torque_Nm[i - 1] * s.speed_rpm[i - 1] * M_PI / 30;
+    const double p1 = s.torque_Nm[i] * s.speed_rpm[i] * M_PI / 30;
+    w += 0.5 * (p0 + p1) * (s.time_s[i] - s.time_s[i - 1]);
+  }
+  return w;
+}
+
+void require_finite(const JudderSeries& s) {
+  const std::vector<double>* cols[] = {
+      &s.time_s,  &s.speed_rpm, &s.angle_deg, &s.revolutions,       &s.pressure_bar,
+      &s.bpv_bar, &s.torque_Nm, &s.btv_Nm,    &s.caliper_accel_ms2, &s.mu};
+  for (const auto* c : cols)
+    for (std::size_t i = 0; i < c->size(); ++i)
+      if (!std::isfinite((*c)[i]))
+        throw common::NumericalError(common::cat("judder: non-finite output at t = ", s.time_s[i],
+                                                 " s; nothing was written"));
+}
+} // namespace
+
+void JudderStage::declare_parameters(dealii::ParameterHandler& prm) {
+  JudderRunParameters::declare(prm); // also the shared Stop and Brake entries
+  analysis::AnalysisOptions::declare_parameters(prm);
+}
+
+void JudderStage::resolve_parameters(const Inputs& in, dealii::ParameterHandler& prm) {
+  declare_parameters(prm);
+  in.stop.write(prm);
+  in.brake.write(prm);
+  in.parameters.apply(prm);
+  common::require_shared_quantities_unchanged(prm, &in.stop, &in.brake,
+                                              "judder: " + in.parameters.describe());
+  prm.enter_subsection("Excitation");
+  if (in.dtv0) {
+    using S = common::Dtv0Input::Source;
+    const common::Dtv0Input& d = *in.dtv0;
+    prm.set("DTV0 source", d.source == S::file        ? "file"
+                           : d.source == S::harmonics ? "harmonics"
+                                                      : "none");
+    if (d.source == S::file)
+      prm.set("DTV0 file", d.file.string());
+    if (d.source == S::harmonics)
+      prm.set("DTV0 harmonics", d.harmonics);
+  }
+  if (in.thermal_table)
+    prm.set("Thermal table", in.thermal_table->string());
+  prm.leave_subsection();
+  if (in.quiet) {
+    prm.enter_subsection("Output");
+    prm.set("Quiet", "true");
+    prm.leave_subsection();
+  }
+}
+
+std::string JudderStage::parameters_text(const Inputs& in) {
+  dealii::ParameterHandler prm;
+  resolve_parameters(in, prm);
+  return common::parameters_as_text(prm);
+}
+
+JudderStage::Outputs JudderStage::run(const Inputs& in) {
+  dealii::ParameterHandler prm;
+  resolve_parameters(in, prm);
+  const JudderRunParameters params = JudderRunParameters::parse(prm);
+  analysis::AnalysisOptions aopt = analysis::AnalysisOptions::from_parameters(prm);
+  aopt.check();
+  common::OutputFolder out_folder(in.output, "judder");
+  const std::filesystem::path out = out_folder.path();
+
+  const auto excitation = make_excitation(params);
+  const JudderSimulation sim(params, excitation);
+  const JudderRun run = sim.run();
+  require_finite(run.series);
+  require_physical_results(run.series, params); // never a negative pressure or torque
+
+  // The figures first (they can fail on a too-short run), then the files.
+  analysis::RunFigures figures;
+  bool have_figures = false;
+  if (params.write_analysis) {
+    figures = analysis::compute_figures(run.series, aopt);
+    have_figures = true;
+  }
+
+  std::vector<std::string> comments = {
+      "brake-judder judder: 8-DOF model time series (docs/judder.md)",
+      "excitation: " + excitation->description(),
+      common::cat("stop_time_s = ", run.stop_time_s),
+  };
+  run.series.write_csv(out / "timeseries.csv", comments);
+  common::write_used_parameters(prm, out, "parameters");
+
+  nlohmann::json j;
+  j["format"] = "brake-judder-judder-summary/1";
+  nlohmann::json inputs;
+  inputs["excitation"] = excitation->description();
+  inputs["dtv0_source"] = params.dtv0_source;
+  inputs["dtv0_file"] = params.dtv0_file;
+  inputs["thermal_table"] = params.thermal_file;
+  inputs["with_thermo_mechanical_coupling"] = !params.thermal_file.empty() || params.thermal_table;
+  inputs["dtv0_peak_to_peak_um"] = excitation->dtv0_peak_to_peak_um();
+  inputs["line_pressure_bar"] = params.stop.line_pressure_bar;
+  inputs["initial_speed_rpm"] = params.stop.initial_speed_rpm;
+  inputs["initial_disc_temperature_C"] = params.stop.initial_temperature_C;
+  inputs["rotating_inertia_kgm2"] = params.inertia();
+  inputs["friction_model"] = params.model.constant_mu ? "constant" : "magic formula";
+  inputs["friction_velocity_variable"] = MagicFormulaFriction::to_string(params.friction.velocity);
+  inputs["friction_pressure_source"] =
+      params.model.friction_pressure == JudderModel::FrictionPressure::applied ? "applied"
+                                                                               : "instantaneous";
+  inputs["auxiliary_friction"] =
+      params.model.auxiliary == JudderModel::AuxiliaryFriction::coulomb ? "coulomb" : "linear";
+  j["inputs"] = inputs;
+
+  // Which inputs are calibrated rather than taken from the paper.
+  nlohmann::json cal = nlohmann::json::array();
+  {
+    dealii::ParameterHandler d;
+    JudderRunParameters::declare(d);
+    d.enter_subsection("Excitation");
+    const std::string default_dtv = d.get("DTV0 harmonics");
+    d.leave_subsection();
+    const bool uses_default =
+        params.dtv0_source == "harmonics" && params.dtv0_harmonics == default_dtv;
+    cal.push_back({{"parameter", "Excitation/DTV0 harmonics"},
+                   {"value", params.dtv0_harmonics},
+                   {"used_in_this_run", uses_default},
+                   {"calibrated_against",
+                    "paper Section 5.2, without T-M: max BPV 6.5 bar (per-revolution "
+                    "peak-to-peak, 45 bar, 1200 rpm); the paper's Fig. 9 DTV0 is not available"},
+                   {"figures_affected",
+                    {"max_bpv_bar", "pressure_min_bar", "pressure_max_bar", "max_btv_Nm",
+                     "torque_min_Nm", "torque_max_Nm"}}});
+  }
+  j["calibrated_inputs"] = cal;
+
+  nlohmann::json r;
+  r["stop_time_s"] = run.stop_time_s;
+  r["stopped"] = run.stopped;
+  r["final_speed_rpm"] = run.final_speed_rpm;
+  r["n_samples"] = run.series.size();
+  r["n_steps"] = run.n_steps;
+  r["n_rejected_steps"] = run.n_rejected;
+  r["n_startup_steps"] = run.n_startup_steps; // the revolutions at frozen speed before t = 0
+  r["n_rhs_evaluations"] = run.n_rhs;
+  r["wall_time_s"] = run.wall_time_s;
+  r["kinetic_energy_J"] = run.kinetic_energy_J;
+  r["friction_work_J"] = friction_work(run.series);
+  {
+    const char* names[18] = {"x_ni", "x_ti",    "theta_i", "x_no", "x_to",    "theta_o",
+                             "x_h",  "x_c",     "v_ni",    "v_ti", "omega_i", "v_no",
+                             "v_to", "omega_o", "v_h",     "v_c",  "angle",   "speed"};
+    nlohmann::json e;
+    for (int i = 0; i < 18; ++i)
+      if (run.error_dominated_by[i] > 0)
+        e[names[i]] = run.error_dominated_by[i];
+    r["steps_error_dominated_by"] = e;
+  }
+  j["run"] = r;
+
+  if (have_figures) {
+    j["figures"] = figures.to_json();
+    nlohmann::json cmp = nlohmann::json::array();
+    for (const auto& pf : paper_without_tm) {
+      const double v = pf.key == std::string("stop_time_s")
+                           ? run.stop_time_s
+                           : j["figures"].value(pf.figure_key, std::nan(""));
+      cmp.push_back({{"figure", pf.key},
+                     {"paper_without_tm", pf.value},
+                     {"this_run", v},
+                     {"relative_deviation", (v - pf.value) / pf.value}});
+    }
+    j["comparison_with_paper_without_tm"] = cmp;
+    j["note"] = "max_bpv_bar / max_btv_Nm: largest per-revolution peak-to-peak in the analysis "
+                "window (the paper's 'max BPV', NOTES 1); bpv_range_bar / btv_range_Nm: global "
+                "max - min";
+  }
+  common::write_file_atomically(out / "summary.json",
+                                [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  if (params.write_analysis)
+    (void)analysis::analyse_run(run.series, aopt, out / "analysis");
+  out_folder.commit();
+
+  if (!params.quiet) {
+    std::cerr << "[judder] stop " << (run.stopped ? "ended" : "NOT ended")
+              << " at t = " << run.stop_time_s << " s; results in "
+              << out_folder.final_path().string() << "\n";
+    if (have_figures)
+      std::cerr << common::cat(
+          "[judder] P_b ", figures.pressure_min_bar, " - ", figures.pressure_max_bar,
+          " bar, max BPV (per rev p-p) ", figures.max_bpv_bar, " bar; M_b ", figures.torque_min_Nm,
+          " - ", figures.torque_max_Nm, " N m, max BTV ", figures.max_btv_Nm, " N m\n");
+  }
+  Outputs o;
+  o.folder = out_folder.final_path();
+  o.timeseries = o.folder / "timeseries.csv";
+  o.summary = std::move(j);
+  o.stop_time_s = run.stop_time_s;
+  o.stopped = run.stopped;
+  return o;
+}
+
+} // namespace judder

@@ -1,0 +1,131 @@
+#include "mesher/mesh_stage.h"
+
+#include "common/csv_table.h"
+#include "common/errors.h"
+#include "common/output_folder.h"
+#include "mesher/disc_geometry.h"
+#include "mesher/disc_mesh_builder.h"
+#include "mesher/mesh_writers.h"
+
+namespace mesher {
+
+namespace {
+
+void declare_runout_parameters(dealii::ParameterHandler& prm) {
+  prm.enter_subsection("Face run-out");
+  prm.declare_entry("Measured run-out file", "", dealii::Patterns::Anything(),
+                    "[-] A dtv0.csv of the measured-run format (angle_deg, radius_mm, inner_um, "
+                    "outer_um; one or several radii). A relative path is relative to the "
+                    "parameter file's folder. Empty: use the harmonics below (or flat faces).");
+  prm.declare_entry("DTV harmonics", "", dealii::Patterns::Anything(),
+                    "[um] DTV0 as 'order:amplitude_um:phase_deg; ...' meaning A cos(n phi - psi), "
+                    "split evenly between the faces (paper Eq. 13): '2:45:0' is a 2nd-order "
+                    "DTV0 of 90 um peak-to-peak. Empty: none.");
+  prm.declare_entry("Inboard face harmonics", "", dealii::Patterns::Anything(),
+                    "[um] Run-out of the inboard (piston-side) face alone, same syntax, positive "
+                    "away from the mid-plane. Used with 'Outboard face harmonics'.");
+  prm.declare_entry("Outboard face harmonics", "", dealii::Patterns::Anything(),
+                    "[um] Run-out of the outboard (finger-side) face alone, same syntax.");
+  prm.leave_subsection();
+  prm.enter_subsection("Output");
+  prm.declare_entry("Write VTU", "true", dealii::Patterns::Bool(),
+                    "[-] Also write disc.vtu and disc_boundary.vtu for ParaView.");
+  prm.leave_subsection();
+}
+
+common::FaceRunout make_runout(dealii::ParameterHandler& prm,
+                               const std::filesystem::path& prm_folder) {
+  prm.enter_subsection("Face run-out");
+  const std::string file = common::trim(prm.get("Measured run-out file"));
+  const std::string dtv = common::trim(prm.get("DTV harmonics"));
+  const std::string inner = common::trim(prm.get("Inboard face harmonics"));
+  const std::string outer = common::trim(prm.get("Outboard face harmonics"));
+  prm.leave_subsection();
+  const int n_sources = !file.empty() + !dtv.empty() + (!inner.empty() || !outer.empty());
+  common::require(n_sources <= 1,
+                  "Face run-out: give only one of 'Measured run-out file', 'DTV harmonics' and "
+                  "'Inboard/Outboard face harmonics' (found " +
+                      std::to_string(n_sources) + ")");
+  if (!file.empty()) {
+    std::filesystem::path p(file);
+    if (p.is_relative() && !prm_folder.empty())
+      p = prm_folder / p;
+    return common::FaceRunout::read_csv(p);
+  }
+  if (!dtv.empty())
+    return common::FaceRunout::from_dtv_harmonics(
+        common::parse_harmonics(dtv, "Face run-out/DTV harmonics"));
+  if (!inner.empty() || !outer.empty())
+    return common::FaceRunout::from_harmonics(
+        common::parse_harmonics(inner, "Face run-out/Inboard face harmonics"),
+        common::parse_harmonics(outer, "Face run-out/Outboard face harmonics"));
+  return common::FaceRunout();
+}
+
+} // namespace
+
+void MeshStage::declare_parameters(dealii::ParameterHandler& prm) {
+  DiscGeometry::declare_parameters(prm); // also the shared Brake entries
+  declare_runout_parameters(prm);
+}
+
+void MeshStage::resolve_parameters(const Inputs& in, dealii::ParameterHandler& prm) {
+  declare_parameters(prm);
+  in.brake.write(prm);
+  in.parameters.apply(prm);
+  common::require_shared_quantities_unchanged(prm, nullptr, &in.brake,
+                                              "mesh: " + in.parameters.describe());
+  if (in.dtv0) {
+    const common::Dtv0Input& d = *in.dtv0;
+    prm.enter_subsection("Face run-out");
+    prm.set("Measured run-out file", d.source == common::Dtv0Input::Source::file
+                                         ? std::filesystem::absolute(d.file).string()
+                                         : std::string());
+    prm.set("DTV harmonics",
+            d.source == common::Dtv0Input::Source::harmonics ? d.harmonics : std::string());
+    prm.set("Inboard face harmonics", "");
+    prm.set("Outboard face harmonics", "");
+    prm.leave_subsection();
+  }
+}
+
+std::string MeshStage::parameters_text(const Inputs& in) {
+  dealii::ParameterHandler prm;
+  resolve_parameters(in, prm);
+  return common::parameters_as_text(prm);
+}
+
+MeshStage::Outputs MeshStage::run(const Inputs& in) {
+  dealii::ParameterHandler prm;
+  resolve_parameters(in, prm);
+
+  // Everything is read and checked before the first output file is written.
+  const DiscGeometry geometry = DiscGeometry::from_parameters(prm);
+  const common::FaceRunout runout = make_runout(prm, in.parameters.file.parent_path());
+  prm.enter_subsection("Output");
+  const bool write_vtu_files = prm.get_bool("Write VTU");
+  prm.leave_subsection();
+
+  const DiscMesh mesh = build_disc_mesh(geometry, runout);
+  Outputs o;
+  o.report = MeshReport::make(geometry, runout, mesh);
+  o.n_cells = mesh.n_cells();
+  o.n_nodes = mesh.n_nodes();
+  o.n_boundary_faces = mesh.boundary.size();
+
+  common::OutputFolder out_folder(in.output, "mesh");
+  const std::filesystem::path out = out_folder.path();
+  write_msh(mesh, out / "disc.msh");
+  if (write_vtu_files)
+    write_vtu(mesh, runout, out / "disc.vtu", out / "disc_boundary.vtu");
+  write_face_runout_csv(mesh, out / "face_runout.csv");
+  o.report.write_markdown(out / "mesh_report.md");
+  o.report.write_json(out / "mesh_report.json");
+  common::write_used_parameters(prm, out, "parameters");
+  out_folder.commit();
+  o.folder = out_folder.final_path();
+  o.msh = o.folder / "disc.msh";
+  return o;
+}
+
+} // namespace mesher
