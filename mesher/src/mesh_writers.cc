@@ -25,6 +25,16 @@
 namespace mesher {
 
 namespace {
+// The name of a material / boundary id in mesh_ids (the physical group's name in Gmsh).
+template <std::size_t n>
+std::string group_name(const std::array<mesh_ids::Named, n>& table, int id, const char* what) {
+  for (const auto& entry : table)
+    if (entry.id == id)
+      return std::string(entry.name);
+  throw common::InputError(
+      common::cat("write_msh: ", what, " id ", id, " is not one of common/mesh_ids.h"));
+}
+
 // Ends the Gmsh session on every path out of write_msh (Gmsh errors are not std::exception).
 struct GmshSession {
   GmshSession() {
@@ -81,12 +91,12 @@ void write_msh(const DiscMesh& mesh, const std::filesystem::path& file) {
     for (const auto& [m, tags] : hex_tags) {
       gmsh::model::mesh::addElementsByType(m, 5, tags, hex_nodes[m]);
       gmsh::model::addPhysicalGroup(3, {m}, m);
-      gmsh::model::setPhysicalName(3, m, "MaterialID: " + std::to_string(m));
+      gmsh::model::setPhysicalName(3, m, group_name(mesh_ids::materials, m, "material"));
     }
     for (const auto& [b, tags] : quad_tags) {
       gmsh::model::mesh::addElementsByType(b, 3, tags, quad_nodes[b]);
       gmsh::model::addPhysicalGroup(2, {b}, b);
-      gmsh::model::setPhysicalName(2, b, "BoundaryID: " + std::to_string(b));
+      gmsh::model::setPhysicalName(2, b, group_name(mesh_ids::boundaries, b, "boundary"));
     }
     gmsh::write(out.temporary().string());
   } catch (const common::InputError&) {

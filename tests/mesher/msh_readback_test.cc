@@ -14,6 +14,7 @@
 
 #include <fstream>
 #include <map>
+#include <sstream>
 
 using common::FaceRunout;
 
@@ -83,7 +84,9 @@ TEST(MshReadback, DealIIsOwnReaderGetsEveryMaterialAndBoundaryId) {
 }
 
 #ifdef DEAL_II_GMSH_WITH_API
-TEST(MshReadback, DealIIsGmshApiReaderAgreesThroughTheNamedGroups) {
+// Named groups whose names are not deal.II's "MaterialID: 3" syntax: the Gmsh-API reader falls
+// back to the physical tag, the same ids as the stream reader.
+TEST(MshReadback, DealIIsGmshApiReaderAgreesThroughThePhysicalTags) {
   const auto m = mesher::build_disc_mesh(
       mesher_test::coarse_geometry(),
       FaceRunout::from_dtv_harmonics(common::parse_harmonics("2:45:0", "dtv")));
@@ -121,8 +124,34 @@ TEST(MshReadback, GmshSeesNamedPhysicalGroupsForEveryPartAndSurface) {
   gmsh::finalize();
   EXPECT_EQ(types, std::vector<int>{5}); // only 8-node hexahedra in 3D
   EXPECT_EQ(tags.size(), m.n_cells());
+  EXPECT_EQ(names.size(), mesh_ids::materials.size() + mesh_ids::boundaries.size());
   for (const auto& mat : mesh_ids::materials)
-    EXPECT_EQ(names[std::make_pair(3, int(mat.id))], "MaterialID: " + std::to_string(mat.id));
+    EXPECT_EQ(names[std::make_pair(3, int(mat.id))], mat.name);
   for (const auto& b : mesh_ids::boundaries)
-    EXPECT_EQ(names[std::make_pair(2, int(b.id))], "BoundaryID: " + std::to_string(b.id));
+    EXPECT_EQ(names[std::make_pair(2, int(b.id))], b.name);
+}
+
+// The names are in the file itself ($PhysicalNames: dimension, tag, "name"), for any reader.
+TEST(MshReadback, PhysicalNamesSectionNamesEveryPartAndSurfaceWithItsTag) {
+  const auto m = mesher::build_disc_mesh(mesher_test::coarse_geometry(), FaceRunout());
+  const auto dir = mesher_test::tmp_dir("readback_names");
+  mesher::write_msh(m, dir / "disc.msh");
+  const std::string text = mesher_test::read_text(dir / "disc.msh");
+  const auto begin = text.find("$PhysicalNames\n"), end = text.find("$EndPhysicalNames");
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  std::istringstream section(text.substr(begin + 15, end - begin - 15));
+  std::size_t n = 0;
+  section >> n;
+  EXPECT_EQ(n, mesh_ids::materials.size() + mesh_ids::boundaries.size());
+  std::map<std::pair<int, int>, std::string> names;
+  int dim = 0, tag = 0;
+  std::string name;
+  while (section >> dim >> tag >> name)
+    names[{dim, tag}] = name;
+  EXPECT_EQ(names.size(), n);
+  for (const auto& mat : mesh_ids::materials)
+    EXPECT_EQ(names[std::make_pair(3, int(mat.id))], '"' + std::string(mat.name) + '"');
+  for (const auto& b : mesh_ids::boundaries)
+    EXPECT_EQ(names[std::make_pair(2, int(b.id))], '"' + std::string(b.name) + '"');
 }

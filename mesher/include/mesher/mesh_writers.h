@@ -10,10 +10,10 @@ namespace mesher {
 
 /// ASCII Gmsh MSH 4.1 through the Gmsh SDK. One discrete volume entity per material and one
 /// discrete surface entity per boundary id, each in a physical group whose integer tag is the
-/// id and whose name is deal.II's syntax ("MaterialID: 3", "BoundaryID: 11"), so that both
-/// deal.II readers (GridIn::read_msh(std::istream&) and the Gmsh-API read_msh(filename)) and
-/// Gmsh itself agree. Nodes and elements are numbered 1.. in DiscMesh order (elements: hexes,
-/// then boundary quads). The Gmsh session is opened and closed inside the call (so it must
+/// id (what deal.II's GridIn::read_msh reads as material / boundary id) and whose name is the
+/// id's name in common/mesh_ids.h ("inboard_plate", "inboard_friction_face", ...), so a Gmsh
+/// user sees the parts by name. Nodes and elements are numbered 1.. in DiscMesh order (elements:
+/// hexes, then boundary quads). The Gmsh session is opened and closed inside the call (so it must
 /// not be called while another Gmsh session of this process is open). Lengths in metres.
 void write_msh(const DiscMesh& mesh, const std::filesystem::path& file);
 
