@@ -11,16 +11,19 @@
 #include "fe_thermal/thermal_problem.h"
 #include "fe_thermal/thermal_solver.h"
 #include "fe_thermal/thermoelastic_solver.h"
+#include "fe_thermal/vtu_piece.h"
 
+#include <deal.II/base/data_out_base.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/mapping_q1.h>
-#include <deal.II/numerics/data_out.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <complex>
+#include <iostream>
+#include <map>
 
 namespace fe_thermal {
 
@@ -89,16 +92,23 @@ void ThermalOutputs::declare_parameters(ParameterHandler& prm) {
                     Patterns::Anything(),
                     "[mm] Radii of the face maps (on the friction faces; the maps use the "
                     "Output/Angles disc-frame angles)");
-  prm.declare_entry("ParaView interval", "1", Double(0, 600),
+  prm.declare_entry("ParaView interval", "0.1", Double(0, 600),
                     "[s] Interval of the .vtu/.pvtu/.pvd series (0: none; t = 0 and the end "
-                    "are always written otherwise)");
+                    "are always written otherwise; the size of the default run's series: "
+                    "docs/fe_thermal.md)");
   prm.declare_entry("ParaView fields",
-                    "temperature, displacement, von_mises, heat_flux, contact_pressure, mpi_rank",
-                    Patterns::MultipleSelection(
-                        "temperature|displacement|von_mises|heat_flux|contact_pressure|mpi_rank"),
+                    "temperature, displacement, von_mises, heat_flux, contact_pressure, "
+                    "mpi_rank, boundary_faces",
+                    Patterns::MultipleSelection("temperature|displacement|von_mises|heat_flux|"
+                                                "contact_pressure|mpi_rank|boundary_faces"),
                     "[-] Fields of the ParaView series (comma-separated): temperature_C, "
                     "displacement_m, von_mises_Pa (cell), heat_flux_W_m2 and contact_pressure_Pa "
-                    "(friction faces), mpi_rank (cell); fewer fields, smaller files");
+                    "(friction faces), mpi_rank (cell); the cell field material_id (1 hat, 2 "
+                    "neck, 3/4 inboard/outboard plate, 5 vanes) is always written. "
+                    "boundary_faces: the second series thermal_faces.pvd, the boundary faces "
+                    "with the cell field boundary_id (10/11: inboard/outboard friction face, "
+                    "common/mesh_ids.h), thickness_change_um and the selected nodal fields. "
+                    "Fewer fields, smaller files");
   prm.leave_subsection();
 
   prm.enter_subsection("Sensors");
@@ -283,24 +293,30 @@ void ThermalOutputs::record_row(double t,
   }
 }
 
-void ThermalOutputs::write_paraview(unsigned step,
-                                    double t,
-                                    const ThermalSolver& thermal,
-                                    const ThermoelasticSolver& mechanics,
-                                    const FrictionalHeatFlux& flux) {
-  const unsigned n_ranks = Utilities::MPI::n_mpi_processes(comm_);
-  const unsigned rank = Utilities::MPI::this_mpi_process(comm_);
-  const auto wanted = [&](const char* f) { return settings_.paraview_fields.count(f) > 0; };
-  // Nodal surface fields on the temperature dofs: the contact pressure and the frictional flux
-  // of the step, from the same FrictionalHeatFlux the solver was loaded with.
+namespace {
+// The .pvd record of a series, written atomically.
+void write_pvd(const fs::path& file, const std::vector<std::pair<double, std::string>>& series) {
+  common::write_file_atomically(
+      file, [&](std::ostream& os) { DataOutBase::write_pvd_record(os, series); });
+}
+
+// The faces series has the volume series' times and output numbers: "solution-00010.pvtu" ->
+// "faces-00010.pvtu".
+std::string faces_record(const std::string& solution_record) {
+  return "faces-" + solution_record.substr(std::string("solution-").size());
+}
+} // namespace
+
+void ThermalOutputs::prepare_paraview(const ThermalSolver& thermal) {
+  if (paraview_ready_)
+    return;
+  paraview_ready_ = true;
   const DoFHandler<3>& dof = thermal.dof_handler();
   const IndexSet& owned = dof.locally_owned_dofs();
-  IndexSet relevant;
-  DoFTools::extract_locally_relevant_dofs(dof, relevant);
-  TrilinosWrappers::MPI::Vector p_owned(owned, comm_), q_owned(owned, comm_);
   std::map<types::global_dof_index, Point<3>> support;
   DoFTools::map_dofs_to_support_points(MappingQ1<3>(), dof, support);
   std::vector<types::global_dof_index> dofs(dof.get_fe().n_dofs_per_face());
+  std::set<types::global_dof_index> seen;
   for (const auto& cell : dof.active_cell_iterators()) {
     if (!cell->is_locally_owned())
       continue;
@@ -313,13 +329,74 @@ void ThermalOutputs::write_paraview(unsigned step,
       const unsigned s = b == face_id[0] ? 0 : 1;
       cell->face(f)->get_dof_indices(dofs);
       for (const auto i : dofs)
-        if (owned.is_element(i)) {
+        if (owned.is_element(i) && seen.insert(i).second) {
           const Point<3>& x = support.at(i);
-          const double r = std::hypot(x[0], x[1]), phi = std::atan2(x[1], x[0]);
-          p_owned(i) = flux.pressure(s, r, phi);
-          q_owned(i) = flux.flux(s, r, phi);
+          face_dofs_.push_back({i, s, std::hypot(x[0], x[1]), std::atan2(x[1], x[0])});
         }
     }
+  }
+  volume_piece_ = std::make_unique<VtuPiece>(tria_, VtuPiece::Cells::volume);
+  if (settings_.paraview_fields.count("boundary_faces"))
+    faces_piece_ = std::make_unique<VtuPiece>(tria_, VtuPiece::Cells::boundary_faces);
+
+  // The thickness change at a friction-face node (r, phi) is u_z away from the mid-plane on
+  // its own face plus the same on the opposite face at (r, phi), as in dtvT.csv. The samplers
+  // take every rank's points (in rank order) and return the values on every rank.
+  if (!settings_.paraview_fields.count("boundary_faces"))
+    return;
+  const unsigned rank = Utilities::MPI::this_mpi_process(comm_);
+  try {
+    for (unsigned s = 0; s < 2; ++s) {
+      std::vector<double> mine; // r, phi of this rank's nodes on face s
+      for (std::size_t k = 0; k < face_dofs_.size(); ++k)
+        if (face_dofs_[k].side == s) {
+          mine.push_back(face_dofs_[k].r_m);
+          mine.push_back(face_dofs_[k].phi_rad);
+          thickness_index_[s].push_back(k);
+        }
+      const std::vector<std::vector<double>> all = Utilities::MPI::all_gather(comm_, mine);
+      std::vector<PolarPoint> points;
+      for (unsigned r = 0; r < all.size(); ++r) {
+        if (r == rank)
+          thickness_offset_[s] = points.size();
+        for (std::size_t j = 0; j + 1 < all[r].size(); j += 2)
+          points.push_back({all[r][j], all[r][j + 1]});
+      }
+      for (unsigned f = 0; f < 2; ++f)
+        thickness_sampler_[s][f] = std::make_unique<FaceSampler>(
+            tria_, face_id[f], points, comm_,
+            common::cat("thickness_change_um of the ParaView faces series: the ", face_name[f],
+                        " face under the ", face_name[s], " face's nodes"));
+    }
+  } catch (const common::InputError& e) {
+    // A mesh whose friction faces do not cover each other: no thickness field (the samplers
+    // fail on every rank alike: the point search ends in a reduction).
+    for (auto& pair : thickness_sampler_)
+      for (auto& sampler : pair)
+        sampler.reset();
+    if (root_)
+      std::cerr << "[thermal] warning: no thickness_change_um in the ParaView faces series: "
+                << e.what() << "\n";
+  }
+}
+
+void ThermalOutputs::write_paraview(unsigned step,
+                                    double t,
+                                    const ThermalSolver& thermal,
+                                    const ThermoelasticSolver& mechanics,
+                                    const FrictionalHeatFlux& flux) {
+  prepare_paraview(thermal);
+  const auto wanted = [&](const char* f) { return settings_.paraview_fields.count(f) > 0; };
+  // Nodal surface fields on the temperature dofs: the contact pressure and the frictional flux
+  // of the step, from the same FrictionalHeatFlux the solver was loaded with.
+  const DoFHandler<3>& dof = thermal.dof_handler();
+  const IndexSet& owned = dof.locally_owned_dofs();
+  IndexSet relevant;
+  DoFTools::extract_locally_relevant_dofs(dof, relevant);
+  TrilinosWrappers::MPI::Vector p_owned(owned, comm_), q_owned(owned, comm_);
+  for (const FaceDof& d : face_dofs_) {
+    p_owned(d.dof) = flux.pressure(d.side, d.r_m, d.phi_rad);
+    q_owned(d.dof) = flux.flux(d.side, d.r_m, d.phi_rad);
   }
   p_owned.compress(VectorOperation::insert);
   q_owned.compress(VectorOperation::insert);
@@ -335,47 +412,75 @@ void ThermalOutputs::write_paraview(unsigned step,
       subdomain(cell->active_cell_index()) = cell->subdomain_id();
   }
 
-  DataOut<3> data_out;
-  data_out.attach_triangulation(tria_);
-  if (wanted("temperature"))
-    data_out.add_data_vector(dof, thermal.temperature(), "temperature_C");
-  if (wanted("contact_pressure"))
-    data_out.add_data_vector(dof, p_ghost, "contact_pressure_Pa");
-  if (wanted("heat_flux"))
-    data_out.add_data_vector(dof, q_ghost, "heat_flux_W_m2");
-  if (wanted("displacement")) {
-    const std::vector<std::string> u_names(3, "displacement_m");
-    const std::vector<DataComponentInterpretation::DataComponentInterpretation> u_kind(
-        3, DataComponentInterpretation::component_is_part_of_vector);
-    data_out.add_data_vector(mechanics.dof_handler(), mechanics.displacement(), u_names, u_kind);
-  }
-  if (wanted("von_mises"))
-    data_out.add_data_vector(von_mises, "von_mises_Pa", DataOut<3>::type_cell_data);
-  if (wanted("mpi_rank"))
-    data_out.add_data_vector(subdomain, "mpi_rank", DataOut<3>::type_cell_data);
-  data_out.build_patches();
-  DataOutBase::VtkFlags flags(t, step);
-  flags.physical_units = {{"temperature_C", "C"},
-                          {"contact_pressure_Pa", "Pa"},
-                          {"heat_flux_W_m2", "W/m^2"},
-                          {"displacement_m", "m"},
-                          {"von_mises_Pa", "Pa"}};
-  data_out.set_flags(flags);
-  const std::string stem = common::cat("solution-", Utilities::int_to_string(step, 5));
-  common::write_file_atomically(
-      folder_ / common::cat(stem, ".", Utilities::int_to_string(rank, 4), ".vtu"),
-      [&](std::ostream& os) { data_out.write_vtu(os); });
-  if (rank == 0) {
+  // Both series: one piece per rank (solution-NNNNN.RRRR.vtu, faces-NNNNN.RRRR.vtu), the .pvtu
+  // records and the .pvd series by rank 0.
+  const unsigned n_ranks = Utilities::MPI::n_mpi_processes(comm_);
+  const unsigned rank = Utilities::MPI::this_mpi_process(comm_);
+  const std::string number = Utilities::int_to_string(step, 5);
+  const auto write = [&](const VtuPiece& piece, const std::string& stem) {
+    piece.write(folder_ / common::cat(stem, ".", Utilities::int_to_string(rank, 4), ".vtu"), t,
+                step);
+    if (!root_)
+      return;
     std::vector<std::string> pieces;
     for (unsigned r = 0; r < n_ranks; ++r)
       pieces.push_back(common::cat(stem, ".", Utilities::int_to_string(r, 4), ".vtu"));
-    common::write_file_atomically(folder_ / (stem + ".pvtu"), [&](std::ostream& os) {
-      data_out.write_pvtu_record(os, pieces);
-    });
-    pvd_.emplace_back(t, stem + ".pvtu");
-    common::write_file_atomically(folder_ / "thermal.pvd", [&](std::ostream& os) {
-      DataOutBase::write_pvd_record(os, pvd_);
-    });
+    piece.write_record(folder_ / (stem + ".pvtu"), pieces);
+  };
+  const auto add_nodal_fields = [&](VtuPiece& piece) {
+    piece.clear_fields();
+    if (wanted("temperature"))
+      piece.add_point_field("temperature_C", dof, thermal.temperature());
+    if (wanted("displacement"))
+      piece.add_point_field("displacement_m", mechanics.dof_handler(), mechanics.displacement(), 0,
+                            3);
+    if (wanted("contact_pressure"))
+      piece.add_point_field("contact_pressure_Pa", dof, p_ghost);
+    if (wanted("heat_flux"))
+      piece.add_point_field("heat_flux_W_m2", dof, q_ghost);
+  };
+
+  VtuPiece& volume = *volume_piece_;
+  add_nodal_fields(volume);
+  if (wanted("von_mises"))
+    volume.add_cell_field("von_mises_Pa", von_mises);
+  if (wanted("mpi_rank"))
+    volume.add_cell_field("mpi_rank", subdomain);
+  write(volume, "solution-" + number);
+  if (root_) {
+    pvd_.emplace_back(t, "solution-" + number + ".pvtu");
+    write_pvd(folder_ / "thermal.pvd", pvd_);
+  }
+  if (!faces_piece_)
+    return;
+
+  // The boundary faces with their boundary_id (a Threshold on 10-11 shows the friction faces),
+  // the nodal fields, and the thickness change on the friction faces.
+  VtuPiece& faces = *faces_piece_;
+  add_nodal_fields(faces);
+  if (thickness_sampler_[0][0]) {
+    TrilinosWrappers::MPI::Vector h_owned(owned, comm_), h_ghost(owned, relevant, comm_);
+    for (unsigned s = 0; s < 2; ++s) {
+      std::vector<double> u[2];
+      for (unsigned f = 0; f < 2; ++f)
+        u[f] = thickness_sampler_[s][f]->evaluate(mechanics.dof_handler(), mechanics.displacement(),
+                                                  2);
+      for (std::size_t j = 0; j < thickness_index_[s].size(); ++j) {
+        const std::size_t i = thickness_offset_[s] + j;
+        h_owned(face_dofs_[thickness_index_[s][j]].dof) =
+            (away[0] * u[0][i] + away[1] * u[1][i]) * 1e6;
+      }
+    }
+    h_owned.compress(VectorOperation::insert);
+    h_ghost = h_owned;
+    faces.add_point_field("thickness_change_um", dof, h_ghost);
+  }
+  write(faces, "faces-" + number);
+  if (root_) {
+    std::vector<std::pair<double, std::string>> faces_pvd;
+    for (const auto& [time, record] : pvd_)
+      faces_pvd.emplace_back(time, faces_record(record));
+    write_pvd(folder_ / "thermal_faces.pvd", faces_pvd);
   }
 }
 
@@ -523,6 +628,13 @@ std::vector<std::string> ThermalOutputs::written_files() const {
     const std::string stem = pvtu.substr(0, pvtu.size() - 5);
     for (unsigned r = 0; r < n_ranks; ++r)
       files.push_back(common::cat(stem, ".", Utilities::int_to_string(r, 4), ".vtu"));
+    if (settings_.paraview_fields.count("boundary_faces")) {
+      const std::string faces = faces_record(pvtu);
+      files.push_back(faces);
+      const std::string faces_stem = faces.substr(0, faces.size() - 5);
+      for (unsigned r = 0; r < n_ranks; ++r)
+        files.push_back(common::cat(faces_stem, ".", Utilities::int_to_string(r, 4), ".vtu"));
+    }
   }
   return files;
 }

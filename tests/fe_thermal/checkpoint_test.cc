@@ -139,19 +139,21 @@ TEST_P(CheckpointResume, AKilledRunResumesFromItsLastCheckpointAndGivesTheUninte
   for (const char* f :
        {"dtvT.csv", "sensors.csv", "energy.csv", "face_displacement.csv", "face_maps.csv"})
     EXPECT_EQ(max_relative_difference(whole / f, resumed / f), 0.0) << f;
-  // The ParaView series is whole: every file the .pvd lists exists.
-  std::ifstream pvd(resumed / "thermal.pvd");
-  std::string line;
-  int n_files = 0;
-  while (std::getline(pvd, line)) {
-    const auto k = line.find("file=\"");
-    if (k == std::string::npos)
-      continue;
-    const std::string name = line.substr(k + 6, line.find('"', k + 6) - k - 6);
-    EXPECT_TRUE(fs::exists(resumed / name)) << name;
-    ++n_files;
+  // Both ParaView series are whole: every file the .pvd lists exists.
+  for (const char* series : {"thermal.pvd", "thermal_faces.pvd"}) {
+    std::ifstream pvd(resumed / series);
+    std::string line;
+    int n_files = 0;
+    while (std::getline(pvd, line)) {
+      const auto k = line.find("file=\"");
+      if (k == std::string::npos)
+        continue;
+      const std::string name = line.substr(k + 6, line.find('"', k + 6) - k - 6);
+      EXPECT_TRUE(fs::exists(resumed / name)) << name;
+      ++n_files;
+    }
+    EXPECT_EQ(n_files, 9) << series; // t = 0, 0.25, ..., 2
   }
-  EXPECT_EQ(n_files, 9); // t = 0, 0.25, ..., 2
 }
 
 INSTANTIATE_TEST_SUITE_P(MechanicsSolvers,

@@ -23,6 +23,7 @@ class FrictionalHeatFlux;
 class StopHistory;
 class ThermalSolver;
 class ThermoelasticSolver;
+class VtuPiece;
 struct ThermalRunSummary;
 
 class ThermalOutputs {
@@ -33,11 +34,13 @@ public:
     std::vector<double> extra_radii_mm = {80, 115};
     std::vector<double> map_times_s; ///< only those inside the simulated time
     std::vector<double> map_radii_mm;
-    double paraview_interval_s = 1.0; ///< 0: no ParaView series
+    double paraview_interval_s = 0.1; ///< 0: no ParaView series
     /// Fields of the series: temperature, displacement, von_mises, heat_flux, contact_pressure,
-    /// mpi_rank.
-    std::set<std::string> paraview_fields = {"temperature", "displacement",     "von_mises",
-                                             "heat_flux",   "contact_pressure", "mpi_rank"};
+    /// mpi_rank; boundary_faces: the faces series (boundary_id, thickness change). The ids
+    /// (material_id, boundary_id) are always written.
+    std::set<std::string> paraview_fields = {"temperature",   "displacement",     "von_mises",
+                                             "heat_flux",     "contact_pressure", "mpi_rank",
+                                             "boundary_faces"};
     double thermocouple_radius_mm = 95.7, thermocouple_angle_deg = 0.0;
     std::vector<double> displacement_radii_mm = {80, 95.7, 115};
     double displacement_angle_deg = 90.0;
@@ -63,7 +66,11 @@ public:
                   const ThermoelasticSolver& mechanics,
                   double friction_work_J,
                   double max_flux_W_m2);
-  /// The ParaView files of output number `step` at time t, and the updated thermal.pvd.
+  /// The ParaView files of output number `step` at time t and the updated series records:
+  /// the volume (solution-NNNNN.RRRR.vtu per rank, solution-NNNNN.pvtu, thermal.pvd; cell field
+  /// material_id) and the boundary faces (faces-NNNNN.*, thermal_faces.pvd; cell field
+  /// boundary_id, on the friction faces thickness_change_um). Written with VTK (VtuPiece:
+  /// shared points, true cell data). Collective.
   /// flux: the step's frictional heat flux and contact pressure (the ones the solver used).
   void write_paraview(unsigned step,
                       double t,
@@ -99,6 +106,10 @@ public:
   std::vector<std::string> written_files() const;
 
 private:
+  /// Once, at the first ParaView output: the friction-face dofs of the temperature, the VTU
+  /// pieces, the samplers of the thickness change (collective).
+  void prepare_paraview(const ThermalSolver& thermal);
+
   Settings settings_;
   const dealii::Triangulation<3>& tria_;
   MPI_Comm comm_;
@@ -116,6 +127,21 @@ private:
   std::vector<bool> map_done_;
   std::vector<double> map_written_s_;
   std::vector<std::pair<double, std::string>> pvd_;
+
+  // ParaView output, prepared once (the dofs do not change during a run).
+  struct FaceDof {
+    dealii::types::global_dof_index dof; ///< locally owned temperature dof on a friction face
+    unsigned side;                       ///< 0 inner, 1 outer face
+    double r_m, phi_rad;
+  };
+  bool paraview_ready_ = false;
+  std::vector<FaceDof> face_dofs_;
+  std::unique_ptr<VtuPiece> volume_piece_, faces_piece_; ///< faces: if boundary_faces
+  /// thickness_sampler_[s][f]: face f at the nodes of face s (every rank's nodes, rank order);
+  /// this rank's nodes of face s start at thickness_offset_[s], face_dofs_[thickness_index_[s][j]].
+  std::unique_ptr<FaceSampler> thickness_sampler_[2][2];
+  std::size_t thickness_offset_[2] = {0, 0};
+  std::vector<std::size_t> thickness_index_[2];
   double last_dtv2_ = 0.0, last_mean_ = 0.0;
 };
 
