@@ -11,6 +11,9 @@ packages=(
   libsuitesparse-dev      # UMFPACK / CHOLMOD
   libgmsh-dev gmsh        # mesher (Gmsh SDK)
   libvtk9-dev             # VTU for ParaView from the mesher and post-processing
+  python3-vtk9            # VTK's python (pipeline/scripts/render_views.py; libvtk9-dev needs it too)
+  xvfb xauth              # a virtual X server: Debian's VTK renders offscreen only through X
+  libgl1-mesa-dri         # Mesa's software OpenGL (llvmpipe) under Xvfb
   nlohmann-json3-dev      # run.json, summary.json
   libgtest-dev googletest # tests
   libbenchmark-dev        # benchmarks

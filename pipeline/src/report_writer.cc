@@ -372,9 +372,11 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     md << "### " << c << "\n\n![" << c << "](" << f << ")\n\n";
   if (tm)
     md << "## ParaView\n\n`thermal/thermal.pvd` holds the FE series in physical time with named "
-          "fields (`temperature_C`, `displacement_m`, ...). `pvpython "
+          "fields (`temperature_C`, `displacement_m`, ...; cell field `material_id`), "
+          "`thermal/thermal_faces.pvd` the boundary faces (cell field `boundary_id`: Threshold "
+          "10-11 for the friction faces; `thickness_change_um`). `/usr/bin/python3 "
           "pipeline/scripts/render_views.py <run folder>` renders the standard views "
-          "(temperature on the friction face at 4 s, thickness change) to PNG.\n";
+          "(temperature and thickness change at 4 s) to PNG offscreen with VTK's python.\n";
   const std::string text = md.str();
   common::write_file_atomically(report / "report.md", [&](std::ostream& os) { os << text; });
   report_folder.commit();

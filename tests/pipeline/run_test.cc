@@ -111,9 +111,9 @@ TEST(PipelineRun, WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibl
   EXPECT_GE(n_links, 7u);
 }
 
-// pipeline/scripts/render_views.py needs ParaView's pvpython, which the build machine lacks: at
-// least both scripts must be valid Python 3 (a syntax error would surface only on a user's
-// machine). Compiled to the scratch folder, not into the source tree's __pycache__.
+// Both scripts are valid Python 3 (render_views.py's rendering is tested in
+// tests/fe_thermal/paraview_output_test.cc). Compiled to the scratch folder, not into the source
+// tree's __pycache__.
 TEST(PipelineScripts, RenderViewsAndPlotReportByteCompileWithPython3) {
   if (!fs::exists("/usr/bin/python3"))
     GTEST_SKIP() << "no /usr/bin/python3";
