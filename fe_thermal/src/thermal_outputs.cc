@@ -5,6 +5,7 @@
 #include "common/errors.h"
 #include "common/mesh_ids.h"
 #include "common/parameters.h"
+#include "common/stop_conditions.h"
 #include "common/thermal_dtv_table.h"
 #include "fe_thermal/frictional_heat_flux.h"
 #include "fe_thermal/stop_history.h"
@@ -76,8 +77,9 @@ void ThermalOutputs::declare_parameters(ParameterHandler& prm) {
   using Patterns::Double;
   using Patterns::Integer;
   prm.enter_subsection("Output");
-  prm.declare_entry("DTV radius", "95.7", Double(1, 1000),
-                    "[mm] Radius of the DTV_T table (paper: R_e = 95.7 mm)");
+  prm.declare_entry("DTV radius", "0", Double(0, 1000),
+                    "[mm] Radius of the DTV_T table; 0: R_e (Brake/Effective radius, where the "
+                    "judder model's contacts are; paper: 95.7 mm)");
   prm.declare_entry("Angles", "108", Integer(8, 10000),
                     "[-] Uniform disc-frame angles of DTV_T and face displacement (paper: 108 + "
                     "the closing point)");
@@ -112,8 +114,9 @@ void ThermalOutputs::declare_parameters(ParameterHandler& prm) {
   prm.leave_subsection();
 
   prm.enter_subsection("Sensors");
-  prm.declare_entry("Thermocouple radius", "95.7", Double(1, 1000),
-                    "[mm] Radius of temp_inner_C and temp_outer_C (paper: at R_e)");
+  prm.declare_entry("Thermocouple radius", "0", Double(0, 1000),
+                    "[mm] Radius of temp_inner_C and temp_outer_C; 0: R_e (Brake/Effective "
+                    "radius; the paper's thermocouples are at R_e)");
   prm.declare_entry("Thermocouple rig angle", "0", Double(-360, 360),
                     "[deg] Rig angle from the pad centre line, positive with the surface motion");
   prm.declare_entry("Displacement sensor radii", "80, 95.7, 115", Patterns::Anything(),
@@ -129,7 +132,10 @@ ThermalOutputs::Settings ThermalOutputs::from_parameters(ParameterHandler& prm, 
   s.row_interval_s = prm.get_double("Output interval");
   prm.leave_subsection();
   prm.enter_subsection("Output");
+  const double r_e_mm = common::BrakeGeometry::parse(prm).effective_radius_mm;
   s.dtv_radius_mm = prm.get_double("DTV radius");
+  if (s.dtv_radius_mm == 0)
+    s.dtv_radius_mm = r_e_mm;
   s.n_angles = prm.get_integer("Angles");
   s.extra_radii_mm = common::parse_double_list(prm.get("Extra radii"), "Output/Extra radii");
   s.paraview_interval_s = prm.get_double("ParaView interval");
@@ -145,6 +151,8 @@ ThermalOutputs::Settings ThermalOutputs::from_parameters(ParameterHandler& prm, 
   prm.leave_subsection();
   prm.enter_subsection("Sensors");
   s.thermocouple_radius_mm = prm.get_double("Thermocouple radius");
+  if (s.thermocouple_radius_mm == 0)
+    s.thermocouple_radius_mm = r_e_mm;
   s.thermocouple_angle_deg = prm.get_double("Thermocouple rig angle");
   s.displacement_radii_mm = common::parse_double_list(prm.get("Displacement sensor radii"),
                                                       "Sensors/Displacement sensor radii");

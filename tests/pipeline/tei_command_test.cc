@@ -65,7 +65,7 @@ TEST(TeiExecutable, MaterialAndStopDefaultsEqualTheThermalStages) {
       {"Stop/Stop duration", "Stop/Stop duration"},
       {"Stop/Friction coefficient", "Stop/Friction coefficient"},
       {"Geometry/Lining thickness", "Pad contact/Lining thickness"},
-      {"Geometry/Effective radius", "Output/DTV radius"}};
+      {"Brake/Effective radius", "Brake/Effective radius"}};
   for (const auto& [tei_key, thermal_key] : same) {
     ASSERT_TRUE(a.count(tei_key)) << tei_key;
     ASSERT_TRUE(b.count(thermal_key)) << thermal_key;
