@@ -4,8 +4,13 @@
 
 #include <cmath>
 
+// An input with a "@@ meta.json @@" line is a table and its sidecar dtvT_s.meta.json (format,
+// radius_mm, angles_deg); one without it is a table without a sidecar (either layout).
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto file = fuzz::write_file("dtvT.csv", fuzz::text(data, size));
+  const auto in = fuzz::split_sidecar(fuzz::text(data, size));
+  if (in.has_sidecar)
+    fuzz::write_file("dtvT_s.meta.json", in.sidecar);
+  const auto file = fuzz::write_file(in.has_sidecar ? "dtvT_s.csv" : "dtvT.csv", in.csv);
   fuzz::refuse_only_with_input_error([&] {
     const auto t = common::ThermalDtvTable::read(file);
     for (double time : {-1.0, 0.0, 0.37, 3.0, 1e3})

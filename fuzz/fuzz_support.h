@@ -98,6 +98,21 @@ inline std::string text(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
 
+/// A table and its sidecar in one input: the bytes before the line "@@ meta.json @@" are the
+/// CSV, those after it the sidecar <stem>.meta.json (common/csv_table.h). has_sidecar is false
+/// (and sidecar empty) if the input has no such line.
+struct TableWithSidecar {
+  std::string csv, sidecar;
+  bool has_sidecar = false;
+};
+inline TableWithSidecar split_sidecar(const std::string& input) {
+  static const std::string mark = "\n@@ meta.json @@\n";
+  const auto k = input.find(mark);
+  if (k == std::string::npos)
+    return {input, "", false};
+  return {input.substr(0, k), input.substr(k + mark.size()), true};
+}
+
 /// The readers' warnings go to std::cerr; a fuzz campaign would spend its time printing them.
 inline void silence_warnings() {
   static std::ostringstream sink;

@@ -15,6 +15,7 @@ packages=(
   libgtest-dev googletest # tests
   libbenchmark-dev        # benchmarks
   python3 python3-numpy python3-matplotlib  # PNG figures (numbers are computed in C++)
+  python3-pandas          # scripts/brake_judder_results.py and the tests that load every CSV
   "$@"
 )
 

@@ -62,10 +62,11 @@ log "2/5 brake-judder synth -> $ex/$name"
 rm -rf "$ex/$name" "$ex/$name.synth" "$ex/$name.close-loop"
 mkdir -p "$ex/$name.synth"
 cp "$dtvT" "$ex/$name.synth/fe_dtvT.csv"
+cp "${dtvT%.csv}.meta.json" "$ex/$name.synth/fe_dtvT.meta.json" # radius and angles (docs/formats.md)
 "$exe" synth "$ex/$name.prm" --dtvT "$ex/$name.synth/fe_dtvT.csv" --output "$ex/$name" \
   --record "$ex/$name.synth" --quiet
 # truth_channels.csv (the true signals, ~0.7 MB) is not committed: the record regenerates it.
-rm -f "$ex/$name.synth/truth_channels.csv"
+rm -f "$ex/$name.synth/truth_channels.csv" "$ex/$name.synth/truth_channels.meta.json"
 # The chain's key figures (gain, FE DTV_T, what the paper would need) and where they came from.
 "$py" - "$work/chain/summary.json" "$ex/$name.synth/chain_summary.json" "$commit" <<'PY'
 import json, sys
@@ -97,7 +98,7 @@ rm -rf "$ex/$paper" "$ex/$paper.synth" "$ex/$paper.close-loop"
   --set "Effects/Thermo-mechanical DTV/Amplitude=$amp" \
   --set "Measured run/Name=$paper" \
   --set "Measured run/Description=SYNTHETIC run from brake-judder synth, not a measurement: the paper's stop (1200 rpm, 45 bar, 50 C, calibrated DTV0 2:46:0) with effect (a) thermo_mechanical_dtv at the PAPER's magnitude (amplitude $amp um = half the DTV_T peak-to-peak the paper's with-T-M 12.3 bar needs with this model's gain), NOT this project's FE; see docs/closeloop-example.md"
-rm -f "$ex/$paper.synth/truth_channels.csv"
+rm -f "$ex/$paper.synth/truth_channels.csv" "$ex/$paper.synth/truth_channels.meta.json"
 "$exe" close-loop "$ex/$paper" --output "$ex/$paper.close-loop" "${fast[@]}" \
   >"$work/close-loop-paper.log" 2>&1 || { tail -20 "$work/close-loop-paper.log" >&2; exit 1; }
 cp "$work/close-loop-paper.log" "$ex/$paper.close-loop/close-loop.log"
@@ -106,7 +107,8 @@ cp "$work/close-loop-paper.log" "$ex/$paper.close-loop/close-loop.log"
 # this script) are dropped, the PNGs quantised to 64 colours (a quarter of the size, the curves
 # unchanged to the eye).
 for d in "$ex/$name.close-loop" "$ex/$paper.close-loop"; do
-  rm -f "$d/channels_before_after.csv" "$d/residual_features.csv"
+  rm -f "$d/channels_before_after.csv" "$d/residual_features.csv" \
+    "$d/channels_before_after.meta.json" "$d/residual_features.meta.json"
   [ -s "$d/plot.log" ] || rm -f "$d/plot.log"
   "$py" - "$d"/*.png <<'PY' || log "PNGs not quantised (PIL missing?)"
 import sys

@@ -60,8 +60,16 @@ def read_csv(path):
 def main(out):
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
-    _, header, data = read_csv(os.path.join(out, "channels_before_after.csv"))
+    series = os.path.join(out, "channels_before_after.csv")
+    _, header, data = read_csv(series)
     col = {h: i for i, h in enumerate(header)}
+    # The columns of each channel (measured_<c>, before_<c>, after_<c>, kept portable) are in the
+    # sidecar channels_before_after.meta.json.
+    with open(os.path.splitext(series)[0] + ".meta.json") as f:
+        columns_of = json.load(f)["properties"]["channel_columns"]
+    for c, cols in columns_of.items():
+        for kind, name in cols.items():
+            col[c + ":" + kind] = col[name]
     channels = summary["channels"]
     t = data[:, col["time_s"]]
     n = len(channels)

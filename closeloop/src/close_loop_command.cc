@@ -301,9 +301,13 @@ void write_series(const fs::path& file,
   const auto& t = run.channels().time_s();
   const std::size_t stride = std::max<std::size_t>(1, t.size() / 20000 + 1);
   std::vector<std::string> header = {"time_s", "angle_deg"};
+  nlohmann::json channel_columns = nlohmann::json::object();
   for (const auto& c : f.channels())
-    for (const char* s : {"measured", "before", "after"})
-      header.push_back(c + ":" + s);
+    for (const char* s : {"measured", "before", "after"}) {
+      // A measured run's channel may have any name; the column name is kept portable.
+      header.push_back(common::portable_column_name(std::string(s) + "_" + c));
+      channel_columns[c][s] = header.back();
+    }
   std::vector<std::vector<double>> rows;
   for (std::size_t k = 0; k < t.size(); k += stride) {
     std::vector<double> row = {t[k], run.disc_angle_deg()[k]};
@@ -314,11 +318,15 @@ void write_series(const fs::path& file,
     }
     rows.push_back(std::move(row));
   }
-  common::write_csv(file, header, rows,
-                    {"close-loop: measured and simulated channels (before: calibrated baseline; "
-                     "after: with the added effects); speed_balance_Nm: measured torque against "
-                     "-I domega/dt"},
-                    8);
+  common::write_csv(
+      file, header, rows,
+      common::CsvMetadata(
+          {"close-loop: measured and simulated channels: measured_<channel>, "
+           "before_<channel> (calibrated baseline), after_<channel> (with the "
+           "added effects); speed_balance_Nm: measured torque against -I domega/dt",
+           cat("every ", stride, "th sample of the run")},
+          {{"channels", f.channels()}, {"channel_columns", channel_columns}, {"stride", stride}}),
+      8);
 }
 
 void write_features(const fs::path& file,
@@ -334,15 +342,16 @@ void write_features(const fs::path& file,
                     f.segment_is_revolution(l.segment) ? 1.0 : 0.0, static_cast<double>(l.fold),
                     r0(i), r1(i), s(i)});
   }
-  std::vector<std::string> comments = {"residual features: component 0 trend, 2n-1 / 2n the cos / "
-                                       "sin coefficients of order n; held_out 1 = a held-out "
-                                       "window; channel index into:"};
+  common::CsvMetadata meta({"residual features: component 0 trend, 2n-1 / 2n the cos / sin "
+                            "coefficients of order n; held_out 1 = a held-out window; channel: "
+                            "index into properties.channels"},
+                           {{"channels", f.channels()}});
   for (std::size_t c = 0; c < f.channels().size(); ++c)
-    comments.push_back(cat("channel ", c, " = ", f.channels()[c]));
+    meta.description.push_back(cat("channel ", c, " = ", f.channels()[c]));
   common::write_csv(file,
                     {"channel", "time_s", "speed_rpm", "component", "revolution", "held_out",
                      "before", "after", "sigma"},
-                    rows, comments, 8);
+                    rows, meta, 8);
 }
 
 // The free-running check of the calibration: the quasi-static stop I omega' = -2 mu P0 s R_e

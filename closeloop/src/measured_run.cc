@@ -602,14 +602,15 @@ void MeasuredRun::write(const std::filesystem::path& folder, int digits) const {
     for (std::size_t k = 0; k < v.size(); ++k)
       rows[k][j2] = v[k];
   }
-  common::write_csv(folder / "channels.csv", header, rows,
-                    {cat(format_id, " channels of run '", c.name, "'")}, digits);
+  // The spec's channels.csv: the header is the first line, no comment (so it loads with
+  // pandas.read_csv and numpy.genfromtxt as it is; run.json carries the metadata).
+  common::write_csv_table_only(folder / "channels.csv", header, rows, digits);
 
   std::vector<std::vector<double>> drows;
   for (const auto& r : dtv0_rows_)
     drows.push_back({r[0], r[1], r[2], r[3]});
-  common::write_csv(folder / "dtv0.csv", {"angle_deg", "radius_mm", "inner_um", "outer_um"}, drows,
-                    {"angle_deg, radius_mm, inner_um, outer_um"}, 9);
+  common::write_csv_table_only(folder / "dtv0.csv",
+                               {"angle_deg", "radius_mm", "inner_um", "outer_um"}, drows, 9);
 }
 
 } // namespace closeloop

@@ -124,8 +124,9 @@ int synth_command(const std::vector<std::string>& args) {
         rows[k].push_back(r.truth.values(n)[k]);
     }
     common::write_csv(staged_record.path() / "truth_channels.csv", header, rows,
-                      {"true signals at the sampling instants of channels.csv (before transducer "
-                       "effects, noise, dropouts and omissions)"},
+                      common::CsvMetadata({"true signals at the sampling instants of channels.csv "
+                                           "(before transducer effects, noise, dropouts and "
+                                           "omissions)"}),
                       10);
   }
   staged_run.commit();

@@ -121,8 +121,29 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
                         sensors.rows[i - 1][sensors.column("time_s")],
                     common::location(sensors.file, sensors.line_of_row[i], "time_s") +
                         ": time is not strictly increasing");
-  // Positions from fe_thermal's comment lines (thermal_problem.cc writes them).
   sensor_positions_.clear();
+  // Positions from the sidecar sensors.meta.json (thermal_outputs.cc writes them): an object
+  // {"<channel>": {"radius_mm": r, "rig_angle_deg": a}} under properties.sensor_positions.
+  std::map<std::string, std::pair<double, double>> side_positions;
+  if (!sensors.meta.is_null() && sensors.meta.contains("properties") &&
+      sensors.meta["properties"].contains("sensor_positions")) {
+    const std::string side = common::csv_sidecar_path(sensors.file).string();
+    const auto& pos = sensors.meta["properties"]["sensor_positions"];
+    common::require(pos.is_object(), side + ": properties.sensor_positions must be an object");
+    for (auto it = pos.begin(); it != pos.end(); ++it) {
+      const auto field = [&](const char* key) {
+        const std::string what = side + ": properties.sensor_positions." + it.key() + "." + key;
+        common::require(it.value().is_object() && it.value().contains(key), what + " is missing");
+        const auto& v = it.value()[key];
+        common::require(v.is_number() && std::isfinite(v.get<double>()) &&
+                            std::abs(v.get<double>()) < 1e6,
+                        what + " must be a finite number (mm or deg), found " + v.dump());
+        return v.get<double>();
+      };
+      side_positions[it.key()] = {field("radius_mm"), field("rig_angle_deg")};
+    }
+  }
+  // Else from the comment lines of the older layout.
   std::optional<double> tc_radius, tc_angle, disp_angle;
   std::map<int, double> disp_radius;
   static const std::regex tc(
@@ -158,6 +179,11 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
     if (!(inner || outer))
       continue;
     SensorPosition pos{h, inner ? "inner" : "outer", 95.7, 0.0};
+    if (const auto it = side_positions.find(h); it != side_positions.end()) {
+      pos.radius_mm = it->second.first, pos.angle_deg = it->second.second;
+      sensor_positions_[h] = pos;
+      continue;
+    }
     if (h.rfind("temp_", 0) == 0 && tc_radius) {
       pos.radius_mm = *tc_radius, pos.angle_deg = *tc_angle;
       sensor_positions_[h] = pos;
@@ -175,8 +201,11 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
     if (sensor && !sensor_position(h))
       throw common::InputError(sensors.file + ": column '" + h +
                                "' is not a sensor of the paper rig's layout (temp_inner_C, "
-                               "temp_outer_C, disp_<inner|outer>_<1..3>_um) and the file's "
-                               "comments do not give its position");
+                               "temp_outer_C, disp_<inner|outer>_<1..3>_um) and neither the "
+                               "sidecar " +
+                               common::csv_sidecar_path(sensors.file).string() +
+                               " (properties.sensor_positions) nor the file's comments give "
+                               "its position");
   }
   sensors_ = std::move(sensors);
 }

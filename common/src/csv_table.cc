@@ -2,7 +2,9 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/json_file.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +12,7 @@
 #include <iomanip>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace common {
 
@@ -141,33 +144,109 @@ CsvTable read_csv(const std::filesystem::path& path, const CsvReadOptions& optio
     throw InputError("cannot open '" + path.string() + "' (missing or unreadable)");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parse_csv(ss.str(), path.string(), options);
+  CsvTable t = parse_csv(ss.str(), path.string(), options);
+  t.meta = read_csv_sidecar(path);
+  return t;
+}
+
+std::filesystem::path csv_sidecar_path(const std::filesystem::path& csv) {
+  std::filesystem::path p = csv;
+  p.replace_extension(".meta.json");
+  return p;
+}
+
+bool is_portable_column_name(const std::string& name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0])))
+    return false;
+  for (const char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+      return false;
+  return name != "return" && name != "file" && name != "print";
+}
+
+std::string portable_column_name(const std::string& name) {
+  std::string s = name;
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+      c = '_';
+  if (!is_portable_column_name(s))
+    s = "c_" + s;
+  return s;
+}
+
+namespace {
+void write_rows(std::ostream& out,
+                const std::vector<std::string>& header,
+                const std::vector<std::vector<double>>& rows,
+                int digits) {
+  for (std::size_t j = 0; j < header.size(); ++j)
+    out << (j ? "," : "") << header[j];
+  out << '\n';
+  out << std::setprecision(digits);
+  for (const auto& r : rows) {
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      if (j)
+        out << ',';
+      if (std::isnan(r[j]))
+        out << "nan";
+      else
+        out << r[j];
+    }
+    out << '\n';
+  }
+}
+} // namespace
+
+void write_csv_sidecar(const std::filesystem::path& csv,
+                       const std::vector<std::string>& header,
+                       std::size_t n_rows,
+                       const CsvMetadata& meta) {
+  nlohmann::json j;
+  j["format"] = csv_meta_format;
+  j["table"] = csv.filename().string();
+  if (!meta.table_format.empty())
+    j["table_format"] = meta.table_format;
+  j["description"] = meta.description;
+  j["columns"] = header;
+  j["n_rows"] = n_rows;
+  j["properties"] = meta.properties.is_null() ? nlohmann::json::object() : meta.properties;
+  write_file_atomically(csv_sidecar_path(csv), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+}
+
+nlohmann::json read_csv_sidecar(const std::filesystem::path& csv) {
+  const auto side = csv_sidecar_path(csv);
+  std::error_code ec;
+  if (!std::filesystem::exists(side, ec))
+    return nullptr;
+  nlohmann::json j = read_json_file(side);
+  if (!j.is_object())
+    throw InputError(side.string() + ": a table's sidecar must be a JSON object");
+  if (!j.contains("format") || !j["format"].is_string() || j["format"] != csv_meta_format)
+    throw InputError(side.string() + ": \"format\" must be \"" + csv_meta_format + "\"" +
+                     (j.contains("format") ? " (found " + j["format"].dump() + ")" : ""));
+  if (j.contains("properties") && !j["properties"].is_object())
+    throw InputError(side.string() + ": \"properties\" must be an object");
+  return j;
 }
 
 void write_csv(const std::filesystem::path& path,
                const std::vector<std::string>& header,
                const std::vector<std::vector<double>>& rows,
-               const std::vector<std::string>& comments,
+               const CsvMetadata& meta,
                int digits) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    for (const auto& c : comments)
-      out << "# " << c << '\n';
-    for (std::size_t j = 0; j < header.size(); ++j)
-      out << (j ? "," : "") << header[j];
-    out << '\n';
-    out << std::setprecision(digits);
-    for (const auto& r : rows) {
-      for (std::size_t j = 0; j < r.size(); ++j) {
-        if (j)
-          out << ',';
-        if (std::isnan(r[j]))
-          out << "nan";
-        else
-          out << r[j];
-      }
-      out << '\n';
-    }
-  });
+  for (const auto& name : header)
+    if (!is_portable_column_name(name))
+      throw std::logic_error("write_csv(" + path.filename().string() + "): column name '" + name +
+                             "' is not [A-Za-z0-9_] (numpy.genfromtxt would rename it)");
+  write_csv_table_only(path, header, rows, digits);
+  write_csv_sidecar(path, header, rows.size(), meta);
+}
+
+void write_csv_table_only(const std::filesystem::path& path,
+                          const std::vector<std::string>& header,
+                          const std::vector<std::vector<double>>& rows,
+                          int digits) {
+  write_file_atomically(path, [&](std::ostream& out) { write_rows(out, header, rows, digits); });
 }
 
 } // namespace common

@@ -1,11 +1,11 @@
 #include "common/thermal_dtv_table.h"
 
-#include "common/atomic_file.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iomanip>
 
@@ -64,40 +64,113 @@ ThermalDtvTable::ThermalDtvTable(double radius_mm,
   }
 }
 
+std::string ThermalDtvTable::angle_column_name(double angle_deg) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "phi_%07.3fdeg", angle_deg);
+  std::string s = buf;
+  std::replace(s.begin(), s.end(), '.', 'p');
+  return s;
+}
+
+namespace {
+// "phi_006p500deg" -> 6.5; a bare number ("6.5", the older layout) is accepted too.
+bool parse_angle_column(const std::string& name, double& angle) {
+  std::string text = name;
+  if (text.size() > 7 && text.rfind("phi_", 0) == 0 && text.substr(text.size() - 3) == "deg") {
+    text = text.substr(4, text.size() - 7);
+    const auto p = text.find('p');
+    if (p == std::string::npos || text.find('p', p + 1) != std::string::npos)
+      return false;
+    text[p] = '.';
+    if (text.find_first_not_of("0123456789.") != std::string::npos)
+      return false;
+  }
+  char* end = nullptr;
+  angle = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && end == text.c_str() + text.size() && std::isfinite(angle);
+}
+
+double finite_number(const nlohmann::json& v, const std::string& what) {
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw InputError(what + " must be a finite number (found " + v.dump() + ")");
+  return v.get<double>();
+}
+} // namespace
+
 ThermalDtvTable ThermalDtvTable::read(const std::filesystem::path& file) {
   const CsvTable t = read_csv(file);
   bool format_ok = false;
   double radius = std::nan("");
-  for (const auto& c : t.comments) {
-    const auto eq = c.find('=');
-    if (eq == std::string::npos)
-      continue;
-    const auto key = trim(c.substr(0, eq));
-    const auto val = trim(c.substr(eq + 1));
-    if (key == "format") {
-      if (val != format_tag)
-        throw InputError(file.string() + ": format '" + val + "', expected '" + format_tag + "'");
-      format_ok = true;
-    } else if (key == "radius_mm") {
-      char* end = nullptr;
-      radius = std::strtod(val.c_str(), &end);
-      if (end == val.c_str() || end != val.c_str() + val.size() || !std::isfinite(radius))
-        throw InputError(file.string() + ": radius_mm '" + printable(val) +
-                         "' is not a finite number");
+  std::vector<double> exact_angles;
+  const std::string side = csv_sidecar_path(file).string();
+  if (!t.meta.is_null()) {
+    // The sidecar (written since the table's header became its first line).
+    const auto& m = t.meta;
+    if (!m.contains("table_format") || m["table_format"] != format_tag)
+      throw InputError(side + ": \"table_format\" must be \"" + format_tag + "\"" +
+                       (m.contains("table_format") ? " (found " + m["table_format"].dump() + ")"
+                                                   : " (missing)"));
+    format_ok = true;
+    const auto& props = m.contains("properties") ? m["properties"] : nlohmann::json::object();
+    if (!props.contains("radius_mm"))
+      throw InputError(side + ": properties.radius_mm (the radius of the table [mm]) is missing");
+    radius = finite_number(props["radius_mm"], side + ": properties.radius_mm");
+    if (props.contains("angles_deg")) {
+      const auto& a = props["angles_deg"];
+      if (!a.is_array() || a.size() + 1 != t.header.size())
+        throw InputError(side + ": properties.angles_deg must be an array of " +
+                         std::to_string(t.header.size() - 1) + " angles (one per angle column of " +
+                         file.string() + ")");
+      for (std::size_t k = 0; k < a.size(); ++k)
+        exact_angles.push_back(
+            finite_number(a[k], side + ": properties.angles_deg[" + std::to_string(k) + "]"));
     }
+  } else {
+    // The older layout: "# key = value" comment lines above the header.
+    for (const auto& c : t.comments) {
+      const auto eq = c.find('=');
+      if (eq == std::string::npos)
+        continue;
+      const auto key = trim(c.substr(0, eq));
+      const auto val = trim(c.substr(eq + 1));
+      if (key == "format") {
+        if (val != format_tag)
+          throw InputError(file.string() + ": format '" + val + "', expected '" + format_tag + "'");
+        format_ok = true;
+      } else if (key == "radius_mm") {
+        char* end = nullptr;
+        radius = std::strtod(val.c_str(), &end);
+        if (end == val.c_str() || end != val.c_str() + val.size() || !std::isfinite(radius))
+          throw InputError(file.string() + ": radius_mm '" + printable(val) +
+                           "' is not a finite number");
+      }
+    }
+    require(format_ok || !t.comments.empty(),
+            file.string() + ": no metadata: the sidecar " + side +
+                " (format, radius_mm; written beside the table by brake-judder thermal) is "
+                "missing, and the file has no '# format = " +
+                format_tag + "' comment lines of the older layout either");
+    require(format_ok, file.string() + ": missing comment line '# format = " + format_tag + "'");
+    require(std::isfinite(radius),
+            file.string() + ": missing comment line '# radius_mm = <value>'");
   }
-  require(format_ok, file.string() + ": missing comment line '# format = " + format_tag + "'");
-  require(std::isfinite(radius), file.string() + ": missing comment line '# radius_mm = <value>'");
   require(!t.header.empty() && t.header.front() == "time_s",
           file.string() + ": first column must be 'time_s'");
   std::vector<double> angles;
   for (std::size_t j = 1; j < t.header.size(); ++j) {
-    char* end = nullptr;
-    const double a = std::strtod(t.header[j].c_str(), &end);
-    if (end == t.header[j].c_str() || end != t.header[j].c_str() + t.header[j].size() ||
-        !std::isfinite(a))
+    double a = 0;
+    if (!parse_angle_column(t.header[j], a))
       throw InputError(file.string() + ": header column " + std::to_string(j + 1) + " '" +
-                       printable(t.header[j]) + "' is not an angle in degrees");
+                       printable(t.header[j]) +
+                       "' is not a disc angle (phi_<deg>p<decimals>deg, e.g. phi_006p500deg)");
+    if (!exact_angles.empty()) {
+      const double e = exact_angles[j - 1];
+      if (std::abs(e - a) > 5.001e-4)
+        throw InputError(file.string() + ": header column " + std::to_string(j + 1) + " '" +
+                         t.header[j] + "' disagrees with properties.angles_deg[" +
+                         std::to_string(j - 1) + "] = " + cat(e) + " of " + side);
+      a = e;
+    }
     angles.push_back(a);
   }
   std::vector<double> times;
@@ -110,26 +183,28 @@ ThermalDtvTable ThermalDtvTable::read(const std::filesystem::path& file) {
                          file.string());
 }
 
-void ThermalDtvTable::write(const std::filesystem::path& file,
-                            const std::vector<std::string>& extra_comments) const {
-  write_file_atomically(file, [&](std::ostream& out) {
-    out << "# format = " << format_tag << '\n';
-    out << std::setprecision(10) << "# radius_mm = " << radius_mm_ << '\n';
-    out << "# values: thermal change of disc thickness [um]; rows: time [s]; columns: disc-frame "
-           "angle [deg]\n";
-    for (const auto& c : extra_comments)
-      out << "# " << c << '\n';
-    out << "time_s";
-    for (double a : angles_deg_)
-      out << ',' << a;
-    out << '\n' << std::setprecision(9);
-    for (std::size_t i = 0; i < times_s_.size(); ++i) {
-      out << times_s_[i];
-      for (double v : values_um_[i])
-        out << ',' << v;
-      out << '\n';
-    }
-  });
+void ThermalDtvTable::write(const std::filesystem::path& file, const CsvMetadata& extra) const {
+  std::vector<std::string> header = {"time_s"};
+  for (double a : angles_deg_)
+    header.push_back(angle_column_name(a));
+  std::vector<std::vector<double>> rows(times_s_.size());
+  for (std::size_t i = 0; i < times_s_.size(); ++i) {
+    rows[i].reserve(header.size());
+    rows[i].push_back(times_s_[i]);
+    rows[i].insert(rows[i].end(), values_um_[i].begin(), values_um_[i].end());
+  }
+  CsvMetadata m;
+  m.table_format = format_tag;
+  m.description = {"thermal change of the disc thickness at radius_mm [um]: inner-face plus "
+                   "outer-face axial displacement away from the mid-plane",
+                   "rows: time [s]; columns: disc-frame angle phi [deg] (phi_006p500deg = 6.5 "
+                   "deg; exact values in properties.angles_deg), the last column closes the "
+                   "circle (first angle + 360, same values)"};
+  m.description.insert(m.description.end(), extra.description.begin(), extra.description.end());
+  m.properties = extra.properties.is_object() ? extra.properties : nlohmann::json::object();
+  m.properties["radius_mm"] = radius_mm_;
+  m.properties["angles_deg"] = angles_deg_;
+  write_csv(file, header, rows, m, 9);
 }
 
 double ThermalDtvTable::row_value(std::size_t i, double phi_deg) const {

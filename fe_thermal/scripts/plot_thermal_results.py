@@ -52,7 +52,9 @@ class Run:
         self.label = label
         self.folder = folder
         h, d = read_table(os.path.join(folder, "dtvT.csv"))
-        self.angles = np.array([float(a) for a in h[1:-1]])  # without the closing point
+        # without the closing point; 'phi_006p500deg' = 6.5 deg ('6.5' in older files)
+        self.angles = np.array([float(a[4:-3].replace("p", ".") if a.startswith("phi_") else a)
+                                for a in h[1:-1]])
         self.times = d[:, 0]
         self.dtv = d[:, 1:-1]
         self.order2 = np.array([harmonic_pp(r, 2) for r in self.dtv])

@@ -391,52 +391,68 @@ void ThermalOutputs::write_tables(const std::string& coupling, const std::string
     row.push_back(row.front());
   const common::ThermalDtvTable table(settings_.dtv_radius_mm, row_times_, angles, table_rows,
                                       "dtvT");
-  table.write(folder_ / "dtvT.csv",
-              {common::cat("coupling = ", coupling), common::cat("history = ", history)});
+  common::CsvMetadata dtv_meta;
+  dtv_meta.properties = {{"coupling", coupling}, {"history", history}};
+  table.write(folder_ / "dtvT.csv", dtv_meta);
   std::vector<std::string> header = {"time_s", "radius_mm", "side"};
   for (const double a : angles)
-    header.push_back(common::cat(a));
-  common::write_csv(folder_ / "face_displacement.csv", header, face_rows_,
-                    {"format = brake-judder-face-displacement/1",
-                     "axial displacement of each friction face away from the mid-plane [um]",
-                     "side = -1: inner (piston) face, +1: outer (finger) face; columns: "
-                     "disc-frame angle [deg], last = closing point"});
+    header.push_back(common::ThermalDtvTable::angle_column_name(a));
+  common::CsvMetadata face_meta;
+  face_meta.table_format = "brake-judder-face-displacement/1";
+  face_meta.description = {
+      "axial displacement of each friction face away from the mid-plane [um]",
+      "side = -1: inner (piston) face, +1: outer (finger) face; columns: disc-frame angle phi "
+      "[deg] (phi_006p500deg = 6.5 deg; exact values in properties.angles_deg), last = closing "
+      "point"};
+  face_meta.properties["angles_deg"] = angles;
+  common::write_csv(folder_ / "face_displacement.csv", header, face_rows_, face_meta);
   std::vector<std::string> sensor_header = {"time_s", "angle_deg", "temp_inner_C", "temp_outer_C"};
   const auto& disp_radii_mm = settings_.displacement_radii_mm;
   for (unsigned s = 0; s < 2; ++s)
     for (std::size_t k = 0; k < disp_radii_mm.size(); ++k)
       sensor_header.push_back(common::cat("disp_", face_name[s], "_", k + 1, "_um"));
-  std::vector<std::string> sensor_comments = {
+  common::CsvMetadata sensor_meta;
+  sensor_meta.table_format = "brake-judder-virtual-sensors/1";
+  sensor_meta.description = {
       "virtual sensors fixed in the rig frame: a sensor at rig angle theta sees disc angle "
       "a(t) - theta (measured-run format)",
       common::cat("thermocouples: radius ", settings_.thermocouple_radius_mm, " mm, rig angle ",
                   settings_.thermocouple_angle_deg, " deg"),
       common::cat("displacement sensors: rig angle ", settings_.displacement_angle_deg,
                   " deg; face position away from the mid-plane minus its cold ring mean")};
-  for (std::size_t k = 0; k < disp_radii_mm.size(); ++k)
-    sensor_comments.push_back(
-        common::cat("disp_*_", k + 1, "_um: radius ", disp_radii_mm[k], " mm"));
-  common::write_csv(folder_ / "sensors.csv", sensor_header, sensor_rows_, sensor_comments);
-  if (!settings_.map_times_s.empty())
+  nlohmann::json positions = nlohmann::json::object();
+  for (const char* c : {"temp_inner_C", "temp_outer_C"})
+    positions[c] = {{"radius_mm", settings_.thermocouple_radius_mm},
+                    {"rig_angle_deg", settings_.thermocouple_angle_deg}};
+  for (unsigned s = 0; s < 2; ++s)
+    for (std::size_t k = 0; k < disp_radii_mm.size(); ++k)
+      positions[common::cat("disp_", face_name[s], "_", k + 1, "_um")] = {
+          {"radius_mm", disp_radii_mm[k]}, {"rig_angle_deg", settings_.displacement_angle_deg}};
+  sensor_meta.properties["sensor_positions"] = positions;
+  common::write_csv(folder_ / "sensors.csv", sensor_header, sensor_rows_, sensor_meta);
+  if (!settings_.map_times_s.empty()) {
+    common::CsvMetadata map_meta;
+    map_meta.table_format = "brake-judder-face-maps/1";
+    map_meta.description = {"disc-frame maps of the friction faces at Output/Map times: "
+                            "temperature, axial displacement away from the mid-plane (thermal, "
+                            "cold run-out excluded), thickness change = inner + outer"};
     common::write_csv(folder_ / "face_maps.csv",
                       {"time_s", "radius_mm", "angle_deg", "temp_inner_C", "temp_outer_C",
                        "u_inner_um", "u_outer_um", "thickness_change_um"},
-                      map_rows_,
-                      {"format = brake-judder-face-maps/1",
-                       "disc-frame maps of the friction faces at Output/Map times: "
-                       "temperature, axial displacement away from the mid-plane (thermal, "
-                       "cold run-out excluded), thickness change = inner + outer"});
+                      map_rows_, map_meta);
+  }
+  common::CsvMetadata energy_meta;
+  energy_meta.description = {
+      "cumulative energies since t = 0; heat_in = stored + convected + radiated + residual",
+      "friction_heat_J: eta int mu P_b s omega (R_c,inner + R_c,outer) dt from the history (R_c: "
+      "centroid radius of the revolution-averaged pressure)",
+      "max_flux_W_m2: largest frictional heat flux on the faces in the step ending at the row; "
+      "min/max_temperature_C: extreme nodal temperatures of the disc"};
   common::write_csv(folder_ / "energy.csv",
                     {"time_s", "heat_in_J", "stored_J", "convected_J", "radiated_J", "residual_J",
                      "heat_input_W", "friction_heat_J", "max_flux_W_m2", "min_temperature_C",
                      "max_temperature_C"},
-                    energy_rows_,
-                    {"cumulative energies since t = 0; heat_in = stored + convected + "
-                     "radiated + residual",
-                     "friction_heat_J: eta int mu P_b s omega (R_c,inner + R_c,outer) dt from "
-                     "the history (R_c: centroid radius of the revolution-averaged pressure)",
-                     "max_flux_W_m2: largest frictional heat flux on the faces in the step ending "
-                     "at the row; min/max_temperature_C: extreme nodal temperatures of the disc"});
+                    energy_rows_, energy_meta);
 }
 
 void ThermalOutputs::write_summary(const ThermalRunSummary& s) const {

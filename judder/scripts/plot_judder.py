@@ -11,6 +11,7 @@ here beyond reshaping for the plots).
 
 Exit status: 0 ok, 2 usage or missing file, 3 matplotlib/numpy not installed.
 """
+import json
 import os
 import signal
 import sys
@@ -207,11 +208,14 @@ def plot_compare(d):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     axes[0].set_ylabel("contribution [%]")
-    with open(os.path.join(d, "contribution_pressure.csv")) as f:
-        definition = [l for l in f if "definition" in l]
+    # The definition in the sidecar contribution_pressure.meta.json (docs/formats.md).
+    definition = ""
+    side = os.path.join(d, "contribution_pressure.meta.json")
+    if os.path.isfile(side):
+        with open(side) as f:
+            definition = json.load(f).get("properties", {}).get("definition", "")
     fig.suptitle("Contribution of T-M coupling (cf. paper Fig. 14)" +
-                 (" — " + definition[0].split("definition")[1].split("(")[0].strip()
-                  if definition else ""))
+                 (" — definition '%s'" % definition if definition else ""))
     save(fig, os.path.join(d, "fig14_contribution.png"))
 
 

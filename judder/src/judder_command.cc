@@ -124,12 +124,16 @@ int judder_command(const std::vector<std::string>& args) {
     have_figures = true;
   }
 
-  std::vector<std::string> comments = {
-      "brake-judder judder: 8-DOF model time series (docs/judder.md)",
-      "excitation: " + excitation->description(),
-      common::cat("stop_time_s = ", run.stop_time_s),
-  };
-  run.series.write_csv(out / "timeseries.csv", comments);
+  common::CsvMetadata series_meta;
+  series_meta.table_format = "brake-judder-timeseries/1";
+  series_meta.description = {"brake-judder judder: 8-DOF model time series (docs/judder.md, "
+                             "columns in docs/formats.md)",
+                             "excitation: " + excitation->description()};
+  series_meta.properties = {{"line_pressure_bar", params.line_pressure_bar},
+                            {"initial_speed_rpm", params.initial_speed_rpm},
+                            {"stop_time_s", run.stop_time_s},
+                            {"excitation", excitation->description()}};
+  run.series.write_csv(out / "timeseries.csv", series_meta);
   common::write_used_parameters(prm, out, "parameters");
 
   nlohmann::json j;

@@ -3,8 +3,6 @@
 #include "common/csv_table.h"
 #include "common/errors.h"
 
-#include <cstdlib>
-
 namespace judder {
 
 namespace {
@@ -25,7 +23,6 @@ const Column standard_columns[] = {
     {"caliper_accel_ms2", &JudderSeries::caliper_accel_ms2},
     {"mu", &JudderSeries::mu},
 };
-constexpr const char* p0_key = "line_pressure_bar";
 } // namespace
 
 void JudderSeries::reserve(std::size_t n) {
@@ -34,7 +31,7 @@ void JudderSeries::reserve(std::size_t n) {
 }
 
 void JudderSeries::write_csv(const std::filesystem::path& file,
-                             const std::vector<std::string>& comments) const {
+                             const common::CsvMetadata& meta) const {
   std::vector<std::string> header;
   for (const auto& c : standard_columns) {
     header.push_back(c.name);
@@ -55,9 +52,7 @@ void JudderSeries::write_csv(const std::filesystem::path& file,
     for (const auto& col : extra_columns)
       rows[i].push_back(col[i]);
   }
-  std::vector<std::string> all_comments = comments;
-  all_comments.push_back(common::cat(p0_key, " = ", line_pressure_bar));
-  common::write_csv(file, header, rows, all_comments, 10);
+  common::write_csv(file, header, rows, meta, 10);
 }
 
 JudderSeries JudderSeries::read_csv(const std::filesystem::path& file) {
@@ -78,11 +73,6 @@ JudderSeries JudderSeries::read_csv(const std::filesystem::path& file) {
     common::require(s.time_s[i] > s.time_s[i - 1],
                     common::location(t.file, t.line_of_row[i], "time_s") +
                         ": time not strictly increasing");
-  for (const auto& c : t.comments) {
-    const auto eq = c.find('=');
-    if (eq != std::string::npos && common::trim(c.substr(0, eq)) == p0_key)
-      s.line_pressure_bar = std::atof(c.substr(eq + 1).c_str());
-  }
   return s;
 }
 

@@ -188,7 +188,6 @@ JudderRun JudderSimulation::run() const {
 
   run.kinetic_energy_J = 0.5 * model.parameters().inertia * omega0 * omega0;
   JudderSeries& s = run.series;
-  s.line_pressure_bar = params_.line_pressure_bar;
   const std::size_t n_est = static_cast<std::size_t>(std::min(t_max, 15.0) / dt_out) + 2;
   s.reserve(n_est);
   if (params_.extra_columns) {

@@ -206,13 +206,15 @@ void write_face_runout_csv(const DiscMesh& mesh, const std::filesystem::path& fi
   for (std::size_t i = 0; i < mesh.inboard_face_nodes.size(); ++i)
     rows.push_back({mesh.face_angle_deg[i], mesh.face_radius_mm[i], mesh.inboard_runout_um(i),
                     mesh.outboard_runout_um(i)});
-  common::write_csv(file, {"angle_deg", "radius_mm", "inner_um", "outer_um"}, rows,
-                    {"face run-out actually applied to the mesh (from the friction-face node "
-                     "coordinates)",
-                     "values: axial position of each face, positive away from the mid-plane [um]",
-                     "nominal disc thickness = " + common::cat(mesh.thickness * 1e3) + " mm",
-                     "source: " + mesh.runout_description},
-                    12);
+  common::write_csv(
+      file, {"angle_deg", "radius_mm", "inner_um", "outer_um"}, rows,
+      common::CsvMetadata(
+          {"face run-out actually applied to the mesh (from the friction-face node coordinates)",
+           "values: axial position of each face, positive away from the mid-plane [um]",
+           "nominal disc thickness = " + common::cat(mesh.thickness * 1e3) + " mm",
+           "source: " + mesh.runout_description},
+          {{"nominal_thickness_mm", mesh.thickness * 1e3}, {"source", mesh.runout_description}}),
+      12);
 }
 
 } // namespace mesher

@@ -54,6 +54,13 @@ def read(path):
     return header, np.atleast_2d(data)
 
 
+def angle_of(name):
+    """Disc angle [deg] of a wide table's column: 'phi_006p500deg' (or '6.5', older files)."""
+    if name.startswith("phi_") and name.endswith("deg"):
+        name = name[4:-3].replace("p", ".")
+    return float(name)
+
+
 def save(fig, path):
     fig.tight_layout()
     savefig_atomically(fig, path, dpi=110)
@@ -86,7 +93,7 @@ def run_figures(run, rep=None):
     # Fig. 10-like: DTV_T(phi) at R_e at several times, and the whole map.
     h, d = read(os.path.join(th, "dtvT.csv"))
     t = d[:, 0]
-    phi = np.array([float(x) for x in h[1:]])
+    phi = np.array([angle_of(x) for x in h[1:]])
     v = d[:, 1:]
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
     for tk in (1, 2, 3, 4, 5, 6):
@@ -108,7 +115,7 @@ def run_figures(run, rep=None):
     path = os.path.join(th, "face_displacement.csv")
     if os.path.isfile(path):
         h, d = read(path)
-        ang = np.array([float(x) for x in h[3:]])
+        ang = np.array([angle_of(x) for x in h[3:]])
         times = np.unique(d[:, 0])
         t4 = times[nearest_time(times, 4.0)]
         fig, ax = plt.subplots(figsize=(7, 4))

@@ -104,11 +104,21 @@ void CaseRun::prepare_inputs() {
       for (auto& row : t.rows)
         row[j] *= p_.dtv0_scale;
     }
-    std::vector<std::string> comments = t.comments;
-    comments.push_back(common::cat("copied by brake-judder run from ", p_.dtv0_file.string(),
-                                   ", values scaled by Inputs/DTV0 scale = ", p_.dtv0_scale));
+    // The four columns of the format (a user's further columns may have any name).
+    const std::vector<std::string> columns = {"angle_deg", "radius_mm", "inner_um", "outer_um"};
+    std::vector<std::vector<double>> rows;
+    for (const auto& row : t.rows) {
+      rows.emplace_back();
+      for (const auto& c : columns)
+        rows.back().push_back(row[t.column(c)]);
+    }
+    common::CsvMetadata meta(
+        t.comments, {{"source_file", p_.dtv0_file.string()}, {"dtv0_scale", p_.dtv0_scale}});
+    meta.description.push_back(
+        common::cat("copied by brake-judder run from ", p_.dtv0_file.string(),
+                    ", values scaled by Inputs/DTV0 scale = ", p_.dtv0_scale));
     dtv0_copy_ = in / "dtv0.csv";
-    common::write_csv(dtv0_copy_, t.header, t.rows, comments, 12);
+    common::write_csv(dtv0_copy_, columns, rows, meta, 12);
   } else if (!p_.dtv0_harmonics.empty()) {
     std::ostringstream os;
     os.precision(12);

@@ -231,7 +231,10 @@ int sweep_command(const std::vector<std::string>& args) {
                            {"status", c.status}});
   }
   common::write_csv(out / "sweep.csv", header, rows,
-                    {"brake-judder sweep over " + parameter, "status: exit status of the case"});
+                    common::CsvMetadata({"brake-judder sweep over " + parameter,
+                                         "value: the swept parameter's value; status: exit status "
+                                         "of the case (cases and folders in sweep.json)"},
+                                        {{"parameter", parameter}}));
   common::write_file_atomically(out / "sweep.json",
                                 [&](std::ostream& os) { os << js.dump(2) << "\n"; });
   if (base.figures && !common::run_plot_script(pipeline_script_folder() / "plot_report.py",

@@ -12,6 +12,7 @@
 //     stiffness's pressure dependence vs the caliper stiffness) are reported as not identifiable
 //     there and separated by a campaign of runs;
 //   - bad input: exit 2 naming the culprit.
+#include "../support/python_csv_check.h"
 #include "closeloop_test_support.h"
 
 #include <gtest/gtest.h>
@@ -230,6 +231,13 @@ TEST(CloseLoop, RunWithoutDisplacementsOrTemperaturesWorksAndSaysWhatItCouldNotT
   ss << report.rdbuf();
   EXPECT_NE(ss.str().find("What could not be tested"), std::string::npos);
   EXPECT_NE(ss.str().find("figures not drawn"), std::string::npos);
+  // Every table of the run folder (the measured-run format) and of the loop's folder loads with
+  // pandas and numpy as it is (docs/formats.md).
+  const auto csv = test_support::python_csv_check(
+      dir("nodisp"), "run/channels.csv run/dtv0.csv loop/channels_before_after.csv "
+                     "loop/residual_features.csv");
+  if (csv.available)
+    EXPECT_EQ(csv.status, 0) << csv.log;
 }
 
 TEST(CloseLoopBadInput, MissingRunFolderExitsTwoNamingIt) {

@@ -1,10 +1,18 @@
 // `brake-judder synth`: the synthetic measured run, end to end through the executable. A short
 // stop (300 rpm, ~1.7 s) keeps these fast; the round trip synth -> reader must give back the
 // true signals (recorded beside the run) within the artefacts' statistics.
+#include "closeloop/effect_library.h"
 #include "closeloop/measured_run.h"
+#include "closeloop/measurement_chain.h"
+#include "closeloop/synthetic_run.h"
 #include "common/csv_table.h"
+#include "common/errors.h"
+#include "judder/judder_parameters.h"
 
+#include "../support/python_csv_check.h"
 #include "closeloop_test_support.h"
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -140,6 +148,15 @@ TEST(SynthCommand, RoundTripRecoversNoiseDropoutsAndTransducerGainOffset) {
   EXPECT_NEAR(residual_std(ch.values("temp_inner_C"), truth.column_values("temp_inner_C")), n_T,
               0.08 * n_T);
   EXPECT_EQ(rec["temperatures"], "thermal surrogate");
+  // The run's channels.csv and dtv0.csv begin with their header (the spec's "First line:
+  // header") and, like the record's truth_channels.csv, load with pandas and numpy as they are.
+  for (const fs::path& f : {out / "channels.csv", out / "dtv0.csv"})
+    EXPECT_EQ(slurp(f).rfind(f.filename() == "dtv0.csv" ? "angle_deg," : "time_s,", 0), 0u) << f;
+  for (const fs::path& d : {out, fs::path(out.string() + ".synth")}) {
+    const auto csv = test_support::python_csv_check(d);
+    if (csv.available)
+      EXPECT_EQ(csv.status, 0) << csv.log;
+  }
 }
 
 TEST(SynthCommand, SurrogateThermocouplesHeatDuringTheStopAndCoolInTheTail) {
@@ -283,6 +300,46 @@ TEST(SynthCommand, VirtualSensorsBecomeChannelsAndOmittedDeclaredSensorsAreWarne
     if (t[k] <= 2.0)
       s += (T[k] - (50 + 20 * t[k])) * (T[k] - (50 + 20 * t[k])), ++n;
   EXPECT_NEAR(std::sqrt(s / n), 0.3, 0.03);
+}
+
+// The FE's sensors.csv of today: header first, positions in the sidecar sensors.meta.json
+// (docs/formats.md), in-process.
+TEST(SyntheticRunSensors, PositionsOfTheFeSensorsAreTakenFromTheSidecar) {
+  dealii::ParameterHandler prm;
+  judder::JudderRunParameters::declare(prm);
+  closeloop::MeasurementChain::Options::declare_parameters(prm);
+  closeloop::SyntheticRun::Options::declare_parameters(prm);
+  closeloop::declare_effect_parameters(prm);
+  const auto jp = judder::JudderRunParameters::parse(prm);
+  closeloop::SyntheticRun synth(jp, closeloop::SyntheticRun::Options::from_parameters(prm),
+                                closeloop::MeasurementChain::Options::from_parameters(prm),
+                                closeloop::make_effects(prm, jp));
+  const fs::path d = fs::path(BRAKE_TEST_TMP) / "synth-sidecar";
+  fs::remove_all(d);
+  common::CsvMetadata meta;
+  meta.properties["sensor_positions"] = {
+      {"temp_inner_C", {{"radius_mm", 90.0}, {"rig_angle_deg", 10.0}}},
+      {"disp_inner_2_um", {{"radius_mm", 100.0}, {"rig_angle_deg", 45.0}}}};
+  common::write_csv(d / "sensors.csv", {"time_s", "temp_inner_C", "disp_inner_2_um"},
+                    {{0, 50, 0}, {1, 60, 1}}, meta);
+  synth.set_virtual_sensors(common::read_csv(d / "sensors.csv"));
+  ASSERT_TRUE(synth.sensor_position("disp_inner_2_um"));
+  EXPECT_EQ(synth.sensor_position("disp_inner_2_um")->radius_mm, 100.0);
+  EXPECT_EQ(synth.sensor_position("disp_inner_2_um")->angle_deg, 45.0);
+  EXPECT_EQ(synth.sensor_position("temp_inner_C")->radius_mm, 90.0);
+  EXPECT_EQ(synth.sensor_position("temp_inner_C")->angle_deg, 10.0);
+  // A position that is not a number is an error naming the sidecar and the entry.
+  meta.properties["sensor_positions"]["disp_inner_2_um"]["radius_mm"] = "far";
+  common::write_csv(d / "sensors.csv", {"time_s", "temp_inner_C", "disp_inner_2_um"},
+                    {{0, 50, 0}, {1, 60, 1}}, meta);
+  try {
+    synth.set_virtual_sensors(common::read_csv(d / "sensors.csv"));
+    ADD_FAILURE() << "no InputError";
+  } catch (const common::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("sensors.meta.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("disp_inner_2_um.radius_mm"), std::string::npos) << m;
+  }
 }
 
 TEST(SynthCommand, OmittingARequiredChannelIsAnErrorNamingIt) {

@@ -8,10 +8,13 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 
 namespace fs = std::filesystem;
 
@@ -37,12 +40,14 @@ void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
   } catch (const common::InputError& e) {
     const std::string msg = e.what();
     for (const auto& frag : fragments)
-      EXPECT_NE(msg.find(frag), std::string::npos) << "message '" << msg << "' lacks '" << frag << "'";
+      EXPECT_NE(msg.find(frag), std::string::npos)
+          << "message '" << msg << "' lacks '" << frag << "'";
   }
 }
 
 std::string ring_csv(double radius, int n, double amp_inner, double amp_outer, int order = 2) {
-  std::string s = "# angle_deg, radius_mm, inner_um, outer_um\nangle_deg,radius_mm,inner_um,outer_um\n";
+  std::string s =
+      "# angle_deg, radius_mm, inner_um, outer_um\nangle_deg,radius_mm,inner_um,outer_um\n";
   for (int k = 0; k < n; ++k) {
     const double a = 360.0 * k / n;
     s += common::cat(a, ",", radius, ",", amp_inner * std::cos(order * a * M_PI / 180), ",",
@@ -75,6 +80,47 @@ TEST(Csv, DuplicateColumnAndFieldCountAreErrors) {
 
 TEST(Csv, MissingValueIsAnErrorUnlessAllowed) {
   expect_input_error([] { common::parse_csv("a,b\n1,nan\n", "f.csv"); }, {"f.csv:2", "missing"});
+}
+
+TEST(Csv, WrittenTableStartsWithItsHeaderAndItsMetadataGoToTheSidecar) {
+  const auto d = tmp_dir("sidecar");
+  common::CsvMetadata meta({"what the rows are"}, {{"line_pressure_bar", 45.0}}, "x-format/1");
+  common::write_csv(d / "t.csv", {"time_s", "p_bar"}, {{0, 1.5}, {0.5, std::nan("")}}, meta);
+  std::ifstream in(d / "t.csv");
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "time_s,p_bar");
+  EXPECT_EQ(common::csv_sidecar_path(d / "t.csv"), d / "t.meta.json");
+  const auto t = common::read_csv(d / "t.csv", {true, 1});
+  EXPECT_TRUE(t.comments.empty());
+  ASSERT_TRUE(t.meta.is_object());
+  EXPECT_EQ(t.meta["format"], common::csv_meta_format);
+  EXPECT_EQ(t.meta["table"], "t.csv");
+  EXPECT_EQ(t.meta["table_format"], "x-format/1");
+  EXPECT_EQ(t.meta["columns"], nlohmann::json({"time_s", "p_bar"}));
+  EXPECT_EQ(t.meta["n_rows"], 2);
+  EXPECT_EQ(t.meta["description"][0], "what the rows are");
+  EXPECT_EQ(t.meta["properties"]["line_pressure_bar"], 45.0);
+  EXPECT_TRUE(std::isnan(t.rows[1][1]));
+  // A table without a sidecar reads with meta null; a sidecar that is not ours is an error.
+  write_text(d / "plain.csv", "a,b\n1,2\n");
+  EXPECT_TRUE(common::read_csv(d / "plain.csv").meta.is_null());
+  write_text(d / "plain.meta.json", "{\"format\": \"other/1\"}");
+  expect_input_error([&] { common::read_csv(d / "plain.csv"); },
+                     {"plain.meta.json", "brake-judder-csv-meta/1", "other/1"});
+  write_text(d / "plain.meta.json", "{\"format\": ");
+  expect_input_error([&] { common::read_csv(d / "plain.csv"); }, {"plain.meta.json"});
+}
+
+TEST(Csv, ColumnNamesNumpyWouldRenameAreRefusedByTheWriterAndMadePortable) {
+  EXPECT_TRUE(common::is_portable_column_name("disp_inner_1_um"));
+  for (const char* bad : {"", "pressure_bar:measured", "phi_6.5deg", "0", "a b", "a-b", "return"})
+    EXPECT_FALSE(common::is_portable_column_name(bad)) << bad;
+  EXPECT_EQ(common::portable_column_name("measured_temp-inner C"), "measured_temp_inner_C");
+  EXPECT_EQ(common::portable_column_name("1st"), "c_1st");
+  const auto d = tmp_dir("sidecar_names");
+  EXPECT_THROW(common::write_csv(d / "t.csv", {"time_s", "a:b"}, {{0, 1}}, common::CsvMetadata()),
+               std::logic_error);
 }
 
 TEST(AtomicFile, FailedWriteLeavesTheOldFileIntact) {
@@ -124,14 +170,16 @@ TEST(FaceRunout, ReadsMeasuredRingsAndInterpolatesPeriodicallyAndInRadius) {
 TEST(FaceRunout, BadFilesAreRejectedWithFileLineAndColumn) {
   const auto d = tmp_dir("runout_bad");
   write_text(d / "few.csv", ring_csv(95.7, 7, 1, 1));
-  expect_input_error([&] { common::FaceRunout::read_csv(d / "few.csv"); }, {"7 angles", "at least 8"});
+  expect_input_error([&] { common::FaceRunout::read_csv(d / "few.csv"); },
+                     {"7 angles", "at least 8"});
   std::string rows = ring_csv(95.7, 8, 1, 1);
   rows = rows.substr(rows.find('\n', rows.find('\n') + 1) + 1); // data rows only
   write_text(d / "angle.csv", "angle_deg,radius_mm,inner_um,outer_um\n360,95.7,1,1\n" + rows);
   expect_input_error([&] { common::FaceRunout::read_csv(d / "angle.csv"); },
                      {"angle.csv:2", "angle_deg", "outside [0, 360)"});
   write_text(d / "nan.csv", "angle_deg,radius_mm,inner_um,outer_um\n0,95.7,NaN,1\n");
-  expect_input_error([&] { common::FaceRunout::read_csv(d / "nan.csv"); }, {"nan.csv:2", "inner_um"});
+  expect_input_error([&] { common::FaceRunout::read_csv(d / "nan.csv"); },
+                     {"nan.csv:2", "inner_um"});
   write_text(d / "nocol.csv", "angle_deg,radius_mm,inner_um\n0,95.7,1\n");
   expect_input_error([&] { common::FaceRunout::read_csv(d / "nocol.csv"); }, {"outer_um"});
   expect_input_error([&] { common::FaceRunout::read_csv(d / "absent.csv"); }, {"absent.csv"});
@@ -159,6 +207,66 @@ TEST(ThermalDtvTable, RoundTripsAndInterpolatesBilinearlyAndPeriodically) {
   EXPECT_NEAR(back.value_um(1.5, 720.0), 3.0, 1e-8);
   EXPECT_NEAR(back.value_um(5.0, 90.0), 0.0, 1e-8); // held after the last time
   EXPECT_NEAR(back.mean_um(2.0), 2.0, 2e-2);        // trapezoid mean of 1 + cos(2 phi)
+  // The header is the first line, the angles are named phi_<deg>p<decimals>deg, the radius and
+  // the exact angles are in the sidecar.
+  std::ifstream in(d / "dtvT.csv");
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first.rfind("time_s,phi_000p000deg,phi_010p000deg,", 0), 0u) << first;
+  EXPECT_NE(first.find(",phi_360p000deg"), std::string::npos);
+  const auto meta = common::read_csv(d / "dtvT.csv").meta;
+  EXPECT_EQ(meta["table_format"], "brake-judder-dtvT/1");
+  EXPECT_EQ(meta["properties"]["radius_mm"], 95.7);
+  EXPECT_EQ(meta["properties"]["angles_deg"].size(), 37u);
+  EXPECT_EQ(common::ThermalDtvTable::angle_column_name(6.5), "phi_006p500deg");
+}
+
+TEST(ThermalDtvTable, ExactAnglesOfTheSidecarAreReadBackNotTheRoundedNames) {
+  std::vector<double> angles;
+  for (int j = 0; j <= 108; ++j)
+    angles.push_back(360.0 * j / 108); // 3.333... deg: the name carries 003p333
+  std::vector<std::vector<double>> v = {std::vector<double>(angles.size(), 1.0)};
+  const auto d = tmp_dir("dtvT_exact");
+  common::ThermalDtvTable(95.7, {0.0}, angles, v).write(d / "dtvT.csv");
+  const auto back = common::ThermalDtvTable::read(d / "dtvT.csv");
+  ASSERT_EQ(back.n_angles(), angles.size());
+  for (std::size_t j = 0; j < angles.size(); ++j)
+    EXPECT_EQ(back.angles_deg()[j], angles[j]) << j;
+}
+
+TEST(ThermalDtvTable, OlderLayoutWithCommentLinesAndBareAnglesIsStillRead) {
+  const auto d = tmp_dir("dtvT_old");
+  write_text(d / "dtvT.csv", "# format = brake-judder-dtvT/1\n# radius_mm = 90\n"
+                             "time_s,0,45,90,135,180,225,270,315,360\n0,1,1,1,1,1,1,1,1,1\n"
+                             "1,2,2,2,2,2,2,2,2,2\n");
+  const auto t = common::ThermalDtvTable::read(d / "dtvT.csv");
+  EXPECT_EQ(t.radius_mm(), 90.0);
+  EXPECT_EQ(t.angles_deg()[1], 45.0);
+  EXPECT_NEAR(t.value_um(0.5, 10.0), 1.5, 1e-12);
+}
+
+TEST(ThermalDtvTable, TableWithoutSidecarOrCommentsOrWithABadSidecarIsAnErrorNamingIt) {
+  const auto d = tmp_dir("dtvT_side_bad");
+  const std::string head = "time_s,phi_000p000deg,phi_045p000deg,phi_090p000deg,phi_135p000deg,"
+                           "phi_180p000deg,phi_225p000deg,phi_270p000deg,phi_315p000deg,"
+                           "phi_360p000deg\n0,1,1,1,1,1,1,1,1,1\n";
+  write_text(d / "dtvT.csv", head);
+  expect_input_error([&] { common::ThermalDtvTable::read(d / "dtvT.csv"); },
+                     {"dtvT.meta.json", "missing", "# format"});
+  const std::string ok = "{\"format\": \"brake-judder-csv-meta/1\", \"table_format\": "
+                         "\"brake-judder-dtvT/1\", \"properties\": {";
+  write_text(d / "dtvT.meta.json", ok + "}}");
+  expect_input_error([&] { common::ThermalDtvTable::read(d / "dtvT.csv"); },
+                     {"dtvT.meta.json", "radius_mm", "missing"});
+  write_text(d / "dtvT.meta.json", ok + "\"radius_mm\": 95.7, \"angles_deg\": [0, 45.1, 90, "
+                                        "135, 180, 225, 270, 315, 360]}}");
+  expect_input_error([&] { common::ThermalDtvTable::read(d / "dtvT.csv"); },
+                     {"phi_045p000deg", "disagrees", "angles_deg[1]"});
+  write_text(d / "dtvT.meta.json", ok + "\"radius_mm\": 95.7}}");
+  EXPECT_EQ(common::ThermalDtvTable::read(d / "dtvT.csv").angles_deg()[2], 90.0); // from names
+  write_text(d / "dtvT.csv", "time_s,phi_000p000deg,phi_45deg\n0,1,1\n");
+  expect_input_error([&] { common::ThermalDtvTable::read(d / "dtvT.csv"); },
+                     {"phi_45deg", "not a disc angle"});
 }
 
 TEST(ThermalDtvTable, WrongDimensionsOrNonIncreasingTimesAreRejected) {
@@ -166,13 +274,18 @@ TEST(ThermalDtvTable, WrongDimensionsOrNonIncreasingTimesAreRejected) {
   for (int j = 0; j <= 12; ++j)
     angles.push_back(30.0 * j);
   std::vector<double> row(angles.size(), 0.0);
-  expect_input_error([&] { common::ThermalDtvTable(95.7, {0.0, 1.0, 1.0}, angles, {row, row, row}); },
-                     {"not strictly increasing", "row 3"});
-  expect_input_error([&] { common::ThermalDtvTable(95.7, {0.0}, angles, {std::vector<double>(5, 0.0)}); },
-                     {"row 1 has 5 values"});
+  expect_input_error(
+      [&] {
+        common::ThermalDtvTable(95.7, {0.0, 1.0, 1.0}, angles, {row, row, row});
+      },
+      {"not strictly increasing", "row 3"});
+  expect_input_error(
+      [&] { common::ThermalDtvTable(95.7, {0.0}, angles, {std::vector<double>(5, 0.0)}); },
+      {"row 1 has 5 values"});
   auto open = angles;
   open.back() = 350.0;
-  expect_input_error([&] { common::ThermalDtvTable(95.7, {0.0}, open, {row}); }, {"close the circle"});
+  expect_input_error([&] { common::ThermalDtvTable(95.7, {0.0}, open, {row}); },
+                     {"close the circle"});
   const auto d = tmp_dir("dtvT_bad");
   write_text(d / "t.csv", "# format = brake-judder-dtvT/1\ntime_s,0,180,360\n0,0,0,0\n");
   expect_input_error([&] { common::ThermalDtvTable::read(d / "t.csv"); }, {"radius_mm"});

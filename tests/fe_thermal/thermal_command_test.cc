@@ -1,8 +1,10 @@
 // The `brake-judder thermal` command line: a short run writes every output; bad input is a
 // clear error with a non-zero exit that names the culprit and leaves earlier outputs intact;
 // `mpiexec -np 2` gives the serial DTV_T.
+#include "../support/python_csv_check.h"
 #include "thermal_test_support.h"
 
+#include "common/csv_table.h"
 #include "common/thermal_dtv_table.h"
 
 #include <deal.II/base/mpi.h>
@@ -62,12 +64,19 @@ TEST(ThermalCommand, ShortRunWritesEveryOutputWithUnitsAndAReadableDtvTable) {
   EXPECT_EQ(table.n_angles(), 37u);
   EXPECT_NEAR(table.radius_mm(), 95.7, 1e-9);
   EXPECT_GT(table.mean_um(0.2), table.mean_um(0.1)); // the disc thickens while braking
+  // The header is the first line; the sensor positions are in the sidecar.
   std::ifstream sensors(out / "sensors.csv");
   std::string line;
-  while (std::getline(sensors, line) && line[0] == '#') {
-  }
-  EXPECT_NE(line.find("temp_inner_C"), std::string::npos) << line;
+  std::getline(sensors, line);
+  EXPECT_EQ(line.rfind("time_s,angle_deg,temp_inner_C", 0), 0u) << line;
   EXPECT_NE(line.find("disp_outer_2_um"), std::string::npos) << line;
+  const auto sensors_meta = common::read_csv(out / "sensors.csv").meta;
+  EXPECT_EQ(sensors_meta["properties"]["sensor_positions"]["temp_inner_C"]["radius_mm"], 95.7);
+  // Every table loads with pandas and numpy as it is.
+  const auto csv =
+      test_support::python_csv_check(out, "dtvT.csv face_displacement.csv sensors.csv energy.csv");
+  if (csv.available)
+    EXPECT_EQ(csv.status, 0) << csv.log;
 }
 
 TEST(ThermalCommand, MissingMeshIsAnErrorNamingTheFile) {

@@ -24,13 +24,12 @@ namespace {
 // A synthetic stop of the paper's case: 1200 rpm to rest in 6.15 s (linear), sampled at 2 kHz,
 // P_b = 45 + A_p(t) sin(2 * 2 pi r), M_b = 500 + 50 t + A_m(t) sin(2 * 2 pi r + 0.4), caliper
 // acceleration a fixed 25 Hz tone (not order-locked; order 1.25 at 1200 rpm, 10 at 150 rpm, so
-// it crosses the whole order map), P0 = 45 bar.
+// it crosses the whole order map), P0 = 45 bar (in bpv_bar; the series does not carry P0).
 judder::JudderSeries make_run(const std::function<double(double)>& a_p,
                               const std::function<double(double)>& a_m,
                               double t_end = 6.3) {
   const double v0 = 1200, decel = 1200 / 6.15, fs_Hz = 2000;
   judder::JudderSeries s;
-  s.line_pressure_bar = 45;
   for (std::size_t i = 0; i <= static_cast<std::size_t>(t_end * fs_Hz); ++i) {
     const double t = i / fs_Hz;
     const double tt = std::min(t, v0 / decel);

@@ -1,6 +1,8 @@
 // `brake-judder judder` through the executable: outputs of a short run, and bad input -> clear
 // message naming the culprit, non-zero exit, nothing written.
+#include "../support/python_csv_check.h"
 #include "common/atomic_file.h"
+#include "common/csv_table.h"
 
 #include <gtest/gtest.h>
 
@@ -71,15 +73,23 @@ TEST(JudderCommand, ShortRunWritesSeriesParametersSummaryAndAnalysis) {
   EXPECT_NEAR(j["inputs"]["line_pressure_bar"].get<double>(), 45.0, 0);
   EXPECT_TRUE(j["calibrated_inputs"][0]["used_in_this_run"].get<bool>());
   EXPECT_GT(j["figures"]["max_bpv_bar"].get<double>(), 1.0);
+  // The header is the first line; P0 and the stop time are in the sidecar.
   std::ifstream ts(out / "timeseries.csv");
   std::string line;
-  while (std::getline(ts, line) && line[0] == '#') {
-  }
+  std::getline(ts, line);
   EXPECT_EQ(line.rfind("time_s,speed_rpm,angle_deg,revolutions,pressure_bar,bpv_bar,torque_Nm,"
                        "btv_Nm,caliper_accel_ms2,mu",
                        0),
             0u)
       << line;
+  const auto meta = common::read_csv(out / "timeseries.csv").meta;
+  EXPECT_EQ(meta["properties"]["line_pressure_bar"], 45.0);
+  EXPECT_EQ(meta["table_format"], "brake-judder-timeseries/1");
+  const auto csv = test_support::python_csv_check(
+      out, "timeseries.csv analysis/signals.csv analysis/revolutions.csv "
+           "analysis/order_map_bpv.csv analysis/waterfall_bpv.csv");
+  if (csv.available)
+    EXPECT_EQ(csv.status, 0) << csv.log;
 }
 
 TEST(JudderCommand, PrintParametersDocumentsUnitsAndDefaults) {

@@ -18,6 +18,7 @@
 //   dependence comes from the Coulomb auxiliary friction (its normal load follows the friction
 //   torque) and the number of revolutions in the analysis window; 3 % allows for these (observed
 //   at 300 rpm: 0.05 %).
+#include "../support/python_csv_check.h"
 #include "pipeline_test_support.h"
 
 #include <gtest/gtest.h>
@@ -155,6 +156,10 @@ TEST(PipelineSweep, TwoPressuresRunConcurrentlyWithOneFolderAndOneFiniteTableRow
   const double bpv25 = t.rows[0].at("max_bpv_without_bar");
   const double bpv45 = t.rows[1].at("max_bpv_without_bar");
   EXPECT_NEAR(bpv45 / bpv25, 1.0, 0.03) << "BPV from DTV0 is set by stiffness, not by P0";
+  // sweep.csv and every table of both cases' run folders load with pandas and numpy as they are.
+  const auto csv = test_support::python_csv_check(d, "sweep.csv");
+  if (csv.available)
+    EXPECT_EQ(csv.status, 0) << csv.log;
 
   if (python_has_matplotlib())
     EXPECT_TRUE(fs::exists(d / "sweep.png"));

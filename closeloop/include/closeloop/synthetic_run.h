@@ -78,7 +78,8 @@ public:
   /// angle A deg", "displacement sensors: rig angle A deg", "disp_*_k_um: radius R mm"), else
   /// from the paper rig's layout; a sensor column with neither is an InputError naming it.
   void set_virtual_sensors(common::CsvTable sensors);
-  /// Position of a sensor channel: from the virtual-sensor file's comments, else the rig's.
+  /// Position of a sensor channel: from the virtual-sensor file's sidecar (or comments), else the
+  /// rig's.
   std::optional<SensorPosition> sensor_position(const std::string& channel) const;
 
   Result generate() const;
@@ -93,7 +94,8 @@ private:
   MeasurementChain chain_;
   std::vector<std::shared_ptr<Effect>> effects_;
   std::optional<common::CsvTable> sensors_;
-  std::map<std::string, SensorPosition> sensor_positions_; // from the sensor file's comments
+  std::map<std::string, SensorPosition>
+      sensor_positions_; // from the sensor file's sidecar or comments
 };
 
 } // namespace closeloop

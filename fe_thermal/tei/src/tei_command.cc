@@ -3,6 +3,7 @@
 #include "common/atomic_file.h"
 #include "common/child_process.h"
 #include "common/command_line.h"
+#include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
@@ -109,18 +110,16 @@ int tei_command(const std::vector<std::string>& args) {
 
   // tei.csv: one row per order; the figures of a mode without onset below the speed limit are
   // empty cells (stable over the whole stop).
+  // Its metadata (speeds, duration) in the sidecar tei.meta.json: the header is the first line.
+  std::vector<std::string> header = {"order", "wavenumber_1pm", "wavelength_mm"};
+  for (const std::string p : {"sym", "anti"})
+    for (const char* c : {"_critical_speed_ms", "_critical_rpm", "_onset_frequency_radps",
+                          "_unstable_roots_at_start", "_growth_rate_at_start_1ps",
+                          "_frequency_at_start_radps", "_log_amplification"})
+      header.push_back(p + c);
   common::write_file_atomically(out / "tei.csv", [&](std::ostream& os) {
-    os << "# brake-judder tei: thermoelastic instability per circumferential order "
-          "(docs/fe_thermal-tei.md)\n"
-       << "# initial sliding speed at R_e: " << number(v0) << " m/s; stop duration "
-       << number(params.stop.duration) << " s; empty cells: no onset below "
-       << number(params.max_speed) << " m/s\n";
-    os << "order,wavenumber_1pm,wavelength_mm";
-    for (const char* p : {"sym", "anti"})
-      os << "," << p << "_critical_speed_ms," << p << "_critical_rpm," << p
-         << "_onset_frequency_radps," << p << "_unstable_roots_at_start," << p
-         << "_growth_rate_at_start_1ps," << p << "_frequency_at_start_radps," << p
-         << "_log_amplification";
+    for (std::size_t k = 0; k < header.size(); ++k)
+      os << (k ? "," : "") << header[k];
     os << "\n";
     for (const auto& o : table) {
       os << o.order << "," << number(o.wavenumber, "%.10g") << ","
@@ -138,6 +137,17 @@ int tei_command(const std::vector<std::string>& args) {
       os << "\n";
     }
   });
+  common::write_csv_sidecar(
+      out / "tei.csv", header, table.size(),
+      common::CsvMetadata({"brake-judder tei: thermoelastic instability per circumferential order "
+                           "(docs/fe_thermal-tei.md)",
+                           "initial sliding speed at R_e: " + number(v0) + " m/s; stop duration " +
+                               number(params.stop.duration) + " s; empty cells: no onset below " +
+                               number(params.max_speed) + " m/s"},
+                          {{"initial_sliding_speed_ms", v0},
+                           {"stop_duration_s", params.stop.duration},
+                           {"maximum_speed_ms", params.max_speed}},
+                          "brake-judder-tei/1"));
   common::write_used_parameters(prm, out, "parameters");
 
   nlohmann::json j;

@@ -1,6 +1,8 @@
 #pragma once
 // The sampled output of one judder run: the plain type that the model fills, the analysis reads
 // and timeseries.csv stores (docs/formats.md, "Judder time series").
+#include "common/csv_table.h"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -24,17 +26,17 @@ struct JudderSeries {
   std::vector<std::string> extra_names;
   std::vector<std::vector<double>> extra_columns;
 
-  double line_pressure_bar = 0.0; ///< applied pressure P0 (stored as a comment in the CSV)
-
   std::size_t size() const { return time_s.size(); }
   /// Appends one sample of the standard columns (extra columns are filled separately).
   void reserve(std::size_t n);
 
-  /// Writes timeseries.csv atomically (standard columns, then extras; P0 in a comment).
-  void write_csv(const std::filesystem::path& file,
-                 const std::vector<std::string>& comments = {}) const;
-  /// Reads a timeseries.csv written by write_csv (extras are kept). InputError if a standard
-  /// column is missing, times are not strictly increasing or a value is missing.
+  /// Writes timeseries.csv and its sidecar timeseries.meta.json atomically (standard columns,
+  /// then extras; `meta` carries what is not a column, e.g. the applied pressure P0).
+  void write_csv(const std::filesystem::path& file, const common::CsvMetadata& meta = {}) const;
+  /// Reads a timeseries.csv written by write_csv, or of the older layout with '#' comment lines
+  /// (extras are kept; the sidecar is not needed: every reader takes what it needs from the
+  /// columns). InputError if a standard column is missing, times are not strictly increasing or
+  /// a value is missing.
   static JudderSeries read_csv(const std::filesystem::path& file);
 };
 

@@ -54,13 +54,15 @@ void write_envelopes(const std::filesystem::path& file,
     for (std::size_t k = 0; k < e->n_cycles(); ++k)
       rows.push_back({e == &with ? 1.0 : 0.0, e->upper_time_s[k], e->upper[k], e->lower_time_s[k],
                       e->lower[k], e->trend_time_s[k], e->trend[k]});
-  common::write_csv(file,
-                    {"with_tm", "upper_time_s", "upper_" + unit, "lower_time_s", "lower_" + unit,
-                     "trend_time_s", "trend_" + unit},
-                    rows,
-                    {common::cat("envelopes: one point per judder cycle of 1/", with.order,
-                                 " revolution (max, min, angle-average); with_tm = 0 without "
-                                 "T-M, 1 with")});
+  common::write_csv(
+      file,
+      {"with_tm", "upper_time_s", "upper_" + unit, "lower_time_s", "lower_" + unit, "trend_time_s",
+       "trend_" + unit},
+      rows,
+      common::CsvMetadata({common::cat("envelopes: one point per judder cycle of 1/", with.order,
+                                       " revolution (max, min, angle-average); with_tm = 0 "
+                                       "without T-M, 1 with")},
+                          {{"judder_order", with.order}}));
 }
 
 void write_contribution(const std::filesystem::path& file,
@@ -76,8 +78,9 @@ void write_contribution(const std::filesystem::path& file,
                      "upper_without_" + unit, "lower_without_" + unit, "trend_without_" + unit,
                      "c_upper_pct", "c_lower_pct", "c_average_pct", "c_average_smoothed_pct"},
                     rows,
-                    {"T-M contribution (paper Section 5.2), definition '" +
-                     to_string(c.definition) + "' (docs/judder-analysis.md)"});
+                    common::CsvMetadata({"T-M contribution (paper Section 5.2), definition '" +
+                                         to_string(c.definition) + "' (docs/judder-analysis.md)"},
+                                        {{"definition", to_string(c.definition)}}));
 }
 } // namespace
 

@@ -252,8 +252,9 @@ void write_revolutions(const std::filesystem::path& file, const RunData& d) {
     rows.push_back(std::move(row));
   }
   common::write_csv(file, header, rows,
-                    {"per complete revolution of the disc (revolutions column in [k, k+1))",
-                     "complete = 0: dropouts left a gap > max gap; excluded from the maxima"});
+                    common::CsvMetadata(
+                        {"per complete revolution of the disc (revolutions column in [k, k+1))",
+                         "complete = 0: dropouts left a gap > max gap; excluded from the maxima"}));
 }
 
 void write_order_map(const std::filesystem::path& file,
@@ -263,10 +264,16 @@ void write_order_map(const std::filesystem::path& file,
   for (std::size_t w = 0; w < map.n_windows(); ++w)
     for (std::size_t k = 0; k < map.orders.size(); ++k)
       rows.push_back({map.time_s[w], map.speed_rpm[w], map.orders[k], map.amplitude[w][k]});
-  common::write_csv(file, {"time_s", "speed_rpm", "order", amplitude_name}, rows,
-                    {common::cat("order map: angle-domain Hann windows, order resolution ",
-                                 map.order_resolution, "; amplitude = peak (half peak-to-peak)")},
-                    8);
+  common::write_csv(
+      file, {"time_s", "speed_rpm", "order", amplitude_name}, rows,
+      common::CsvMetadata(
+          {common::cat("order map (long format: one row per window and order): "
+                       "angle-domain Hann windows, order resolution ",
+                       map.order_resolution, "; amplitude = peak (half peak-to-peak)")},
+          {{"order_resolution", map.order_resolution},
+           {"n_windows", map.n_windows()},
+           {"n_orders", map.orders.size()}}),
+      8);
 }
 
 void write_waterfall(const std::filesystem::path& file,
@@ -276,11 +283,18 @@ void write_waterfall(const std::filesystem::path& file,
   for (std::size_t w = 0; w < wf.n_frames(); ++w)
     for (std::size_t k = 0; k < wf.frequency_Hz.size(); ++k)
       rows.push_back({wf.time_s[w], wf.speed_rpm[w], wf.frequency_Hz[k], wf.amplitude[w][k]});
-  common::write_csv(file, {"time_s", "speed_rpm", "frequency_Hz", amplitude_name}, rows,
-                    {common::cat("STFT waterfall: Hann frames, frequency grid ",
-                                 wf.frequency_resolution_Hz, " Hz, sample rate ", wf.sample_rate_Hz,
-                                 " Hz; amplitude = peak (half peak-to-peak)")},
-                    8);
+  common::write_csv(
+      file, {"time_s", "speed_rpm", "frequency_Hz", amplitude_name}, rows,
+      common::CsvMetadata(
+          {common::cat("STFT waterfall (long format: one row per frame and "
+                       "frequency): Hann frames, frequency grid ",
+                       wf.frequency_resolution_Hz, " Hz, sample rate ", wf.sample_rate_Hz,
+                       " Hz; amplitude = peak (half peak-to-peak)")},
+          {{"frequency_resolution_Hz", wf.frequency_resolution_Hz},
+           {"sample_rate_Hz", wf.sample_rate_Hz},
+           {"n_frames", wf.n_frames()},
+           {"n_frequencies", wf.frequency_Hz.size()}}),
+      8);
 }
 
 void write_signals(const std::filesystem::path& file, const JudderSeries& s, const RunData& d) {
@@ -296,10 +310,11 @@ void write_signals(const std::filesystem::path& file, const JudderSeries& s, con
                     col(s.bpv_bar, i), col(s.torque_Nm, i), col(s.btv_Nm, i),
                     col(s.caliper_accel_ms2, i)});
   }
-  common::write_csv(file,
-                    {"time_s", "speed_rpm", "revolutions", "pressure_bar", "bpv_bar", "torque_Nm",
-                     "btv_Nm", "caliper_accel_ms2"},
-                    rows, {"the analysed window of the run; nan = missing sample"}, 10);
+  common::write_csv(
+      file,
+      {"time_s", "speed_rpm", "revolutions", "pressure_bar", "bpv_bar", "torque_Nm", "btv_Nm",
+       "caliper_accel_ms2"},
+      rows, common::CsvMetadata({"the analysed window of the run; nan = missing sample"}), 10);
 }
 } // namespace
 

@@ -1,9 +1,12 @@
 // `brake-judder tei` in-process: documented parameters, the results folder, bad input.
+#include "../../support/python_csv_check.h"
 #include "tei/tei_command.h"
 
 #include "common/errors.h"
 
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -78,9 +81,7 @@ TEST(TeiCommand, WritesTheTableForOrdersOneToTwenty) {
   int rows = 0;
   bool header = false;
   while (std::getline(csv, line)) {
-    if (line.empty() || line[0] == '#')
-      continue;
-    if (!header) {
+    if (!header) { // the first line (its metadata are in tei.meta.json)
       header = true;
       EXPECT_EQ(line.rfind("order,wavenumber_1pm,wavelength_mm,sym_critical_speed_ms", 0), 0u);
       continue;
@@ -90,6 +91,12 @@ TEST(TeiCommand, WritesTheTableForOrdersOneToTwenty) {
     EXPECT_EQ(line.find("inf"), std::string::npos) << line;
   }
   EXPECT_EQ(rows, 20);
+  const auto meta = nlohmann::json::parse(slurp(out / "tei.meta.json"));
+  EXPECT_EQ(meta["n_rows"], 20);
+  EXPECT_GT(meta["properties"]["initial_sliding_speed_ms"].get<double>(), 0.0);
+  const auto loads = test_support::python_csv_check(out, "tei.csv");
+  if (loads.available)
+    EXPECT_EQ(loads.status, 0) << loads.log;
 }
 
 TEST(TeiCommand, BadInputIsAnInputErrorNamingTheEntry) {
