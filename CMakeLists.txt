@@ -84,12 +84,13 @@ if(benchmark_FOUND)
 endif()
 
 # Installation: bin/brake-judder, the stage libraries and their headers, the python scripts the
-# commands run (share/brake-judder, where the installed executable looks for them), and a CMake
+# commands run (share/brake-judder, where the installed executable looks for them; beside them
+# brake_judder_results.py, the pandas loader of a results folder for users), and a CMake
 # package: find_package(brake_judder) gives brake_judder::{brake_common, mesher, fe_thermal,
 # judder, closeloop, pipeline} to a user's own program (tests/consumer is such a program).
 install(FILES judder/scripts/plot_judder.py closeloop/scripts/plot_close_loop.py
               pipeline/scripts/plot_report.py pipeline/scripts/render_views.py
-              fe_thermal/scripts/plot_thermal_results.py
+              fe_thermal/scripts/plot_thermal_results.py scripts/brake_judder_results.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/brake-judder)
 install(EXPORT brake_judderTargets NAMESPACE brake_judder::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/brake_judder)

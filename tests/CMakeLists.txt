@@ -48,3 +48,26 @@ add_test(NAME Install.UserProgramBuiltOnTheInstalledPackageMatchesTheSlabSolutio
 set_tests_properties(Install.UserProgramBuiltOnTheInstalledPackageMatchesTheSlabSolution PROPERTIES
   LABELS "install;integration;slow" TIMEOUT 900
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Python users (docs/formats.md): every CSV of the smoke run of `brake-judder run`
+# (PipelineRun.WholeChain..., the fixture pipeline_smoke_run set in tests/labels.cmake) loads with
+# pandas.read_csv and numpy.genfromtxt without arguments, as its sidecar describes; the loader
+# scripts/brake_judder_results.py reads that folder, one stage's folder and the older layout.
+# Exit status 77 (pandas missing) is a skip.
+set(_smoke_run ${CMAKE_CURRENT_BINARY_DIR}/pipeline/tmp/smoke)
+add_test(NAME Python.EveryCsvOfARunLoadsWithPandasAndNumpyAsItsSidecarSays
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_csv_loading.py
+                 ${_smoke_run} --expect mesh/face_runout.csv judder/without_tm/timeseries.csv
+                 judder/without_tm/analysis/signals.csv judder/without_tm/analysis/revolutions.csv
+                 judder/without_tm/analysis/order_map_bpv.csv
+                 judder/without_tm/analysis/waterfall_bpv.csv
+                 judder/with_tm/timeseries.csv thermal/dtvT.csv thermal/face_displacement.csv
+                 thermal/sensors.csv thermal/energy.csv compare/contribution_pressure.csv
+                 compare/envelopes_pressure.csv)
+add_test(NAME Python.ResultsLoaderReadsARunFolderAStageFolderAndTheOlderLayout
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_results_loader.py
+                 ${_smoke_run} ${CMAKE_CURRENT_BINARY_DIR}/tmp/python-loader)
+set_tests_properties(Python.EveryCsvOfARunLoadsWithPandasAndNumpyAsItsSidecarSays
+                     Python.ResultsLoaderReadsARunFolderAStageFolderAndTheOlderLayout PROPERTIES
+  LABELS "python;pipeline;integration" FIXTURES_REQUIRED pipeline_smoke_run SKIP_RETURN_CODE 77
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/scripts;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 120)

@@ -48,4 +48,8 @@ foreach(_t IN LISTS _tests)
     list(APPEND _labels verification)
   endif()
   set_tests_properties("${_t}" PROPERTIES LABELS "${_labels}")
+  # Its run folder is read by the Python tests (tests/CMakeLists.txt).
+  if(_t STREQUAL "PipelineRun.WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibleFigures")
+    set_tests_properties("${_t}" PROPERTIES FIXTURES_SETUP pipeline_smoke_run)
+  endif()
 endforeach()
