@@ -74,9 +74,11 @@ public:
 
   /// The thermal stage's virtual sensors (fe_thermal sensors.csv: time_s, temp_*_C,
   /// disp_*_um in the rig frame). Columns other than those are ignored. Sensor positions come
-  /// from the file's comment lines as fe_thermal writes them ("thermocouples: radius R mm, rig
-  /// angle A deg", "displacement sensors: rig angle A deg", "disp_*_k_um: radius R mm"), else
-  /// from the paper rig's layout; a sensor column with neither is an InputError naming it.
+  /// from the sidecar sensors.meta.json that fe_thermal writes (properties.sensor_positions =
+  /// {channel: {radius_mm, rig_angle_deg}}), or from the comment lines of a
+  /// file of the older layout ("thermocouples: radius R mm, rig angle A deg", "displacement
+  /// sensors: rig angle A deg", "disp_*_k_um: radius R mm"), else from the paper rig's layout; a
+  /// sensor column with none of these is an InputError naming it.
   void set_virtual_sensors(common::CsvTable sensors);
   /// Position of a sensor channel: from the virtual-sensor file's sidecar (or comments), else the
   /// rig's.
