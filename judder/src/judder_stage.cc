@@ -1,6 +1,7 @@
 #include "judder/judder_stage.h"
 
 #include "common/atomic_file.h"
+#include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/output_folder.h"
 #include "judder/analysis/run_analysis.h"
@@ -114,12 +115,16 @@ JudderStage::Outputs JudderStage::run(const Inputs& in) {
     have_figures = true;
   }
 
-  std::vector<std::string> comments = {
-      "brake-judder judder: 8-DOF model time series (docs/judder.md)",
-      "excitation: " + excitation->description(),
-      common::cat("stop_time_s = ", run.stop_time_s),
-  };
-  run.series.write_csv(out / "timeseries.csv", comments);
+  common::CsvMetadata series_meta;
+  series_meta.table_format = "brake-judder-timeseries/1";
+  series_meta.description = {"brake-judder judder: 8-DOF model time series (docs/judder.md, "
+                             "columns in docs/formats.md)",
+                             "excitation: " + excitation->description()};
+  series_meta.properties = {{"line_pressure_bar", params.stop.line_pressure_bar},
+                            {"initial_speed_rpm", params.stop.initial_speed_rpm},
+                            {"stop_time_s", run.stop_time_s},
+                            {"excitation", excitation->description()}};
+  run.series.write_csv(out / "timeseries.csv", series_meta);
   common::write_used_parameters(prm, out, "parameters");
 
   nlohmann::json j;
