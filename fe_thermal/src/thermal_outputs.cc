@@ -131,8 +131,8 @@ ThermalOutputs::Settings ThermalOutputs::from_parameters(ParameterHandler& prm, 
   prm.enter_subsection("Time stepping");
   s.row_interval_s = prm.get_double("Output interval");
   prm.leave_subsection();
-  prm.enter_subsection("Output");
   const double r_e_mm = common::BrakeGeometry::parse(prm).effective_radius_mm;
+  prm.enter_subsection("Output");
   s.dtv_radius_mm = prm.get_double("DTV radius");
   if (s.dtv_radius_mm == 0)
     s.dtv_radius_mm = r_e_mm;

@@ -161,12 +161,24 @@ TEST(PipelineRun, AnalysisParameterChangeRerunsOnlyTheComparison) {
   ASSERT_EQ(run("analysis-change", short_case_args()).status, 0);
   const Result r =
       run("analysis-change", short_case_args() + " --set 'Analysis/Overrides=Analysis/Judder "
-                                                 "order=2 | Analysis/Contribution smoothing=0.5'");
+                                                 "order=2 | Analysis/Contribution smoothing=0.3'");
   ASSERT_EQ(r.status, 0) << r.log;
   const nlohmann::json s = json_of(folder("analysis-change") / "summary.json");
   for (const char* stage : {"mesh", "judder (without T-M)", "thermal", "judder (with T-M)"})
     EXPECT_TRUE(s["stages"][stage]["reused"].get<bool>()) << stage;
   EXPECT_FALSE(s["stages"]["compare"]["reused"].get<bool>());
+  // The fingerprint is of the parameters a stage runs with, not of how they were written: the
+  // same values in another order, plus an entry set to its default (as the declaration writes it),
+  // reuse every stage.
+  const Result same =
+      run("analysis-change", short_case_args() + " --set 'Analysis/Overrides=Analysis/Contribution "
+                                                 "smoothing=0.3 | Analysis/Judder order=2 | "
+                                                 "Analysis/Contribution grid=0.01'");
+  ASSERT_EQ(same.status, 0) << same.log;
+  const nlohmann::json s3 = json_of(folder("analysis-change") / "summary.json");
+  for (const char* stage :
+       {"mesh", "judder (without T-M)", "thermal", "judder (with T-M)", "compare"})
+    EXPECT_TRUE(s3["stages"][stage]["reused"].get<bool>()) << stage;
 }
 
 TEST(PipelineRun, FailingStageIsNamedAndLeavesEarlierStagesIntactAndReusable) {
