@@ -61,4 +61,12 @@ void CommandLine::require_at_most_positional(std::size_t n, const std::string& u
     throw InputError("too many arguments ('" + positional_[n] + "'); usage: " + usage);
 }
 
+ParameterSource parameter_source(const CommandLine& cl) {
+  ParameterSource source;
+  if (!cl.positional().empty())
+    source.file = cl.positional().front();
+  source.overrides = cl.values("--set");
+  return source;
+}
+
 } // namespace common

@@ -164,14 +164,11 @@ void require_shared_quantities_unchanged(dealii::ParameterHandler& prm,
     differs("Stop/Initial disc temperature", stop->initial_temperature_C, s.initial_temperature_C);
   }
   if (brake) {
-    prm.enter_subsection("Brake");
-    const double re = prm.get_double("Effective radius"), s = prm.get_double("Piston area");
-    const double ri = prm.get_double("Pad inner radius"), ro = prm.get_double("Pad outer radius");
-    prm.leave_subsection();
-    differs("Brake/Effective radius", brake->effective_radius_mm, re);
-    differs("Brake/Piston area", brake->piston_area_m2, s);
-    differs("Brake/Pad inner radius", brake->pad_inner_radius_mm, ri);
-    differs("Brake/Pad outer radius", brake->pad_outer_radius_mm, ro);
+    const BrakeGeometry b = BrakeGeometry::parse(prm);
+    differs("Brake/Effective radius", brake->effective_radius_mm, b.effective_radius_mm);
+    differs("Brake/Piston area", brake->piston_area_m2, b.piston_area_m2);
+    differs("Brake/Pad inner radius", brake->pad_inner_radius_mm, b.pad_inner_radius_mm);
+    differs("Brake/Pad outer radius", brake->pad_outer_radius_mm, b.pad_outer_radius_mm);
   }
 }
 

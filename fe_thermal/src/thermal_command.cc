@@ -44,9 +44,7 @@ int thermal_command(const std::vector<std::string>& args) {
   // The command line onto the stage's inputs: the file and --set give the stage's parameters
   // (the shared Stop and Brake entries among them), --mesh and --history the input files.
   ThermalStage::Inputs in;
-  if (!cl.positional().empty())
-    in.parameters.file = cl.positional()[0];
-  in.parameters.overrides = cl.values("--set");
+  in.parameters = common::parameter_source(cl);
   {
     dealii::ParameterHandler prm;
     ThermalStage::declare_parameters(prm);

@@ -52,9 +52,7 @@ int mesh_command(const std::vector<std::string>& args) {
   // The command line onto the stage's inputs: the file and --set give the stage's parameters
   // (the shared Brake entries among them), --dtv the run-out.
   MeshStage::Inputs in;
-  if (!cl.positional().empty())
-    in.parameters.file = cl.positional().front();
-  in.parameters.overrides = cl.values("--set");
+  in.parameters = common::parameter_source(cl);
   {
     dealii::ParameterHandler prm;
     MeshStage::declare_parameters(prm);

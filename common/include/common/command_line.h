@@ -6,6 +6,8 @@
 // Positional arguments, options that take one value (may repeat: the values are collected) and
 // flags. An option the subcommand did not declare is an InputError naming it. "-h" is "--help"
 // wherever the subcommand declares --help.
+#include "common/parameters.h"
+
 #include <map>
 #include <set>
 #include <string>
@@ -35,5 +37,9 @@ private:
   std::map<std::string, std::vector<std::string>> values_;
   std::set<std::string> flags_;
 };
+
+/// A stage command's own parameters: its parameter file (the one positional argument, if
+/// given) and the --set overrides, as the stage's Inputs take them.
+ParameterSource parameter_source(const CommandLine& cl);
 
 } // namespace common

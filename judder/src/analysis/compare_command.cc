@@ -190,7 +190,9 @@ std::string CompareStage::parameters_text(const Inputs& in) {
 CompareStage::Outputs CompareStage::run(const Inputs& in) {
   dealii::ParameterHandler prm;
   resolve_parameters(in, prm);
-  const AnalysisOptions options = AnalysisOptions::from_parameters(prm);
+  Outputs o;
+  o.options = AnalysisOptions::from_parameters(prm);
+  const AnalysisOptions& options = o.options;
   const auto input = [&](const std::filesystem::path& file, const std::string& option) {
     std::error_code ec;
     common::require(!file.empty() && std::filesystem::is_regular_file(file, ec),
@@ -205,7 +207,6 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
   const JudderSeries with = input(in.with, "--with");
   common::OutputFolder out_folder(in.output, "compare");
   const std::filesystem::path out = out_folder.path();
-  Outputs o;
   o.comparison = write_comparison(without, with, options, out);
   common::write_used_parameters(prm, out, "parameters");
   out_folder.commit();
@@ -232,9 +233,7 @@ int compare_command(const std::vector<std::string>& args) {
   }
   cl.require_at_most_positional(1, usage);
   CompareStage::Inputs in;
-  if (!cl.positional().empty())
-    in.parameters.file = cl.positional().front();
-  in.parameters.overrides = cl.values("--set");
+  in.parameters = common::parameter_source(cl);
   for (const char* option : {"--without", "--with"})
     common::require(cl.has(option),
                     std::string("missing ") + option + " <timeseries.csv>; " + usage);
@@ -244,9 +243,7 @@ int compare_command(const std::vector<std::string>& args) {
   in.quiet = cl.flag("--quiet");
   const CompareStage::Outputs out = CompareStage::run(in);
   const Comparison& c = out.comparison;
-  dealii::ParameterHandler prm;
-  CompareStage::resolve_parameters(in, prm);
-  const AnalysisOptions options = AnalysisOptions::from_parameters(prm);
+  const AnalysisOptions& options = out.options;
 
   if (in.quiet)
     return 0;

@@ -54,6 +54,7 @@ struct CompareStage {
   };
   struct Outputs {
     std::filesystem::path folder;
+    AnalysisOptions options; ///< the analysis options it ran with
     Comparison comparison;
   };
   static void declare_parameters(dealii::ParameterHandler& prm);
