@@ -53,7 +53,12 @@ const char* usage =
     "Writes report.md (+ PNG figures when python3/matplotlib is available), summary.json,\n"
     "calibrated_baseline.prm, fitted_effects.prm and the used parameters to DIR. --fast:\n"
     "screening resolution (model at 2 kHz, integrator tolerance 1e-5). --print-priors: every\n"
-    "calibrated and candidate parameter with its search box, physical range and source.\n";
+    "calibrated and candidate parameter with its search box, physical range and source.\n\n"
+    "examples:\n"
+    "  brake-judder close-loop closeloop/examples/synthetic-stop-45bar-1200rpm --output out/loop --fast\n"
+    "  brake-judder close-loop run-300rpm run-450rpm run-hot --output out/campaign   # one rig, three stops\n"
+    "  brake-judder close-loop my-run --effects a,g --output out/loop-ag             # two candidates only\n"
+    "  brake-judder close-loop --print-priors                   # what is calibrated and fitted, with ranges\n";
 
 struct LoopSettings {
   ModelSearch::Options search;
@@ -286,9 +291,7 @@ nlohmann::json candidate_json(const CandidateAssessment& a) {
 }
 
 fs::path plot_script() {
-  const fs::path here(__FILE__); // <source>/closeloop/src/close_loop_command.cc
-  return common::find_script("plot_close_loop.py",
-                             here.parent_path().parent_path() / "scripts" / "plot_close_loop.py");
+  return common::find_script("plot_close_loop.py", "closeloop/scripts/plot_close_loop.py");
 }
 
 // The series the figures draw: measured, simulated before (calibrated baseline) and after (with

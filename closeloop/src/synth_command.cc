@@ -33,7 +33,11 @@ const char* usage =
     "with jitter, noise, transducer gain/offset, dropouts, omitted channels, the data tail\n"
     "after standstill. The ground truth (parameters.prm/.json, truth.json and the true signals\n"
     "at the sampling instants, truth_channels.csv) goes into the record folder (default\n"
-    "RUN_DIR.synth), never into the run folder itself.\n";
+    "RUN_DIR.synth), never into the run folder itself.\n\n"
+    "examples:\n"
+    "  brake-judder synth --output out/synthetic-run            # truth in out/synthetic-run.synth\n"
+    "  brake-judder synth --set \"Discrepant truth/Seed=3\" --output out/other-rig   # a rig unlike the defaults\n"
+    "  brake-judder synth closeloop/examples/synthetic-stop-45bar-1200rpm.prm --dtvT out/thermal/dtvT.csv --output out/tm-run\n";
 
 void declare(dealii::ParameterHandler& prm) {
   judder::JudderRunParameters::declare(prm);

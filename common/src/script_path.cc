@@ -2,6 +2,10 @@
 
 #include <system_error>
 
+#ifndef BRAKE_SOURCE_TREE
+#error "BRAKE_SOURCE_TREE (the absolute source folder) is set by common/CMakeLists.txt"
+#endif
+
 namespace common {
 
 namespace fs = std::filesystem;
@@ -12,7 +16,9 @@ fs::path executable_folder() {
   return ec ? fs::path() : exe.parent_path();
 }
 
-fs::path find_script(const std::string& name, const fs::path& in_source_tree) {
+fs::path source_tree() { return fs::path(BRAKE_SOURCE_TREE); }
+
+fs::path find_script(const std::string& name, const fs::path& path_in_source) {
   std::error_code ec;
   const fs::path bin = executable_folder();
   if (!bin.empty()) {
@@ -20,8 +26,9 @@ fs::path find_script(const std::string& name, const fs::path& in_source_tree) {
     if (fs::exists(installed, ec))
       return installed;
   }
-  if (in_source_tree.is_absolute() && fs::exists(in_source_tree, ec))
-    return in_source_tree;
+  const fs::path in_source = source_tree() / path_in_source;
+  if (fs::exists(in_source, ec))
+    return in_source;
   return {};
 }
 

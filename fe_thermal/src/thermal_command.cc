@@ -22,7 +22,12 @@ const char* usage =
     "       mpirun -np N brake-judder thermal ...   (mesh partitioned over N ranks)\n\n"
     "Transient thermo-mechanical FE of the stop (paper Section 4). Writes into DIR (default\n"
     "results/thermal): dtvT.csv (brake-judder-dtvT/1), face_displacement.csv, sensors.csv,\n"
-    "energy.csv, thermal.pvd + solution-*.pvtu/.vtu, summary.json, parameters.prm/.json.\n";
+    "energy.csv, thermal.pvd + solution-*.pvtu/.vtu, summary.json, parameters.prm/.json.\n\n"
+    "examples:\n"
+    "  brake-judder thermal --mesh out/mesh/disc.msh --output out/thermal   # constant-deceleration stop\n"
+    "  brake-judder thermal --mesh out/mesh/disc.msh --history out/judder/timeseries.csv --output out/thermal\n"
+    "  mpirun -np 2 brake-judder thermal --mesh out/mesh/disc.msh --set \"Time stepping/End time=2\"\n"
+    "  brake-judder thermal --print-parameters > thermal.prm\n";
 }
 
 int thermal_command(const std::vector<std::string>& args) {

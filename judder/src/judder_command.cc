@@ -18,7 +18,12 @@ const char* usage =
     "Integrates the 8-DOF caliper/pad judder model (paper Eqs. 1-16) over one stop, driven by\n"
     "DTV0 (harmonics or --dtv dtv0.csv) and optionally the thermal table DTV_T (--dtvT).\n"
     "Writes into DIR (default results/judder): timeseries.csv, parameters.prm/.json,\n"
-    "summary.json and analysis/ (per-revolution BPV/BTV, order maps, STFT, plots).\n";
+    "summary.json and analysis/ (per-revolution BPV/BTV, order maps, STFT, plots).\n\n"
+    "examples:\n"
+    "  brake-judder judder --output out/judder                  # the paper's 45 bar / 1200 rpm stop\n"
+    "  brake-judder judder --set \"Stop/Line pressure=35\" --output out/35bar\n"
+    "  brake-judder judder --dtv meshes/dtv0-example.csv --dtvT out/thermal/dtvT.csv --output out/judder-tm\n"
+    "  brake-judder judder --print-parameters > my.prm && brake-judder judder my.prm --output out/mine\n";
 
 } // namespace
 

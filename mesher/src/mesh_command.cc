@@ -27,7 +27,12 @@ const char* usage =
     "writes DIR (default results/mesh): disc.msh (Gmsh MSH 4.1), disc.vtu and disc_boundary.vtu\n"
     "(ParaView), face_runout.csv (exact face values), mesh_report.md/.json, parameters.prm/.json.\n"
     "--dtv takes a measured dtv0.csv (../shared/spec/measured-run-format.md) and replaces any\n"
-    "run-out given in the parameters.\n";
+    "run-out given in the parameters.\n\n"
+    "examples:\n"
+    "  brake-judder mesh --output out/mesh                       # the paper's disc, no run-out\n"
+    "  brake-judder mesh meshes/paper-disc.prm --dtv meshes/dtv0-example.csv --output out/mesh\n"
+    "  brake-judder mesh meshes/paper-disc-coarse.prm --set \"Face run-out/DTV harmonics=2:46:0\"\n"
+    "  brake-judder mesh --print-parameters > disc.prm          # documented defaults, units, ranges\n";
 
 } // namespace
 

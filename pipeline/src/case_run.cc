@@ -275,7 +275,12 @@ int run_command(const std::vector<std::string>& args) {
       "default (the paper's disc, 45 bar, 1200 rpm, 50 C, calibrated DTV0). Results in DIR\n"
       "(default results/<Case/Name>); finished stages whose inputs are unchanged are reused\n"
       "(--force reruns everything). Stage parameters: Mesh|Thermal|Judder|Analysis/Overrides,\n"
-      "e.g. --set \"Judder/Overrides=Output/Sample rate=1000 | Integrator/Maximum step=1e-3\".\n";
+      "e.g. --set \"Judder/Overrides=Output/Sample rate=1000 | Integrator/Maximum step=1e-3\".\n\n"
+      "examples:\n"
+      "  brake-judder run --output out/default          # the paper's 45 bar / 1200 rpm stop\n"
+      "  brake-judder run --set \"Stop/Line pressure=35\" --output out/35bar\n"
+      "  brake-judder run --set \"Judder/Overrides=Output/Sample rate=1000\" --output out/1kHz\n"
+      "  brake-judder run --print-parameters > case.prm && brake-judder run case.prm --force\n";
   const common::CommandLine cl(args, {"--output", "--set"},
                                {"--print-parameters", "--help", "--force", "--quiet"});
   if (cl.flag("--help")) {

@@ -81,12 +81,9 @@ struct Row {
 fs::path pipeline_script_folder() {
   if (const char* env = std::getenv("BRAKE_PIPELINE_SCRIPTS"); env && *env)
     return env;
-  // <source>/pipeline/src/report_writer.cc -> <source>/pipeline/scripts, or the installed tree.
-  const fs::path script =
-      common::find_script("plot_report.py", fs::path(__FILE__).parent_path().parent_path() /
-                                                "scripts" / "plot_report.py");
-  return script.empty() ? fs::path(__FILE__).parent_path().parent_path() / "scripts"
-                        : script.parent_path();
+  // The installed tree's share/brake-judder/, or <source>/pipeline/scripts.
+  const fs::path script = common::find_script("plot_report.py", "pipeline/scripts/plot_report.py");
+  return script.empty() ? common::source_tree() / "pipeline" / "scripts" : script.parent_path();
 }
 
 ReportWriter::ReportWriter(const CaseParameters& p, fs::path run_folder)
@@ -257,7 +254,15 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
       // matplotlib missing: a warning; any other failure or an interruption: an error.
       // Its output goes beside the report: kept when the script fails, removed when it worked.
       const fs::path log = out_ / "report-figures.log";
-      if (!common::run_plot_script(script, {out_.string(), report.string()}, log)) {
+      std::error_code exists_ec;
+      if (!fs::is_regular_file(script, exists_ec)) {
+        // A build tree whose checkout moved, an installed tree without share/: the CSVs and
+        // the report are complete, only the thermal figures are missing.
+        figure_note = common::cat("thermal figures not drawn (", script.string(),
+                                  " not found; set BRAKE_PIPELINE_SCRIPTS to the folder holding "
+                                  "plot_report.py)");
+        std::cerr << "[run] warning: " << figure_note << "\n";
+      } else if (!common::run_plot_script(script, {out_.string(), report.string()}, log)) {
         figure_note = common::cat("thermal figures not drawn (", script.string(),
                                   ": python3-matplotlib missing)");
         std::cerr << "[run] warning: " << figure_note << "\n";

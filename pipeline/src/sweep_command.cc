@@ -35,7 +35,12 @@ const char* usage =
     "over the paper's 15, 25, 35, 45 bar; DTV0 amplitude: Inputs/DTV0 scale; initial speed:\n"
     "Stop/Initial speed), N cases at a time as separate processes (default 2), each in\n"
     "DIR/<case>. Writes DIR/sweep.csv, sweep.json and sweep.png. Each case's log: "
-    "DIR/<case>/run.log.\n";
+    "DIR/<case>/run.log.\n\n"
+    "examples:\n"
+    "  brake-judder sweep --output out/pressures                # 15, 25, 35, 45 bar\n"
+    "  brake-judder sweep --parameter \"Stop/Initial speed\" --values \"1200, 2000, 3000\" --output out/speeds\n"
+    "  brake-judder sweep --parameter \"Inputs/DTV0 scale\" --values \"0.5, 1, 2\" --jobs 2 --output out/dtv0\n"
+    "  brake-judder sweep --print-parameters                    # the case parameters a sweep can vary\n";
 
 std::string slug(const std::string& s) {
   std::string o;

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -25,6 +28,79 @@ TEST(CommandLine, EverySubcommandAnswersDashHWithItsUsage) {
     const Result r = run_command_line(c + " -h", "cli/help-" + c);
     EXPECT_EQ(r.status, 0) << c << ": " << r.log;
     EXPECT_NE(r.log.find("usage: brake-judder " + c), std::string::npos) << c << ": " << r.log;
+  }
+}
+
+// The lines after "examples:" up to the end of the help text.
+std::vector<std::string> example_lines(const std::string& help) {
+  std::vector<std::string> out;
+  const std::size_t at = help.find("\nexamples:\n");
+  if (at == std::string::npos)
+    return out;
+  std::istringstream in(help.substr(at + 11));
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty())
+      out.push_back(line);
+  return out;
+}
+
+// True when `--print-parameters` of a command has the entry "A/B/Entry": subsections A, B
+// entered in this order (each `subsection X` at the depth of its path) and `set Entry` in B.
+bool has_entry(const std::string& printed, const std::string& path) {
+  std::vector<std::string> parts;
+  std::istringstream p(path);
+  for (std::string part; std::getline(p, part, '/');)
+    parts.push_back(part);
+  std::istringstream in(printed);
+  std::vector<std::string> stack;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t b = line.find_first_not_of(' ');
+    if (b == std::string::npos || line[b] == '#')
+      continue;
+    const std::string t = line.substr(b);
+    if (t.rfind("subsection ", 0) == 0)
+      stack.push_back(t.substr(11));
+    else if (t == "end" && !stack.empty())
+      stack.pop_back();
+    else if (t.rfind("set ", 0) == 0) {
+      std::string name = t.substr(4, t.find('=') - 4);
+      name.erase(name.find_last_not_of(' ') + 1);
+      std::vector<std::string> here = stack;
+      here.push_back(name);
+      if (here == parts)
+        return true;
+    }
+  }
+  return false;
+}
+
+// Every subcommand's help ends with examples of its own command line: they use only options its
+// usage names and only parameters it declares (a renamed option or entry breaks this test).
+TEST(CommandLine, EverySubcommandsHelpHasExamplesThatUseItsOwnOptionsAndParameters) {
+  const std::regex option(R"((^|\s)(--[a-z][a-z-]*))");
+  const std::regex set_entry(R"re(--set "([^"=]+)=)re");
+  for (const std::string c :
+       {"mesh", "thermal", "judder", "compare", "run", "sweep", "synth", "close-loop", "tei"}) {
+    const Result h = run_command_line(c + " --help", "cli/examples-help-" + c);
+    ASSERT_EQ(h.status, 0) << c << ": " << h.log;
+    const std::string synopsis = h.log.substr(0, h.log.find("\n\n"));
+    const auto examples = example_lines(h.log);
+    EXPECT_GE(examples.size(), 2u) << c << ": no 'examples:' section with two lines\n" << h.log;
+    const Result p = run_command_line(c + " --print-parameters", "cli/examples-prm-" + c);
+    ASSERT_EQ(p.status, 0) << c << ": " << p.log;
+    for (const auto& e : examples) {
+      EXPECT_NE(e.find("brake-judder " + c), std::string::npos) << c << ": example '" << e << "'";
+      const std::string cmd = e.substr(0, e.find("  #")); // without the trailing comment
+      for (std::sregex_iterator it(cmd.begin(), cmd.end(), option), end; it != end; ++it) {
+        const std::string o = (*it)[2];
+        EXPECT_NE(synopsis.find(o), std::string::npos)
+            << c << ": example '" << e << "' uses " << o << ", which the usage does not name";
+      }
+      for (std::sregex_iterator it(cmd.begin(), cmd.end(), set_entry), end; it != end; ++it)
+        EXPECT_TRUE(has_entry(p.log, (*it)[1]))
+            << c << ": example '" << e << "' sets '" << (*it)[1]
+            << "', which --print-parameters does not declare";
+    }
   }
 }
 

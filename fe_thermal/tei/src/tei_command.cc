@@ -7,6 +7,7 @@
 #include "common/errors.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
+#include "common/script_path.h"
 #include "tei/tei_parameters.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -32,25 +33,19 @@ const char* usage =
     "(symmetric: thickness variation; antisymmetric: waviness) it prints the critical sliding\n"
     "speed, the growth rate at the stop's initial speed and the amplification over the stop.\n"
     "Writes into DIR (default results/tei): tei.csv, summary.json, parameters.prm/.json and\n"
-    "tei.png. docs/fe_thermal-tei.md has the model and its verification.\n";
+    "tei.png. docs/fe_thermal-tei.md has the model and its verification.\n\n"
+    "examples:\n"
+    "  brake-judder tei --output out/tei                        # the paper's disc and pads\n"
+    "  brake-judder tei --set \"Stop/Initial speed=3000\" --output out/tei-3000rpm\n"
+    "  brake-judder tei --print-parameters > tei.prm\n";
 
-// <source>/fe_thermal/tei/src/tei_command.cc -> <source>/fe_thermal/tei/scripts/plot_tei.py; an
-// installed tree: <prefix>/share/brake-judder/plot_tei.py. BRAKE_JUDDER_TEI_PLOT_SCRIPT wins.
+// An installed tree's <prefix>/share/brake-judder/plot_tei.py, else the checkout's
+// fe_thermal/tei/scripts/plot_tei.py (common/script_path.h). BRAKE_JUDDER_TEI_PLOT_SCRIPT wins.
 std::filesystem::path plot_script() {
   std::error_code ec;
   if (const char* env = std::getenv("BRAKE_JUDDER_TEI_PLOT_SCRIPT"); env && *env)
     return std::filesystem::exists(env, ec) ? std::filesystem::path(env) : std::filesystem::path();
-  const std::filesystem::path here(__FILE__);
-  std::vector<std::filesystem::path> candidates;
-  if (here.is_absolute())
-    candidates.push_back(here.parent_path().parent_path() / "scripts" / "plot_tei.py");
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec)
-    candidates.push_back(exe.parent_path() / ".." / "share" / "brake-judder" / "plot_tei.py");
-  for (const auto& p : candidates)
-    if (std::filesystem::exists(p, ec))
-      return p;
-  return {};
+  return common::find_script("plot_tei.py", "fe_thermal/tei/scripts/plot_tei.py");
 }
 
 std::string number(double v, const char* format = "%.6g") {

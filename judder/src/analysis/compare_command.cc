@@ -216,9 +216,20 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
 
 int compare_command(const std::vector<std::string>& args) {
   const std::string usage =
-      "usage: brake-judder compare [analysis.prm|.json] --without A/timeseries.csv "
-      "--with B/timeseries.csv [--output DIR] [--set \"Analysis/Entry=value\"] "
-      "[--print-parameters] [--quiet]";
+      "usage: brake-judder compare [analysis.prm|.json] --without A/timeseries.csv\n"
+      "                            --with B/timeseries.csv [--output DIR]\n"
+      "                            [--set \"Analysis/Entry=value\"]... [--print-parameters]\n"
+      "                            [--quiet] [--help]\n\n"
+      "Compares two judder runs of the same stop, without and with thermo-mechanical coupling\n"
+      "(paper Section 5.2): both runs' analysis (per-revolution BPV/BTV, order maps, STFT), the\n"
+      "envelopes of brake pressure and torque, and the T-M contributions C_u, C_l, C_a (Fig. 14).\n"
+      "Writes into DIR (default results/compare): comparison.json, envelopes_*.csv,\n"
+      "contribution_*.csv, without/ and with/ (each run's analysis) and the figures.\n\n"
+      "examples:\n"
+      "  brake-judder compare --without out/judder/timeseries.csv "
+      "--with out/judder-tm/timeseries.csv\n"
+      "  brake-judder compare --without a/timeseries.csv --with b/timeseries.csv "
+      "--set \"Analysis/Contribution definition=paper\" --output out/cmp";
   const common::CommandLine cl(args, {"--without", "--with", "--output", "--set"},
                                {"--print-parameters", "--help", "--quiet"});
   if (cl.flag("--help")) {

@@ -15,10 +15,7 @@ std::filesystem::path plot_script_path() {
   std::error_code ec;
   if (const char* env = std::getenv("BRAKE_JUDDER_PLOT_SCRIPT"); env && *env)
     return std::filesystem::exists(env, ec) ? std::filesystem::path(env) : std::filesystem::path();
-  // This file lives in <source>/judder/src/analysis/ (CMake compiles it by its absolute path).
-  const std::filesystem::path here(__FILE__);
-  return common::find_script("plot_judder.py", here.parent_path().parent_path().parent_path() /
-                                                   "scripts" / "plot_judder.py");
+  return common::find_script("plot_judder.py", "judder/scripts/plot_judder.py");
 }
 
 bool run_plot_script(const std::string& mode, const std::filesystem::path& dir) {
