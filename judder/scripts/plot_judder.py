@@ -116,7 +116,7 @@ def plot_run(d):
     s = read(os.path.join(d, "signals.csv"))
     r = read(os.path.join(d, "revolutions.csv"))
     fig, axes = plt.subplots(3, 2, figsize=(12, 9), sharex=True)
-    time_panels(axes, s, "signal", "-")
+    time_panels(axes, s, "sampled signal", "-")
     ok = r["complete"] > 0.5
     ax = axes.ravel()
     ax[3].plot(r["t_mid_s"][ok], r["bpv_p2p_bar"][ok], "o-", ms=3, color="C3",
@@ -168,15 +168,89 @@ def plot_run(d):
     save(fig, os.path.join(d, "order_map.png"))
 
 
+RUNS = [("without", "without T-M (DTV0)", "C0"), ("with", "with T-M (DTV0 + DTV_T)", "C3")]
+
+
+def zoom_window(d, revs):
+    """Three revolutions of the with-T-M run centred on its largest BPV (figures.json, from the
+    C++ analysis), else on its last complete revolution."""
+    t_at = np.nan
+    path = os.path.join(d, "with", "figures.json")
+    if os.path.isfile(path):
+        with open(path) as f:
+            t_at = json.load(f).get("max_bpv_time_s", np.nan)
+    ok = revs["complete"] > 0.5
+    if not ok.any():
+        return None
+    t_mid = revs["t_mid_s"][ok]
+    k = int(np.argmin(abs(t_mid - t_at))) if np.isfinite(t_at) else len(t_mid) - 1
+    k = min(max(k, 1), len(t_mid) - 2)
+    return revs["t_begin_s"][ok][k - 1], revs["t_end_s"][ok][k + 1]
+
+
+def plot_compare_time(d):
+    """Fig. 12 without and with T-M in a form where the two can be told apart: per revolution
+    the range (min-max band, from revolutions.csv) and the peak-to-peak BPV/BTV instead of two
+    overlaid 40 Hz signals, and a zoomed window of the raw signals around the largest BPV."""
+    sig = {k: read(os.path.join(d, k, "signals.csv")) for k, _, _ in RUNS}
+    rev = {k: read(os.path.join(d, k, "revolutions.csv")) for k, _, _ in RUNS}
+    fig, axes = plt.subplots(4, 2, figsize=(12, 12))
+    (a_speed, a_acc), (a_p, a_m), (a_bpv, a_btv), (z_p, z_m) = axes
+    window = zoom_window(d, rev["with"])
+    for key, label, c in RUNS:
+        s, r = sig[key], rev[key]
+        ok = r["complete"] > 0.5
+        t = r["t_mid_s"][ok]
+        a_speed.plot(s["time_s"], s["speed_rpm"], color=c, lw=1.0,
+                     ls="-" if key == "without" else "--", label=label)
+        for ax, lo, hi, mean in [
+                (a_p, "pressure_min_bar", "pressure_max_bar", "pressure_mean_bar"),
+                (a_m, "torque_min_Nm", "torque_max_Nm", "torque_mean_Nm"),
+                (a_acc, "caliper_accel_min_ms2", "caliper_accel_max_ms2", None)]:
+            if lo not in r.dtype.names:
+                continue
+            ax.fill_between(t, r[lo][ok], r[hi][ok], color=c, alpha=0.3, lw=0,
+                            label="%s: min-max per revolution" % label)
+            ax.plot(t, r[lo][ok], color=c, lw=0.8)
+            ax.plot(t, r[hi][ok], color=c, lw=0.8)
+            if mean:
+                ax.plot(t, r[mean][ok], color=c, lw=0.8, ls=":",
+                        label="%s: mean per revolution" % label)
+        a_bpv.plot(t, r["bpv_p2p_bar"][ok], "o-", ms=2.5, lw=1, color=c, label=label)
+        a_btv.plot(t, r["btv_p2p_Nm"][ok], "o-", ms=2.5, lw=1, color=c, label=label)
+        if window:
+            w = (s["time_s"] >= window[0]) & (s["time_s"] <= window[1])
+            z_p.plot(s["time_s"][w], s["pressure_bar"][w], color=c, lw=1, label=label)
+            z_m.plot(s["time_s"][w], s["torque_Nm"][w], color=c, lw=1, label=label)
+    a_speed.set_ylabel("disc speed [rpm]")
+    a_acc.set_ylabel("caliper acceleration [m/s²]")
+    a_p.set_ylabel("brake pressure P_b [bar]")
+    a_m.set_ylabel("brake torque M_b [N·m]")
+    a_bpv.set_ylabel("BPV peak-to-peak per revolution [bar]")
+    a_btv.set_ylabel("BTV peak-to-peak per revolution [N·m]")
+    z_p.set_ylabel("brake pressure P_b [bar]")
+    z_m.set_ylabel("brake torque M_b [N·m]")
+    if window:
+        for ax in (a_p, a_m, a_bpv, a_btv):
+            ax.axvspan(window[0], window[1], color="0.85", zorder=0)
+        z_p.set_title("zoom: 3 revolutions around the largest BPV with T-M (grey band above)",
+                      fontsize=9)
+        z_m.set_title("zoom: the same window", fontsize=9)
+    for ax in axes.ravel():
+        ax.set_xlabel("time [s]")
+        ax.grid(alpha=0.3)
+    for ax in (a_speed, a_bpv, z_p):
+        ax.legend(fontsize=8)
+    a_p.legend(fontsize=7, loc="lower left")
+    fig.suptitle("Without and with T-M coupling (cf. paper Fig. 12): per-revolution ranges, "
+                 "peak-to-peak variations and a zoomed window")
+    save(fig, os.path.join(d, "compare_time.png"))
+
+
 def plot_compare(d):
     wo = read(os.path.join(d, "without", "signals.csv"))
     w = read(os.path.join(d, "with", "signals.csv"))
-    fig, axes = plt.subplots(3, 2, figsize=(12, 9), sharex=True)
-    time_panels(axes, wo, "without T-M", "-")
-    time_panels(axes, w, "with T-M", "-")
-    axes.ravel()[0].legend(fontsize=8)
-    fig.suptitle("Without and with T-M coupling (cf. paper Fig. 12)")
-    save(fig, os.path.join(d, "compare_time.png"))
+    plot_compare_time(d)
 
     fig, axes = plt.subplots(2, 1, figsize=(11, 8), sharex=True)
     for ax, (name, col, unit) in zip(axes, [("pressure", "pressure_bar", "bar"),

@@ -10,6 +10,7 @@ C++ stages write (nothing is computed here beyond reshaping for the plots).
 
 Exit status: 0 ok, 2 usage or missing file, 3 matplotlib/numpy not installed.
 """
+import json
 import os
 import signal
 import sys
@@ -80,9 +81,10 @@ def run_figures(run, rep=None):
     # Fig. 7-like: friction-face temperature under the thermocouples over the stop.
     h, d = read(os.path.join(th, "sensors.csv"))
     fig, ax = plt.subplots(figsize=(7, 4))
-    for name in ("temp_inner_C", "temp_outer_C"):
+    for name, label in (("temp_inner_C", "inboard friction face"),
+                        ("temp_outer_C", "outboard friction face")):
         if name in h:
-            ax.plot(d[:, h.index("time_s")], d[:, h.index(name)], label=name.replace("_C", ""))
+            ax.plot(d[:, h.index("time_s")], d[:, h.index(name)], label=label)
     ax.axhspan(100, 300, color="0.9", label="paper: 100-300 C")
     ax.set_xlabel("time [s]")
     ax.set_ylabel("temperature [C]")
@@ -104,11 +106,16 @@ def run_figures(run, rep=None):
     axes[0].set_ylabel("DTV_T minus its mean [um]")
     axes[0].set_title("Thermal thickness variation at R_e")
     axes[0].legend(fontsize=8)
-    m = axes[1].pcolormesh(phi, t, v, shading="auto", cmap="viridis")
-    fig.colorbar(m, ax=axes[1], label="DTV_T [um]")
+    # The map without its circumferential mean (the uniform thickness growth, tens of um, that
+    # would otherwise hide a pattern of a few um); symmetric colour scale around zero.
+    dev = v - v.mean(axis=1, keepdims=True)
+    lim = float(np.nanmax(np.abs(dev))) or 1.0
+    m = axes[1].pcolormesh(phi, t, dev, shading="auto", cmap="RdBu_r", vmin=-lim, vmax=lim)
+    fig.colorbar(m, ax=axes[1], label="DTV_T minus its circumferential mean [um]")
     axes[1].set_xlabel("disc angle [deg]")
     axes[1].set_ylabel("time [s]")
-    axes[1].set_title("DTV_T(t, phi)")
+    axes[1].set_title("DTV_T(t, phi) minus its mean around the disc (mean at the end: %.1f um)"
+                      % float(v[-1].mean()), fontsize=9)
     save(fig, os.path.join(rep, "fig10_dtvT.png"))
 
     # Fig. 8-like: thickness change (inner + outer face) around the disc at each radius, 4 s.
@@ -142,12 +149,19 @@ def sweep_figure(folder):
     axes[0].set_ylabel("max BPV [bar]")
     axes[1].plot(x, c["max_btv_without_Nm"], "o-", label="without T-M")
     axes[1].plot(x, c["max_btv_with_Nm"], "s-", label="with T-M")
-    axes[1].set_ylabel("max BTV [N m]")
-    axes[2].plot(x, c["c_pressure_max_pct"], "o-", label="C_a pressure")
-    axes[2].plot(x, c["c_torque_max_pct"], "s-", label="C_a torque")
+    axes[1].set_ylabel("max BTV [N·m]")
+    axes[2].plot(x, c["c_pressure_max_pct"], "o-", label="C_a on brake pressure")
+    axes[2].plot(x, c["c_torque_max_pct"], "s-", label="C_a on brake torque")
     axes[2].set_ylabel("T-M contribution [%]")
+    # The swept parameter's name from the table's sidecar (docs/formats.md), else generic.
+    xlabel = "swept value"
+    side = os.path.join(folder, "sweep.meta.json")
+    if os.path.isfile(side):
+        with open(side) as f:
+            xlabel = json.load(f).get("properties", {}).get("parameter", xlabel)
     for a in axes:
-        a.set_xlabel("swept value")
+        a.set_xlabel(xlabel)
+        a.grid(alpha=0.3)
         a.legend()
     save(fig, os.path.join(folder, "sweep.png"))
 
