@@ -1,8 +1,22 @@
 // The executable's command line: --version, -h/--help on every subcommand, --quiet everywhere.
+#include "closeloop/close_loop_command.h"
+#include "closeloop/synth_command.h"
+#include "common/errors.h"
+#include "common/parameters.h"
+#include "fe_thermal/thermal_stage.h"
+#include "judder/analysis/compare_command.h"
+#include "judder/judder_stage.h"
+#include "mesher/mesh_command.h"
+#include "pipeline/case_parameters.h"
 #include "pipeline_test_support.h"
+#include "tei/tei_parameters.h"
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -79,6 +93,18 @@ bool has_entry(const std::string& printed, const std::string& path) {
 TEST(CommandLine, EverySubcommandsHelpHasExamplesThatUseItsOwnOptionsAndParameters) {
   const std::regex option(R"((^|\s)(--[a-z][a-z-]*))");
   const std::regex set_entry(R"re(--set "([^"=]+)=)re");
+  const std::regex set_value(R"re(--set "([^"]+)")re");
+  // Each command's parameter declaration: an example's --set must also pass its value's check.
+  const std::map<std::string, std::function<void(dealii::ParameterHandler&)>> declare = {
+      {"mesh", mesher::declare_mesh_parameters},
+      {"thermal", fe_thermal::ThermalStage::declare_parameters},
+      {"judder", judder::JudderStage::declare_parameters},
+      {"compare", judder::analysis::CompareStage::declare_parameters},
+      {"run", pipeline::CaseParameters::declare},
+      {"sweep", pipeline::CaseParameters::declare},
+      {"synth", closeloop::declare_synth_parameters},
+      {"close-loop", closeloop::declare_close_loop_parameters},
+      {"tei", tei::TeiParameters::declare}};
   for (const std::string c :
        {"mesh", "thermal", "judder", "compare", "run", "sweep", "synth", "close-loop", "tei"}) {
     const Result h = run_command_line(c + " --help", "cli/examples-help-" + c);
@@ -100,6 +126,12 @@ TEST(CommandLine, EverySubcommandsHelpHasExamplesThatUseItsOwnOptionsAndParamete
         EXPECT_TRUE(has_entry(p.log, (*it)[1]))
             << c << ": example '" << e << "' sets '" << (*it)[1]
             << "', which --print-parameters does not declare";
+      for (std::sregex_iterator it(cmd.begin(), cmd.end(), set_value), end; it != end; ++it) {
+        dealii::ParameterHandler prm;
+        declare.at(c)(prm);
+        EXPECT_NO_THROW(common::apply_overrides(prm, {(*it)[1]}))
+            << c << ": example '" << e << "': --set \"" << (*it)[1] << "\" is refused";
+      }
     }
   }
 }

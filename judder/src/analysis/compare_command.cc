@@ -223,13 +223,13 @@ int compare_command(const std::vector<std::string>& args) {
       "Compares two judder runs of the same stop, without and with thermo-mechanical coupling\n"
       "(paper Section 5.2): both runs' analysis (per-revolution BPV/BTV, order maps, STFT), the\n"
       "envelopes of brake pressure and torque, and the T-M contributions C_u, C_l, C_a (Fig. 14).\n"
-      "Writes into DIR (default results/compare): comparison.json, envelopes_*.csv,\n"
+      "Writes into DIR (default ./compare): comparison.json, envelopes_*.csv,\n"
       "contribution_*.csv, without/ and with/ (each run's analysis) and the figures.\n\n"
       "examples:\n"
       "  brake-judder compare --without out/judder/timeseries.csv "
       "--with out/judder-tm/timeseries.csv\n"
       "  brake-judder compare --without a/timeseries.csv --with b/timeseries.csv "
-      "--set \"Analysis/Contribution definition=paper\" --output out/cmp";
+      "--set \"Analysis/Contribution definition=literal\" --output out/cmp";
   const common::CommandLine cl(args, {"--without", "--with", "--output", "--set"},
                                {"--print-parameters", "--help", "--quiet"});
   if (cl.flag("--help")) {
