@@ -417,16 +417,10 @@ int close_loop_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(
       args, {"--output", "--set", "--effects"},
       {"--fast", "--print-parameters", "--print-priors", "--help", "--quiet"});
-  if (cl.flag("--help")) {
-    std::cout << usage;
-    return 0;
-  }
+  if (const auto status = common::answer_help_or_print_parameters(cl, usage, declare))
+    return *status;
   dealii::ParameterHandler prm;
   declare(prm);
-  if (cl.flag("--print-parameters")) {
-    common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
   if (cl.flag("--print-priors")) {
     print_priors(prm, std::cout);
     return 0;

@@ -56,22 +56,13 @@ int synth_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(args,
                                {"--output", "--set", "--dtv", "--dtvT", "--sensors", "--record"},
                                {"--print-parameters", "--help", "--quiet"});
-  if (cl.flag("--help")) {
-    std::cout << usage;
-    return 0;
-  }
-  dealii::ParameterHandler prm;
-  declare(prm);
-  if (cl.flag("--print-parameters")) {
-    common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
+  if (const auto status = common::answer_help_or_print_parameters(cl, usage, declare))
+    return *status;
   cl.require_at_most_positional(1, usage);
   common::require(cl.has("--output"),
                   std::string("synth: --output RUN_DIR is required\n\n") + usage);
-  if (!cl.positional().empty())
-    common::parse_parameter_file(prm, cl.positional()[0]);
-  common::apply_overrides(prm, cl.values("--set"));
+  dealii::ParameterHandler prm;
+  common::declare_and_apply(prm, declare, common::parameter_source(cl));
   prm.enter_subsection("Excitation");
   if (cl.has("--dtv")) {
     prm.set("DTV0 source", "file");

@@ -1,8 +1,12 @@
 #include "common/command_line.h"
 
 #include "common/errors.h"
+#include "common/mpi_session.h"
+
+#include <deal.II/base/mpi.h>
 
 #include <cctype>
+#include <iostream>
 
 namespace common {
 
@@ -67,6 +71,33 @@ ParameterSource parameter_source(const CommandLine& cl) {
     source.file = cl.positional().front();
   source.overrides = cl.values("--set");
   return source;
+}
+
+std::optional<int> answer_help_or_print_parameters(const CommandLine& cl,
+                                                   const std::string& usage,
+                                                   const DeclareParameters& declare) {
+  if (cl.flag("--help")) {
+    std::cout << usage;
+    if (!usage.empty() && usage.back() != '\n')
+      std::cout << '\n';
+    return 0;
+  }
+  if (cl.flag("--print-parameters")) {
+    dealii::ParameterHandler prm;
+    declare(prm);
+    // Under mpirun every rank runs the command: one copy of the file, not N interleaved.
+    if (!mpi::initialized() || dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      print_default_parameters(prm, std::cout);
+    return 0;
+  }
+  return std::nullopt;
+}
+
+void declare_and_apply(dealii::ParameterHandler& prm,
+                       const DeclareParameters& declare,
+                       const ParameterSource& source) {
+  declare(prm);
+  source.apply(prm);
 }
 
 } // namespace common

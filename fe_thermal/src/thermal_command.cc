@@ -33,27 +33,17 @@ const char* usage =
 int thermal_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(args, {"--output", "--set", "--mesh", "--history"},
                                {"--print-parameters", "--help", "--quiet"});
-  if (cl.flag("--help")) {
-    std::cout << usage;
-    return 0;
-  }
+  if (const auto status =
+          common::answer_help_or_print_parameters(cl, usage, ThermalStage::declare_parameters))
+    return *status;
   cl.require_at_most_positional(1, usage);
-  if (cl.flag("--print-parameters")) {
-    dealii::ParameterHandler prm;
-    ThermalStage::declare_parameters(prm);
-    if (!common::mpi::initialized() ||
-        dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-      common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
   // The command line onto the stage's inputs: the file and --set give the stage's parameters
   // (the shared Stop and Brake entries among them), --mesh and --history the input files.
   ThermalStage::Inputs in;
   in.parameters = common::parameter_source(cl);
   {
     dealii::ParameterHandler prm;
-    ThermalStage::declare_parameters(prm);
-    in.parameters.apply(prm);
+    common::declare_and_apply(prm, ThermalStage::declare_parameters, in.parameters);
     in.stop = common::StopConditions::parse(prm);
     in.brake = common::BrakeGeometry::parse(prm);
   }

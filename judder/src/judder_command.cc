@@ -30,16 +30,9 @@ const char* usage =
 int judder_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(args, {"--output", "--set", "--dtv", "--dtvT"},
                                {"--print-parameters", "--help", "--quiet"});
-  if (cl.flag("--help")) {
-    std::cout << usage;
-    return 0;
-  }
-  if (cl.flag("--print-parameters")) {
-    dealii::ParameterHandler prm;
-    JudderStage::declare_parameters(prm);
-    common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
+  if (const auto status =
+          common::answer_help_or_print_parameters(cl, usage, JudderStage::declare_parameters))
+    return *status;
   cl.require_at_most_positional(1, usage);
   // The command line onto the stage's inputs: the file and --set give the stage's parameters
   // (the shared Stop and Brake entries among them), --dtv DTV0, --dtvT the thermal table.
@@ -47,8 +40,7 @@ int judder_command(const std::vector<std::string>& args) {
   in.parameters = common::parameter_source(cl);
   {
     dealii::ParameterHandler prm;
-    JudderStage::declare_parameters(prm);
-    in.parameters.apply(prm);
+    common::declare_and_apply(prm, JudderStage::declare_parameters, in.parameters);
     in.stop = common::StopConditions::parse(prm);
     in.brake = common::BrakeGeometry::parse(prm);
   }

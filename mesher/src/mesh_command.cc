@@ -43,25 +43,17 @@ void declare_mesh_parameters(dealii::ParameterHandler& prm) {
 int mesh_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(args, {"--dtv", "--output", "--set"},
                                {"--print-parameters", "--help", "--quiet"});
-  if (cl.flag("--help")) {
-    std::cout << usage;
-    return 0;
-  }
+  if (const auto status =
+          common::answer_help_or_print_parameters(cl, usage, MeshStage::declare_parameters))
+    return *status;
   cl.require_at_most_positional(1, usage);
-  if (cl.flag("--print-parameters")) {
-    dealii::ParameterHandler prm;
-    MeshStage::declare_parameters(prm);
-    common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
   // The command line onto the stage's inputs: the file and --set give the stage's parameters
   // (the shared Brake entries among them), --dtv the run-out.
   MeshStage::Inputs in;
   in.parameters = common::parameter_source(cl);
   {
     dealii::ParameterHandler prm;
-    MeshStage::declare_parameters(prm);
-    in.parameters.apply(prm);
+    common::declare_and_apply(prm, MeshStage::declare_parameters, in.parameters);
     in.brake = common::BrakeGeometry::parse(prm);
   }
   if (cl.has("--dtv"))

@@ -283,16 +283,11 @@ int run_command(const std::vector<std::string>& args) {
       "  brake-judder run --print-parameters > case.prm && brake-judder run case.prm --force\n";
   const common::CommandLine cl(args, {"--output", "--set"},
                                {"--print-parameters", "--help", "--force", "--quiet"});
-  if (cl.flag("--help")) {
-    std::cout << usage;
-    return 0;
-  }
+  if (const auto status =
+          common::answer_help_or_print_parameters(cl, usage, CaseParameters::declare))
+    return *status;
   dealii::ParameterHandler prm;
   CaseParameters::declare(prm);
-  if (cl.flag("--print-parameters")) {
-    common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
   cl.require_at_most_positional(1, usage);
   std::string case_text;
   fs::path case_folder = fs::current_path();

@@ -66,16 +66,10 @@ double at(const nlohmann::json& j, std::initializer_list<const char*> path) {
 int sweep_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(args, {"--output", "--set", "--parameter", "--values", "--jobs"},
                                {"--help", "--force", "--quiet", "--print-parameters"});
-  if (cl.flag("--help")) {
-    std::cout << usage;
-    return 0;
-  }
-  if (cl.flag("--print-parameters")) { // the case parameters every swept run takes
-    dealii::ParameterHandler defaults;
-    CaseParameters::declare(defaults);
-    common::print_default_parameters(defaults, std::cout);
-    return 0;
-  }
+  // --print-parameters: the case parameters every swept run takes.
+  if (const auto status =
+          common::answer_help_or_print_parameters(cl, usage, CaseParameters::declare))
+    return *status;
   const bool quiet = cl.flag("--quiet");
   cl.require_at_most_positional(1, usage);
   const std::string parameter = cl.value("--parameter", "Stop/Line pressure");

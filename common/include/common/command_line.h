@@ -8,7 +8,9 @@
 // wherever the subcommand declares --help.
 #include "common/parameters.h"
 
+#include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -41,5 +43,22 @@ private:
 /// A stage command's own parameters: its parameter file (the one positional argument, if
 /// given) and the --set overrides, as the stage's Inputs take them.
 ParameterSource parameter_source(const CommandLine& cl);
+
+/// How a command declares its parameters (e.g. JudderStage::declare_parameters).
+using DeclareParameters = std::function<void(dealii::ParameterHandler&)>;
+
+/// The preamble every subcommand shares, in one order: -h/--help prints `usage`;
+/// --print-parameters prints the documented defaults that `declare` gives (on the first MPI
+/// rank only, when MPI runs). Returns the exit status (0) when one of them was given, else
+/// nothing: the command goes on with its input.
+std::optional<int> answer_help_or_print_parameters(const CommandLine& cl,
+                                                   const std::string& usage,
+                                                   const DeclareParameters& declare);
+
+/// Declares the command's parameters into `prm` and applies `source` (its file, then --set):
+/// every value checked against its pattern, an InputError naming the file or the --set.
+void declare_and_apply(dealii::ParameterHandler& prm,
+                       const DeclareParameters& declare,
+                       const ParameterSource& source);
 
 } // namespace common

@@ -78,20 +78,11 @@ nlohmann::json mode_json(const ModeResult& r) {
 int tei_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(args, {"--output", "--set"},
                                {"--print-parameters", "--help", "--quiet"});
-  if (cl.flag("--help")) {
-    std::cout << usage;
-    return 0;
-  }
-  dealii::ParameterHandler prm;
-  TeiParameters::declare(prm);
-  if (cl.flag("--print-parameters")) {
-    common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
+  if (const auto status = common::answer_help_or_print_parameters(cl, usage, TeiParameters::declare))
+    return *status;
   cl.require_at_most_positional(1, usage);
-  if (!cl.positional().empty())
-    common::parse_parameter_file(prm, cl.positional()[0]);
-  common::apply_overrides(prm, cl.values("--set"));
+  dealii::ParameterHandler prm;
+  common::declare_and_apply(prm, TeiParameters::declare, common::parameter_source(cl));
   const TeiParameters params = TeiParameters::parse(prm);
   common::OutputFolder out_folder(cl.value("--output", "results/tei"), "tei");
   const std::filesystem::path out = out_folder.path();

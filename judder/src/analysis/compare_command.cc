@@ -232,16 +232,9 @@ int compare_command(const std::vector<std::string>& args) {
       "--set \"Analysis/Contribution definition=literal\" --output out/cmp";
   const common::CommandLine cl(args, {"--without", "--with", "--output", "--set"},
                                {"--print-parameters", "--help", "--quiet"});
-  if (cl.flag("--help")) {
-    std::cout << usage << "\n";
-    return 0;
-  }
-  if (cl.flag("--print-parameters")) {
-    dealii::ParameterHandler prm;
-    CompareStage::declare_parameters(prm);
-    common::print_default_parameters(prm, std::cout);
-    return 0;
-  }
+  if (const auto status =
+          common::answer_help_or_print_parameters(cl, usage, CompareStage::declare_parameters))
+    return *status;
   cl.require_at_most_positional(1, usage);
   CompareStage::Inputs in;
   in.parameters = common::parameter_source(cl);
