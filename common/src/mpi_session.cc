@@ -2,7 +2,9 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <csignal>
 #include <cstdlib>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 
@@ -40,7 +42,17 @@ void ensure_initialized() {
   State& s = state();
   if (s.argc == nullptr)
     throw std::logic_error("MPI requested outside an MpiSession (main() must own one)");
+  // MPI_Init (Open MPI's run-time and PMIx) installs its own handlers for the termination
+  // signals, which end the process at once: a Ctrl-C or SIGTERM during the thermal stage then
+  // left the stage's staging folder behind, without a message. The handlers the process had
+  // before (common/interrupt.h: children ended, temporaries removed, exit 130/143) are put back.
+  constexpr int signals[] = {SIGINT, SIGTERM, SIGHUP};
+  struct sigaction before[std::size(signals)];
+  for (std::size_t i = 0; i < std::size(signals); ++i)
+    ::sigaction(signals[i], nullptr, &before[i]);
   s.mpi = std::make_unique<dealii::Utilities::MPI::MPI_InitFinalize>(*s.argc, *s.argv, 1);
+  for (std::size_t i = 0; i < std::size(signals); ++i)
+    ::sigaction(signals[i], &before[i], nullptr);
 }
 
 } // namespace mpi

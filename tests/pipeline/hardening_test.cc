@@ -240,6 +240,54 @@ TEST(Hardening, CtrlCDuringRunEndsWith130AndTheRerunResumesTheFinishedStages) {
   EXPECT_TRUE(fs::exists(out / "report" / "report.md"));
 }
 
+// SIGTERM (a batch system's kill) in the middle of the thermal stage, after its first checkpoint:
+// the command ends with 143 and its message, no staging folder is left (MPI_Init, done lazily by
+// that stage, had replaced the SIGTERM handler: the process died at once, without a word, and
+// left thermal.tmp-<pid>; SIGINT was not affected), the
+// checkpoint stays, and the next `run` resumes the stage from it and ends with the tables of an
+// uninterrupted run, digit for digit (docs/fe_thermal.md "Checkpoint and resume").
+TEST(Hardening, SigtermInTheThermalStageKeepsItsCheckpointAndTheRerunResumesToTheSameResult) {
+  const fs::path d = fresh("sigterm_thermal");
+  const auto args_for = [](const fs::path& out) {
+    std::vector<std::string> args = {"run", "--output", out.string()};
+    for (const std::string& set :
+         {"Mesh/Parameter file=" + std::string(BRAKE_SOURCE_DIR) + "/meshes/paper-disc-coarse.prm",
+          std::string("Stop/Initial speed=300"),
+          std::string("Judder/Overrides=Output/Sample rate=1000"),
+          std::string("Analysis/Overrides=Analysis/Judder order=2"),
+          std::string("Thermal/Overrides=Time stepping/Time step=0.01 | Time stepping/Output "
+                      "interval=0.05 | Output/ParaView interval=0.5 | Checkpoint/Interval=0.25")})
+      args.insert(args.end(), {"--set", set});
+    return args;
+  };
+  const Launched ref = launch(args_for(d / "reference"), d / "reference.log");
+  ASSERT_EQ(wait_status(ref.pid), 0) << slurp(ref.log);
+
+  const fs::path out = d / "case";
+  const Launched l = launch(args_for(out), d / "first.log");
+  ASSERT_TRUE(eventually(
+      [&] { return fs::exists(out / "thermal.checkpoint" / "checkpoint.json"); }, 300))
+      << slurp(l.log);
+  kill(l.pid, SIGTERM);
+  EXPECT_EQ(wait_status(l.pid), 143) << slurp(l.log);
+  EXPECT_NE(slurp(l.log).find("interrupted by SIGTERM"), std::string::npos) << slurp(l.log);
+  EXPECT_TRUE(temporaries_in(d).empty()) << temporaries_in(d).front();
+  EXPECT_FALSE(fs::exists(out / "thermal")) << "the interrupted stage's results";
+  ASSERT_TRUE(fs::exists(out / "thermal.checkpoint" / "checkpoint.json"));
+
+  const Launched again = launch(args_for(out), d / "second.log");
+  ASSERT_EQ(wait_status(again.pid), 0) << slurp(again.log);
+  const std::string log = slurp(again.log);
+  EXPECT_NE(log.find("reusing finished stage judder (without T-M)"), std::string::npos) << log;
+  EXPECT_NE(log.find("thermal: resuming from the checkpoint at t = "), std::string::npos) << log;
+  for (const char* table : {"dtvT.csv", "sensors.csv", "energy.csv", "face_displacement.csv"})
+    EXPECT_EQ(slurp(out / "thermal" / table), slurp(d / "reference" / "thermal" / table))
+        << table << " of the resumed run differs from the uninterrupted one";
+  EXPECT_EQ(slurp(out / "judder" / "with_tm" / "timeseries.csv"),
+            slurp(d / "reference" / "judder" / "with_tm" / "timeseries.csv"));
+  EXPECT_FALSE(fs::exists(out / "thermal.checkpoint")) << "removed once the stage completed";
+}
+
 TEST(Hardening, CtrlCWhileTheFiguresAreDrawnEndsWith130AndLeavesNoPartialPngOrPlotter) {
   const fs::path d = fresh("sigint_plot");
   const fs::path out = d / "judder";
