@@ -4,7 +4,13 @@
 #include "common/child_process.h"
 #include "common/errors.h"
 #include "common/output_folder.h"
+#include "common/parameters.h"
 #include "common/script_path.h"
+#include "fe_thermal/thermal_stage.h"
+#include "pipeline/growth_outlook.h"
+#include "pipeline/tei_margin.h"
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -313,6 +319,19 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     s["figures"]["contribution_torque_max_pct"] = jnum(c_m);
     s["trace_with_tm"] = trace;
   }
+  // What could produce the paper's growth, for this run's conditions: the TEI margin with the
+  // thermal stage's materials as it used them (its echoed parameters.prm) and the judder's stop.
+  GrowthOutlook outlook;
+  if (tm) {
+    dealii::ParameterHandler thermal_prm;
+    fe_thermal::ThermalStage::declare_parameters(thermal_prm);
+    common::parse_parameter_file(thermal_prm, out_ / "thermal" / "parameters.prm");
+    const double stop_time =
+        num(jwo.value("run", nlohmann::json::object()), "stop_time_s");
+    const TeiMargin margin = tei_margin(p_.stop, p_.brake, stop_time, thermal_prm);
+    outlook = growth_outlook(margin, trace, s.value("coupling_passes", nlohmann::json()));
+    s["growth_outlook"] = outlook.json;
+  }
   nlohmann::json table = nlohmann::json::array();
   for (const auto& r : rows)
     table.push_back({{"group", r.group},
@@ -374,6 +393,7 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     md << (any_miss ? "Rows in bold miss the paper's with-T-M simulation by more than 15 %. "
                     : "Every with-T-M row is within 15 % of the paper. ")
        << cause.str() << "\n";
+    md << "\n## What could produce the paper's with-T-M growth\n\n" << outlook.markdown;
   }
   md << "\n## Figures\n\n";
   if (!figure_note.empty())

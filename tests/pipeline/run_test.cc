@@ -84,6 +84,22 @@ TEST(PipelineRun, WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibl
   }
   EXPECT_FALSE(s["paper_case"].get<bool>()); // 300 rpm is not the paper's case
 
+  // What could produce the paper's growth: the TEI margin of this run's conditions (300 rpm:
+  // V0 = 3.0 m/s at R_e) with the factor the FE misses by.
+  EXPECT_NE(md.find("## What could produce the paper's with-T-M growth"), std::string::npos);
+  ASSERT_TRUE(s.contains("growth_outlook")) << s.dump().substr(0, 300);
+  const nlohmann::json& go = s["growth_outlook"];
+  EXPECT_NEAR(go["tei"]["initial_sliding_speed_ms"].get<double>(), 300 * M_PI / 30 * 0.0957,
+              1e-9);
+  EXPECT_EQ(go["tei"]["orders"].size(), 20u);
+  EXPECT_NEAR(go["missing_factor"].get<double>(),
+              s["trace_with_tm"]["dtv_T_needed_for_paper_bpv_um"].get<double>() /
+                  s["trace_with_tm"]["fe_final_dtv_T_second_order_peak_to_peak_um"].get<double>(),
+              1e-12);
+  EXPECT_DOUBLE_EQ(go["tei"]["stop_time_s"].get<double>(),
+                   json_of(d / "judder" / "without_tm" / "summary.json")["run"]["stop_time_s"]
+                       .get<double>());
+
   // Like with like: the paper's 269 kJ is set beside our dissipated energy, not the disc's share.
   EXPECT_NE(md.find("| thermal | energy dissipated by friction over the stop [kJ] | 269 |"),
             std::string::npos);
