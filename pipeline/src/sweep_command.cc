@@ -6,6 +6,10 @@
 #include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/parameters.h"
+#include "fe_thermal/thermal_stage.h"
+#include "judder/analysis/compare_command.h"
+#include "judder/judder_stage.h"
+#include "mesher/mesh_stage.h"
 #include "pipeline/case_parameters.h"
 #include "pipeline/report_writer.h"
 
@@ -34,12 +38,15 @@ const char* usage =
     "Runs `brake-judder run` once per value of one case parameter (default: Stop/Line pressure\n"
     "over the paper's 15, 25, 35, 45 bar; DTV0 amplitude: Inputs/DTV0 scale; initial speed:\n"
     "Stop/Initial speed), N cases at a time as separate processes (default 2), each in\n"
-    "DIR/<case>. Writes DIR/sweep.csv, sweep.json and sweep.png. Each case's log: "
-    "DIR/<case>/run.log.\n\n"
+    "DIR/<case>. A stage's own entry is swept as \"<Stage>: Section/Entry\" (Stage: Mesh,\n"
+    "Thermal, Judder or Analysis; appended to that stage's Overrides of the case). Writes\n"
+    "DIR/sweep.csv (with the FE's relative energy residual per case), sweep.json and sweep.png.\n"
+    "Each case's log: DIR/<case>/run.log.\n\n"
     "examples:\n"
     "  brake-judder sweep --output out/pressures                # 15, 25, 35, 45 bar\n"
     "  brake-judder sweep --parameter \"Stop/Initial speed\" --values \"1200, 2000, 3000\" --output out/speeds\n"
     "  brake-judder sweep --parameter \"Inputs/DTV0 scale\" --values \"0.5, 1, 2\" --jobs 2 --output out/dtv0\n"
+    "  brake-judder sweep --parameter \"Thermal: Materials/Disc/Thermal conductivity\" --values \"35, 52, 70\"\n"
     "  brake-judder sweep --print-parameters                    # the case parameters a sweep can vary\n";
 
 std::string slug(const std::string& s) {
@@ -59,6 +66,50 @@ double at(const nlohmann::json& j, std::initializer_list<const char*> path) {
     p = &p->at(k);
   }
   return p->is_number() ? p->get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+// A stage's entry as the swept parameter: "Thermal: Materials/Disc/Thermal conductivity" (the
+// stage, a colon, the entry of that stage's parameters). Each case then gets the entry appended
+// to the stage's Overrides of the case ("Thermal/Overrides=<the case's> | <entry>=<value>").
+struct StageEntry {
+  std::string stage; ///< Mesh, Thermal, Judder or Analysis; empty: a case parameter
+  std::string entry;
+};
+
+StageEntry stage_entry_of(const std::string& parameter) {
+  const std::size_t colon = parameter.find(':');
+  if (colon == std::string::npos)
+    return {};
+  StageEntry e{common::trim(parameter.substr(0, colon)), common::trim(parameter.substr(colon + 1))};
+  common::require(e.stage == "Mesh" || e.stage == "Thermal" || e.stage == "Judder" ||
+                      e.stage == "Analysis",
+                  "sweep --parameter '" + parameter + "': '" + e.stage +
+                      "' before the colon is not a stage; expected Mesh, Thermal, Judder or "
+                      "Analysis (e.g. \"Thermal: Materials/Disc/Thermal conductivity\")");
+  common::require(!e.entry.empty() && e.entry.find('=') == std::string::npos &&
+                      e.entry.find('|') == std::string::npos,
+                  "sweep --parameter '" + parameter +
+                      "': expected '<stage>: Section/Entry' after the colon");
+  common::require(e.entry.rfind("Stop/", 0) != 0 && e.entry.rfind("Brake/", 0) != 0,
+                  "sweep --parameter '" + parameter + "': " + e.entry +
+                      " is shared by every stage; sweep the case's own '" + e.entry +
+                      "' instead (without a stage prefix)");
+  return e;
+}
+
+common::DeclareParameters stage_declaration(const std::string& stage) {
+  if (stage == "Mesh")
+    return mesher::MeshStage::declare_parameters;
+  if (stage == "Thermal")
+    return fe_thermal::ThermalStage::declare_parameters;
+  if (stage == "Judder")
+    return judder::JudderStage::declare_parameters;
+  return judder::analysis::CompareStage::declare_parameters;
+}
+
+const StageInputs& stage_inputs(const CaseParameters& c, const std::string& stage) {
+  return stage == "Mesh" ? c.mesh : stage == "Thermal" ? c.thermal : stage == "Judder" ? c.judder
+                                                                                      : c.analysis;
 }
 
 } // namespace
@@ -99,16 +150,45 @@ int sweep_command(const std::vector<std::string>& args) {
   common::apply_overrides(prm, sets);
   // Each value is checked against the swept entry's declared range; the message names the sweep
   // option, not the --set it is passed as.
-  for (double v : values) {
-    try {
-      common::apply_overrides(prm, {parameter + "=" + common::cat(v)});
-    } catch (const common::InputError& e) {
-      throw common::InputError("sweep --parameter '" + parameter + "' with value " +
-                               common::cat(v) + " from --values: " + e.what());
+  const StageEntry swept = stage_entry_of(parameter);
+  if (swept.stage.empty()) {
+    for (double v : values) {
+      try {
+        common::apply_overrides(prm, {parameter + "=" + common::cat(v)});
+      } catch (const common::InputError& e) {
+        throw common::InputError("sweep --parameter '" + parameter + "' with value " +
+                                 common::cat(v) + " from --values: " + e.what());
+      }
     }
   }
   const CaseParameters base =
       CaseParameters::parse(prm, case_file.empty() ? fs::current_path() : case_file.parent_path());
+  // A stage's entry: checked against that stage's declaration, on top of the case's file and
+  // overrides for the stage; the case's override text the entry is appended to.
+  std::string stage_overrides;
+  if (!swept.stage.empty()) {
+    prm.enter_subsection(swept.stage);
+    stage_overrides = common::trim(prm.get("Overrides"));
+    prm.leave_subsection();
+    for (double v : values) {
+      try {
+        dealii::ParameterHandler stage_prm;
+        common::declare_and_apply(stage_prm, stage_declaration(swept.stage),
+                                  stage_inputs(base, swept.stage));
+        common::apply_overrides(stage_prm, {swept.entry + "=" + common::cat(v)});
+      } catch (const common::InputError& e) {
+        throw common::InputError("sweep --parameter '" + parameter + "' with value " +
+                                 common::cat(v) + " from --values: " + e.what());
+      }
+    }
+  }
+  // The --set that gives a case its value.
+  const auto case_setting = [&](double v) {
+    if (swept.stage.empty())
+      return parameter + "=" + common::cat(v);
+    return swept.stage + "/Overrides=" + stage_overrides + (stage_overrides.empty() ? "" : " | ") +
+           swept.entry + "=" + common::cat(v);
+  };
   const fs::path out = fs::absolute(
       cl.value("--output", (fs::path("results") / ("sweep-" + slug(parameter))).string()));
   fs::create_directories(out);
@@ -154,8 +234,8 @@ int sweep_command(const std::vector<std::string>& args) {
         argv.push_back(case_file.string());
       for (const auto& s : sets)
         argv.insert(argv.end(), {"--set", s});
-      argv.insert(argv.end(), {"--set", parameter + "=" + common::cat(c.value), "--set",
-                               "Case/Name=" + c.name, "--output", c.folder.string()});
+      argv.insert(argv.end(), {"--set", case_setting(c.value), "--set", "Case/Name=" + c.name,
+                               "--output", c.folder.string()});
       if (cl.flag("--force"))
         argv.push_back("--force");
       if (quiet)
@@ -198,6 +278,7 @@ int sweep_command(const std::vector<std::string>& args) {
                                            "c_torque_max_pct",
                                            "peak_temperature_C",
                                            "dtv_T2_pp_um",
+                                           "energy_residual_rel",
                                            "wall_time_s"};
   std::vector<std::vector<double>> rows;
   nlohmann::json js;
@@ -223,6 +304,9 @@ int sweep_command(const std::vector<std::string>& args) {
                     at(s, {"figures", "contribution_torque_max_pct"}),
                     at(s, {"figures", "thermal", "peak_surface_temperature_C"}),
                     at(s, {"figures", "thermal", "final_dtv_T_second_order_peak_to_peak_um"}),
+                    // The FE's energy balance: residual / heat input over the stop.
+                    at(s, {"figures", "thermal", "energy_J", "residual"}) /
+                        at(s, {"figures", "thermal", "energy_J", "heat_in"}),
                     at(s, {"wall_time_s"})});
     js["cases"].push_back({{"value", c.value},
                            {"name", c.name},

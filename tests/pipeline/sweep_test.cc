@@ -19,7 +19,11 @@
 //   torque) and the number of revolutions in the analysis window; 3 % allows for these (observed
 //   at 300 rpm: 0.05 %).
 #include "../support/python_csv_check.h"
+#include "common/parameters.h"
+#include "fe_thermal/thermal_stage.h"
 #include "pipeline_test_support.h"
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <gtest/gtest.h>
 
@@ -203,4 +207,66 @@ TEST(PipelineSweep, EmptyValueListIsRejectedNamingIt) {
   const Result r = sweep("sweep-no-values", " --values ''");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.log.find("--values"), std::string::npos) << r.log;
+}
+
+// A stage's own entry swept: "Thermal: Materials/Disc/Thermal conductivity" reaches each case's
+// thermal stage through its Overrides, after the case's own overrides for that stage (kept), and
+// the table carries the FE's energy balance per case. Physics: a disc that conducts better
+// spreads the friction heat into its depth faster, so its faces stay cooler (the same heat, a
+// larger effusivity sqrt(k rho c)).
+TEST(PipelineSweep, AThermalEntryIsSweptThroughTheStagesOverridesKeepingTheCasesOwn) {
+  fs::remove_all(folder("sweep-k"));
+  const Result r = sweep("sweep-k", short_case_args() +
+                                        " --parameter 'Thermal: Materials/Disc/Thermal "
+                                        "conductivity' --values '30, 90' --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.log;
+  const fs::path d = folder("sweep-k");
+  const nlohmann::json sj = json_of(d / "sweep.json");
+  ASSERT_EQ(sj["cases"].size(), 2u);
+  std::map<double, double> peak;
+  for (const auto& c : sj["cases"]) {
+    const fs::path f = c["folder"].get<std::string>();
+    const double k = c["value"].get<double>();
+    dealii::ParameterHandler used;
+    fe_thermal::ThermalStage::declare_parameters(used);
+    common::parse_parameter_file(used, f / "thermal" / "parameters.prm");
+    used.enter_subsection("Materials");
+    used.enter_subsection("Disc");
+    EXPECT_DOUBLE_EQ(used.get_double("Thermal conductivity"), k);
+    used.leave_subsection();
+    used.leave_subsection();
+    used.enter_subsection("Time stepping");
+    EXPECT_DOUBLE_EQ(used.get_double("Time step"), 0.05) << "the case's own override was lost";
+    used.leave_subsection();
+    peak[k] = json_of(f / "summary.json")["figures"]["thermal"]["peak_surface_temperature_C"]
+                  .get<double>();
+  }
+  EXPECT_LT(peak.at(90.0), peak.at(30.0));
+  const Table t = read_table(d / "sweep.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const auto& row : t.rows) {
+    ASSERT_TRUE(row.count("energy_residual_rel"));
+    EXPECT_TRUE(std::isfinite(row.at("energy_residual_rel")));
+    EXPECT_LT(std::abs(row.at("energy_residual_rel")), 0.005) << "energy balance off at k = "
+                                                             << row.at("value");
+  }
+}
+
+TEST(PipelineSweep, ABadStageEntryIsRejectedNamingItBeforeAnyCaseStarts) {
+  const Result bogus =
+      sweep("sweep-bad-stage", " --parameter 'Brakes: Materials/Disc/Density' --values '7000'");
+  EXPECT_EQ(bogus.status, 2);
+  EXPECT_NE(bogus.log.find("'Brakes' before the colon is not a stage"), std::string::npos)
+      << bogus.log;
+  const Result shared =
+      sweep("sweep-bad-shared", " --parameter 'Thermal: Stop/Line pressure' --values '30'");
+  EXPECT_EQ(shared.status, 2);
+  EXPECT_NE(shared.log.find("shared by every stage"), std::string::npos) << shared.log;
+  const Result range = sweep("sweep-bad-k", " --parameter 'Thermal: Materials/Disc/Thermal "
+                                            "conductivity' --values '50, 1e9'");
+  EXPECT_EQ(range.status, 2);
+  EXPECT_NE(range.log.find("with value 1000000000 from --values"), std::string::npos) << range.log;
+  EXPECT_NE(range.log.find("0.001...10000"), std::string::npos) << range.log; // the range
+  for (const Result* x : {&bogus, &shared, &range})
+    EXPECT_EQ(x->log.find("starting case"), std::string::npos) << x->log;
 }
