@@ -22,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <unistd.h>
 
 namespace pipeline {
@@ -39,7 +40,8 @@ const char* usage =
     "over the paper's 15, 25, 35, 45 bar; DTV0 amplitude: Inputs/DTV0 scale; initial speed:\n"
     "Stop/Initial speed), N cases at a time as separate processes (default 2), each in\n"
     "DIR/<case>. A stage's own entry is swept as \"<Stage>: Section/Entry\" (Stage: Mesh,\n"
-    "Thermal, Judder or Analysis; appended to that stage's Overrides of the case). Writes\n"
+    "Thermal, Judder or Analysis; appended to that stage's Overrides of the case; entries\n"
+    "joined by '&' take the same value). Writes\n"
     "DIR/sweep.csv (with the FE's relative energy residual per case), sweep.json and sweep.png.\n"
     "Each case's log: DIR/<case>/run.log.\n\n"
     "examples:\n"
@@ -71,29 +73,41 @@ double at(const nlohmann::json& j, std::initializer_list<const char*> path) {
 // A stage's entry as the swept parameter: "Thermal: Materials/Disc/Thermal conductivity" (the
 // stage, a colon, the entry of that stage's parameters). Each case then gets the entry appended
 // to the stage's Overrides of the case ("Thermal/Overrides=<the case's> | <entry>=<value>").
+// Several entries of the stage joined by '&' take the same value (e.g. both plate thicknesses:
+// "Mesh: Disc geometry/Inboard plate thickness & Disc geometry/Outboard plate thickness").
 struct StageEntry {
   std::string stage; ///< Mesh, Thermal, Judder or Analysis; empty: a case parameter
-  std::string entry;
+  std::vector<std::string> entries;
 };
+
+void check_stage_entry(const std::string& parameter, const std::string& stage,
+                       const std::string& entry) {
+  common::require(stage == "Mesh" || stage == "Thermal" || stage == "Judder" ||
+                      stage == "Analysis",
+                  "sweep --parameter '" + parameter + "': '" + stage +
+                      "' before the colon is not a stage; expected Mesh, Thermal, Judder or "
+                      "Analysis (e.g. \"Thermal: Materials/Disc/Thermal conductivity\")");
+  common::require(!entry.empty() && entry.find('=') == std::string::npos &&
+                      entry.find('|') == std::string::npos,
+                  "sweep --parameter '" + parameter +
+                      "': expected '<stage>: Section/Entry' after the colon");
+  common::require(entry.rfind("Stop/", 0) != 0 && entry.rfind("Brake/", 0) != 0,
+                  "sweep --parameter '" + parameter + "': " + entry +
+                      " is shared by every stage; sweep the case's own '" + entry +
+                      "' instead (without a stage prefix)");
+}
 
 StageEntry stage_entry_of(const std::string& parameter) {
   const std::size_t colon = parameter.find(':');
   if (colon == std::string::npos)
     return {};
-  StageEntry e{common::trim(parameter.substr(0, colon)), common::trim(parameter.substr(colon + 1))};
-  common::require(e.stage == "Mesh" || e.stage == "Thermal" || e.stage == "Judder" ||
-                      e.stage == "Analysis",
-                  "sweep --parameter '" + parameter + "': '" + e.stage +
-                      "' before the colon is not a stage; expected Mesh, Thermal, Judder or "
-                      "Analysis (e.g. \"Thermal: Materials/Disc/Thermal conductivity\")");
-  common::require(!e.entry.empty() && e.entry.find('=') == std::string::npos &&
-                      e.entry.find('|') == std::string::npos,
-                  "sweep --parameter '" + parameter +
-                      "': expected '<stage>: Section/Entry' after the colon");
-  common::require(e.entry.rfind("Stop/", 0) != 0 && e.entry.rfind("Brake/", 0) != 0,
-                  "sweep --parameter '" + parameter + "': " + e.entry +
-                      " is shared by every stage; sweep the case's own '" + e.entry +
-                      "' instead (without a stage prefix)");
+  StageEntry e;
+  e.stage = common::trim(parameter.substr(0, colon));
+  std::istringstream list(parameter.substr(colon + 1));
+  for (std::string item; std::getline(list, item, '&');)
+    e.entries.push_back(common::trim(item));
+  for (const std::string& entry : e.entries)
+    check_stage_entry(parameter, e.stage, entry);
   return e;
 }
 
@@ -175,7 +189,8 @@ int sweep_command(const std::vector<std::string>& args) {
         dealii::ParameterHandler stage_prm;
         common::declare_and_apply(stage_prm, stage_declaration(swept.stage),
                                   stage_inputs(base, swept.stage));
-        common::apply_overrides(stage_prm, {swept.entry + "=" + common::cat(v)});
+        for (const std::string& entry : swept.entries)
+          common::apply_overrides(stage_prm, {entry + "=" + common::cat(v)});
       } catch (const common::InputError& e) {
         throw common::InputError("sweep --parameter '" + parameter + "' with value " +
                                  common::cat(v) + " from --values: " + e.what());
@@ -186,8 +201,10 @@ int sweep_command(const std::vector<std::string>& args) {
   const auto case_setting = [&](double v) {
     if (swept.stage.empty())
       return parameter + "=" + common::cat(v);
-    return swept.stage + "/Overrides=" + stage_overrides + (stage_overrides.empty() ? "" : " | ") +
-           swept.entry + "=" + common::cat(v);
+    std::string list = stage_overrides;
+    for (const std::string& entry : swept.entries)
+      list += (list.empty() ? "" : " | ") + entry + "=" + common::cat(v);
+    return swept.stage + "/Overrides=" + list;
   };
   const fs::path out = fs::absolute(
       cl.value("--output", (fs::path("results") / ("sweep-" + slug(parameter))).string()));

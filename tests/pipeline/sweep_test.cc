@@ -267,6 +267,12 @@ TEST(PipelineSweep, ABadStageEntryIsRejectedNamingItBeforeAnyCaseStarts) {
   EXPECT_EQ(range.status, 2);
   EXPECT_NE(range.log.find("with value 1000000000 from --values"), std::string::npos) << range.log;
   EXPECT_NE(range.log.find("0.001...10000"), std::string::npos) << range.log; // the range
-  for (const Result* x : {&bogus, &shared, &range})
+  // Entries joined by '&' are each checked: the second of these does not exist.
+  const Result two = sweep("sweep-bad-two", " --parameter 'Mesh: Disc geometry/Inboard plate "
+                                            "thickness & Disc geometry/Outbord plate thickness' "
+                                            "--values '6'");
+  EXPECT_EQ(two.status, 2);
+  EXPECT_NE(two.log.find("Outbord plate thickness"), std::string::npos) << two.log;
+  for (const Result* x : {&bogus, &shared, &range, &two})
     EXPECT_EQ(x->log.find("starting case"), std::string::npos) << x->log;
 }
