@@ -32,10 +32,37 @@ import numpy as np
 
 
 def read_table(path):
+    """Times [s], angles [deg] and values [um] of a brake-judder-dtvT/1 table.
+
+    Present layout (docs/formats.md): the header is the first line, the angle columns are named
+    phi_<deg>deg and the exact angles are in the sidecar <stem>.meta.json
+    (properties.angles_deg). Older layout: '#' comment lines, then a header whose angle columns
+    are the bare angles in degrees."""
     lines = [l for l in open(path) if not l.startswith("#") and l.strip()]
-    angles = np.array([float(x) for x in lines[0].strip().split(",")[1:]])
+    header = lines[0].strip().split(",")
     data = np.array([[float(x) for x in l.strip().split(",")] for l in lines[1:]])
+    sidecar = path[:-4] + ".meta.json" if path.endswith(".csv") else path + ".meta.json"
+    try:
+        meta = json.load(open(sidecar))
+        angles = np.array(meta["properties"]["angles_deg"], dtype=float)
+    except FileNotFoundError:
+        angles = np.array([float(x) for x in header[1:]])
+    if len(angles) != data.shape[1] - 1:
+        sys.exit(f"fe_crosscheck.py: {path}: {data.shape[1] - 1} angle columns but "
+                 f"{len(angles)} angles (header or {sidecar}); expected the same number")
     return data[:, 0], angles, data[:, 1:]
+
+
+def fitted_parameter(parameters, name):
+    """The entry `name` of an added effect's parameters: `name` itself or, as the close-loop
+    names a per-run parameter, `name[<run>]` (the first such entry)."""
+    if name in parameters:
+        return parameters[name]
+    for key, value in parameters.items():
+        if key.startswith(name + "["):
+            return value
+    raise KeyError(f"close-loop summary: added effect has no parameter '{name}' "
+                   f"(nor '{name}[<run>]'); it has {sorted(parameters)}")
 
 
 def second_order(angles_deg, values):
@@ -108,8 +135,14 @@ def main():
     fit = None
     for e in summary.get("added", []):
         if e["effect"] == "thermo_mechanical_dtv":
-            p = e["parameters"]["dtvT_2nd_order_amplitude"]
-            fit = {"value_um": p["value"], "sigma_um": p["sigma"], "delta_bic": e["delta_bic"]}
+            p = fitted_parameter(e["parameters"], "dtvT_2nd_order_amplitude")
+            # The BIC gain is in the ranking of the step that added the effect.
+            dbic = e.get("delta_bic")
+            for step in summary.get("steps", []):
+                for r in step.get("ranking", []):
+                    if r.get("effect") == e["effect"] and r.get("outcome") == "added":
+                        dbic = r.get("delta_bic", dbic)
+            fit = {"value_um": p["value"], "sigma_um": p["sigma"], "delta_bic": dbic}
     rank1 = summary["steps"][0]["ranking"][0]["effect"] if summary.get("steps") else None
     out = {
         "format": "brake-judder-example-crosscheck/1",

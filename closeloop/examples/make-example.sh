@@ -17,7 +17,9 @@
 #      whole chain, ~40 s on an idle 2-core machine); its "judder (with T-M)" stage reads the
 #      FE's DTV_T table through Excitation/Thermal table: that file is the T-M of the data;
 #   2. `brake-judder synth` with the committed synthetic-stop-45bar-1200rpm.prm and --dtvT that
-#      table (copied into the .synth folder, so the record replays from the repository root);
+#      table (copied beside the .prm as synthetic-stop-45bar-1200rpm.fe_dtvT.csv with its
+#      .meta.json sidecar, so the record replays from the repository root; the synth writes its
+#      record folder whole and refuses one holding files it did not write);
 #      the judder sections of the synth are checked against the chain's with-T-M stage;
 #   3. `brake-judder close-loop` on the run (baseline: the model WITHOUT T-M, all candidates);
 #   4. fe_crosscheck.py: the fitted amplitude of effect (a) against the FE's DTV_T;
@@ -60,10 +62,10 @@ dtvT="$(sed -n 's/^ *set Thermal table *= *//p' "$work/chain/judder/with_tm/para
 
 log "2/5 brake-judder synth -> $ex/$name"
 rm -rf "$ex/$name" "$ex/$name.synth" "$ex/$name.close-loop"
-mkdir -p "$ex/$name.synth"
-cp "$dtvT" "$ex/$name.synth/fe_dtvT.csv"
-cp "${dtvT%.csv}.meta.json" "$ex/$name.synth/fe_dtvT.meta.json" # radius and angles (docs/formats.md)
-"$exe" synth "$ex/$name.prm" --dtvT "$ex/$name.synth/fe_dtvT.csv" --output "$ex/$name" \
+fe_table="$ex/$name.fe_dtvT.csv"
+cp "$dtvT" "$fe_table"
+cp "${dtvT%.csv}.meta.json" "${fe_table%.csv}.meta.json" # radius and angles (docs/formats.md)
+"$exe" synth "$ex/$name.prm" --dtvT "$fe_table" --output "$ex/$name" \
   --record "$ex/$name.synth" --quiet
 # truth_channels.csv (the true signals, ~0.7 MB) is not committed: the record regenerates it.
 rm -f "$ex/$name.synth/truth_channels.csv" "$ex/$name.synth/truth_channels.meta.json"
@@ -73,7 +75,8 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 out = {"format": "brake-judder-example-chain/1",
        "note": "excerpt of the summary.json of `brake-judder run` (embedded default case) whose "
-               "FE DTV_T table is fe_dtvT.csv; written by closeloop/examples/make-example.sh",
+               "FE DTV_T table is ../synthetic-stop-45bar-1200rpm.fe_dtvT.csv; written by "
+               "closeloop/examples/make-example.sh",
        "commit": sys.argv[3],
        "case": s.get("case"), "figures": s.get("figures"),
        "trace_with_tm": s.get("trace_with_tm")}
@@ -88,7 +91,7 @@ log "3/5 brake-judder close-loop ${fast[*]} -> $ex/$name.close-loop"
 cp "$work/close-loop.log" "$ex/$name.close-loop/close-loop.log"
 
 log "4/5 cross-check against the FE's DTV_T"
-"$py" "$ex/fe_crosscheck.py" "$ex/$name" "$ex/$name.synth/fe_dtvT.csv" \
+"$py" "$ex/fe_crosscheck.py" "$ex/$name" "$fe_table" \
   "$ex/$name.close-loop/summary.json" "$ex/$name.close-loop/fe_crosscheck" "$commit"
 
 log "5/5 the paper's magnitude -> $ex/$paper"

@@ -1,8 +1,8 @@
 // The shipped example run closeloop/examples/synthetic-stop-45bar-1200rpm/ replays the paper's
 // story (issue 6): the data are the paper's 45 bar / 1200 rpm stop WITH thermo-mechanical
-// coupling -- the DTV_T table this project's thermal FE predicts, fe_dtvT.csv in the run's .synth
-// record, written by closeloop/examples/make-example.sh -- and the close-loop's baseline is the
-// model WITHOUT T-M. The loop must find effect (a) thermo_mechanical_dtv (ranked first, added),
+// coupling -- the DTV_T table this project's thermal FE predicts, synthetic-stop-45bar-1200rpm.
+// fe_dtvT.csv beside the synth's .prm, written by closeloop/examples/make-example.sh -- and the
+// close-loop's baseline is the model WITHOUT T-M. The loop must find effect (a) thermo_mechanical_dtv (ranked first, added),
 // fit an amplitude that the FE's table implies, cut the model error to a third and reduce the
 // max BPV error. Through the built executable, `--fast` (screening resolution).
 //
@@ -145,7 +145,7 @@ TEST(CloseLoopExample, ShippedRunWithFeThermoMechanicalCouplingIsExplainedByEffe
   // its weight); widened by 3 sigma of the fit (the noise).
   const closeloop::MeasuredRun run = closeloop::MeasuredRun::read(example_dir);
   const FeImplied fe =
-      fe_implied_amplitude(run, fs::path(example_dir.string() + ".synth") / "fe_dtvT.csv");
+      fe_implied_amplitude(run, fs::path(example_dir.string() + ".fe_dtvT.csv"));
   // A per-run parameter: "dtvT_2nd_order_amplitude[<run name>]".
   const double a = closeloop_test::fitted(j["added"][0], "dtvT_2nd_order_amplitude");
   const double sigma_fit = closeloop_test::fitted_sigma(j["added"][0], "dtvT_2nd_order_amplitude");
