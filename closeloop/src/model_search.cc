@@ -773,8 +773,12 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
         continue;
       }
       if (!a.identifiable) {
-        a.outcome = cat("not identifiable from these runs: ", fmt(100 * (1 - a.own_signature), 3),
-                        " % of its signature is that of ", a.confounded_with);
+        a.outcome =
+            a.confounded_with.empty()
+                ? std::string("not identifiable from these runs: its parameters change no "
+                              "feature of these runs (no sensitivity)")
+                : cat("not identifiable from these runs: ", fmt(100 * (1 - a.own_signature), 3),
+                      " % of its signature is that of ", a.confounded_with);
         continue;
       }
       if (!a.significant) {
@@ -953,10 +957,15 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
   for (const auto& s : out.steps)
     for (const auto& a : s.candidates)
       if (!a.identifiable) {
+        // No profiled parameter named: the effect's parameters change nothing in these runs
+        // (e.g. a pressure dependence in runs at one pressure), not a resemblance to another.
         const std::string line =
-            cat(a.effect, ": not identifiable from these runs (",
-                fmt(100 * (1 - a.own_signature), 3), " % of its signature is that of ",
-                a.confounded_with, "); runs at other conditions would separate them");
+            a.confounded_with.empty()
+                ? cat(a.effect, ": not identifiable from these runs (its parameters change no "
+                                "feature of them); runs at other conditions would show it")
+                : cat(a.effect, ": not identifiable from these runs (",
+                      fmt(100 * (1 - a.own_signature), 3), " % of its signature is that of ",
+                      a.confounded_with, "); runs at other conditions would separate them");
         if (std::find(out.not_identifiable.begin(), out.not_identifiable.end(), line) ==
             out.not_identifiable.end())
           out.not_identifiable.push_back(line);
