@@ -143,6 +143,57 @@ TEST(PipelineScripts, RenderViewsAndPlotReportByteCompileWithPython3) {
   }
 }
 
+// scripts/mechanism_map.py collects the sweeps of scripts/mechanism-map.sh: on two hand-made
+// sweep folders (the layout of `brake-judder sweep`: sweep.csv with its header first, sweep.json
+// naming the case folders, each case's summary.json) it writes one row per case with the value
+// relative to the default, the failed case marked, and the paper's line from the default case.
+TEST(PipelineScripts, MechanismMapCollectsEverySweepsCasesRelativeToTheDefault) {
+  if (!fs::exists("/usr/bin/python3"))
+    GTEST_SKIP() << "no /usr/bin/python3";
+  const fs::path d = folder("mechanism-map");
+  fs::remove_all(d);
+  const auto write = [](const fs::path& p, const std::string& text) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+  };
+  const std::string header = "value,status,max_bpv_without_bar,max_bpv_with_bar,"
+                             "max_btv_without_Nm,max_btv_with_Nm,c_pressure_max_pct,"
+                             "c_torque_max_pct,peak_temperature_C,dtv_T2_pp_um,"
+                             "energy_residual_rel,wall_time_s\n";
+  write(d / "speed" / "sweep.csv", header + "1200,0,6.5,6.7,150,153,3,3,207,3.0,1e-9,30\n"
+                                             "3000,0,6.5,7.2,150,160,9,9,889,9.5,4e-10,30\n");
+  write(d / "speed" / "sweep.json",
+        "{\"cases\": [{\"value\": 1200, \"folder\": \"" + (d / "speed" / "a").string() +
+            "\", \"status\": 0}, {\"value\": 3000, \"folder\": \"" +
+            (d / "speed" / "b").string() + "\", \"status\": 0}]}");
+  write(d / "speed" / "a" / "summary.json",
+        "{\"trace_with_tm\": {\"dtv_T_needed_for_paper_bpv_um\": 81.7}}");
+  write(d / "speed" / "b" / "summary.json",
+        "{\"trace_with_tm\": {\"dtv_T_needed_for_paper_bpv_um\": 81.1}}");
+  write(d / "k" / "sweep.csv", header + "35,2,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan\n");
+  write(d / "k" / "sweep.json", "{\"cases\": [{\"value\": 35, \"folder\": \"" +
+                                    (d / "k" / "c").string() + "\", \"status\": 2}]}");
+  const std::string cmd = "/usr/bin/python3 '" + std::string(BRAKE_SOURCE_DIR) +
+                          "/scripts/mechanism_map.py' '" + d.string() +
+                          "' 'Stop/Initial speed|1200, 3000|speed' "
+                          "'Thermal: Materials/Disc/Thermal conductivity|35|k' > '" +
+                          (d / "log").string() + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(d / "log");
+  const std::string csv = slurp(d / "mechanism_map.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "parameter,value,relative_value,status,dtv_T2_pp_um,max_bpv_with_bar,"
+            "max_bpv_without_bar,peak_temperature_C,energy_residual_rel,needed_for_paper_um");
+  EXPECT_NE(csv.find("Stop/Initial speed,3000.0,2.5,0,9.5,7.2,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("Thermal: Materials/Disc/Thermal conductivity,35.0,0.673"), std::string::npos)
+      << csv;
+  const std::string md = slurp(d / "mechanism_map.md");
+  EXPECT_NE(md.find("| Thermal: Materials/Disc/Thermal conductivity | 35 | 0.67 | failed |"),
+            std::string::npos)
+      << md;
+  if (python_has_matplotlib())
+    EXPECT_EQ(slurp(d / "mechanism_map.png").substr(1, 3), "PNG");
+}
+
 TEST(PipelineRun, RerunWithUnchangedInputsReusesEveryFinishedStage) {
   fs::remove_all(folder("reuse"));
   ASSERT_EQ(run("reuse", short_case_args()).status, 0);
