@@ -5,6 +5,7 @@
 #include "fe_thermal/thermoelastic_solver.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace fe_thermal {
 
@@ -25,6 +26,17 @@ void ContactCoupling::declare_parameters(ParameterHandler& prm) {
                     "pad's inner to its outer radius");
   prm.declare_entry("Pressure grid angles", "108", Patterns::Integer(8, 10000),
                     "[-] Angles of that grid (and pad positions per revolution by default)");
+  prm.declare_entry(
+      "Pad position weighting", "uniform", Patterns::Selection("uniform|history"),
+      "[-] Weights of the pad positions in the revolution average (thermo-mechanical mode). "
+      "uniform: each position by its share of the revolution; the history enters through each "
+      "step's mean clamp force and friction power only. history: each position by the clamp "
+      "force and friction energy mu P_b omega dt the stop history had while the pad centre was "
+      "at that disc angle, over the whole revolutions from each update (>= 1): the judder's "
+      "phase-locked pressure and torque variation then shapes the heat input per disc angle "
+      "(docs/fe_thermal-physics.md, 'Pad position weighting'). Default uniform: the one-way "
+      "chain and the constant-deceleration stop (which has nothing to weight) are unchanged; "
+      "`brake-judder run` uses history for its coupling passes >= 2 (Coupling/Passes)");
   prm.leave_subsection();
 }
 
@@ -35,7 +47,11 @@ ContactCoupling::Settings ContactCoupling::from_parameters(ParameterHandler& prm
   s.update_interval = prm.get_integer("Update interval");
   s.n_grid_radii = prm.get_integer("Pressure grid radii");
   s.n_grid_angles = prm.get_integer("Pressure grid angles");
+  s.history_weighting = prm.get("Pad position weighting") == "history";
   prm.leave_subsection();
+  common::require(!s.history_weighting || s.thermo_mechanical,
+                  "Coupling/Pad position weighting = history needs Coupling/Mode = "
+                  "thermo-mechanical (the uniform band of mode none has no pad positions)");
   return s;
 }
 
@@ -43,9 +59,13 @@ ContactCoupling::ContactCoupling(const Settings& settings,
                                  const Triangulation<3>& tria,
                                  MPI_Comm comm,
                                  const SweptPadLoad& sweep_inner,
-                                 const SweptPadLoad& sweep_outer)
+                                 const SweptPadLoad& sweep_outer,
+                                 const StopHistory& history,
+                                 double time_step_s)
     : settings_(settings)
-    , sweeps_{&sweep_inner, &sweep_outer} {
+    , sweeps_{&sweep_inner, &sweep_outer}
+    , history_(history)
+    , time_step_s_(time_step_s) {
   const PadContactModel::Geometry& pad = sweep_inner.pad().geometry();
   grid_ = PolarGrid::uniform(pad.inner_radius_m, pad.outer_radius_m, settings_.n_grid_radii,
                              settings_.n_grid_angles);
@@ -64,11 +84,12 @@ ContactCoupling::ContactCoupling(const Settings& settings,
 
 ContactCoupling::~ContactCoupling() = default;
 
-void ContactCoupling::update(double F, const ThermoelasticSolver& mechanics) {
+void ContactCoupling::update(double t, double F, const ThermoelasticSolver& mechanics) {
   const double away[2] = {-1.0, 1.0}; // axial direction away from the mid-plane per face
   for (unsigned s = 0; s < 2; ++s) {
     if (!settings_.thermo_mechanical) {
       pressure_[s] = SweptPadLoad::uniform(sweeps_[s]->pad(), F, settings_.n_grid_angles);
+      heat_pressure_[s] = pressure_[s];
       continue;
     }
     const FaceSampler& sampler = *grid_sampler_[s];
@@ -80,18 +101,33 @@ void ContactCoupling::update(double F, const ThermoelasticSolver& mechanics) {
         const std::size_t k = i * grid_.n_angles() + j;
         values(i, j) = away[s] * (sampler.mesh_z(k) + uz[k]);
       }
-    const SweptPadLoad::Result r = sweeps_[s]->compute(PolarField(grid_, values), F);
+    std::optional<PadPositionWeights> weights;
+    if (settings_.history_weighting) {
+      // Both pads sit on the same centre line: one set of weights for both faces.
+      const SweptPadLoad::Positions p = sweeps_[s]->positions(grid_);
+      const auto [w0, w1] =
+          PadPositionWeights::window(history_, t, settings_.update_interval * time_step_s_);
+      weights = PadPositionWeights::from_history(history_, w0, w1, p.centre_angles_rad,
+                                                 p.gap_minus_rad, p.weights);
+      max_heat_deviation_ = std::max(max_heat_deviation_, weights->max_heat_deviation(p.weights));
+    }
+    const SweptPadLoad::Result r =
+        sweeps_[s]->compute(PolarField(grid_, values), F, weights ? &*weights : nullptr);
     pressure_[s] = r.mean_pressure;
+    heat_pressure_[s] = r.heat_pressure;
     min_contact_fraction_ = std::min(min_contact_fraction_, r.min_contact_fraction);
   }
   force_at_update_ = F;
 }
 
-void ContactCoupling::prepare_step(unsigned n, double F, const ThermoelasticSolver& mechanics) {
+void ContactCoupling::prepare_step(unsigned n,
+                                   double t,
+                                   double F,
+                                   const ThermoelasticSolver& mechanics) {
   if (F <= 0)
     return;
   if (!settings_.thermo_mechanical || n % settings_.update_interval == 0)
-    update(F, mechanics);
+    update(t, F, mechanics);
 }
 
 double ContactCoupling::load_scale(double F) const {
@@ -108,16 +144,22 @@ ContactCoupling::State ContactCoupling::state() const {
   State s;
   s.pressure[0] = pressure_[0];
   s.pressure[1] = pressure_[1];
+  s.heat_pressure[0] = heat_pressure_[0];
+  s.heat_pressure[1] = heat_pressure_[1];
   s.force_at_update = force_at_update_;
   s.min_contact_fraction = min_contact_fraction_;
+  s.max_heat_deviation = max_heat_deviation_;
   return s;
 }
 
 void ContactCoupling::set_state(const State& s) {
   pressure_[0] = s.pressure[0];
   pressure_[1] = s.pressure[1];
+  heat_pressure_[0] = s.heat_pressure[0];
+  heat_pressure_[1] = s.heat_pressure[1];
   force_at_update_ = s.force_at_update;
   min_contact_fraction_ = s.min_contact_fraction;
+  max_heat_deviation_ = s.max_heat_deviation;
 }
 
 } // namespace fe_thermal

@@ -39,31 +39,35 @@ void FrictionalHeatFlux::set_step(double t0,
                                   double t1,
                                   const PolarField& pbar_inner,
                                   const PolarField& pbar_outer,
+                                  const PolarField& pheat_inner,
+                                  const PolarField& pheat_outer,
                                   double load_scale) {
   pbar_[0] = pbar_inner;
   pbar_[1] = pbar_outer;
+  pheat_[0] = pheat_inner;
+  pheat_[1] = pheat_outer;
   scale_ = load_scale;
   const double P_mean = history_.mean_pressure_bar(t0, t1); // [bar]
   const double power_factor =
       P_mean > 0 ? history_.mean_friction_power_factor(t0, t1) / P_mean : 0.0; // [rad/s]
   factor_ = eta_ * power_factor * load_scale;
-  heat_rate_ = factor_ * (first_moment(pbar_[0]) + first_moment(pbar_[1]));
+  heat_rate_ = factor_ * (first_moment(pheat_[0]) + first_moment(pheat_[1]));
 
-  // The points' stencils depend only on the pbar grid: located again only if a grid changes.
+  // The points' stencils depend only on the pheat grid: located again only if a grid changes.
   for (unsigned s = 0; s < 2; ++s) {
-    if (pbar_[s].grid() == stencil_grid_[s])
+    if (pheat_[s].grid() == stencil_grid_[s])
       continue;
-    stencil_grid_[s] = pbar_[s].grid();
+    stencil_grid_[s] = pheat_[s].grid();
     for (std::size_t k = 0; k < face_.size(); ++k)
       if (face_[k] == s)
         stencil_[k] = stencil_grid_[s].locate(radius_[k], angle_[k]);
   }
   for (std::size_t k = 0; k < face_.size(); ++k)
-    values_[k] = factor_ * pbar_[face_[k]](stencil_[k]) * radius_[k];
+    values_[k] = factor_ * pheat_[face_[k]](stencil_[k]) * radius_[k];
 }
 
 double FrictionalHeatFlux::flux(unsigned face, double r, double phi) const {
-  return factor_ * pbar_[face](r, phi) * r;
+  return factor_ * pheat_[face](r, phi) * r;
 }
 
 double FrictionalHeatFlux::pressure(unsigned face, double r, double phi) const {

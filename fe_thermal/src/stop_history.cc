@@ -174,3 +174,82 @@ double StopHistory::mean_pressure_bar(double t0, double t1) const {
 }
 
 } // namespace fe_thermal
+
+namespace fe_thermal {
+
+StopHistory::AngleBins StopHistory::bin_by_angle(double t0,
+                                                 double t1,
+                                                 const std::vector<double>& starts) const {
+  const std::size_t n = starts.size();
+  common::require(n >= 1 && starts.back() < starts.front() + 2 * M_PI,
+                  common::cat("StopHistory::bin_by_angle: ", n,
+                              " arc starts; expected at least one, spanning less than 2 pi"));
+  AngleBins bins;
+  bins.time_s.assign(n, 0.0);
+  bins.pressure_bar_s.assign(n, 0.0);
+  bins.power_bar_rad.assign(n, 0.0);
+  t0 = std::max(t0, time_.front());
+  t1 = std::min(t1, time_.back());
+  if (!(t1 > t0))
+    return bins;
+  constexpr double two_pi = 2 * M_PI, deg = M_PI / 180.0;
+  // The arc holding angle x [rad]: x - s_0 wrapped to [0, 2 pi) against s_k - s_0.
+  const auto arc_of = [&](double x) {
+    double y = std::fmod(x - starts.front(), two_pi);
+    if (y < 0)
+      y += two_pi;
+    const auto it = std::upper_bound(starts.begin(), starts.end(), starts.front() + y);
+    return static_cast<std::size_t>(it - starts.begin()) - 1;
+  };
+  // The sample intervals inside [t0, t1] (the end points interpolated).
+  std::vector<double> ts = {t0};
+  for (auto it = std::upper_bound(time_.begin(), time_.end(), t0); it != time_.end() && *it < t1;
+       ++it)
+    ts.push_back(*it);
+  ts.push_back(t1);
+  std::vector<double> cut;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const double ta = ts[i], tb = ts[i + 1];
+    const double A0 = interpolate(angle_, ta) * deg, A1 = interpolate(angle_, tb) * deg;
+    const double P0 = interpolate(pressure_, ta), P1 = interpolate(pressure_, tb);
+    const double W0 = interpolate(power_, ta), W1 = interpolate(power_, tb);
+    // Fractions s in (0, 1) of the interval where the angle crosses an arc boundary.
+    cut.assign(1, 0.0);
+    const double lo = std::min(A0, A1), hi = std::max(A0, A1);
+    if (hi > lo)
+      for (const double b : starts)
+        for (double m = std::ceil((lo - b) / two_pi); b + m * two_pi < hi; m += 1) {
+          const double x = b + m * two_pi;
+          if (x > lo)
+            cut.push_back((x - A0) / (A1 - A0));
+        }
+    std::sort(cut.begin(), cut.end());
+    cut.push_back(1.0);
+    for (std::size_t c = 0; c + 1 < cut.size(); ++c) {
+      const double sa = cut[c], sb = cut[c + 1];
+      if (!(sb > sa))
+        continue;
+      const std::size_t k = arc_of(A0 + 0.5 * (sa + sb) * (A1 - A0));
+      const double dt = (sb - sa) * (tb - ta);
+      // Trapezoid of the linear P and power over the sub-interval: exact.
+      bins.time_s[k] += dt;
+      bins.pressure_bar_s[k] += dt * (P0 + 0.5 * (sa + sb) * (P1 - P0));
+      bins.power_bar_rad[k] += dt * (W0 + 0.5 * (sa + sb) * (W1 - W0));
+    }
+  }
+  return bins;
+}
+
+double StopHistory::time_at_angle(double a) const {
+  if (a <= angle_.front())
+    return time_.front();
+  if (a >= angle_.back())
+    return time_.back();
+  const std::size_t i =
+      static_cast<std::size_t>(std::lower_bound(angle_.begin(), angle_.end(), a) - angle_.begin());
+  // angle_[i - 1] < a <= angle_[i]
+  const double w = (a - angle_[i - 1]) / (angle_[i] - angle_[i - 1]);
+  return time_[i - 1] + w * (time_[i] - time_[i - 1]);
+}
+
+} // namespace fe_thermal

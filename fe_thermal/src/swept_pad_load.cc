@@ -156,8 +156,40 @@ double SweptPadLoad::instantaneous_pressure(const PolarField& protrusion,
   return pad_.pressure_at(solution, protrusion(r_m, phi_rad), r_m, psi);
 }
 
+SweptPadLoad::Positions SweptPadLoad::positions(const PolarGrid& grid) const {
+  Positions p;
+  const std::size_t n_a = grid.n_angles();
+  if (options_.n_positions == 0) {
+    p.centre_angles_rad = grid.angles_rad;
+    for (std::size_t k = 0; k < n_a; ++k) {
+      const double next = k + 1 < n_a ? grid.angles_rad[k + 1] : grid.angles_rad[0] + two_pi;
+      const double prev = k > 0 ? grid.angles_rad[k - 1] : grid.angles_rad[n_a - 1] - two_pi;
+      p.weights.push_back(0.5 * (next - prev) / two_pi);
+    }
+  } else {
+    for (unsigned k = 0; k < options_.n_positions; ++k) {
+      p.centre_angles_rad.push_back(two_pi * k / options_.n_positions);
+      p.weights.push_back(1.0 / options_.n_positions);
+    }
+  }
+  const std::size_t n_pos = p.centre_angles_rad.size();
+  p.gap_minus_rad.resize(n_pos);
+  p.gap_plus_rad.resize(n_pos);
+  for (std::size_t k = 0; k < n_pos; ++k) {
+    const double a = p.centre_angles_rad[k];
+    const double next =
+        k + 1 < n_pos ? p.centre_angles_rad[k + 1] : p.centre_angles_rad[0] + two_pi;
+    const double prev =
+        k > 0 ? p.centre_angles_rad[k - 1] : p.centre_angles_rad[n_pos - 1] - two_pi;
+    p.gap_minus_rad[k] = 0.5 * (a - prev);
+    p.gap_plus_rad[k] = 0.5 * (next - a);
+  }
+  return p;
+}
+
 SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
-                                           double clamp_force_N) const {
+                                           double clamp_force_N,
+                                           const PadPositionWeights* weights) const {
   const PolarGrid& grid = protrusion.grid();
   const auto& g = pad_.geometry();
   common::require(grid.radii_m.front() <= g.inner_radius_m * (1.0 + 1e-12) &&
@@ -168,19 +200,16 @@ SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
                               ", ", g.outer_radius_m * 1e3, "] mm"));
   Result res;
   const std::size_t n_a = grid.n_angles();
-  if (options_.n_positions == 0) {
-    res.centre_angles_rad = grid.angles_rad;
-    for (std::size_t k = 0; k < n_a; ++k) {
-      const double next = k + 1 < n_a ? grid.angles_rad[k + 1] : grid.angles_rad[0] + two_pi;
-      const double prev = k > 0 ? grid.angles_rad[k - 1] : grid.angles_rad[n_a - 1] - two_pi;
-      res.weights.push_back(0.5 * (next - prev) / two_pi);
-    }
-  } else {
-    for (unsigned k = 0; k < options_.n_positions; ++k) {
-      res.centre_angles_rad.push_back(two_pi * k / options_.n_positions);
-      res.weights.push_back(1.0 / options_.n_positions);
-    }
-  }
+  const Positions pos = positions(grid);
+  res.centre_angles_rad = pos.centre_angles_rad;
+  res.weights = pos.weights;
+  const std::size_t n_pos = res.centre_angles_rad.size();
+  const bool weighted = weights != nullptr && !weights->uniform;
+  if (weighted)
+    common::require(weights->heat.size() == n_pos && weights->pressure.size() == n_pos &&
+                        weights->force.size() == n_pos,
+                    common::cat("SweptPadLoad: ", weights->heat.size(), " position weights for ",
+                                n_pos, " pad positions"));
 
   // Position k stands for the arc of positions [a_k - g_k^-, a_k + g_k^+] (half the gaps to
   // its neighbours; w_k = (g^- + g^+) / 2 pi). Over that arc the pad solution is held, but
@@ -188,20 +217,16 @@ SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
   // fraction of the arc during which its pad angle psi = a - phi lies on the face, with the
   // pressure evaluated at the middle of that overlap. This removes the jitter of point-sampled
   // pad edges (the flat face then gives exactly the uniform level at every node).
-  const std::size_t n_pos = res.centre_angles_rad.size();
-  std::vector<double> gap_minus(n_pos), gap_plus(n_pos);
-  for (std::size_t k = 0; k < n_pos; ++k) {
-    const double a = res.centre_angles_rad[k];
-    const double next =
-        k + 1 < n_pos ? res.centre_angles_rad[k + 1] : res.centre_angles_rad[0] + two_pi;
-    const double prev =
-        k > 0 ? res.centre_angles_rad[k - 1] : res.centre_angles_rad[n_pos - 1] - two_pi;
-    gap_minus[k] = 0.5 * (a - prev);
-    gap_plus[k] = 0.5 * (next - a);
-  }
+  // With history weights the share w_k becomes tau_k (pbar) and e_k F / F_k (pheat), and the
+  // pad is solved at F_k (pad_position_weights.h).
+  const std::vector<double>& gap_minus = pos.gap_minus_rad;
+  const std::vector<double>& gap_plus = pos.gap_plus_rad;
   const double psi_lo = -g.leading_angle_rad, psi_hi = g.trailing_angle_rad;
 
   Eigen::MatrixXd mean = Eigen::MatrixXd::Zero(grid.n_radii(), n_a);
+  Eigen::MatrixXd heat;
+  if (weighted)
+    heat = Eigen::MatrixXd::Zero(grid.n_radii(), n_a);
   const double k_f = pad_.foundation_modulus();
   res.min_contact_fraction = 1.0;
   res.mean_contact_fraction = 0.0;
@@ -211,9 +236,19 @@ SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
   std::vector<double> station_protrusion(n_st);
   for (std::size_t k = 0; k < n_pos; ++k) {
     const double a = res.centre_angles_rad[k];
+    // Multipliers of the uniform share w_k for pbar and pheat, and the force of the solve.
+    double m_p = 1.0, m_h = 1.0, F_k = clamp_force_N;
+    if (weighted) {
+      const double f = weights->force[k];
+      if (!(f > 1e-12)) // no clamp force while the pad was in this arc: no contribution
+        continue;
+      F_k = clamp_force_N * f;
+      m_p = weights->pressure[k] / res.weights[k];
+      m_h = weights->heat[k] / (res.weights[k] * f);
+    }
     for (std::size_t j = 0; j < n_st; ++j)
       station_protrusion[j] = protrusion(stencils[k * n_st + j]);
-    PadContactSolution sol = pad_.solve(station_protrusion, clamp_force_N);
+    PadContactSolution sol = pad_.solve(station_protrusion, F_k);
     res.min_contact_fraction = std::min(res.min_contact_fraction, sol.contact_fraction);
     res.mean_contact_fraction += res.weights[k] * sol.contact_fraction;
     for (std::size_t j = 0; j < n_a; ++j) {
@@ -233,25 +268,42 @@ SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
           continue;
         const double d =
             sol.compression(protrusion.values()(i, j), PadPoint{r * sin_psi, r * cos_psi});
-        if (d > 0.0)
-          mean(i, j) += share * k_f * d;
+        if (d > 0.0) {
+          if (weighted) {
+            mean(i, j) += m_p * share * k_f * d;
+            heat(i, j) += m_h * share * k_f * d;
+          } else {
+            mean(i, j) += share * k_f * d;
+          }
+        }
       }
     }
     if (options_.keep_instantaneous)
       res.instantaneous.push_back(std::move(sol));
   }
-  res.mean_pressure = PolarField(grid, std::move(mean));
-  const double total = res.mean_pressure.integral();
-  if (!(total > 0.0))
-    throw common::NumericalError(
-        common::cat("SweptPadLoad: the revolution-averaged pressure on the face grid integrates "
-                    "to ",
-                    total, " N; the grid is too coarse to see the pad"));
-  res.force_correction = clamp_force_N / total;
-  if (options_.conserve_force)
-    res.mean_pressure.values() *= res.force_correction;
-  else
-    res.force_correction = 1.0;
+  // Conservation: each field integrates to F (exactly, for its bilinear interpolant).
+  const auto conserve = [&](Eigen::MatrixXd values, double& correction) {
+    PolarField field(grid, std::move(values));
+    const double total = field.integral();
+    if (!(total > 0.0))
+      throw common::NumericalError(common::cat(
+          "SweptPadLoad: the revolution-averaged pressure on the face grid integrates "
+          "to ",
+          total, " N; the grid is too coarse to see the pad"));
+    correction = clamp_force_N / total;
+    if (options_.conserve_force)
+      field.values() *= correction;
+    else
+      correction = 1.0;
+    return field;
+  };
+  res.mean_pressure = conserve(std::move(mean), res.force_correction);
+  if (weighted) {
+    res.heat_pressure = conserve(std::move(heat), res.heat_force_correction);
+  } else {
+    res.heat_pressure = res.mean_pressure;
+    res.heat_force_correction = res.force_correction;
+  }
   return res;
 }
 

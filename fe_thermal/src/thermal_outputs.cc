@@ -593,6 +593,8 @@ void ThermalOutputs::write_summary(const ThermalRunSummary& s) const {
   j["final_mean_thickness_change_um"] = s.final_mean_thickness_change_um;
   j["heat_partition_disc_share"] = s.heat_partition_disc_share;
   j["min_pad_contact_fraction"] = s.min_pad_contact_fraction;
+  j["pad_position_weighting"] = {{"mode", s.pad_position_weighting},
+                                 {"max_heat_weight_deviation", s.max_heat_weight_deviation}};
   j["flux_quadrature_correction"] = {{"min", s.min_flux_correction},
                                      {"max", s.max_flux_correction}};
   j["energy_J"] = {{"heat_in", s.heat_in_J},          {"stored", s.stored_J},

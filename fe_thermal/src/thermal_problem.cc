@@ -482,7 +482,8 @@ void ThermalProblem::Impl::setup_system() {
 
 void ThermalProblem::Impl::setup_coupling_and_outputs() {
   coupling =
-      std::make_unique<ContactCoupling>(coupling_settings, tria, comm, *sweep_in, *sweep_out);
+      std::make_unique<ContactCoupling>(coupling_settings, tria, comm, *sweep_in, *sweep_out,
+                                        *history, dt);
   outputs = std::make_unique<ThermalOutputs>(output_settings, tria, comm, *history, output);
   checkpoint = std::make_unique<ThermalCheckpoint>(checkpoint_settings, comm, checkpoint_key());
   flux = std::make_unique<FrictionalHeatFlux>(eta, *history);
@@ -554,8 +555,8 @@ struct ResumeState {
   std::vector<double> T, T_old;
   ThermalSolver::State thermal;
   ThermoelasticSolver::State mechanics;
-  StoredField pressure[2];
-  double force_at_update = 0, min_contact_fraction = 1;
+  StoredField pressure[2], heat_pressure[2];
+  double force_at_update = 0, min_contact_fraction = 1, max_heat_deviation = 0;
   ThermalOutputs::Rows rows;
   double peak_T = 0, min_T = 0, min_T_time = 0, friction_work = 0;
   double min_flux_correction = 0, max_flux_correction = 0;
@@ -572,6 +573,7 @@ struct ResumeState {
     ar& thermal.energy.heat_in& thermal.energy.stored& thermal.energy.convected& thermal.energy
         .radiated;
     ar& pressure[0] & pressure[1] & force_at_update& min_contact_fraction;
+    ar& heat_pressure[0] & heat_pressure[1] & max_heat_deviation;
     ar& rows.times& rows.dtv& rows.face& rows.sensor& rows.energy& rows.map& rows.map_written& rows
         .pvd& rows.last_dtv2& rows.last_mean;
     ar& peak_T& min_T& min_T_time& friction_work& min_flux_correction& max_flux_correction&
@@ -589,8 +591,11 @@ std::string ThermalProblem::Impl::save_state() const {
   const ContactCoupling::State c = coupling->state();
   r.pressure[0] = StoredField::of(c.pressure[0]);
   r.pressure[1] = StoredField::of(c.pressure[1]);
+  r.heat_pressure[0] = StoredField::of(c.heat_pressure[0]);
+  r.heat_pressure[1] = StoredField::of(c.heat_pressure[1]);
   r.force_at_update = c.force_at_update;
   r.min_contact_fraction = c.min_contact_fraction;
+  r.max_heat_deviation = c.max_heat_deviation;
   r.rows = outputs->rows();
   r.peak_T = peak_T;
   r.min_T = min_T;
@@ -624,8 +629,11 @@ void ThermalProblem::Impl::load_state(const std::string& bytes) {
   ContactCoupling::State c;
   c.pressure[0] = r.pressure[0].field();
   c.pressure[1] = r.pressure[1].field();
+  c.heat_pressure[0] = r.heat_pressure[0].field();
+  c.heat_pressure[1] = r.heat_pressure[1].field();
   c.force_at_update = r.force_at_update;
   c.min_contact_fraction = r.min_contact_fraction;
+  c.max_heat_deviation = r.max_heat_deviation;
   coupling->set_state(c);
   outputs->set_rows(r.rows);
   peak_T = r.peak_T;
@@ -643,9 +651,10 @@ void ThermalProblem::Impl::output_initial_state() {
   const double F = clamp_force(0.0);
   {
     TimerOutput::Scope scope(timer, "pad sweep");
-    coupling->update(std::max(1e-9, F), *mechanics);
+    coupling->update(0.0, std::max(1e-9, F), *mechanics);
   }
-  flux->set_step(0, dt, coupling->pressure(0), coupling->pressure(1), coupling->load_scale(F));
+  flux->set_step(0, dt, coupling->pressure(0), coupling->pressure(1), coupling->heat_pressure(0),
+                 coupling->heat_pressure(1), coupling->load_scale(F));
   {
     TimerOutput::Scope scope(timer, "output rows");
     outputs->record_row(0.0, *thermal, *mechanics, friction_work, max_flux());
@@ -661,9 +670,10 @@ void ThermalProblem::Impl::update_contact_pressure(unsigned n, double t) {
   const double F = clamp_force(t);
   {
     TimerOutput::Scope scope(timer, "pad sweep");
-    coupling->prepare_step(n, F, *mechanics);
+    coupling->prepare_step(n, t, F, *mechanics);
   }
-  flux->set_step(t, t + dt, coupling->pressure(0), coupling->pressure(1), coupling->load_scale(F));
+  flux->set_step(t, t + dt, coupling->pressure(0), coupling->pressure(1),
+                 coupling->heat_pressure(0), coupling->heat_pressure(1), coupling->load_scale(F));
   friction_work += dt * flux->heat_rate_W();
 }
 
@@ -754,6 +764,8 @@ ThermalRunSummary ThermalProblem::Impl::write_outputs() {
   s.history = history->description();
   s.heat_partition_disc_share = eta;
   s.min_pad_contact_fraction = coupling->min_contact_fraction();
+  s.pad_position_weighting = coupling->settings().history_weighting ? "history" : "uniform";
+  s.max_heat_weight_deviation = coupling->max_heat_weight_deviation();
   s.output_times_s = outputs->row_times();
   s.dtv_um = outputs->dtv_rows();
   s.dtv_angles_deg = outputs->dtv_angles_deg();

@@ -10,7 +10,15 @@
 // current axial displacement, positive away from the mid-plane -- and each face's SweptPadLoad
 // solves its pad against it with the clamp force F = P_b s; between updates pbar is scaled with
 // the step's clamp force (load_scale). Face 0 is the inboard face (id 10, z < 0), 1 the outboard.
+//
+// `Pad position weighting`: uniform (default) weights every pad position by its share of the
+// revolution, the history entering only through each step's mean clamp force and friction
+// power; history weights each position by the clamp force and friction energy the stop history
+// had while the pad centre was at that disc angle, over the whole revolutions from the update
+// (PadPositionWeights): the judder's phase-locked pressure and torque fluctuation then shapes
+// the heat input (pheat) and the time-mean pressure (pbar).
 #include "fe_thermal/face_sampler.h"
+#include "fe_thermal/stop_history.h"
 #include "fe_thermal/swept_pad_load.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -29,26 +37,34 @@ public:
     bool thermo_mechanical = true;
     unsigned update_interval = 5; ///< [steps]
     unsigned n_grid_radii = 16, n_grid_angles = 108;
+    bool history_weighting = false; ///< Pad position weighting = history
   };
   /// Declares subsection "Coupling".
   static void declare_parameters(dealii::ParameterHandler& prm);
   static Settings from_parameters(dealii::ParameterHandler& prm);
 
-  /// The pads and sweeps must outlive the object. The pressure-grid samplers are located on
-  /// tria's friction faces (InputError naming the grid if the pad band is off the face).
+  /// The pads, sweeps and history must outlive the object. The pressure-grid samplers are
+  /// located on tria's friction faces (InputError naming the grid if the pad band is off the
+  /// face). time_step_s: the FE step (the history weighting's window covers update_interval
+  /// steps).
   ContactCoupling(const Settings& settings,
                   const dealii::Triangulation<3>& tria,
                   MPI_Comm comm,
                   const SweptPadLoad& sweep_inner,
-                  const SweptPadLoad& sweep_outer);
+                  const SweptPadLoad& sweep_outer,
+                  const StopHistory& history,
+                  double time_step_s);
   ~ContactCoupling();
 
-  /// pbar for the clamp force F [N] against the faces as they are now (mechanics' current
-  /// displacement): the pad sweep (T-M) or the uniform band (none).
-  void update(double clamp_force_N, const ThermoelasticSolver& mechanics);
-  /// Before step n with the step's mean clamp force F: updates pbar if due (T-M: every
-  /// update_interval steps with F > 0; none: every step with F > 0).
-  void prepare_step(unsigned n, double clamp_force_N, const ThermoelasticSolver& mechanics);
+  /// pbar (and pheat) at time t [s] for the clamp force F [N] against the faces as they are now
+  /// (mechanics' current displacement): the pad sweep (T-M) or the uniform band (none).
+  void update(double t_s, double clamp_force_N, const ThermoelasticSolver& mechanics);
+  /// Before step n (starting at t) with the step's mean clamp force F: updates pbar if due
+  /// (T-M: every update_interval steps with F > 0; none: every step with F > 0).
+  void prepare_step(unsigned n,
+                    double t_s,
+                    double clamp_force_N,
+                    const ThermoelasticSolver& mechanics);
   /// Factor of pbar for a step with clamp force F: F / F_update (T-M), 1 (none), 0 if unloaded.
   double load_scale(double clamp_force_N) const;
   /// T-M: the next step's update needs the mechanics after step n.
@@ -56,6 +72,11 @@ public:
 
   /// pbar of the last update [Pa], face 0 (inner) or 1 (outer).
   const PolarField& pressure(unsigned face) const { return pressure_[face]; }
+  /// pheat of the last update [Pa]: the field the frictional flux is proportional to (the same
+  /// as pressure() with uniform weighting).
+  const PolarField& heat_pressure(unsigned face) const { return heat_pressure_[face]; }
+  /// Largest |e_k / w_k - 1| of any update so far (0 with uniform weighting).
+  double max_heat_weight_deviation() const { return max_heat_deviation_; }
   double force_at_update() const { return force_at_update_; }
   double min_contact_fraction() const { return min_contact_fraction_; }
   bool thermo_mechanical() const { return settings_.thermo_mechanical; }
@@ -64,8 +85,8 @@ public:
   /// The state a resumed run needs (pbar, the force it was computed for, the minimum contact
   /// fraction so far).
   struct State {
-    PolarField pressure[2];
-    double force_at_update = 0.0, min_contact_fraction = 1.0;
+    PolarField pressure[2], heat_pressure[2];
+    double force_at_update = 0.0, min_contact_fraction = 1.0, max_heat_deviation = 0.0;
   };
   State state() const;
   void set_state(const State& s);
@@ -73,11 +94,14 @@ public:
 private:
   Settings settings_;
   const SweptPadLoad* sweeps_[2];
+  const StopHistory& history_;
+  double time_step_s_;
   PolarGrid grid_;
   std::vector<std::unique_ptr<FaceSampler>> grid_sampler_;
-  PolarField pressure_[2];
+  PolarField pressure_[2], heat_pressure_[2];
   double force_at_update_ = 0.0;
   double min_contact_fraction_ = 1.0;
+  double max_heat_deviation_ = 0.0;
 };
 
 } // namespace fe_thermal

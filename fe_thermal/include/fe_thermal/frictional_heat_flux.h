@@ -8,7 +8,10 @@
 // eta the disc's heat share (HeatPartition), <.> the exact mean over the step of the
 // piecewise-linear history samples (StopHistory: the judder's 40 Hz pressure variation enters as
 // its step mean, never as a point value), pbar_f the revolution-averaged pad pressure of the last
-// contact update (ContactCoupling) and s = F_step / F_update its load scale. The heat rate of the
+// contact update (ContactCoupling) and s = F_step / F_update its load scale; with `Pad position
+// weighting = history` the flux's field is pheat_f (the pressure weighted by each pad position's
+// share of the friction energy, pad_position_weights.h; int pheat dA = int pbar dA) instead of
+// pbar_f, and p_f stays s pbar_f. The heat rate of the
 // step is the exact integral over the true annulus,
 //   Q = eta * (<mu P_b omega> / <P_b>) * s * sum_f int pbar_f r dA,
 // with int pbar r dA the exact integral of the bilinear interpolant of pbar r (exact for the
@@ -35,12 +38,23 @@ public:
   void set_points(const std::vector<dealii::Point<3>>& points, const std::vector<unsigned>& face);
 
   /// Loads step [t0, t1] (t1 > t0) with the pressure fields pbar (inner, outer) [Pa] scaled by
-  /// load_scale >= 0. Recomputes the values at the points.
+  /// load_scale >= 0, the flux proportional to pheat (inner, outer) [Pa]. Recomputes the values
+  /// at the points.
   void set_step(double t0_s,
                 double t1_s,
                 const PolarField& pbar_inner,
                 const PolarField& pbar_outer,
+                const PolarField& pheat_inner,
+                const PolarField& pheat_outer,
                 double load_scale);
+  /// The same with pheat = pbar (uniform pad position weighting).
+  void set_step(double t0_s,
+                double t1_s,
+                const PolarField& pbar_inner,
+                const PolarField& pbar_outer,
+                double load_scale) {
+    set_step(t0_s, t1_s, pbar_inner, pbar_outer, pbar_inner, pbar_outer, load_scale);
+  }
 
   /// q_f(r, phi) of the current step [W/m^2].
   double flux(unsigned face, double r_m, double phi_rad) const;
@@ -57,7 +71,7 @@ public:
 private:
   double eta_;
   const StopHistory& history_;
-  PolarField pbar_[2];
+  PolarField pbar_[2], pheat_[2];
   double scale_ = 0.0, factor_ = 0.0, heat_rate_ = 0.0;
 
   std::vector<unsigned> face_;

@@ -41,6 +41,21 @@ public:
   /// (1 / (t1 - t0)) int_{t0}^{t1} P_b dt [bar].
   double mean_pressure_bar(double t0_s, double t1_s) const;
 
+  /// The window [t0, t1] binned by the disc-frame angle at the pad centre line: arc k is
+  /// [s_k, s_{k+1}) [rad] (periodic, s_n = s_0 + 2 pi), arc_starts_rad strictly ascending and
+  /// spanning less than 2 pi. Per arc, the integrals over the times when the pad centre was in
+  /// it, exact for the piecewise-linear samples (the angle is linear between samples, so each
+  /// sample interval is split where it crosses an arc boundary):
+  struct AngleBins {
+    std::vector<double> time_s;       ///< int dt [s]
+    std::vector<double> pressure_bar_s; ///< int P_b dt [bar s]
+    std::vector<double> power_bar_rad;  ///< int mu P_b omega dt [bar rad]
+  };
+  AngleBins bin_by_angle(double t0_s, double t1_s, const std::vector<double>& arc_starts_rad) const;
+  /// The first time at which the (unwrapped, non-decreasing) angle reaches angle_deg; the
+  /// history's start or end time outside its range.
+  double time_at_angle(double angle_deg) const;
+
   double start_time() const { return time_.front(); }
   double end_time() const { return time_.back(); }
   const std::string& description() const { return description_; }

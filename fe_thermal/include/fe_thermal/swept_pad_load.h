@@ -22,6 +22,7 @@
 // circumferential length) is large (docs/fe_thermal-physics.md: Pe ~ 1e5 at 1200 rpm, still
 // ~ 1e2 at 1 rpm), because the heat penetrates only sqrt(kappa / omega) per revolution.
 #include "fe_thermal/pad_contact_model.h"
+#include "fe_thermal/pad_position_weights.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -110,7 +111,12 @@ public:
 
   struct Result {
     PolarField mean_pressure;      ///< pbar [Pa] on the protrusion's grid
+    /// pheat [Pa]: the pressure weighted by each position's share of the friction energy
+    /// (pad_position_weights.h), int pheat dA = F; the frictional flux is proportional to it.
+    /// Without weights (or uniform ones) exactly mean_pressure.
+    PolarField heat_pressure;
     double force_correction = 1.0; ///< factor applied for conservation (1 if not conserving)
+    double heat_force_correction = 1.0; ///< the same for heat_pressure
     double min_contact_fraction = 1.0;
     double mean_contact_fraction = 1.0;
     std::vector<double> centre_angles_rad; ///< a_k
@@ -121,10 +127,22 @@ public:
 
   SweptPadLoad(const PadContactModel& pad, const Options& options);
 
+  /// The pad positions on a grid: centres a_k [rad], shares w_k (sum 1) and the half-gaps to
+  /// the neighbours g_k^-, g_k^+ [rad] (position k stands for the arc [a_k - g^-, a_k + g^+]).
+  struct Positions {
+    std::vector<double> centre_angles_rad, weights, gap_minus_rad, gap_plus_rad;
+  };
+  Positions positions(const PolarGrid& grid) const;
+
   /// protrusion: the face position on a disc-frame polar grid [m], positive towards the pad
   /// (cold run-out plus the current thermal displacement of that face). The pad sees it by
   /// bilinear interpolation; pbar is evaluated at the grid nodes. clamp force F [N] > 0.
-  Result compute(const PolarField& protrusion, double clamp_force_N) const;
+  /// weights (optional, on positions(grid)): position k solved at F F_k / F and weighted by
+  /// tau_k (pbar) and e_k F / F_k (pheat), pad_position_weights.h; null or uniform: every
+  /// position at F with w_k (today's revolution average, bit for bit).
+  Result compute(const PolarField& protrusion,
+                 double clamp_force_N,
+                 const PadPositionWeights* weights = nullptr) const;
 
   /// The disc-frame pressure field at one instant with the pad centre at disc angle a [rad]:
   /// zero off the pad, k_f max(0, compression) on it (for a resolved moving source).

@@ -45,6 +45,9 @@ struct ThermalRunSummary {
   std::string history;  ///< StopHistory::description()
   double heat_partition_disc_share = 0.0;
   double min_pad_contact_fraction = 1.0;
+  std::string pad_position_weighting = "uniform"; ///< Coupling/Pad position weighting
+  /// Largest |e_k / w_k - 1| of the history weighting over the stop (0: uniform).
+  double max_heat_weight_deviation = 0.0;
   double wall_time_s = 0.0;
   /// Where the time went [s, wall clock, this rank]: mesh and FE setup, the swept pad contact
   /// solves (T-M updates), the heat steps (flux assembly and solve), the mechanics solves, the
