@@ -50,6 +50,11 @@ void ThermalStage::resolve_parameters(const Inputs& in, dealii::ParameterHandler
     prm.set("Mode", *in.thermo_mechanical ? "thermo-mechanical" : "none");
     prm.leave_subsection();
   }
+  if (in.history_weighting) {
+    prm.enter_subsection("Coupling");
+    prm.set("Pad position weighting", *in.history_weighting ? "history" : "uniform");
+    prm.leave_subsection();
+  }
 }
 
 std::string ThermalStage::parameters_text(const Inputs& in) {

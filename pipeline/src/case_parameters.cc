@@ -119,6 +119,20 @@ void CaseParameters::declare(dealii::ParameterHandler& prm) {
                     "written either way)");
   prm.leave_subsection();
 
+  prm.enter_subsection("Coupling");
+  prm.declare_entry(
+      "Passes", "1", dealii::Patterns::Integer(1, 50),
+      "[-] Passes of the thermo-mechanical loop. 1: the one-way chain (the FE driven by the "
+      "judder without T-M). n >= 2: pass k >= 2 drives the FE with pass k-1's with-T-M judder "
+      "history, its pad positions weighted by that history's clamp force and friction energy "
+      "per disc angle (Thermal 'Coupling/Pad position weighting = history'), and reruns the "
+      "judder with the new DTV_T; the passes stop when the 2nd-order DTV_T at the end changes "
+      "by less than Tolerance or after n passes (docs/pipeline.md, 'Two-way coupling')");
+  prm.declare_entry("Tolerance", "0.01", Double(1e-6, 1),
+                    "[-] Relative change of the 2nd-order DTV_T peak-to-peak at the end of the "
+                    "stop between two passes below which the passes are converged (0.01 = 1 %)");
+  prm.leave_subsection();
+
   declare_stage(prm, "Mesh", "mesh");
   declare_stage(prm, "Thermal", "thermal");
   declare_stage(prm, "Judder", "judder");
@@ -157,6 +171,14 @@ CaseParameters CaseParameters::parse(dealii::ParameterHandler& prm,
   c.thermo_mechanical = prm.get("Coupling") == "thermo-mechanical";
   c.figures = prm.get_bool("Figures");
   prm.leave_subsection();
+  prm.enter_subsection("Coupling");
+  c.coupling_passes = static_cast<unsigned>(prm.get_integer("Passes"));
+  c.coupling_tolerance = prm.get_double("Tolerance");
+  prm.leave_subsection();
+  common::require(c.coupling_passes == 1 || c.thermo_mechanical,
+                  common::cat("Coupling/Passes = ", c.coupling_passes,
+                              " needs Chain/Coupling = thermo-mechanical (with none there is no "
+                              "thermal stage to iterate)"));
 
   c.mesh = parse_stage(prm, "Mesh", folder);
   c.thermal = parse_stage(prm, "Thermal", folder);

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace pipeline {
@@ -212,35 +213,139 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
   const fs::path with_dir = out_ / "judder" / "with_tm";
   outcomes.push_back(run_dtv0_stage(judder_spec("judder (without T-M)", without_dir, {})));
 
+  // The two-way loop's record: one entry per pass (summary.json's coupling_passes).
+  nlohmann::json passes = nlohmann::json::array();
+  std::string coupling_status;
+  fs::path last_thermal_dir, last_with_dir;
   if (p_.thermo_mechanical) {
-    // 3. Thermal FE with thermo-mechanical coupling, over the without-T-M stop.
-    const nlohmann::json js = read_json(without_dir / "summary.json");
-    fe_thermal::ThermalStage::Inputs th_in;
-    th_in.parameters = thermal_;
-    th_in.stop = p_.stop;
-    th_in.brake = p_.brake;
-    th_in.mesh = mesh_in.output / "disc.msh";
-    th_in.history = without_dir / "timeseries.csv";
-    th_in.stop_time_s = js.at("run").at("stop_time_s").get<double>();
-    th_in.thermo_mechanical = true;
-    th_in.output = out_ / "thermal";
-    StageSpec th = stage_spec<fe_thermal::ThermalStage>("thermal", th_in);
-    th.input_files = files_of(thermal_, {*th_in.mesh, *th_in.history});
-    th.upstream_fingerprints = {outcomes[0].fingerprint, outcomes[1].fingerprint};
-    th.outputs = {"dtvT.csv",   "summary.json", "sensors.csv",
-                  "energy.csv", "thermal.pvd",  "parameters.prm"};
-    outcomes.push_back(runner_.run(th));
+    // 3./4. Pass 1: the thermal FE over the without-T-M stop, then the judder with T-M
+    // (DTV0 + DTV_T, Eq. 16). Pass k >= 2 (Coupling/Passes): the FE driven by pass k-1's with-T-M
+    // history with its pad positions weighted by that history (the judder's phase-locked
+    // pressure and torque variation enters the heat input per disc angle), then the judder with
+    // the new DTV_T; until the final 2nd-order DTV_T changes by less than the tolerance.
+    const std::size_t mesh_outcome = 0;
+    std::size_t history_outcome = 1; // the stage whose timeseries drives the next FE
+    fs::path history_dir = without_dir;
+    double previous_dtv = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> changes;
+    for (unsigned pass = 1; pass <= p_.coupling_passes; ++pass) {
+      const std::string tag = pass == 1 ? "" : common::cat(" pass ", pass);
+      const fs::path thermal_dir = pass == 1 ? out_ / "thermal" : out_ / common::cat("thermal_pass", pass);
+      const fs::path with_pass_dir =
+          pass == 1 ? with_dir : out_ / "judder" / common::cat("with_tm_pass", pass);
+      if (p_.coupling_passes > 1)
+        log_ << common::cat("[run] ---- coupling pass ", pass, " of at most ", p_.coupling_passes,
+                            pass == 1 ? ": thermal FE on the judder without T-M"
+                                      : ": thermal FE on the judder with T-M of pass " +
+                                            std::to_string(pass - 1) +
+                                            " (pad positions weighted by its history)",
+                            " ----\n");
+      const nlohmann::json js = read_json(history_dir / "summary.json");
+      fe_thermal::ThermalStage::Inputs th_in;
+      th_in.parameters = thermal_;
+      th_in.stop = p_.stop;
+      th_in.brake = p_.brake;
+      th_in.mesh = mesh_in.output / "disc.msh";
+      th_in.history = history_dir / "timeseries.csv";
+      th_in.stop_time_s = js.at("run").at("stop_time_s").get<double>();
+      th_in.thermo_mechanical = true;
+      if (pass >= 2)
+        th_in.history_weighting = true; // pass 1 keeps the thermal parameters' (default uniform)
+      th_in.output = thermal_dir;
+      StageSpec th = stage_spec<fe_thermal::ThermalStage>("thermal" + tag, th_in);
+      th.input_files = files_of(thermal_, {*th_in.mesh, *th_in.history});
+      th.upstream_fingerprints = {outcomes[mesh_outcome].fingerprint,
+                                  outcomes[history_outcome].fingerprint};
+      th.outputs = {"dtvT.csv",   "summary.json", "sensors.csv",
+                    "energy.csv", "thermal.pvd",  "parameters.prm"};
+      outcomes.push_back(runner_.run(th));
+      const StageOutcome th_out = outcomes.back();
 
-    // 4. Judder with T-M: DTV0 + DTV_T(t, phi) (Eq. 16).
-    StageSpec jw = judder_spec("judder (with T-M)", with_dir, th_in.output / "dtvT.csv");
-    jw.upstream_fingerprints = {outcomes.back().fingerprint};
-    outcomes.push_back(run_dtv0_stage(jw));
+      StageSpec jw = judder_spec("judder (with T-M)" + tag, with_pass_dir, th_in.output / "dtvT.csv");
+      jw.upstream_fingerprints = {th_out.fingerprint};
+      outcomes.push_back(run_dtv0_stage(jw));
+      const StageOutcome& jw_out = outcomes.back();
+      history_outcome = outcomes.size() - 1;
+      history_dir = with_pass_dir;
+      last_thermal_dir = thermal_dir;
+      last_with_dir = with_pass_dir;
 
-    // 5. Compare: envelopes and T-M contributions (Section 5.2, Fig. 14).
+      // The pass's figures: the FE's final 2nd-order DTV_T, the judder's max BPV/BTV.
+      const nlohmann::json ths = read_json(thermal_dir / "summary.json");
+      const nlohmann::json jws = read_json(with_pass_dir / "summary.json");
+      const nlohmann::json fig = jws.value("figures", nlohmann::json::object());
+      const double dtv = ths.at("final_dtv_T_second_order_peak_to_peak_um").get<double>();
+      const auto number = [](const nlohmann::json& j, const char* key) {
+        return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>()
+                                                        : std::numeric_limits<double>::quiet_NaN();
+      };
+      const double cost = (th_out.reused ? th_out.run_elapsed_s : th_out.elapsed_s) +
+                          (jw_out.reused ? jw_out.run_elapsed_s : jw_out.elapsed_s);
+      nlohmann::json row = {{"pass", pass},
+                            {"thermal_folder", fs::relative(thermal_dir, out_).string()},
+                            {"judder_folder", fs::relative(with_pass_dir, out_).string()},
+                            {"pad_position_weighting", ths.value("pad_position_weighting",
+                                                                 nlohmann::json::object())
+                                                           .value("mode", "uniform")},
+                            {"final_dtv_T_second_order_peak_to_peak_um", dtv},
+                            {"max_bpv_bar", number(fig, "max_bpv_bar")},
+                            {"max_btv_Nm", number(fig, "max_btv_Nm")},
+                            {"stop_time_s", jws.at("run").at("stop_time_s")},
+                            {"wall_time_s", cost},
+                            {"reused", th_out.reused && jw_out.reused},
+                            {"relative_change", nullptr}};
+      bool converged = false;
+      if (pass >= 2) {
+        // Relative change of the final 2nd-order DTV_T against the previous pass (both zero:
+        // no change; from zero to non-zero: an infinite change).
+        const double change = previous_dtv != 0 ? (dtv - previous_dtv) / previous_dtv
+                              : dtv == 0        ? 0.0
+                                                : std::numeric_limits<double>::infinity();
+        changes.push_back(change);
+        row["relative_change"] = std::isfinite(change) ? nlohmann::json(change) : nlohmann::json("inf");
+        converged = std::abs(change) < p_.coupling_tolerance;
+      }
+      passes.push_back(row);
+      if (p_.coupling_passes > 1)
+        log_ << common::cat("[run] coupling pass ", pass, ": DTV_T 2nd order at the end ", dtv,
+                            " um pp, max BPV ", row["max_bpv_bar"].dump(), " bar, max BTV ",
+                            row["max_btv_Nm"].dump(), " N m",
+                            pass >= 2 ? common::cat(", change ", 100 * changes.back(), " %") : "",
+                            ", ", cost, " s\n");
+      previous_dtv = dtv;
+      if (converged) {
+        coupling_status = common::cat("converged after ", pass, " passes (change ",
+                                      100 * changes.back(), " % < ", 100 * p_.coupling_tolerance,
+                                      " %)");
+        break;
+      }
+    }
+    if (coupling_status.empty()) {
+      std::ostringstream list;
+      for (std::size_t i = 0; i < changes.size(); ++i)
+        list << (i ? ", " : "") << common::cat(100 * changes[i]) << " %";
+      const std::size_t m = changes.size();
+      if (p_.coupling_passes == 1)
+        coupling_status = "one pass (one-way coupling)";
+      else if (m >= 2 && changes[m - 1] > 0 && changes[m - 2] > 0 &&
+               changes[m - 1] >= changes[m - 2])
+        coupling_status = "growing: changes " + list.str() + " (the passes run away)";
+      else if (m >= 2 && changes[m - 1] * changes[m - 2] < 0)
+        coupling_status = common::cat(
+            "oscillating: changes ", list.str(),
+            std::abs(changes[m - 1]) < std::abs(changes[m - 2]) ? " (decaying)" : " (not decaying)");
+      else
+        coupling_status = common::cat("not converged after ", p_.coupling_passes,
+                                      " passes: changes ", list.str());
+    }
+    if (p_.coupling_passes > 1)
+      log_ << "[run] coupling: " << coupling_status << "\n";
+
+    // 5. Compare: envelopes and T-M contributions (Section 5.2, Fig. 14), of the last pass.
     judder::analysis::CompareStage::Inputs cmp_in;
     cmp_in.parameters = analysis_;
     cmp_in.without = without_dir / "timeseries.csv";
-    cmp_in.with = with_dir / "timeseries.csv";
+    cmp_in.with = last_with_dir / "timeseries.csv";
     cmp_in.output = out_ / "compare";
     StageSpec cmp = stage_spec<judder::analysis::CompareStage>("compare", cmp_in);
     cmp.input_files = files_of(analysis_, {cmp_in.without, cmp_in.with});
@@ -252,6 +357,9 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
   log_ << "[run] ---- report ----\n";
   const auto r0 = std::chrono::steady_clock::now();
   ReportWriter report(p_, out_);
+  if (p_.thermo_mechanical)
+    report.set_coupling_passes(fs::relative(last_thermal_dir, out_), fs::relative(last_with_dir, out_),
+                               passes, coupling_status);
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json summary = report.write(outcomes, total_s);
@@ -275,7 +383,8 @@ int run_command(const std::vector<std::string>& args) {
       "default (the paper's disc, 45 bar, 1200 rpm, 50 C, calibrated DTV0). Results in DIR\n"
       "(default results/<Case/Name>); finished stages whose inputs are unchanged are reused\n"
       "(--force reruns everything). Stage parameters: Mesh|Thermal|Judder|Analysis/Overrides,\n"
-      "e.g. --set \"Judder/Overrides=Output/Sample rate=1000 | Integrator/Maximum step=1e-3\".\n";
+      "e.g. --set \"Judder/Overrides=Output/Sample rate=1000 | Integrator/Maximum step=1e-3\".\n"
+      "Two-way coupling (FE <-> judder with T-M until DTV_T settles): --set \"Coupling/Passes=4\".\n";
   const common::CommandLine cl(args, {"--output", "--set"},
                                {"--print-parameters", "--help", "--force", "--quiet"});
   if (cl.flag("--help")) {

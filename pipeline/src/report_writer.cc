@@ -93,6 +93,16 @@ ReportWriter::ReportWriter(const CaseParameters& p, fs::path run_folder)
     : p_(p)
     , out_(std::move(run_folder)) {}
 
+void ReportWriter::set_coupling_passes(fs::path thermal_folder,
+                                       fs::path with_tm_folder,
+                                       nlohmann::json passes,
+                                       std::string status) {
+  thermal_folder_ = std::move(thermal_folder);
+  with_tm_folder_ = std::move(with_tm_folder);
+  passes_ = std::move(passes);
+  coupling_status_ = std::move(status);
+}
+
 nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
                                    double elapsed_s) const {
   // The report folder is replaced as a whole once complete (figures of an earlier run that this
@@ -103,9 +113,10 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
   const nlohmann::json jwo = read_json(out_ / "judder" / "without_tm" / "summary.json");
   const bool tm = p_.thermo_mechanical;
   const nlohmann::json jw =
-      tm ? read_json(out_ / "judder" / "with_tm" / "summary.json") : nlohmann::json::object();
+      tm ? read_json(out_ / with_tm_folder_ / "summary.json") : nlohmann::json::object();
   const nlohmann::json th =
-      tm ? read_json(out_ / "thermal" / "summary.json") : nlohmann::json::object();
+      tm ? read_json(out_ / thermal_folder_ / "summary.json") : nlohmann::json::object();
+  const bool two_way = tm && passes_.size() > 1;
   const nlohmann::json cmp =
       tm ? read_json(out_ / "compare" / "comparison.json") : nlohmann::json::object();
   const nlohmann::json fwo = jwo.value("figures", nlohmann::json::object());
@@ -250,8 +261,10 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     copy_png(out_ / "judder" / "without_tm" / "analysis" / "fig13_waterfall.png",
              "fig13_waterfall_without_tm.png", "Fig. 13-like: waterfall without T-M");
     if (tm)
-      copy_png(out_ / "judder" / "with_tm" / "analysis" / "fig13_waterfall.png",
-               "fig13_waterfall_with_tm.png", "Fig. 13-like: waterfall with T-M");
+      copy_png(out_ / with_tm_folder_ / "analysis" / "fig13_waterfall.png",
+               "fig13_waterfall_with_tm.png",
+               two_way ? "Fig. 13-like: waterfall with T-M (last coupling pass)"
+                       : "Fig. 13-like: waterfall with T-M");
     if (tm) {
       const fs::path script = pipeline_script_folder() / "plot_report.py";
       // matplotlib missing: a warning; any other failure or an interruption: an error.
@@ -272,7 +285,8 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
                {"fig10_dtvT.png",
                 "Fig. 10-like: DTV_T at R_e around the disc at several times, and its map"}})
         if (fs::exists(report / f))
-          figures.emplace_back(f, c);
+          // The plotting script reads thermal/, i.e. coupling pass 1.
+          figures.emplace_back(f, two_way ? c + " (coupling pass 1, thermal/)" : c);
     }
   }
 
@@ -307,6 +321,13 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     s["figures"]["contribution_pressure_max_pct"] = jnum(c_p);
     s["figures"]["contribution_torque_max_pct"] = jnum(c_m);
     s["trace_with_tm"] = trace;
+    s["coupling_passes"] = passes_;
+    s["coupling"] = {{"passes_requested", p_.coupling_passes},
+                     {"passes_run", passes_.size()},
+                     {"tolerance", p_.coupling_tolerance},
+                     {"status", coupling_status_},
+                     {"thermal_folder", thermal_folder_.string()},
+                     {"with_tm_folder", with_tm_folder_.string()}};
   }
   nlohmann::json table = nlohmann::json::array();
   for (const auto& r : rows)
@@ -369,6 +390,28 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     md << (any_miss ? "Rows in bold miss the paper's with-T-M simulation by more than 15 %. "
                     : "Every with-T-M row is within 15 % of the paper. ")
        << cause.str() << "\n";
+  }
+  if (two_way) {
+    md << "\n## Two-way coupling\n\n"
+       << "Pass 1 is the one-way chain (the FE on the judder without T-M); pass k >= 2 drives the "
+          "FE with pass k-1's with-T-M judder history, its pad positions weighted by that "
+          "history's clamp force and friction energy per disc angle, and reruns the judder with "
+          "the new DTV_T. The with-T-M rows above and the comparison are the last pass's ("
+       << with_tm_folder_.string() << ", " << thermal_folder_.string()
+       << "). Change: relative change of the final 2nd-order DTV_T against the previous pass "
+          "(tolerance "
+       << pct(p_.coupling_tolerance) << "). **" << coupling_status_ << ".**\n\n"
+       << "| pass | weighting | DTV_T 2nd order at the end [µm p-p] | max BPV [bar] | max BTV "
+          "[N·m] | change | wall-clock [s] |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& r : passes_) {
+      const nlohmann::json& c = r.at("relative_change");
+      md << "| " << r.at("pass").get<int>() << " | " << r.value("pad_position_weighting", "")
+         << " | " << fmt(num(r, "final_dtv_T_second_order_peak_to_peak_um"), 3) << " | "
+         << fmt(num(r, "max_bpv_bar"), 3) << " | " << fmt(num(r, "max_btv_Nm"), 2) << " | "
+         << (c.is_number() ? pct(c.get<double>()) : c.is_string() ? c.get<std::string>() : "–")
+         << " | " << fmt(num(r, "wall_time_s"), 1) << (r.value("reused", false) ? " (reused)" : "")
+         << " |\n";
+    }
   }
   md << "\n## Figures\n\n";
   if (!figure_note.empty())

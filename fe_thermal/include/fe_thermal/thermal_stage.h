@@ -35,6 +35,8 @@ struct ThermalStage {
     std::optional<double> stop_time_s;
     /// Coupling/Mode thermo-mechanical (true) or none; nullopt: the parameters'.
     std::optional<bool> thermo_mechanical;
+    /// Coupling/Pad position weighting history (true) or uniform; nullopt: the parameters'.
+    std::optional<bool> history_weighting;
     std::filesystem::path output = "results/thermal";
     bool quiet = false;
   };

@@ -9,6 +9,7 @@
 //   subsection Brake      effective radius, piston area, pad radii               } every stage
 //                         (common::StopConditions, common::BrakeGeometry: declared once there)
 //   subsection Chain      coupling mode, figures
+//   subsection Coupling   two-way passes (FE <-> judder with T-M) and their tolerance
 //   subsection Mesh | Thermal | Judder | Analysis
 //                         per-stage parameter file (relative to the case file) and overrides
 //                         "Section/Entry=value | Section/Entry=value"
@@ -42,6 +43,11 @@ struct CaseParameters {
 
   bool thermo_mechanical = true; ///< false: mesh + judder without T-M only
   bool figures = true;           ///< PNGs through python3/matplotlib
+
+  /// Coupling/Passes: 1 = the one-way chain; n >= 2: up to n (FE <- judder with T-M) passes.
+  unsigned coupling_passes = 1;
+  /// Coupling/Tolerance: relative change of the final 2nd-order DTV_T that ends the passes.
+  double coupling_tolerance = 0.01;
 
   StageInputs mesh, thermal, judder, analysis;
 

@@ -26,9 +26,21 @@ public:
   /// summary is missing or malformed.
   nlohmann::json write(const std::vector<StageOutcome>& stages, double elapsed_s) const;
 
+  /// The two-way loop's result: the last pass's thermal and with-T-M judder folders (relative to
+  /// the run folder; the report's with-T-M and thermal numbers come from them), the per-pass
+  /// table (summary.json's coupling_passes) and the loop's outcome in words. Without the call:
+  /// thermal/ and judder/with_tm/, no pass table.
+  void set_coupling_passes(std::filesystem::path thermal_folder,
+                           std::filesystem::path with_tm_folder,
+                           nlohmann::json passes,
+                           std::string status);
+
 private:
   const CaseParameters& p_;
   std::filesystem::path out_;
+  std::filesystem::path thermal_folder_ = "thermal", with_tm_folder_ = "judder/with_tm";
+  nlohmann::json passes_ = nlohmann::json::array();
+  std::string coupling_status_;
 };
 
 /// The folder of the pipeline's python/pvpython scripts (BRAKE_PIPELINE_SCRIPTS, the source
