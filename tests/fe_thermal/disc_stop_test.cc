@@ -13,6 +13,7 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <fstream>
 
 using namespace fe_thermal;
 namespace fs = std::filesystem;
@@ -34,6 +35,8 @@ struct Case {
   double dt = 0.02;
   std::string map_times = "";
   std::string map_radii = "70, 95.7, 115";
+  std::string history_file = ""; // a timeseries.csv driving the stop; empty: constant deceleration
+  std::string weighting = "uniform"; // Coupling/Pad position weighting
 };
 
 ThermalRunSummary run_case(const Case& c, const std::string& name) {
@@ -41,6 +44,7 @@ ThermalRunSummary run_case(const Case& c, const std::string& name) {
   ThermalProblem::declare_parameters(prm);
   prm.enter_subsection("Stop");
   prm.set("Stop duration", c.stop_s);
+  prm.set("History file", c.history_file);
   prm.leave_subsection();
   prm.enter_subsection("Time stepping");
   prm.set("Time step", c.dt);
@@ -51,6 +55,7 @@ ThermalRunSummary run_case(const Case& c, const std::string& name) {
   prm.set("Mode", c.mode);
   prm.set("Pressure grid radii", "8");
   prm.set("Pressure grid angles", "72");
+  prm.set("Pad position weighting", c.weighting);
   prm.leave_subsection();
   prm.enter_subsection("Output");
   prm.set("Angles", "72");
@@ -176,4 +181,55 @@ TEST(DiscStop, FaceMapsAreAxisymmetricOnAFlatDiscAndCarryTheDtvTRowAtTheDtvRadiu
       EXPECT_LT(hi - lo, 1e-6 * std::max(1.0, std::abs(hi))) << col << " ring " << ring;
     }
   }
+}
+
+// The judder's phase-locked pressure enters the heat input at the right disc angle: a history
+// (the judder's columns and angle convention: angle_deg = disc-frame angle at the pad centre
+// line, revolutions since t = 0) with P = 45 (1 + 0.1 cos 2(a - 40 deg)) at 1200 rpm on a flat
+// disc gives, with the history weighting, a 2nd-order DTV_T whose thick places are at
+// phi = 40 deg and 220 deg (the symmetric pad's footprint centre is on its centre line, so the
+// disc point under it when a = 40 deg is phi = 40 deg: pad_position_weights.h); the uniform
+// weighting of the same history gives none.
+TEST(DiscStop, PhaseLockedSecondOrderPressureThickensTheDiscWhereThePadCentreSawThePressureMaximum) {
+  const fs::path f = fs::path(BRAKE_TEST_TMP) / "disc_stop_phase_history.csv";
+  {
+    std::ofstream out(f);
+    out.precision(15);
+    out << "time_s,speed_rpm,angle_deg,revolutions,pressure_bar,mu\n";
+    const double w = 1200 * 2 * M_PI / 60, a0 = 40 * M_PI / 180;
+    for (int i = 0; i <= 6000; ++i) { // 5 kHz over 1.2 s
+      const double t = i / 5000.0, a = w * t;
+      out << t << ",1200," << std::fmod(a * 180 / M_PI, 360.0) << "," << a / (2 * M_PI) << ","
+          << 45 * (1 + 0.1 * std::cos(2 * (a - a0))) << ",0.413\n";
+    }
+  }
+  Case c;
+  c.mode = "thermo-mechanical";
+  c.history_file = f.string();
+  c.stop_s = 1.2;
+  c.end_s = 1.0;
+  c.weighting = "history";
+  const ThermalRunSummary h = run_case(c, "phase_history");
+  c.weighting = "uniform";
+  const ThermalRunSummary u = run_case(c, "phase_uniform");
+  EXPECT_EQ(h.pad_position_weighting, "history");
+  EXPECT_GT(h.max_heat_weight_deviation, 0.05); // 0.1 * sinc of the 5 deg position arcs
+  EXPECT_LT(h.max_heat_weight_deviation, 0.1);
+
+  const auto& row = h.dtv_um.back(); // 72 angles, 5 deg apart
+  std::complex<double> z = 0;
+  for (std::size_t j = 0; j < row.size(); ++j)
+    z += row[j] * std::polar(1.0, -2.0 * 2 * M_PI * j / row.size());
+  // row ~ A cos(2 phi - theta) gives z = (n A / 2) e^{-i theta}: maximum at phi = theta / 2 =
+  // -arg(z) / 2 (mod 180 deg).
+  double peak_deg = -std::arg(z) / 2 * 180 / M_PI;
+  if (peak_deg < 0)
+    peak_deg += 180;
+  EXPECT_NEAR(peak_deg, 40.0, 3.0);
+  const double pp = second_order_pp(row);
+  EXPECT_GT(pp, 0.05); // um: a 10 % heat pattern on a ~20 um mean growth
+  EXPECT_LT(second_order_pp(u.dtv_um.back()), 1e-3 * pp);
+  // The weighting moves heat around the disc, it does not add any: the same heat input (up to
+  // the radial redistribution the T-M pad solutions make of the grown pattern).
+  EXPECT_NEAR(h.heat_in_J, u.heat_in_J, 1e-3 * u.heat_in_J);
 }
