@@ -315,15 +315,15 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
       previous_dtv = dtv;
       if (converged) {
         coupling_status = common::cat("converged after ", pass, " passes (change ",
-                                      100 * changes.back(), " % < ", 100 * p_.coupling_tolerance,
-                                      " %)");
+                                      std::round(1e5 * changes.back()) / 1e3, " % < ",
+                                      100 * p_.coupling_tolerance, " %)");
         break;
       }
     }
     if (coupling_status.empty()) {
       std::ostringstream list;
       for (std::size_t i = 0; i < changes.size(); ++i)
-        list << (i ? ", " : "") << common::cat(100 * changes[i]) << " %";
+        list << (i ? ", " : "") << common::cat(std::round(1e5 * changes[i]) / 1e3) << " %";
       const std::size_t m = changes.size();
       if (p_.coupling_passes == 1)
         coupling_status = "one pass (one-way coupling)";

@@ -408,7 +408,9 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
       md << "| " << r.at("pass").get<int>() << " | " << r.value("pad_position_weighting", "")
          << " | " << fmt(num(r, "final_dtv_T_second_order_peak_to_peak_um"), 3) << " | "
          << fmt(num(r, "max_bpv_bar"), 3) << " | " << fmt(num(r, "max_btv_Nm"), 2) << " | "
-         << (c.is_number() ? pct(c.get<double>()) : c.is_string() ? c.get<std::string>() : "–")
+         << (c.is_number()   ? fmt(100 * c.get<double>(), 3) + " %"
+             : c.is_string() ? c.get<std::string>()
+                             : "–")
          << " | " << fmt(num(r, "wall_time_s"), 1) << (r.value("reused", false) ? " (reused)" : "")
          << " |\n";
     }
