@@ -10,6 +10,7 @@
 #include "judder/analysis/compare_command.h"
 #include "judder/judder_stage.h"
 #include "mesher/mesh_stage.h"
+#include "pipeline/coupling_status.h"
 #include "pipeline/report_writer.h"
 
 #include <algorithm>
@@ -215,7 +216,7 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
 
   // The two-way loop's record: one entry per pass (summary.json's coupling_passes).
   nlohmann::json passes = nlohmann::json::array();
-  std::string coupling_status;
+  std::string loop_status;
   fs::path last_thermal_dir, last_with_dir;
   if (p_.thermo_mechanical) {
     // 3./4. Pass 1: the thermal FE over the without-T-M stop, then the judder with T-M
@@ -294,16 +295,11 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
                             {"wall_time_s", cost},
                             {"reused", th_out.reused && jw_out.reused},
                             {"relative_change", nullptr}};
-      bool converged = false;
       if (pass >= 2) {
-        // Relative change of the final 2nd-order DTV_T against the previous pass (both zero:
-        // no change; from zero to non-zero: an infinite change).
-        const double change = previous_dtv != 0 ? (dtv - previous_dtv) / previous_dtv
-                              : dtv == 0        ? 0.0
-                                                : std::numeric_limits<double>::infinity();
+        // Relative change of the final 2nd-order DTV_T against the previous pass.
+        const double change = coupling_change(previous_dtv, dtv);
         changes.push_back(change);
         row["relative_change"] = std::isfinite(change) ? nlohmann::json(change) : nlohmann::json("inf");
-        converged = std::abs(change) < p_.coupling_tolerance;
       }
       passes.push_back(row);
       if (p_.coupling_passes > 1)
@@ -313,33 +309,12 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
                             pass >= 2 ? common::cat(", change ", 100 * changes.back(), " %") : "",
                             ", ", cost, " s\n");
       previous_dtv = dtv;
-      if (converged) {
-        coupling_status = common::cat("converged after ", pass, " passes (change ",
-                                      std::round(1e5 * changes.back()) / 1e3, " % < ",
-                                      100 * p_.coupling_tolerance, " %)");
+      if (coupling_converged(changes, p_.coupling_tolerance))
         break;
-      }
     }
-    if (coupling_status.empty()) {
-      std::ostringstream list;
-      for (std::size_t i = 0; i < changes.size(); ++i)
-        list << (i ? ", " : "") << common::cat(std::round(1e5 * changes[i]) / 1e3) << " %";
-      const std::size_t m = changes.size();
-      if (p_.coupling_passes == 1)
-        coupling_status = "one pass (one-way coupling)";
-      else if (m >= 2 && changes[m - 1] > 0 && changes[m - 2] > 0 &&
-               changes[m - 1] >= changes[m - 2])
-        coupling_status = "growing: changes " + list.str() + " (the passes run away)";
-      else if (m >= 2 && changes[m - 1] * changes[m - 2] < 0)
-        coupling_status = common::cat(
-            "oscillating: changes ", list.str(),
-            std::abs(changes[m - 1]) < std::abs(changes[m - 2]) ? " (decaying)" : " (not decaying)");
-      else
-        coupling_status = common::cat("not converged after ", p_.coupling_passes,
-                                      " passes: changes ", list.str());
-    }
+    loop_status = coupling_status(changes, p_.coupling_passes, p_.coupling_tolerance);
     if (p_.coupling_passes > 1)
-      log_ << "[run] coupling: " << coupling_status << "\n";
+      log_ << "[run] coupling: " << loop_status << "\n";
 
     // 5. Compare: envelopes and T-M contributions (Section 5.2, Fig. 14), of the last pass.
     judder::analysis::CompareStage::Inputs cmp_in;
@@ -359,7 +334,7 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
   ReportWriter report(p_, out_);
   if (p_.thermo_mechanical)
     report.set_coupling_passes(fs::relative(last_thermal_dir, out_), fs::relative(last_with_dir, out_),
-                               passes, coupling_status);
+                               passes, loop_status);
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json summary = report.write(outcomes, total_s);

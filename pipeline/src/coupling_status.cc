@@ -1,0 +1,49 @@
+#include "pipeline/coupling_status.h"
+
+#include "common/errors.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace pipeline {
+
+double coupling_change(double previous, double current) {
+  if (previous != 0)
+    return (current - previous) / previous;
+  return current == 0 ? 0.0 : std::numeric_limits<double>::infinity();
+}
+
+bool coupling_converged(const std::vector<double>& changes, double tolerance) {
+  return !changes.empty() && std::abs(changes.back()) < tolerance;
+}
+
+namespace {
+// A change in per cent, to 3 decimals (0.88206 -> "0.882 %").
+std::string percent(double c) {
+  return std::isfinite(c) ? common::cat(std::round(1e5 * c) / 1e3, " %") : std::string("inf");
+}
+} // namespace
+
+std::string coupling_status(const std::vector<double>& changes,
+                            unsigned passes_requested,
+                            double tolerance) {
+  if (passes_requested <= 1)
+    return "one pass (one-way coupling)";
+  const std::size_t m = changes.size();
+  if (coupling_converged(changes, tolerance))
+    return common::cat("converged after ", m + 1, " passes (change ", percent(changes.back()),
+                       " < ", 100 * tolerance, " %)");
+  std::ostringstream list;
+  for (std::size_t i = 0; i < m; ++i)
+    list << (i ? ", " : "") << percent(changes[i]);
+  if (m >= 2 && changes[m - 1] > 0 && changes[m - 2] > 0 && changes[m - 1] >= changes[m - 2])
+    return "growing: changes " + list.str() + " (the passes run away)";
+  if (m >= 2 && changes[m - 1] * changes[m - 2] < 0)
+    return "oscillating: changes " + list.str() +
+           (std::abs(changes[m - 1]) < std::abs(changes[m - 2]) ? " (decaying)"
+                                                                 : " (not decaying)");
+  return common::cat("not converged after ", m + 1, " passes: changes ", list.str());
+}
+
+} // namespace pipeline
