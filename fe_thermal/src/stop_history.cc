@@ -177,9 +177,8 @@ double StopHistory::mean_pressure_bar(double t0, double t1) const {
 
 namespace fe_thermal {
 
-StopHistory::AngleBins StopHistory::bin_by_angle(double t0,
-                                                 double t1,
-                                                 const std::vector<double>& starts) const {
+StopHistory::AngleBins
+StopHistory::bin_by_angle(double t0, double t1, const std::vector<double>& starts) const {
   const std::size_t n = starts.size();
   common::require(n >= 1 && starts.back() < starts.front() + 2 * M_PI,
                   common::cat("StopHistory::bin_by_angle: ", n,

@@ -286,10 +286,10 @@ SweptPadLoad::Result SweptPadLoad::compute(const PolarField& protrusion,
     PolarField field(grid, std::move(values));
     const double total = field.integral();
     if (!(total > 0.0))
-      throw common::NumericalError(common::cat(
-          "SweptPadLoad: the revolution-averaged pressure on the face grid integrates "
-          "to ",
-          total, " N; the grid is too coarse to see the pad"));
+      throw common::NumericalError(
+          common::cat("SweptPadLoad: the revolution-averaged pressure on the face grid integrates "
+                      "to ",
+                      total, " N; the grid is too coarse to see the pad"));
     correction = clamp_force_N / total;
     if (options_.conserve_force)
       field.values() *= correction;

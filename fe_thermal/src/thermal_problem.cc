@@ -481,9 +481,8 @@ void ThermalProblem::Impl::setup_system() {
 }
 
 void ThermalProblem::Impl::setup_coupling_and_outputs() {
-  coupling =
-      std::make_unique<ContactCoupling>(coupling_settings, tria, comm, *sweep_in, *sweep_out,
-                                        *history, dt);
+  coupling = std::make_unique<ContactCoupling>(coupling_settings, tria, comm, *sweep_in, *sweep_out,
+                                               *history, dt);
   outputs = std::make_unique<ThermalOutputs>(output_settings, tria, comm, *history, output);
   checkpoint = std::make_unique<ThermalCheckpoint>(checkpoint_settings, comm, checkpoint_key());
   flux = std::make_unique<FrictionalHeatFlux>(eta, *history);

@@ -231,7 +231,8 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
     std::vector<double> changes;
     for (unsigned pass = 1; pass <= p_.coupling_passes; ++pass) {
       const std::string tag = pass == 1 ? "" : common::cat(" pass ", pass);
-      const fs::path thermal_dir = pass == 1 ? out_ / "thermal" : out_ / common::cat("thermal_pass", pass);
+      const fs::path thermal_dir =
+          pass == 1 ? out_ / "thermal" : out_ / common::cat("thermal_pass", pass);
       const fs::path with_pass_dir =
           pass == 1 ? with_dir : out_ / "judder" / common::cat("with_tm_pass", pass);
       if (p_.coupling_passes > 1)
@@ -262,7 +263,8 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
       outcomes.push_back(runner_.run(th));
       const StageOutcome th_out = outcomes.back();
 
-      StageSpec jw = judder_spec("judder (with T-M)" + tag, with_pass_dir, th_in.output / "dtvT.csv");
+      StageSpec jw =
+          judder_spec("judder (with T-M)" + tag, with_pass_dir, th_in.output / "dtvT.csv");
       jw.upstream_fingerprints = {th_out.fingerprint};
       outcomes.push_back(run_dtv0_stage(jw));
       const StageOutcome& jw_out = outcomes.back();
@@ -282,24 +284,25 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
       };
       const double cost = (th_out.reused ? th_out.run_elapsed_s : th_out.elapsed_s) +
                           (jw_out.reused ? jw_out.run_elapsed_s : jw_out.elapsed_s);
-      nlohmann::json row = {{"pass", pass},
-                            {"thermal_folder", fs::relative(thermal_dir, out_).string()},
-                            {"judder_folder", fs::relative(with_pass_dir, out_).string()},
-                            {"pad_position_weighting", ths.value("pad_position_weighting",
-                                                                 nlohmann::json::object())
-                                                           .value("mode", "uniform")},
-                            {"final_dtv_T_second_order_peak_to_peak_um", dtv},
-                            {"max_bpv_bar", number(fig, "max_bpv_bar")},
-                            {"max_btv_Nm", number(fig, "max_btv_Nm")},
-                            {"stop_time_s", jws.at("run").at("stop_time_s")},
-                            {"wall_time_s", cost},
-                            {"reused", th_out.reused && jw_out.reused},
-                            {"relative_change", nullptr}};
+      nlohmann::json row = {
+          {"pass", pass},
+          {"thermal_folder", fs::relative(thermal_dir, out_).string()},
+          {"judder_folder", fs::relative(with_pass_dir, out_).string()},
+          {"pad_position_weighting",
+           ths.value("pad_position_weighting", nlohmann::json::object()).value("mode", "uniform")},
+          {"final_dtv_T_second_order_peak_to_peak_um", dtv},
+          {"max_bpv_bar", number(fig, "max_bpv_bar")},
+          {"max_btv_Nm", number(fig, "max_btv_Nm")},
+          {"stop_time_s", jws.at("run").at("stop_time_s")},
+          {"wall_time_s", cost},
+          {"reused", th_out.reused && jw_out.reused},
+          {"relative_change", nullptr}};
       if (pass >= 2) {
         // Relative change of the final 2nd-order DTV_T against the previous pass.
         const double change = coupling_change(previous_dtv, dtv);
         changes.push_back(change);
-        row["relative_change"] = std::isfinite(change) ? nlohmann::json(change) : nlohmann::json("inf");
+        row["relative_change"] =
+            std::isfinite(change) ? nlohmann::json(change) : nlohmann::json("inf");
       }
       passes.push_back(row);
       if (p_.coupling_passes > 1)
@@ -333,8 +336,8 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
   const auto r0 = std::chrono::steady_clock::now();
   ReportWriter report(p_, out_);
   if (p_.thermo_mechanical)
-    report.set_coupling_passes(fs::relative(last_thermal_dir, out_), fs::relative(last_with_dir, out_),
-                               passes, loop_status);
+    report.set_coupling_passes(fs::relative(last_thermal_dir, out_),
+                               fs::relative(last_with_dir, out_), passes, loop_status);
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json summary = report.write(outcomes, total_s);
@@ -359,7 +362,8 @@ int run_command(const std::vector<std::string>& args) {
       "(default results/<Case/Name>); finished stages whose inputs are unchanged are reused\n"
       "(--force reruns everything). Stage parameters: Mesh|Thermal|Judder|Analysis/Overrides,\n"
       "e.g. --set \"Judder/Overrides=Output/Sample rate=1000 | Integrator/Maximum step=1e-3\".\n"
-      "Two-way coupling (FE <-> judder with T-M until DTV_T settles): --set \"Coupling/Passes=4\".\n";
+      "Two-way coupling (FE <-> judder with T-M until DTV_T settles): --set "
+      "\"Coupling/Passes=4\".\n";
   const common::CommandLine cl(args, {"--output", "--set"},
                                {"--print-parameters", "--help", "--force", "--quiet"});
   if (cl.flag("--help")) {

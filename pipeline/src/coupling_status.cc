@@ -25,9 +25,8 @@ std::string percent(double c) {
 }
 } // namespace
 
-std::string coupling_status(const std::vector<double>& changes,
-                            unsigned passes_requested,
-                            double tolerance) {
+std::string
+coupling_status(const std::vector<double>& changes, unsigned passes_requested, double tolerance) {
   if (passes_requested <= 1)
     return "one pass (one-way coupling)";
   const std::size_t m = changes.size();
@@ -42,7 +41,7 @@ std::string coupling_status(const std::vector<double>& changes,
   if (m >= 2 && changes[m - 1] * changes[m - 2] < 0)
     return "oscillating: changes " + list.str() +
            (std::abs(changes[m - 1]) < std::abs(changes[m - 2]) ? " (decaying)"
-                                                                 : " (not decaying)");
+                                                                : " (not decaying)");
   return common::cat("not converged after ", m + 1, " passes: changes ", list.str());
 }
 

@@ -322,12 +322,10 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     s["figures"]["contribution_torque_max_pct"] = jnum(c_m);
     s["trace_with_tm"] = trace;
     s["coupling_passes"] = passes_;
-    s["coupling"] = {{"passes_requested", p_.coupling_passes},
-                     {"passes_run", passes_.size()},
-                     {"tolerance", p_.coupling_tolerance},
-                     {"status", coupling_status_},
-                     {"thermal_folder", thermal_folder_.string()},
-                     {"with_tm_folder", with_tm_folder_.string()}};
+    s["coupling"] = {
+        {"passes_requested", p_.coupling_passes},     {"passes_run", passes_.size()},
+        {"tolerance", p_.coupling_tolerance},         {"status", coupling_status_},
+        {"thermal_folder", thermal_folder_.string()}, {"with_tm_folder", with_tm_folder_.string()}};
   }
   nlohmann::json table = nlohmann::json::array();
   for (const auto& r : rows)

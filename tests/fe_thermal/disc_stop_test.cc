@@ -190,7 +190,8 @@ TEST(DiscStop, FaceMapsAreAxisymmetricOnAFlatDiscAndCarryTheDtvTRowAtTheDtvRadiu
 // phi = 40 deg and 220 deg (the symmetric pad's footprint centre is on its centre line, so the
 // disc point under it when a = 40 deg is phi = 40 deg: pad_position_weights.h); the uniform
 // weighting of the same history gives none.
-TEST(DiscStop, PhaseLockedSecondOrderPressureThickensTheDiscWhereThePadCentreSawThePressureMaximum) {
+TEST(DiscStop,
+     PhaseLockedSecondOrderPressureThickensTheDiscWhereThePadCentreSawThePressureMaximum) {
   const fs::path f = fs::path(BRAKE_TEST_TMP) / "disc_stop_phase_history.csv";
   {
     std::ofstream out(f);

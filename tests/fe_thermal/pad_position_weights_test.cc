@@ -128,8 +128,8 @@ TEST(PadPositionWeights, ConstantHistoryGivesExactlyTheUniformRevolutionAverage)
   const fs::path f = write_history("constant", 1200, 0.3, 10000.0, [](double) { return 45.0; });
   const StopHistory h = StopHistory::read_csv(f, 0.3);
   const auto [w0, w1] = PadPositionWeights::window(h, 0.05, 0.05);
-  const PadPositionWeights pw = PadPositionWeights::from_history(
-      h, w0, w1, pos.centre_angles_rad, pos.gap_minus_rad, pos.weights);
+  const PadPositionWeights pw = PadPositionWeights::from_history(h, w0, w1, pos.centre_angles_rad,
+                                                                 pos.gap_minus_rad, pos.weights);
   ASSERT_FALSE(pw.uniform);
   for (std::size_t k = 0; k < pos.weights.size(); ++k) {
     EXPECT_NEAR(pw.heat[k], pos.weights[k], 1e-12) << k;
@@ -151,8 +151,8 @@ TEST(PadPositionWeights, ConstantHistoryGivesExactlyTheUniformRevolutionAverage)
   const StopHistory d = StopHistory::constant_deceleration(1200, 6.15, 45, 0.4, 0.0);
   for (const double t : {0.0, 3.0, 6.0}) {
     const auto [d0, d1] = PadPositionWeights::window(d, t, 0.05);
-    const PadPositionWeights dw = PadPositionWeights::from_history(
-        d, d0, d1, pos.centre_angles_rad, pos.gap_minus_rad, pos.weights);
+    const PadPositionWeights dw = PadPositionWeights::from_history(d, d0, d1, pos.centre_angles_rad,
+                                                                   pos.gap_minus_rad, pos.weights);
     ASSERT_FALSE(dw.uniform) << t;
     double max_dev = 0, max_tau_dev = 0;
     for (std::size_t k = 0; k < pos.weights.size(); ++k) {
@@ -195,8 +195,8 @@ TEST(PadPositionWeights, PhaseLockedSecondOrderPressureGivesTheClosedFormHeatPat
   });
   const StopHistory h = StopHistory::read_csv(f, 0.3);
   const auto [w0, w1] = PadPositionWeights::window(h, 0.1, 0.05);
-  const PadPositionWeights pw = PadPositionWeights::from_history(
-      h, w0, w1, pos.centre_angles_rad, pos.gap_minus_rad, pos.weights);
+  const PadPositionWeights pw = PadPositionWeights::from_history(h, w0, w1, pos.centre_angles_rad,
+                                                                 pos.gap_minus_rad, pos.weights);
   const SweptPadLoad::Result res = sweep.compute(flat, clamp_force, &pw);
 
   // Conservation: both fields carry the clamp force, the sweep corrects nothing on a flat face.

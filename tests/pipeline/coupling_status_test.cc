@@ -30,8 +30,7 @@ TEST(CouplingStatus, EachOutcomeIsNamedFromTheChanges) {
   EXPECT_EQ(coupling_status({0.2, 0.3, 0.45}, 4, 0.01),
             "growing: changes 20 %, 30 %, 45 % (the passes run away)");
   // Alternating signs.
-  EXPECT_EQ(coupling_status({0.2, -0.1}, 3, 0.01),
-            "oscillating: changes 20 %, -10 % (decaying)");
+  EXPECT_EQ(coupling_status({0.2, -0.1}, 3, 0.01), "oscillating: changes 20 %, -10 % (decaying)");
   EXPECT_EQ(coupling_status({0.2, -0.3}, 3, 0.01),
             "oscillating: changes 20 %, -30 % (not decaying)");
   // Shrinking but not yet below the tolerance, or only one change.

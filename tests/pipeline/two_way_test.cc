@@ -60,8 +60,8 @@ TEST(PipelineTwoWay, PassOneEqualsTheOneWayRunAndThePassesConvergeBelowTheTolera
     EXPECT_EQ(passes[k]["pass"].get<int>(), pass);
     EXPECT_EQ(passes[k]["pad_position_weighting"], "history");
     EXPECT_TRUE(fs::exists(b / ("thermal_pass" + std::to_string(pass)) / "dtvT.csv"));
-    EXPECT_TRUE(fs::exists(b / "judder" / ("with_tm_pass" + std::to_string(pass)) /
-                           "timeseries.csv"));
+    EXPECT_TRUE(
+        fs::exists(b / "judder" / ("with_tm_pass" + std::to_string(pass)) / "timeseries.csv"));
     const double d = passes[k]["final_dtv_T_second_order_peak_to_peak_um"].get<double>();
     const double d0 = passes[k - 1]["final_dtv_T_second_order_peak_to_peak_um"].get<double>();
     EXPECT_NEAR(passes[k]["relative_change"].get<double>(), (d - d0) / d0, 1e-12);
@@ -79,7 +79,8 @@ TEST(PipelineTwoWay, PassOneEqualsTheOneWayRunAndThePassesConvergeBelowTheTolera
       << status;
   EXPECT_EQ(s["coupling"]["passes_requested"].get<int>(), 5);
   // The with-T-M figures and the comparison are the last pass's.
-  EXPECT_EQ(s["figures"]["with_tm"]["max_bpv_bar"].get<double>(), last["max_bpv_bar"].get<double>());
+  EXPECT_EQ(s["figures"]["with_tm"]["max_bpv_bar"].get<double>(),
+            last["max_bpv_bar"].get<double>());
   EXPECT_EQ(s["coupling"]["with_tm_folder"].get<std::string>(),
             last["judder_folder"].get<std::string>());
   const std::string md = slurp(b / "report" / "report.md");

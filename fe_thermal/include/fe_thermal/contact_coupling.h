@@ -61,10 +61,8 @@ public:
   void update(double t_s, double clamp_force_N, const ThermoelasticSolver& mechanics);
   /// Before step n (starting at t) with the step's mean clamp force F: updates pbar if due
   /// (T-M: every update_interval steps with F > 0; none: every step with F > 0).
-  void prepare_step(unsigned n,
-                    double t_s,
-                    double clamp_force_N,
-                    const ThermoelasticSolver& mechanics);
+  void
+  prepare_step(unsigned n, double t_s, double clamp_force_N, const ThermoelasticSolver& mechanics);
   /// Factor of pbar for a step with clamp force F: F / F_update (T-M), 1 (none), 0 if unloaded.
   double load_scale(double clamp_force_N) const;
   /// T-M: the next step's update needs the mechanics after step n.

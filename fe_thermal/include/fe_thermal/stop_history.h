@@ -47,7 +47,7 @@ public:
   /// it, exact for the piecewise-linear samples (the angle is linear between samples, so each
   /// sample interval is split where it crosses an arc boundary):
   struct AngleBins {
-    std::vector<double> time_s;       ///< int dt [s]
+    std::vector<double> time_s;         ///< int dt [s]
     std::vector<double> pressure_bar_s; ///< int P_b dt [bar s]
     std::vector<double> power_bar_rad;  ///< int mu P_b omega dt [bar rad]
   };

@@ -110,12 +110,12 @@ public:
   };
 
   struct Result {
-    PolarField mean_pressure;      ///< pbar [Pa] on the protrusion's grid
+    PolarField mean_pressure; ///< pbar [Pa] on the protrusion's grid
     /// pheat [Pa]: the pressure weighted by each position's share of the friction energy
     /// (pad_position_weights.h), int pheat dA = F; the frictional flux is proportional to it.
     /// Without weights (or uniform ones) exactly mean_pressure.
     PolarField heat_pressure;
-    double force_correction = 1.0; ///< factor applied for conservation (1 if not conserving)
+    double force_correction = 1.0;      ///< factor applied for conservation (1 if not conserving)
     double heat_force_correction = 1.0; ///< the same for heat_pressure
     double min_contact_fraction = 1.0;
     double mean_contact_fraction = 1.0;

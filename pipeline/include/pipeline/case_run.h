@@ -5,12 +5,16 @@
 //   friction history; thermo-mechanical coupling) -> judder with T-M (DTV0 + DTV_T, Eq. 16)
 //   -> compare (envelopes, C_u, C_l, C_a) -> report
 //
+// and, with Coupling/Passes = n >= 2, passes k = 2..n of (thermal FE driven by pass k-1's with-T-M
+// judder history, pad positions weighted by it -> judder with T-M) until the final 2nd-order
+// DTV_T changes by less than Coupling/Tolerance (docs/pipeline.md "Two-way coupling"),
 // into one results folder:
 //   original.prm            the case file as given (or the embedded default)
 //   parameters.prm/.json    every case entry as used
 //   inputs/                 copies of the files the case refers to (the run reads these)
 //   mesh/ thermal/ judder/without_tm/ judder/with_tm/ compare/   one folder per stage, each
 //                           with the stage's own parameters.prm/.json and stage.json
+//   thermal_pass<k>/ judder/with_tm_pass<k>/   the passes k >= 2 (Coupling/Passes >= 2)
 //   report/report.md + PNGs, summary.json (key figures, per-stage wall-clock)
 // Finished stages whose inputs did not change are reused (StageRunner).
 #include "common/face_runout.h"

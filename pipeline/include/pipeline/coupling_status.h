@@ -17,9 +17,8 @@ double coupling_change(double previous, double current);
 ///   "oscillating: changes ... (decaying|not decaying)" the last two of opposite sign
 ///   "not converged after n passes: changes ..."       otherwise (e.g. one change, or shrinking)
 /// A growing loop is a result of the physics, not an error.
-std::string coupling_status(const std::vector<double>& changes,
-                            unsigned passes_requested,
-                            double tolerance);
+std::string
+coupling_status(const std::vector<double>& changes, unsigned passes_requested, double tolerance);
 
 /// |last change| < tolerance (and at least one change).
 bool coupling_converged(const std::vector<double>& changes, double tolerance);
