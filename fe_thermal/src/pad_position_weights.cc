@@ -32,14 +32,14 @@ PadPositionWeights PadPositionWeights::from_history(const StopHistory& history,
   for (std::size_t k = 0; k < n; ++k) {
     T += b.time_s[k];
     I += b.pressure_bar_s[k];
-    E += b.power_bar_rad[k];
+    E += b.friction_energy[k];
   }
   // No clamp force or no friction power in the window: nothing to distribute (the step's flux is
   // zero anyway); keep the uniform shares.
   if (!(T > 0 && I > 0 && E > 0))
     return pw;
   for (std::size_t k = 0; k < n; ++k) {
-    pw.heat[k] = b.power_bar_rad[k] / E;
+    pw.heat[k] = b.friction_energy[k] / E;
     pw.pressure[k] = b.time_s[k] / T;
     pw.force[k] = b.time_s[k] > 0 ? (b.pressure_bar_s[k] / b.time_s[k]) / (I / T) : 0.0;
   }

@@ -90,6 +90,19 @@ StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_en
   h.power_.resize(t.size());
   for (std::size_t i = 0; i < t.size(); ++i)
     h.power_[i] = h.mu_[i] * h.pressure_[i] * h.omega_[i];
+  if (table.has_column("torque_Nm")) {
+    // The friction power M_b omega of the history (the heat weights' energy,
+    // pad_position_weights.h). A friction torque is >= 0; a measured one may dip below zero by its
+    // noise near standstill, where it stands for no friction power (max(0, M)), not for a reversed
+    // one.
+    const auto M = table.column_values("torque_Nm");
+    h.torque_power_.resize(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      common::require(std::isfinite(M[i]),
+                      common::location(f, table.line_of_row[i], "torque_Nm") + ": not finite");
+      h.torque_power_[i] = std::max(0.0, M[i]) * h.omega_[i];
+    }
+  }
   h.description_ =
       common::cat(f, " (", t.size(), " samples, ", t.front(), " ... ", t.back(), " s)");
   return h;
@@ -186,7 +199,8 @@ StopHistory::bin_by_angle(double t0, double t1, const std::vector<double>& start
   AngleBins bins;
   bins.time_s.assign(n, 0.0);
   bins.pressure_bar_s.assign(n, 0.0);
-  bins.power_bar_rad.assign(n, 0.0);
+  bins.friction_energy.assign(n, 0.0);
+  const std::vector<double>& power = has_torque() ? torque_power_ : power_;
   t0 = std::max(t0, time_.front());
   t1 = std::min(t1, time_.back());
   if (!(t1 > t0))
@@ -211,7 +225,7 @@ StopHistory::bin_by_angle(double t0, double t1, const std::vector<double>& start
     const double ta = ts[i], tb = ts[i + 1];
     const double A0 = interpolate(angle_, ta) * deg, A1 = interpolate(angle_, tb) * deg;
     const double P0 = interpolate(pressure_, ta), P1 = interpolate(pressure_, tb);
-    const double W0 = interpolate(power_, ta), W1 = interpolate(power_, tb);
+    const double W0 = interpolate(power, ta), W1 = interpolate(power, tb);
     // Fractions s in (0, 1) of the interval where the angle crosses an arc boundary.
     cut.assign(1, 0.0);
     const double lo = std::min(A0, A1), hi = std::max(A0, A1);
@@ -233,7 +247,7 @@ StopHistory::bin_by_angle(double t0, double t1, const std::vector<double>& start
       // Trapezoid of the linear P and power over the sub-interval: exact.
       bins.time_s[k] += dt;
       bins.pressure_bar_s[k] += dt * (P0 + 0.5 * (sa + sb) * (P1 - P0));
-      bins.power_bar_rad[k] += dt * (W0 + 0.5 * (sa + sb) * (W1 - W0));
+      bins.friction_energy[k] += dt * (W0 + 0.5 * (sa + sb) * (W1 - W0));
     }
   }
   return bins;

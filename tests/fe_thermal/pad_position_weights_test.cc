@@ -29,23 +29,29 @@ PadContactModel default_pad() {
 }
 
 /// A judder-like timeseries.csv at constant speed n [rpm] over t_end [s], sampled at `rate`
-/// [Hz], with P(a) [bar] as a function of the unwrapped disc angle a [rad] (a(0) = 0), mu 0.4.
+/// [Hz], with P(a) [bar] as a function of the unwrapped disc angle a [rad] (a(0) = 0), mu 0.4,
+/// and, if given, the friction torque M(a) [N m] (column torque_Nm).
 fs::path write_history(const std::string& name,
                        double rpm,
                        double t_end,
                        double rate,
-                       const std::function<double(double)>& P) {
+                       const std::function<double(double)>& P,
+                       const std::function<double(double)>& M = nullptr) {
   const fs::path f = fs::path(BRAKE_TEST_TMP) / "pad_position_weights" / (name + ".csv");
   fs::create_directories(f.parent_path());
   std::ofstream out(f);
   out.precision(17);
-  out << "time_s,speed_rpm,angle_deg,revolutions,pressure_bar,mu\n";
+  out << "time_s,speed_rpm,angle_deg,revolutions,pressure_bar,mu" << (M ? ",torque_Nm" : "")
+      << "\n";
   const double w = rpm * 2 * pi / 60;
   const long n = std::lround(t_end * rate);
   for (long i = 0; i <= n; ++i) {
     const double t = double(i) / rate, a = w * t;
     const double deg = std::fmod(a * 180 / pi, 360.0);
-    out << t << "," << rpm << "," << deg << "," << a / (2 * pi) << "," << P(a) << ",0.4\n";
+    out << t << "," << rpm << "," << deg << "," << a / (2 * pi) << "," << P(a) << ",0.4";
+    if (M)
+      out << "," << M(a);
+    out << "\n";
   }
   return f;
 }
@@ -92,7 +98,7 @@ TEST(StopHistoryBins, TimeAndPressureImpulsePerArcMatchTheClosedFormOfAPhaseLock
     const double impulse = 45.0 / w * ((b1 - b0) + 0.1 * (std::sin(2 * b1) - std::sin(2 * b0)));
     EXPECT_NEAR(b.pressure_bar_s[k], impulse, 2e-7 * impulse) << k;
     // mu P omega dt = mu P da: the energy per arc does not depend on the speed.
-    EXPECT_NEAR(b.power_bar_rad[k], 0.4 * w * impulse, 2e-7 * 0.4 * w * impulse) << k;
+    EXPECT_NEAR(b.friction_energy[k], 0.4 * w * impulse, 2e-7 * 0.4 * w * impulse) << k;
     total += b.time_s[k];
   }
   EXPECT_NEAR(total, T, 1e-12);
@@ -231,4 +237,59 @@ TEST(PadPositionWeights, PhaseLockedSecondOrderPressureGivesTheClosedFormHeatPat
     EXPECT_NEAR(P2 / mean, expected_rel, 2e-3 * eps);
     EXPECT_NEAR(wrap_pm_half_pi(pp2 / 2 - (a0 - psi_c)), 0.0, 0.2 * pi / 180);
   }
+}
+
+TEST(PadPositionWeights, WithATorqueColumnTheHeatFollowsTheFrictionTorqueAndTheLoadThePressure) {
+  // The judder's friction torque M_b (its contact forces) varies, the hydraulic pressure does
+  // not: M = 650 (1 + eps cos 2(a - a0)) N m, P = 45 bar, constant speed. The friction energy per
+  // arc is int M omega dt = int M da (closed form), the heat input gets the closed-form pattern
+  // eps sinc sin(L)/L at phi = a0 - psi_c, the time-mean pressure and the clamp forces none.
+  const double eps = 0.15, a0 = -25.0 * pi / 180.0, rpm = 1200, w = rpm * 2 * pi / 60;
+  const fs::path f = write_history(
+      "torque", rpm, 0.3, 100000.0, [](double) { return 45.0; },
+      [&](double a) { return 650.0 * (1 + eps * std::cos(2 * (a - a0))); });
+  const StopHistory h = StopHistory::read_csv(f, 0.3);
+  ASSERT_TRUE(h.has_torque());
+  std::vector<double> starts;
+  for (int k = 0; k < 24; ++k)
+    starts.push_back(k * 2 * pi / 24);
+  const StopHistory::AngleBins b = h.bin_by_angle(0.1, 0.1 + 2 * pi / w, starts);
+  for (int k = 0; k < 24; ++k) {
+    const double b0 = starts[k], b1 = b0 + 2 * pi / 24;
+    const double energy =
+        650.0 * ((b1 - b0) + 0.5 * eps * (std::sin(2 * (b1 - a0)) - std::sin(2 * (b0 - a0))));
+    EXPECT_NEAR(b.friction_energy[k], energy, 1e-6 * energy) << k;
+  }
+
+  const PadContactModel pad = default_pad();
+  const auto& geo = pad.geometry();
+  const SweptPadLoad sweep(pad, SweptPadLoad::Options{});
+  const std::size_t n_a = 216;
+  const PolarGrid g = PolarGrid::uniform(geo.inner_radius_m, geo.outer_radius_m, 6, n_a);
+  const SweptPadLoad::Positions pos = sweep.positions(g);
+  const auto [w0, w1] = PadPositionWeights::window(h, 0.1, 0.05);
+  const PadPositionWeights pw = PadPositionWeights::from_history(h, w0, w1, pos.centre_angles_rad,
+                                                                 pos.gap_minus_rad, pos.weights);
+  for (std::size_t k = 0; k < pos.weights.size(); ++k) {
+    EXPECT_NEAR(pw.force[k], 1.0, 1e-9);
+    EXPECT_NEAR(pw.pressure[k], pos.weights[k], 1e-9);
+  }
+  const SweptPadLoad::Result res =
+      sweep.compute(PolarField(g, Eigen::MatrixXd::Zero(6, n_a)), clamp_force, &pw);
+  const double d = 2 * pi / n_a;
+  const double L = geo.leading_angle_rad + geo.trailing_angle_rad;
+  const double psi_c = 0.5 * (geo.trailing_angle_rad - geo.leading_angle_rad);
+  std::vector<double> heat(n_a), pressure(n_a);
+  for (std::size_t j = 0; j < n_a; ++j) {
+    heat[j] = res.heat_pressure.values()(3, j);
+    pressure[j] = res.mean_pressure.values()(3, j);
+  }
+  double mean = 0;
+  for (const double v : heat)
+    mean += v / n_a;
+  const auto [A2, ph2] = harmonic(heat, 2);
+  EXPECT_NEAR(A2 / mean, eps * std::sin(d) / d * std::sin(L) / L, 2e-3 * eps);
+  EXPECT_NEAR(wrap_pm_half_pi(ph2 / 2 - (a0 - psi_c)), 0.0, 0.2 * pi / 180);
+  EXPECT_LT(harmonic(pressure, 2).first / mean, 1e-9);
+  EXPECT_NEAR(res.heat_pressure.integral(), clamp_force, 1e-10 * clamp_force);
 }

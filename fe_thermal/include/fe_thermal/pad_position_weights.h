@@ -18,7 +18,11 @@
 //   qbar(r, phi) = eta r sum_k (1/T) int_{A_k} mu F omega dt  p_k(r, phi) / F_k
 // and, normalised by the window's mean friction power, the heat-weighted pressure field
 //   pheat(r, phi) = sum_k e_k (F / F_k) p_k(r, phi),   e_k = E_k / sum_j E_j,
-//   E_k = int_{t in W, a(t) in A_k} mu P_b omega dt   (the friction energy of arc k),
+//   E_k = int_{t in W, a(t) in A_k} M_b omega dt   (the friction energy of arc k),
+// M_b the friction torque of the history (column torque_Nm: the judder's M_b = mu R_e (2 P0 s +
+// N_i + N_o), the friction of its contact forces, whose 2nd-order variation on the default case
+// is ~1.4 times the hydraulic pressure's), or mu P_b s 2 R_e if it has none (then
+// E_k = int mu P_b omega dt, up to a constant factor that cancels in e_k),
 // with int pheat dA = sum_k e_k F = F: the window's heat is unchanged, only its distribution
 // over the disc angle follows the history (FrictionalHeatFlux still scales it with each step's
 // exact mean friction power). The time-mean contact pressure (output only) is likewise

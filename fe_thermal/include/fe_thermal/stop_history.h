@@ -3,10 +3,10 @@
 // time, and the disc-frame angle at the pad centre line (for the rig-frame virtual sensors).
 //
 // Sources: the judder stage's timeseries.csv (columns by name: time_s, speed_rpm, pressure_bar,
-// mu; optional angle_deg [+ revolutions]) or a constant-deceleration stop built from parameters
-// (tests and the stand-alone default). Values are piecewise linear between samples.
-// The judder series carries the 2nd-order pressure variation at 40 Hz; the FE step (10 ms) is
-// longer than its sampling interval, so the heat input of a step uses the exact integral of the
+// mu; optional angle_deg [+ revolutions], torque_Nm) or a constant-deceleration stop built from
+// parameters (tests and the stand-alone default). Values are piecewise linear between samples. The
+// judder series carries the 2nd-order pressure variation at 40 Hz; the FE step (10 ms) is longer
+// than its sampling interval, so the heat input of a step uses the exact integral of the
 // piecewise-linear samples over the step (mean_friction_power_factor), never a point value.
 #include <filesystem>
 #include <string>
@@ -49,12 +49,20 @@ public:
   struct AngleBins {
     std::vector<double> time_s;         ///< int dt [s]
     std::vector<double> pressure_bar_s; ///< int P_b dt [bar s]
-    std::vector<double> power_bar_rad;  ///< int mu P_b omega dt [bar rad]
+    /// int (friction power) dt: M_b omega [J] if the history has a torque_Nm column (the
+    /// judder's friction torque, from its contact forces), else mu P_b omega [bar rad]
+    std::vector<double> friction_energy;
   };
   AngleBins bin_by_angle(double t0_s, double t1_s, const std::vector<double>& arc_starts_rad) const;
   /// The first time at which the (unwrapped, non-decreasing) angle reaches angle_deg; the
   /// history's start or end time outside its range.
   double time_at_angle(double angle_deg) const;
+
+  /// The history has the friction torque M_b (column torque_Nm): the angle bins' friction
+  /// energy is M_b omega dt (the judder's friction power at its contacts) rather than
+  /// mu P_b omega dt (the hydraulic pressure's; both have the same mean, not the same
+  /// phase-locked variation: docs/fe_thermal-physics.md §3a).
+  bool has_torque() const { return !torque_power_.empty(); }
 
   double start_time() const { return time_.front(); }
   double end_time() const { return time_.back(); }
@@ -65,6 +73,7 @@ private:
   double mean_of(const std::vector<double>& v, double t0_s, double t1_s) const;
 
   std::vector<double> time_, omega_, pressure_, mu_, angle_, power_;
+  std::vector<double> torque_power_; ///< M_b omega [W] (empty without torque_Nm)
   std::string description_;
 };
 
