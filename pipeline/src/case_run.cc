@@ -306,11 +306,11 @@ nlohmann::json CaseRun::run(const dealii::ParameterHandler& used) {
       }
       passes.push_back(row);
       if (p_.coupling_passes > 1)
-        log_ << common::cat("[run] coupling pass ", pass, ": DTV_T 2nd order at the end ", dtv,
-                            " um pp, max BPV ", row["max_bpv_bar"].dump(), " bar, max BTV ",
-                            row["max_btv_Nm"].dump(), " N m",
-                            pass >= 2 ? common::cat(", change ", 100 * changes.back(), " %") : "",
-                            ", ", cost, " s\n");
+        log_ << common::cat(
+            "[run] coupling pass ", pass, ": DTV_T 2nd order at the end ", dtv, " um pp, max BPV ",
+            row["max_bpv_bar"].dump(), " bar, max BTV ", row["max_btv_Nm"].dump(), " N m",
+            pass >= 2 ? common::cat(", change ", 100 * changes.back(), " %") : std::string(), ", ",
+            cost, " s\n");
       previous_dtv = dtv;
       if (coupling_converged(changes, p_.coupling_tolerance))
         break;

@@ -3,6 +3,7 @@
 #include "common/errors.h"
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -19,9 +20,13 @@ bool coupling_converged(const std::vector<double>& changes, double tolerance) {
 }
 
 namespace {
-// A change in per cent, to 3 decimals (0.88206 -> "0.882 %").
+// A change in per cent, 4 significant digits (0.0088206 -> "0.8821 %").
 std::string percent(double c) {
-  return std::isfinite(c) ? common::cat(std::round(1e5 * c) / 1e3, " %") : std::string("inf");
+  if (!std::isfinite(c))
+    return "inf";
+  std::ostringstream os;
+  os << std::setprecision(4) << 100 * c << " %";
+  return os.str();
 }
 } // namespace
 

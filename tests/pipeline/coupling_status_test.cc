@@ -18,9 +18,9 @@ TEST(CouplingStatus, RelativeChangeOfTheFinalDtvTHandValues) {
 
 TEST(CouplingStatus, EachOutcomeIsNamedFromTheChanges) {
   EXPECT_EQ(coupling_status({}, 1, 0.01), "one pass (one-way coupling)");
-  // The default case's sequence (docs/pipeline.md): converged after 3 passes.
+  // A sequence like the default case's (docs/pipeline.md): converged after 3 passes.
   EXPECT_EQ(coupling_status({1.148889736, 0.008820576}, 4, 0.01),
-            "converged after 3 passes (change 0.882 % < 1 %)");
+            "converged after 3 passes (change 0.8821 % < 1 %)");
   EXPECT_TRUE(coupling_converged({1.1, 0.0088}, 0.01));
   EXPECT_FALSE(coupling_converged({1.1, 0.0088}, 0.005));
   EXPECT_FALSE(coupling_converged({}, 0.01));
@@ -37,6 +37,8 @@ TEST(CouplingStatus, EachOutcomeIsNamedFromTheChanges) {
   EXPECT_EQ(coupling_status({0.5, 0.1}, 3, 0.01),
             "not converged after 3 passes: changes 50 %, 10 %");
   EXPECT_EQ(coupling_status({0.5}, 2, 0.01), "not converged after 2 passes: changes 50 %");
+  EXPECT_EQ(coupling_status({1.5, 0.0123, 1.497e-6}, 4, 1e-5),
+            "converged after 4 passes (change 0.0001497 % < 0.001 %)");
   EXPECT_EQ(coupling_status({std::numeric_limits<double>::infinity()}, 2, 0.01),
             "not converged after 2 passes: changes inf");
 }
