@@ -176,7 +176,7 @@ CaseParameters CaseParameters::parse(dealii::ParameterHandler& prm,
   c.coupling_tolerance = prm.get_double("Tolerance");
   prm.leave_subsection();
   common::require(c.coupling_passes == 1 || c.thermo_mechanical,
-                  common::cat("Coupling/Passes = ", c.coupling_passes,
+                  common::cat("the case's Coupling/Passes = ", c.coupling_passes,
                               " needs Chain/Coupling = thermo-mechanical (with none there is no "
                               "thermal stage to iterate)"));
 

@@ -363,7 +363,7 @@ int run_command(const std::vector<std::string>& args) {
       "(--force reruns everything). Stage parameters: Mesh|Thermal|Judder|Analysis/Overrides,\n"
       "e.g. --set \"Judder/Overrides=Output/Sample rate=1000 | Integrator/Maximum step=1e-3\".\n"
       "Two-way coupling (FE <-> judder with T-M until DTV_T settles): --set "
-      "\"Coupling/Passes=4\".\n";
+      "'Coupling/Passes=4'.\n";
   const common::CommandLine cl(args, {"--output", "--set"},
                                {"--print-parameters", "--help", "--force", "--quiet"});
   if (cl.flag("--help")) {
