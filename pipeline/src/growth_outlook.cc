@@ -79,8 +79,8 @@ GrowthOutlook growth_outlook(const TeiMargin& tei,
   md << "2. **Two-way coupling** (the FE driven by the with-T-M judder history). ";
   nlohmann::json two_way = nullptr;
   if (passes.is_array() && passes.size() >= 2) {
-    const double first = num(passes.front(), "dtv_T_second_order_pp_um");
-    const double last = num(passes.back(), "dtv_T_second_order_pp_um");
+    const double first = num(passes.front(), "final_dtv_T_second_order_peak_to_peak_um");
+    const double last = num(passes.back(), "final_dtv_T_second_order_peak_to_peak_um");
     md << passes.size() << " passes: 2nd-order DTV_T " << fmt(first, 4) << " → " << fmt(last, 4)
        << " µm (gain " << fmt(last / first, 4) << "), against the missing factor "
        << fmt(factor, 3) << ".\n";

@@ -103,11 +103,11 @@ TeiMargin tei_margin(const common::StopConditions& stop,
   m.initial_sliding_speed_m_s = p.stop.initial_speed * p.stop.effective_radius;
   m.stop_time_s = p.stop.duration;
   m.defaults_used = {
-      common::cat("Geometry/Disc thickness = ", p.configuration.disc_thickness * 1e3, " mm"),
-      common::cat("Geometry/Lining thickness = ", p.configuration.lining_thickness * 1e3, " mm"),
-      common::cat("Stop/Friction coefficient = ", p.configuration.friction),
-      common::cat("TEI/Contact fraction = ", p.configuration.contact_fraction),
-      common::cat("TEI/Pad model = ",
+      common::cat("tei Geometry/Disc thickness = ", p.configuration.disc_thickness * 1e3, " mm"),
+      common::cat("tei Geometry/Lining thickness = ", p.configuration.lining_thickness * 1e3, " mm"),
+      common::cat("tei Stop/Friction coefficient = ", p.configuration.friction),
+      common::cat("tei TEI/Contact fraction = ", p.configuration.contact_fraction),
+      common::cat("tei TEI/Pad model = ",
                   p.configuration.pad_model == tei::PadModel::half_plane ? "half-plane"
                   : p.configuration.pad_model == tei::PadModel::lining_insulated_backplate
                       ? "lining-insulated-backplate"

@@ -88,6 +88,17 @@ TEST(PipelineTwoWay, PassOneEqualsTheOneWayRunAndThePassesConvergeBelowTheTolera
   EXPECT_NE(md.find("| 2 | history |"), std::string::npos) << md;
   EXPECT_NE(two.log.find("[run] coupling: converged after"), std::string::npos) << two.log;
   EXPECT_EQ(slurp(a / "report" / "report.md").find("## Two-way coupling"), std::string::npos);
+  // The report's outlook sets the two-way gain against the factor the FE misses by.
+  const nlohmann::json& gain = s["growth_outlook"]["two_way"];
+  ASSERT_TRUE(gain.is_object()) << s["growth_outlook"].dump();
+  EXPECT_EQ(gain["passes"].get<std::size_t>(), passes.size());
+  EXPECT_NEAR(gain["gain"].get<double>(),
+              last["final_dtv_T_second_order_peak_to_peak_um"].get<double>() /
+                  passes[0]["final_dtv_T_second_order_peak_to_peak_um"].get<double>(),
+              1e-12);
+  EXPECT_NE(md.find(std::to_string(passes.size()) + " passes: 2nd-order DTV_T"), std::string::npos)
+      << md;
+  EXPECT_TRUE(json_of(a / "summary.json")["growth_outlook"]["two_way"].is_null());
 
   // A rerun reuses every pass's stages.
   const Result again = run("twoway", short_case_args() + no_figures + " --set 'Coupling/Passes=5'");

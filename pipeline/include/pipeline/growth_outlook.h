@@ -19,7 +19,7 @@ struct GrowthOutlook {
 
 /// `trace`: the report's trace_with_tm (fe_final_dtv_T_second_order_peak_to_peak_um,
 /// dtv_T_needed_for_paper_bpv_um); `passes`: the run's coupling_passes table (array, may be
-/// null or have one entry).
+/// null or have one entry; each entry's final_dtv_T_second_order_peak_to_peak_um).
 GrowthOutlook growth_outlook(const TeiMargin& tei,
                              const nlohmann::json& trace,
                              const nlohmann::json& passes);
