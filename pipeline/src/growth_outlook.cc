@@ -89,8 +89,9 @@ GrowthOutlook growth_outlook(const TeiMargin& tei,
     md << "Not run here (one pass): `--set \"Coupling/Passes=3\"` measures its gain.\n";
   }
   md << "3. **The parameters that drive thermal DTV** (pad stiffness and thickness, ring "
-        "thickness, speed, pressure, DTV0, conductivity): no map of them has been computed yet "
-        "(open work); `brake-judder sweep` runs one of them at a time.\n";
+        "thickness, speed, pressure, DTV0, conductivity): not computed by `run`; "
+        "`scripts/mechanism-map.sh` maps them one at a time about the paper's stop "
+        "(docs/fe_thermal-mechanism-map.md), `brake-judder sweep` about this case.\n";
   md << "\nNothing here is tuned: every number is computed for this run's parameters (those at "
         "the TEI defaults are listed above).\n";
   out.markdown = md.str();
