@@ -213,8 +213,16 @@ void ThermoelasticSolver::setup_system() {
     amg.constant_modes = modes; // sets "PDE equations" = 3
     amg.elliptic = true;
     amg.higher_order_elements = fe_.degree > 1;
+    // Measured on the default disc at refinement 1.5 (130 680 mechanical dofs, CG iterations
+    // per solve and CPU per step of the T-M stop; docs/fe_thermal.md, "Cost per step against
+    // the mesh size"): aggregation threshold 0 (every connection kept in the aggregation graph;
+    // why dropping the weak ones of these graded, flat hexahedra hurts was not analysed) 17.0 its, 0.35 s,
+    // against 23.4 its, 0.59 s with 0.02 and 18.7 its, 0.42 s with 1e-4; Chebyshev degree 2
+    // (smoother_sweeps) as fast as degree 1 (28 its) or 3 (14 its) and faster than symmetric
+    // Gauss-Seidel (19 its, 1.2 s); a W cycle, MIS aggregation, a larger coarse problem or
+    // damping factor 1 were no faster.
     amg.smoother_sweeps = 2;
-    amg.aggregation_threshold = 0.02;
+    amg.aggregation_threshold = 0.0;
     Teuchos::ParameterList ml;
     std::unique_ptr<Epetra_MultiVector> translations;
     amg.set_parameters(ml, translations, stiffness_);
@@ -293,6 +301,8 @@ void ThermoelasticSolver::solve(const TrilinosWrappers::MPI::Vector& T) {
     }
     n_iterations_ += control.last_step();
     // Keep the last n_history pairs (oldest dropped).
+    // 4: measured best on the default disc at refinement 1.5 (CG iterations per solve with
+    // 2 / 4 / 8 pairs: 22.2 / 17.0 / 18.3).
     constexpr std::size_t n_history = 4;
     if (history_u_.size() == n_history) {
       history_u_.erase(history_u_.begin());

@@ -15,6 +15,7 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
@@ -261,4 +262,79 @@ TEST(ThermalParaView, RenderViewsDrawsTemperatureAndThicknessChangeOffscreenWith
     EXPECT_GT(n_colours, 50) << name; // a colour map, text, shading: not a blank image
     EXPECT_LT(dominant, 0.9) << name; // the background covers less than 90 %
   }
+}
+
+// Output/ParaView fields and interval (issue 12, item 6: output that scales): the selected fields
+// are the only arrays of the series (material_id always), no faces series without
+// boundary_faces, the outputs at the multiples of the interval plus the end, none at interval 0.
+TEST(ThermalParaView, FieldsAndIntervalSelectWhatIsWrittenAndZeroWritesNoSeries) {
+  fs::remove_all(test_tmp());
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(test_tmp() / "disc.msh");
+  const std::string run = " --quiet --set \"Time stepping/End time=0.26\""
+                          " --set \"Time stepping/Time step=0.02\""
+                          " --set \"Time stepping/Output interval=0.02\""
+                          " --set \"Stop/Stop duration=0.4\""
+                          " --set \"Coupling/Pressure grid angles=36\" --set \"Output/Angles=36\""
+                          " --set \"Output/Map times=\"";
+  const auto series_files = [](const fs::path& dir) {
+    std::set<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string ext = e.path().extension().string();
+      if (ext == ".vtu" || ext == ".pvtu" || ext == ".pvd")
+        files.insert(e.path().filename().string());
+    }
+    return files;
+  };
+  const auto arrays = [](vtkFieldData* data) {
+    std::set<std::string> names;
+    for (int i = 0; i < data->GetNumberOfArrays(); ++i)
+      names.insert(data->GetArrayName(i));
+    return names;
+  };
+
+  // Temperature and von Mises only, every 0.1 s: outputs at 0, 0.1, 0.2 and the end 0.26 s.
+  const fs::path some = test_tmp() / "some";
+  auto r = fe_thermal_test::run_thermal(
+      "--mesh " + mesh.string() + " --output " + some.string() + run +
+          " --set \"Output/ParaView fields=temperature, von_mises\""
+          " --set \"Output/ParaView interval=0.1\"",
+      test_tmp() / "some.log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(series_files(some),
+            (std::set<std::string>{"thermal.pvd", "solution-00000.0000.vtu",
+                                   "solution-00000.pvtu", "solution-00005.0000.vtu",
+                                   "solution-00005.pvtu", "solution-00010.0000.vtu",
+                                   "solution-00010.pvtu", "solution-00013.0000.vtu",
+                                   "solution-00013.pvtu"}));
+  const auto times = pvd_series(some / "thermal.pvd");
+  ASSERT_EQ(times.size(), 4u);
+  EXPECT_NEAR(times[1].first, 0.1, 1e-12);
+  EXPECT_NEAR(times[3].first, 0.26, 1e-12);
+  const auto grid = read_vtu(some / "solution-00013.0000.vtu");
+  EXPECT_EQ(arrays(grid->GetPointData()), (std::set<std::string>{"temperature_C"}));
+  EXPECT_EQ(arrays(grid->GetCellData()), (std::set<std::string>{"material_id", "von_mises_Pa"}));
+
+  // Every field (the default list): all arrays, and the faces series.
+  const fs::path all = test_tmp() / "all";
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --output " + all.string() + run +
+                                       " --set \"Output/ParaView interval=0.2\"",
+                                   test_tmp() / "all.log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto full = read_vtu(all / "solution-00013.0000.vtu");
+  EXPECT_EQ(arrays(full->GetPointData()),
+            (std::set<std::string>{"temperature_C", "displacement_m", "contact_pressure_Pa",
+                                   "heat_flux_W_m2"}));
+  EXPECT_EQ(arrays(full->GetCellData()),
+            (std::set<std::string>{"material_id", "von_mises_Pa", "mpi_rank"}));
+  EXPECT_EQ(pvd_series(all / "thermal_faces.pvd").size(), 3u); // 0, 0.2, 0.26 s
+  EXPECT_TRUE(fs::exists(all / "faces-00013.0000.vtu"));
+
+  // Interval 0: no series at all, the tables as usual.
+  const fs::path none = test_tmp() / "none";
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --output " + none.string() +
+                                       run + " --set \"Output/ParaView interval=0\"",
+                                   test_tmp() / "none.log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(series_files(none).empty());
+  EXPECT_TRUE(fs::exists(none / "dtvT.csv"));
 }

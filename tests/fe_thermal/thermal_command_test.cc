@@ -13,10 +13,21 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkCell.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPUnstructuredGridReader.h>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 
 #include <unistd.h> // environ
@@ -175,6 +186,70 @@ TEST(ThermalCommand, TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion) {
   for (std::size_t i = 0; i < a.n_times(); ++i)
     for (std::size_t j = 0; j < a.n_angles(); ++j)
       EXPECT_NEAR(a.values_um()[i][j], b.values_um()[i][j], 1e-6 * scale) << i << ", " << j;
-  EXPECT_TRUE(fs::exists(test_tmp() / "mpi2" / "solution-00010.0001.vtu"));
+  // The ParaView series in parallel: per output one .vtu piece per rank (no rank writes another's
+  // piece), one .pvtu naming both pieces, and one thermal.pvd naming every .pvtu; read through
+  // the .pvtu the pieces are the whole mesh (the serial file's cells, each once) with the serial
+  // temperatures (float32).
+  for (const char* stem : {"solution", "faces"}) {
+    std::set<std::string> files;
+    for (const auto& e : fs::directory_iterator(test_tmp() / "mpi2"))
+      if (e.path().filename().string().rfind(std::string(stem) + "-", 0) == 0)
+        files.insert(e.path().filename().string());
+    std::set<std::string> expected;
+    for (const char* step : {"00000", "00005", "00010"})
+      for (const char* suffix : {".0000.vtu", ".0001.vtu", ".pvtu"})
+        expected.insert(std::string(stem) + "-" + step + suffix);
+    EXPECT_EQ(files, expected) << stem;
+  }
+  const auto pvd = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    const std::regex ds(R"(file=\"([^\"]+)\")");
+    std::vector<std::string> files;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), ds); it != std::sregex_iterator();
+         ++it)
+      files.push_back((*it)[1]);
+    return files;
+  };
+  EXPECT_EQ(pvd(test_tmp() / "mpi2" / "thermal.pvd"),
+            (std::vector<std::string>{"solution-00000.pvtu", "solution-00005.pvtu",
+                                      "solution-00010.pvtu"}));
+  EXPECT_EQ(pvd(test_tmp() / "mpi2" / "thermal_faces.pvd"),
+            (std::vector<std::string>{"faces-00000.pvtu", "faces-00005.pvtu",
+                                      "faces-00010.pvtu"}));
+  for (const char* stem : {"solution-00010", "faces-00010"}) {
+    auto parallel = vtkSmartPointer<vtkXMLPUnstructuredGridReader>::New();
+    parallel->SetFileName((test_tmp() / "mpi2" / (std::string(stem) + ".pvtu")).c_str());
+    parallel->Update();
+    auto serial = vtkSmartPointer<vtkXMLPUnstructuredGridReader>::New();
+    serial->SetFileName((test_tmp() / "serial" / (std::string(stem) + ".pvtu")).c_str());
+    serial->Update();
+    vtkUnstructuredGrid* p = parallel->GetOutput();
+    vtkUnstructuredGrid* q = serial->GetOutput();
+    ASSERT_GT(q->GetNumberOfCells(), 0) << stem;
+    EXPECT_EQ(parallel->GetNumberOfPieces(), 2) << stem;
+    EXPECT_EQ(p->GetNumberOfCells(), q->GetNumberOfCells()) << stem;
+    // Each serial cell once in the pieces: compare the sorted cell centres.
+    const auto centres = [](vtkUnstructuredGrid* g) {
+      std::vector<std::array<long, 3>> c;
+      for (vtkIdType i = 0; i < g->GetNumberOfCells(); ++i) {
+        double b[6];
+        g->GetCell(i)->GetBounds(b);
+        c.push_back({std::lround((b[0] + b[1]) * 5e5), std::lround((b[2] + b[3]) * 5e5),
+                     std::lround((b[4] + b[5]) * 5e5)}); // 1 um
+      }
+      std::sort(c.begin(), c.end());
+      return c;
+    };
+    EXPECT_EQ(centres(p), centres(q)) << stem;
+    double rp[2], rq[2];
+    p->GetPointData()->GetArray("temperature_C")->GetRange(rp);
+    q->GetPointData()->GetArray("temperature_C")->GetRange(rq);
+    EXPECT_NEAR(rp[0], rq[0], 1e-4 * rq[1]) << stem;
+    EXPECT_NEAR(rp[1], rq[1], 1e-4 * rq[1]) << stem;
+    EXPECT_GT(rq[1], rq[0] + 1.0) << stem; // the stop heated the faces
+  }
 }
 #endif
