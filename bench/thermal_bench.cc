@@ -188,6 +188,7 @@ BENCHMARK(BM_StopStep)
     ->Args({6, 1, 1})
     ->Args({8, 0, 1})
     ->Args({8, 1, 1})
+    ->Args({10, 0, 1})
     ->Args({10, 1, 1})
     ->Args({13, 1, 1})
     ->Args({13, 1, 5})
@@ -235,8 +236,10 @@ int main(int argc, char** argv) {
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0) {
     benchmark::RunSpecifiedBenchmarks();
   } else {
+    // A display reporter only: with a file reporter but no --benchmark_out (removed above),
+    // Google Benchmark refuses to run and the rank exits 1, aborting the MPI job.
     SilentReporter silent;
-    benchmark::RunSpecifiedBenchmarks(&silent, &silent);
+    benchmark::RunSpecifiedBenchmarks(&silent);
   }
   benchmark::Shutdown();
   return 0;

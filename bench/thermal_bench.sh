@@ -7,7 +7,8 @@
 # user + system CPU, max RSS of rank 0's process or of mpiexec's children) and the commit.
 #
 # Usage: bench/thermal_bench.sh [OUT.json] [FILTER...]
-#   OUT.json: default docs/data/bench_thermal-<commit>.json.
+#   OUT.json: default docs/data/bench_thermal-<commit>.json; with THERMAL_BENCH_APPEND=1 the
+#   entries of an existing OUT.json are kept and the new ones appended.
 #   FILTER: Google Benchmark filters, one process each (default: the direct solver up to
 #   refinement 2, cg-amg at every size up to refinement 3.25 = 1.09 M dofs, the largest also with
 #   rows every 5 steps, the largest on 2 MPI ranks, then BM_DefaultStop). A filter prefixed
@@ -28,6 +29,7 @@ if [ $# -eq 0 ]; then
          "BM_StopStep/refinement_x4:6/cg_amg:1/rows_every:1/" \
          "BM_StopStep/refinement_x4:8/cg_amg:0/rows_every:1/" \
          "BM_StopStep/refinement_x4:8/cg_amg:1/rows_every:1/" \
+         "BM_StopStep/refinement_x4:10/cg_amg:0/rows_every:1/" \
          "BM_StopStep/refinement_x4:10/cg_amg:1/rows_every:1/" \
          "BM_StopStep/refinement_x4:13/cg_amg:1/rows_every:1/" \
          "BM_StopStep/refinement_x4:13/cg_amg:1/rows_every:5/" \
@@ -52,46 +54,6 @@ for f in "$@"; do
   cut -d' ' -f1-3 /proc/loadavg > "$tmp/load_after$i.txt"
   parts+=("$part")
 done
-/usr/bin/python3 - "$out" "$commit" "$tmp" "${parts[@]}" <<'PY'
-import json, os, re, sys
-out, commit, tmp, parts = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
-merged = None
-for i, p in enumerate(parts, start=1):
-    with open(p) as fh:
-        j = json.load(fh)
-    time_txt = open(os.path.join(tmp, f"time{i}.txt")).read()
-    def field(pattern):
-        m = re.search(pattern, time_txt)
-        return m.group(1) if m else None
-    elapsed = field(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (\S+)")
-    secs = 0.0
-    for part in elapsed.split(":"):
-        secs = secs * 60 + float(part)
-    extra = {
-        "load_before": [float(x) for x in open(os.path.join(tmp, f"load_before{i}.txt")).read().split()],
-        "load_after": [float(x) for x in open(os.path.join(tmp, f"load_after{i}.txt")).read().split()],
-        "process_elapsed_s": secs,
-        "process_cpu_s": float(field(r"User time \(seconds\): (\S+)")) +
-                         float(field(r"System time \(seconds\): (\S+)")),
-        "process_max_rss_MB": float(field(r"Maximum resident set size \(kbytes\): (\S+)")) / 1024,
-        "commit": commit,
-    }
-    for b in j["benchmarks"]:
-        b.update(extra)
-    if merged is None:
-        merged = j
-        merged["context"].pop("caches", None)  # keep the file small
-    else:
-        merged["benchmarks"] += j["benchmarks"]
-os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-with open(out + ".tmp", "w") as fh:
-    json.dump(merged, fh, indent=1)
-os.replace(out + ".tmp", out)
-for b in merged["benchmarks"]:
-    keys = ["dofs", "mpi_ranks", "s_per_step", "cpu_s_per_step", "mechanics_s_per_step",
-            "cg_iterations_per_mechanics_solve", "setup_s", "peak_memory_MB", "wall_s", "cpu_s",
-            "paraview_MB_per_output", "load_before"]
-    print(b["name"], {k: (round(b[k], 4) if isinstance(b[k], float) else b[k]) for k in keys if k in b})
-PY
+/usr/bin/python3 bench/thermal_bench_merge.py "$out" "$commit" "$tmp" "${parts[@]}"
 rm -rf "$tmp"
 echo "[bench_thermal] wrote $out" >&2
