@@ -135,7 +135,10 @@ void ThermalProblem::declare_parameters(ParameterHandler& prm) {
 
   prm.enter_subsection("Mechanics");
   prm.declare_entry("Solver", "direct", Patterns::Selection("direct|cg-amg"),
-                    "[-] direct: MUMPS factorisation once (serial and MPI); cg-amg: CG + ML AMG");
+                    "[-] direct: MUMPS factorisation once (serial and MPI; 3-4x faster per "
+                    "step where it fits: 7.8 GB at 634 k dofs, so up to about 600 k dofs in "
+                    "8 GB); cg-amg: CG + ML AMG (4.6 GB at 1.09 M dofs; docs/fe_thermal.md, "
+                    "\"Cost per step against the mesh size\")");
   prm.declare_entry("Tolerance", "1e-10", Double(1e-15, 1e-3),
                     "[-] Relative residual of cg-amg (and of the heat equation's CG / 10)");
   prm.leave_subsection();

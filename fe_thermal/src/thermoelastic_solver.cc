@@ -216,11 +216,11 @@ void ThermoelasticSolver::setup_system() {
     // Measured on the default disc at refinement 1.5 (130 680 mechanical dofs, CG iterations
     // per solve and CPU per step of the T-M stop; docs/fe_thermal.md, "Cost per step against
     // the mesh size"): aggregation threshold 0 (every connection kept in the aggregation graph;
-    // why dropping the weak ones of these graded, flat hexahedra hurts was not analysed) 17.0 its, 0.35 s,
-    // against 23.4 its, 0.59 s with 0.02 and 18.7 its, 0.42 s with 1e-4; Chebyshev degree 2
-    // (smoother_sweeps) as fast as degree 1 (28 its) or 3 (14 its) and faster than symmetric
-    // Gauss-Seidel (19 its, 1.2 s); a W cycle, MIS aggregation, a larger coarse problem or
-    // damping factor 1 were no faster.
+    // why dropping the weak ones of these graded, flat hexahedra hurts was not analysed)
+    // 17.0 its, 0.35 s, against 23.4 its, 0.59 s with 0.02 and 18.7 its, 0.42 s with 1e-4;
+    // Chebyshev degree 2 (smoother_sweeps) as fast as degree 1 (28 its) or 3 (14 its) and
+    // faster than symmetric Gauss-Seidel (19 its, 1.2 s); a W cycle, MIS aggregation, a larger
+    // coarse problem or damping factor 1 were no faster.
     amg.smoother_sweeps = 2;
     amg.aggregation_threshold = 0.0;
     Teuchos::ParameterList ml;
