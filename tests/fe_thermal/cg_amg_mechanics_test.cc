@@ -34,12 +34,12 @@ namespace {
 // temperature field seen at successive outputs), above a 50 C disc.
 class BandTemperature : public Function<3> {
 public:
-  explicit BandTemperature(double k) : k_(k) {}
+  explicit BandTemperature(double k)
+      : k_(k) {}
   double value(const Point<3>& p, unsigned) const override {
     const double r = std::hypot(p[0], p[1]), phi = std::atan2(p[1], p[0]);
     const double band = std::exp(-std::pow((r - 0.0957) / 0.02, 2));
-    return 50.0 + 150.0 * band * (1.0 + 0.2 * std::cos(2 * phi - 0.3 * k_)) +
-           2000.0 * p[2] * p[2];
+    return 50.0 + 150.0 * band * (1.0 + 0.2 * std::cos(2 * phi - 0.3 * k_)) + 2000.0 * p[2] * p[2];
   }
 
 private:

@@ -103,20 +103,24 @@ double max_relative_difference(const fs::path& a, const fs::path& b) {
 class CheckpointResume : public testing::TestWithParam<std::string> {};
 
 TEST_P(CheckpointResume, AKilledRunResumesFromItsLastCheckpointAndGivesTheUninterruptedResult) {
-  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp / "disc.msh");
+  // Every file of this instance is named by its solver: CTest runs both instances at once.
   const std::string solver = GetParam();
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp / ("disc_" + solver + ".msh"));
   const std::string extra = " --set \"Mechanics/Solver=" + solver + "\"";
   const fs::path whole = tmp / ("whole_" + solver), resumed = tmp / ("resumed_" + solver);
   const fs::path checkpoint = tmp / ("resumed_" + solver + ".checkpoint");
   fs::remove_all(whole);
   fs::remove_all(resumed);
   fs::remove_all(checkpoint);
-  ASSERT_EQ(fe_thermal_test::run_thermal(arguments(mesh, whole, extra), tmp / "whole.log").status,
+  ASSERT_EQ(fe_thermal_test::run_thermal(arguments(mesh, whole, extra),
+                                         tmp / ("whole_" + solver + ".log"))
+                .status,
             0);
   EXPECT_FALSE(fs::exists(tmp / ("whole_" + solver + ".checkpoint")))
       << "removed once the stage completed";
 
-  ASSERT_TRUE(run_and_kill(arguments(mesh, resumed, extra), tmp / "killed.log", checkpoint, 0.6))
+  ASSERT_TRUE(run_and_kill(arguments(mesh, resumed, extra), tmp / ("killed_" + solver + ".log"),
+                           checkpoint, 0.6))
       << "the run finished before it could be interrupted: lengthen it";
   EXPECT_FALSE(fs::exists(resumed / "summary.json"));
   const double t_checkpoint = checkpoint_time(checkpoint);
@@ -124,7 +128,8 @@ TEST_P(CheckpointResume, AKilledRunResumesFromItsLastCheckpointAndGivesTheUninte
   // A caller that empties the output folder before the rerun (the pipeline does) loses nothing.
   fs::remove_all(resumed);
 
-  const auto r = fe_thermal_test::run_thermal(arguments(mesh, resumed, extra), tmp / "resumed.log");
+  const auto r = fe_thermal_test::run_thermal(arguments(mesh, resumed, extra),
+                                              tmp / ("resumed_" + solver + ".log"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("resuming from the checkpoint at t = "), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(checkpoint));

@@ -294,18 +294,17 @@ TEST(ThermalParaView, FieldsAndIntervalSelectWhatIsWrittenAndZeroWritesNoSeries)
 
   // Temperature and von Mises only, every 0.1 s: outputs at 0, 0.1, 0.2 and the end 0.26 s.
   const fs::path some = test_tmp() / "some";
-  auto r = fe_thermal_test::run_thermal(
-      "--mesh " + mesh.string() + " --output " + some.string() + run +
-          " --set \"Output/ParaView fields=temperature, von_mises\""
-          " --set \"Output/ParaView interval=0.1\"",
-      test_tmp() / "some.log");
+  auto r =
+      fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --output " + some.string() + run +
+                                       " --set \"Output/ParaView fields=temperature, von_mises\""
+                                       " --set \"Output/ParaView interval=0.1\"",
+                                   test_tmp() / "some.log");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(series_files(some),
-            (std::set<std::string>{"thermal.pvd", "solution-00000.0000.vtu",
-                                   "solution-00000.pvtu", "solution-00005.0000.vtu",
-                                   "solution-00005.pvtu", "solution-00010.0000.vtu",
-                                   "solution-00010.pvtu", "solution-00013.0000.vtu",
-                                   "solution-00013.pvtu"}));
+            (std::set<std::string>{"thermal.pvd", "solution-00000.0000.vtu", "solution-00000.pvtu",
+                                   "solution-00005.0000.vtu", "solution-00005.pvtu",
+                                   "solution-00010.0000.vtu", "solution-00010.pvtu",
+                                   "solution-00013.0000.vtu", "solution-00013.pvtu"}));
   const auto times = pvd_series(some / "thermal.pvd");
   ASSERT_EQ(times.size(), 4u);
   EXPECT_NEAR(times[1].first, 0.1, 1e-12);
@@ -331,8 +330,8 @@ TEST(ThermalParaView, FieldsAndIntervalSelectWhatIsWrittenAndZeroWritesNoSeries)
 
   // Interval 0: no series at all, the tables as usual.
   const fs::path none = test_tmp() / "none";
-  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --output " + none.string() +
-                                       run + " --set \"Output/ParaView interval=0\"",
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --output " + none.string() + run +
+                                       " --set \"Output/ParaView interval=0\"",
                                    test_tmp() / "none.log");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(series_files(none).empty());

@@ -217,8 +217,7 @@ TEST(ThermalCommand, TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion) {
             (std::vector<std::string>{"solution-00000.pvtu", "solution-00005.pvtu",
                                       "solution-00010.pvtu"}));
   EXPECT_EQ(pvd(test_tmp() / "mpi2" / "thermal_faces.pvd"),
-            (std::vector<std::string>{"faces-00000.pvtu", "faces-00005.pvtu",
-                                      "faces-00010.pvtu"}));
+            (std::vector<std::string>{"faces-00000.pvtu", "faces-00005.pvtu", "faces-00010.pvtu"}));
   for (const char* stem : {"solution-00010", "faces-00010"}) {
     auto parallel = vtkSmartPointer<vtkXMLPUnstructuredGridReader>::New();
     parallel->SetFileName((test_tmp() / "mpi2" / (std::string(stem) + ".pvtu")).c_str());
