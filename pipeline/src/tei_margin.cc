@@ -27,20 +27,6 @@ void copy_solid(dealii::ParameterHandler& from, dealii::ParameterHandler& to, co
   from.leave_subsection();
 }
 
-// The key names of `brake-judder tei`'s summary.json (docs/fe_thermal-tei.md).
-nlohmann::json mode_json(const tei::ModeResult& m) {
-  nlohmann::json j;
-  j["onset_found"] = m.onset_found;
-  j["unstable_roots_at_start"] = m.unstable_roots_at_start;
-  if (m.onset_found) {
-    j["critical_speed_ms"] = m.onset.speed;
-    j["critical_rpm"] = m.critical_rpm;
-    j["growth_rate_at_start_1ps"] = m.initial_growth.real();
-    j["log_amplification"] = m.log_amplification;
-  }
-  return j;
-}
-
 } // namespace
 
 const tei::OrderResult& TeiMargin::order(int n) const {
@@ -71,8 +57,8 @@ nlohmann::json TeiMargin::to_json() const {
   for (const auto& o : orders)
     rows.push_back({{"order", o.order},
                     {"wavenumber_1pm", o.wavenumber},
-                    {"symmetric", mode_json(o.symmetric)},
-                    {"antisymmetric", mode_json(o.antisymmetric)}});
+                    {"symmetric", tei::to_json(o.symmetric)},
+                    {"antisymmetric", tei::to_json(o.antisymmetric)}});
   j["orders"] = rows;
   return j;
 }

@@ -4,6 +4,7 @@
 // P (1 + eps cos 2(a - a0)) giving a 2nd-order heat input of the closed-form amplitude
 // eps sin(L)/L at the closed-form disc angle. The truths are closed forms of the history and of
 // the pad's footprint (PadContactModel::contains), not values of the weighting code.
+#include "../support/harmonic.h"
 #include "fe_thermal/material_properties.h"
 #include "fe_thermal/pad_contact_model.h"
 #include "fe_thermal/pad_position_weights.h"
@@ -56,17 +57,7 @@ fs::path write_history(const std::string& name,
   return f;
 }
 
-/// Harmonic n of f sampled at uniform angles: (amplitude, phase) with f ~ A cos(n phi - phase).
-std::pair<double, double> harmonic(const std::vector<double>& f, int n) {
-  double c = 0.0, s = 0.0;
-  const std::size_t m = f.size();
-  for (std::size_t j = 0; j < m; ++j) {
-    const double phi = 2.0 * pi * j / m;
-    c += 2.0 / m * f[j] * std::cos(n * phi);
-    s += 2.0 / m * f[j] * std::sin(n * phi);
-  }
-  return {std::hypot(c, s), std::atan2(s, c)};
-}
+using test_support::harmonic;
 
 double wrap_pm_half_pi(double x) { // for 2nd-order phases: x modulo pi in (-pi/2, pi/2]
   x = std::fmod(x, pi);

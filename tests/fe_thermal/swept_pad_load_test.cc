@@ -1,6 +1,7 @@
 // The pad swept around a friction face: bilinear periodic evaluation, exact integration,
 // conservation of the clamp force, uniform mode, and the NOTES §3 estimate of the
 // pad-resolved pressure variation for the paper's 90 um 2nd-order DTV0.
+#include "../support/harmonic.h"
 #include "fe_thermal/material_properties.h"
 #include "fe_thermal/pad_contact_model.h"
 #include "fe_thermal/swept_pad_load.h"
@@ -32,17 +33,7 @@ PolarGrid mesh_like_grid(double ri, double ro, std::size_t n_r) {
   return g;
 }
 
-/// Harmonic n of f(phi) sampled uniformly: amplitude of the cos/sin pair and phase [rad].
-std::pair<double, double> harmonic(const std::vector<double>& f, int n) {
-  double c = 0.0, s = 0.0;
-  const std::size_t m = f.size();
-  for (std::size_t j = 0; j < m; ++j) {
-    const double phi = 2.0 * pi * j / m;
-    c += 2.0 / m * f[j] * std::cos(n * phi);
-    s += 2.0 / m * f[j] * std::sin(n * phi);
-  }
-  return {std::hypot(c, s), std::atan2(s, c)};
-}
+using test_support::harmonic;
 } // namespace
 
 TEST(PolarField, BilinearEvaluationIsExactForFunctionsLinearInRadiusAndPiecewiseLinearInAngle) {

@@ -209,19 +209,26 @@ TEST(Hardening, SigtermDuringTheComputationEndsWith143AndKeepsThePreviousResults
   EXPECT_TRUE(temporaries_in(d).empty());
 }
 
-TEST(Hardening, CtrlCDuringRunEndsWith130AndTheRerunResumesTheFinishedStages) {
-  const fs::path d = fresh("sigint_run");
-  const fs::path out = d / "case";
+// `run` of the short coarse case into `out`: short_case_args() as separate arguments (it is
+// written for a shell), with the given Thermal/Overrides.
+std::vector<std::string> short_run_args(const fs::path& out, const std::string& thermal) {
   std::vector<std::string> args = {"run", "--output", out.string()};
-  // short_case_args() as separate arguments (it is written for a shell).
   for (const std::string& set :
        {"Mesh/Parameter file=" + std::string(BRAKE_SOURCE_DIR) + "/meshes/paper-disc-coarse.prm",
         std::string("Stop/Initial speed=300"),
         std::string("Judder/Overrides=Output/Sample rate=1000"),
         std::string("Analysis/Overrides=Analysis/Judder order=2"),
-        std::string("Thermal/Overrides=Time stepping/Time step=0.05 | Time stepping/Output "
-                    "interval=0.05 | Output/ParaView interval=0.5")})
+        "Thermal/Overrides=" + thermal})
     args.insert(args.end(), {"--set", set});
+  return args;
+}
+
+TEST(Hardening, CtrlCDuringRunEndsWith130AndTheRerunResumesTheFinishedStages) {
+  const fs::path d = fresh("sigint_run");
+  const fs::path out = d / "case";
+  const std::vector<std::string> args = short_run_args(
+      out, "Time stepping/Time step=0.05 | Time stepping/Output interval=0.05 | "
+           "Output/ParaView interval=0.5");
   const Launched l = launch(args, d / "first.log");
   ASSERT_TRUE(
       eventually([&] { return slurp(l.log).find("---- stage thermal") != std::string::npos; }, 120))
@@ -249,16 +256,9 @@ TEST(Hardening, CtrlCDuringRunEndsWith130AndTheRerunResumesTheFinishedStages) {
 TEST(Hardening, SigtermInTheThermalStageKeepsItsCheckpointAndTheRerunResumesToTheSameResult) {
   const fs::path d = fresh("sigterm_thermal");
   const auto args_for = [](const fs::path& out) {
-    std::vector<std::string> args = {"run", "--output", out.string()};
-    for (const std::string& set :
-         {"Mesh/Parameter file=" + std::string(BRAKE_SOURCE_DIR) + "/meshes/paper-disc-coarse.prm",
-          std::string("Stop/Initial speed=300"),
-          std::string("Judder/Overrides=Output/Sample rate=1000"),
-          std::string("Analysis/Overrides=Analysis/Judder order=2"),
-          std::string("Thermal/Overrides=Time stepping/Time step=0.01 | Time stepping/Output "
-                      "interval=0.05 | Output/ParaView interval=0.5 | Checkpoint/Interval=0.25")})
-      args.insert(args.end(), {"--set", set});
-    return args;
+    return short_run_args(out, "Time stepping/Time step=0.01 | Time stepping/Output "
+                               "interval=0.05 | Output/ParaView interval=0.5 | "
+                               "Checkpoint/Interval=0.25");
   };
   const Launched ref = launch(args_for(d / "reference"), d / "reference.log");
   ASSERT_EQ(wait_status(ref.pid), 0) << slurp(ref.log);

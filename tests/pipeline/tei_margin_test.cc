@@ -1,6 +1,7 @@
-// pipeline::tei_margin: the TEI check for a run's own conditions. Against the `tei` command
-// (an independent path: its own parameter file, the executable) on the same conditions, and
-// that the run's materials and stop reach it.
+// pipeline::tei_margin: the TEI check for a run's own conditions. Against the `tei` command on
+// the same conditions: the same TEI library behind both, so this proves the wiring (the run's
+// stop, R_e and the thermal stage's materials reach the check as `tei`'s own parameters would),
+// not the TEI physics, which tests/fe_thermal/tei/ verifies against closed forms.
 #include "fe_thermal/thermal_stage.h"
 #include "pipeline/tei_margin.h"
 #include "pipeline_test_support.h"

@@ -58,21 +58,6 @@ const char* mode_name(DiscMode m) {
   return m == DiscMode::symmetric ? "symmetric" : "antisymmetric";
 }
 
-nlohmann::json mode_json(const ModeResult& r) {
-  nlohmann::json j;
-  j["onset_found"] = r.onset_found;
-  j["unstable_roots_at_start"] = r.unstable_roots_at_start;
-  if (r.onset_found) {
-    j["critical_speed_ms"] = r.onset.speed;
-    j["critical_rpm"] = r.critical_rpm;
-    j["onset_frequency_radps"] = r.onset.frequency;
-    j["growth_rate_at_start_1ps"] = r.initial_growth.real();
-    j["frequency_at_start_radps"] = r.initial_growth.imag();
-    j["log_amplification"] = r.log_amplification;
-  }
-  return j;
-}
-
 } // namespace
 
 int tei_command(const std::vector<std::string>& args) {
@@ -148,8 +133,8 @@ int tei_command(const std::vector<std::string>& args) {
   for (const auto& o : table)
     rows.push_back({{"order", o.order},
                     {"wavenumber_1pm", o.wavenumber},
-                    {"symmetric", mode_json(o.symmetric)},
-                    {"antisymmetric", mode_json(o.antisymmetric)}});
+                    {"symmetric", to_json(o.symmetric)},
+                    {"antisymmetric", to_json(o.antisymmetric)}});
   j["orders"] = rows;
   j["compute_time_s"] = wall;
   common::write_file_atomically(out / "summary.json",

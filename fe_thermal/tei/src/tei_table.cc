@@ -82,4 +82,19 @@ std::vector<OrderResult> tei_table(const DiscPadTei& tei,
   return out;
 }
 
+nlohmann::json to_json(const ModeResult& r) {
+  nlohmann::json j;
+  j["onset_found"] = r.onset_found;
+  j["unstable_roots_at_start"] = r.unstable_roots_at_start;
+  if (r.onset_found) {
+    j["critical_speed_ms"] = r.onset.speed;
+    j["critical_rpm"] = r.critical_rpm;
+    j["onset_frequency_radps"] = r.onset.frequency;
+    j["growth_rate_at_start_1ps"] = r.initial_growth.real();
+    j["frequency_at_start_radps"] = r.initial_growth.imag();
+    j["log_amplification"] = r.log_amplification;
+  }
+  return j;
+}
+
 } // namespace tei

@@ -9,6 +9,8 @@
 // Gauss-Legendre quadrature along the root branch that crosses Re b = 0 at V_c.
 #include "tei/disc_pad_tei.h"
 
+#include <nlohmann/json.hpp>
+
 #include <vector>
 
 namespace tei {
@@ -37,6 +39,11 @@ struct OrderResult {
   ModeResult symmetric;
   ModeResult antisymmetric;
 };
+
+/// A mode as `brake-judder tei`'s summary.json writes it (docs/fe_thermal-tei.md): onset_found,
+/// unstable_roots_at_start and, with an onset, critical_speed_ms, critical_rpm,
+/// onset_frequency_radps, growth_rate_at_start_1ps, frequency_at_start_radps, log_amplification.
+nlohmann::json to_json(const ModeResult& m);
 
 /// Orders first ... last (>= 1); onsets searched up to max_speed [m/s].
 std::vector<OrderResult> tei_table(const DiscPadTei& tei,
