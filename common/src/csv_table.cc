@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -175,6 +176,10 @@ std::string portable_column_name(const std::string& name) {
 }
 
 namespace {
+// The rows are formatted with std::to_chars(general, digits), which is specified to give the
+// same characters as printf("%.{digits}g") and as an ostream with setprecision(digits) -- the
+// writer's format before -- at a fraction of their cost (the judder stage writes ~0.4 million
+// numbers per stop). Each row is built in one buffer and written with one call.
 void write_rows(std::ostream& out,
                 const std::vector<std::string>& header,
                 const std::vector<std::vector<double>>& rows,
@@ -182,17 +187,22 @@ void write_rows(std::ostream& out,
   for (std::size_t j = 0; j < header.size(); ++j)
     out << (j ? "," : "") << header[j];
   out << '\n';
-  out << std::setprecision(digits);
+  std::string line;
+  char buf[64];
   for (const auto& r : rows) {
+    line.clear();
     for (std::size_t j = 0; j < r.size(); ++j) {
       if (j)
-        out << ',';
-      if (std::isnan(r[j]))
-        out << "nan";
-      else
-        out << r[j];
+        line += ',';
+      if (std::isnan(r[j])) {
+        line += "nan";
+        continue;
+      }
+      const auto res = std::to_chars(buf, buf + sizeof buf, r[j], std::chars_format::general, digits);
+      line.append(buf, res.ptr);
     }
-    out << '\n';
+    line += '\n';
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
   }
 }
 } // namespace

@@ -16,16 +16,22 @@ double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void Progress::update(std::size_t step, double t, const std::string& extra) {
+bool Progress::due(double t) const {
   if (quiet_)
-    return;
-  const auto now = std::chrono::steady_clock::now();
+    return false;
   // The step that reaches t_end is always shown, once; a run that goes on past an estimated end
   // (the judder's stop time is an estimate) is throttled as before, not printed every step.
   const bool reaches_end = t >= t_end_ * (1 - 1e-12) && !end_printed_;
-  if (printed_ && !reaches_end && std::chrono::duration<double>(now - last_).count() < interval_s_)
+  return !printed_ || reaches_end ||
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >=
+             interval_s_;
+}
+
+void Progress::update(std::size_t step, double t, const std::string& extra) {
+  if (!due(t))
     return;
-  last_ = now;
+  const bool reaches_end = t >= t_end_ * (1 - 1e-12) && !end_printed_;
+  last_ = std::chrono::steady_clock::now();
   printed_ = true;
   end_printed_ = end_printed_ || reaches_end;
   const double wall = elapsed_s();
@@ -36,7 +42,14 @@ void Progress::update(std::size_t step, double t, const std::string& extra) {
     return;
   }
   const double frac = t_end_ > 0 ? t / t_end_ : 1.0;
-  const double left = frac > 1e-9 ? wall * (1.0 - frac) / frac : 0.0;
+  // The time left is extrapolated from the elapsed time; before 1 % of the run that is noise (a
+  // 0.3 s stop used to announce "left ~200 s" on its first line): not estimated yet.
+  if (frac < 0.01) {
+    std::fprintf(stderr, "[%s] step %zu  t = %.3f / %.3f s  %s  (elapsed %.1f s)\n",
+                 label_.c_str(), step, t, t_end_, extra.c_str(), wall);
+    return;
+  }
+  const double left = wall * (1.0 - frac) / frac;
   std::fprintf(stderr, "[%s] step %zu  t = %.3f / %.3f s  %s  (elapsed %.1f s, left ~%.1f s)\n",
                label_.c_str(), step, t, t_end_, extra.c_str(), wall, left);
 }

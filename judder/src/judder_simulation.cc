@@ -281,8 +281,9 @@ JudderRun JudderSimulation::run() const {
         record(t, x);
       ++k_out;
     }
-    progress.update(integrator.n_accepted(), std::min(t, t_est),
-                    common::cat("speed = ", x(JudderModel::speed_index) / rpm, " rpm"));
+    if (progress.due(std::min(t, t_est)))
+      progress.update(integrator.n_accepted(), std::min(t, t_est),
+                      common::cat("speed = ", x(JudderModel::speed_index) / rpm, " rpm"));
     if (!kin && w_new <= omega_stop + speed_tol) {
       run.stopped = true;
       break;

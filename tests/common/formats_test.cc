@@ -11,6 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iterator>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -110,6 +114,43 @@ TEST(Csv, WrittenTableStartsWithItsHeaderAndItsMetadataGoToTheSidecar) {
                      {"plain.meta.json", "brake-judder-csv-meta/1", "other/1"});
   write_text(d / "plain.meta.json", "{\"format\": ");
   expect_input_error([&] { common::read_csv(d / "plain.csv"); }, {"plain.meta.json"});
+}
+
+TEST(Csv, NumbersAreWrittenAsPrintfsPercentGWithTheRequestedDigitsAndReadBackToThatPrecision) {
+  // The writer formats with std::to_chars; the truth here is printf("%.*g") (the format the
+  // tables have always had), over magnitudes, signs, subnormals, infinities and round-offs.
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.5, 0.1, 1.0 / 3.0, 2.0 / 3.0, 1e-300, 4.9e-324,
+                                1.7976931348623157e308, 123456789012.0, 9.9999999995, 0.5,
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(), 45.0, 1200.0, 6.5e-5};
+  std::srand(11);
+  for (int i = 0; i < 2000; ++i) {
+    const double m = static_cast<double>(std::rand()) / RAND_MAX - 0.5;
+    values.push_back(m * std::pow(10.0, std::rand() % 40 - 20));
+  }
+  const auto d = tmp_dir("number_format");
+  for (const int digits : {1, 4, 9, 10, 12, 17}) {
+    std::vector<std::vector<double>> rows;
+    for (const double v : values)
+      rows.push_back({v, -v});
+    common::write_csv_table_only(d / "n.csv", {"a", "b"}, rows, digits);
+    std::ifstream in(d / "n.csv");
+    std::string line;
+    std::getline(in, line);
+    ASSERT_EQ(line, "a,b");
+    for (const double v : values) {
+      char a[64], b[64];
+      std::snprintf(a, sizeof a, "%.*g", digits, v);
+      std::snprintf(b, sizeof b, "%.*g", digits, -v);
+      ASSERT_TRUE(std::getline(in, line));
+      ASSERT_EQ(line, std::string(a) + "," + b) << "digits " << digits;
+    }
+    EXPECT_FALSE(std::getline(in, line)); // nothing after the last row
+  }
+  common::write_csv_table_only(d / "nan.csv", {"a"}, {{std::nan("")}}, 10);
+  std::ifstream in(d / "nan.csv");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "a\nnan\n");
 }
 
 TEST(Csv, ColumnNamesNumpyWouldRenameAreRefusedByTheWriterAndMadePortable) {

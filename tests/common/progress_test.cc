@@ -41,6 +41,36 @@ TEST(Progress, ARunPastItsEstimateSaysSoInsteadOfANegativeTimeLeft) {
   EXPECT_EQ(out.find("left ~-"), std::string::npos) << out;
 }
 
+TEST(Progress, DueSaysExactlyWhenUpdateWouldPrint) {
+  std::size_t printed = 0;
+  common::Progress p("test", 1.0, /*interval_s=*/1000.0);
+  for (std::size_t n = 0; n < 200; ++n) {
+    const double t = 0.01 * n;
+    const bool due = p.due(t);
+    testing::internal::CaptureStderr();
+    p.update(n, t);
+    const std::size_t out = lines(testing::internal::GetCapturedStderr());
+    EXPECT_EQ(due, out == 1) << "step " << n;
+    printed += out;
+  }
+  EXPECT_EQ(printed, 2u); // the first step and the one reaching t = 1
+  common::Progress quiet("test", 1.0, 0.0, /*quiet=*/true);
+  EXPECT_FALSE(quiet.due(0.5));
+}
+
+TEST(Progress, NoTimeLeftIsGuessedBeforeOnePercentOfTheRun) {
+  testing::internal::CaptureStderr();
+  {
+    common::Progress p("test", 100.0, /*interval_s=*/0.0);
+    p.update(1, 0.001); // 0.001 % of the run: an extrapolation would be noise
+    p.update(2, 50.0);
+  }
+  const std::string out = testing::internal::GetCapturedStderr();
+  const auto first = out.substr(0, out.find('\n'));
+  EXPECT_EQ(first.find("left"), std::string::npos) << out;
+  EXPECT_NE(out.find("left ~"), std::string::npos) << out; // the second line has it
+}
+
 TEST(Progress, QuietPrintsNothing) {
   testing::internal::CaptureStderr();
   {

@@ -142,4 +142,59 @@ TEST(Rodas3, AdaptiveStepsMeetTheRequestedAccuracy) {
   }
 }
 
+// Counts the operator's evaluations, to check what a retried step evaluates again.
+class CountingOscillator : public Oscillator {
+public:
+  mutable int n_jacobian = 0, n_rhs = 0;
+  void rhs(double t, const Eigen::Ref<const Vec2>& x, Eigen::Ref<Vec2> f) const override {
+    ++n_rhs;
+    Oscillator::rhs(t, x, f);
+  }
+  void jacobian(double t, const Eigen::Ref<const Vec2>& x, Eigen::Ref<Mat2> J) const override {
+    ++n_jacobian;
+    Oscillator::jacobian(t, x, J);
+  }
+};
+
+TEST(Rodas3, ARetriedStepReusesTheJacobianAndGivesTheResultOfAFreshStep) {
+  judder::IntegratorOptions o;
+  o.relative_tolerance = 1e-8;
+  o.absolute_tolerance = Eigen::VectorXd::Constant(2, 1e-10);
+  CountingOscillator op;
+  judder::RosenbrockIntegrator<2> integ(op, o);
+  Vec2 x(1, 0);
+  double t = 0;
+  const auto rejected = integ.step(x, t, 1e-2);
+  ASSERT_FALSE(rejected.accepted);
+  EXPECT_EQ(op.n_jacobian, 1);
+  EXPECT_EQ(op.n_rhs, 3);
+  const auto retried = integ.step(x, t, rejected.dt_next);
+  EXPECT_EQ(op.n_jacobian, 1); // same (t, x): J, f(t, x) reused
+  EXPECT_EQ(op.n_rhs, 5);      // the two stage evaluations only
+  EXPECT_EQ(integ.n_jacobian(), 1u);
+  EXPECT_EQ(integ.n_rhs(), 5u);
+
+  // The same step taken by an integrator that never saw the rejected one: bitwise equal.
+  CountingOscillator op2;
+  judder::RosenbrockIntegrator<2> fresh(op2, o);
+  Vec2 x2(1, 0);
+  double t2 = 0;
+  const auto direct = fresh.step(x2, t2, rejected.dt_next);
+  EXPECT_EQ(retried.accepted, direct.accepted);
+  EXPECT_EQ(retried.error_norm, direct.error_norm);
+  EXPECT_EQ(retried.dt_next, direct.dt_next);
+  EXPECT_EQ(x, x2);
+  EXPECT_EQ(t, t2);
+
+  // After a rejection, a different state at the same time is evaluated afresh.
+  CountingOscillator op3;
+  judder::RosenbrockIntegrator<2> other(op3, o);
+  Vec2 z(1, 0);
+  double tz = 0;
+  ASSERT_FALSE(other.step(z, tz, 1e-2).accepted);
+  z(0) = 0.5;
+  other.step(z, tz, 1e-6);
+  EXPECT_EQ(op3.n_jacobian, 2);
+}
+
 } // namespace

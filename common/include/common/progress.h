@@ -13,6 +13,9 @@ public:
   Progress(std::string label, double t_end, double interval_s = 1.0, bool quiet = false);
   /// Reports step n at simulated time t [s]; extra: e.g. "Tmax = 151.2 C  DTV_T2 = 3.1 um".
   void update(std::size_t step, double t, const std::string& extra = "");
+  /// True if update(step, t, ...) would print a line now: a caller whose `extra` text is costly
+  /// to build (formatted every step of a 40 000-step stop) asks first.
+  bool due(double t) const;
   /// Final line with the total wall-clock time.
   void finish(const std::string& extra = "");
   double elapsed_s() const;

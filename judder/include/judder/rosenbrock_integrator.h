@@ -89,15 +89,26 @@ public:
     static constexpr double m1 = 2.0, m2 = 0.0, m3 = 1.0, m4 = 1.0;
     static constexpr double error_order = 3.0; // min(p, p_embedded) + 1
 
-    op_.jacobian(t, x, J_);
-    op_.rhs(t, x, f0_);
-    op_.time_derivative(t, x, dfdt_);
+    // J, f and df/dt depend on (t, x) only: a retry after a rejected step (same t, same x, a
+    // smaller dt) reuses them; only G and its factorisation change with dt. Bitwise equality,
+    // so the result is the same as if they were evaluated again.
+    if (!(have_start_ && t == t_start_ && x == x_start_)) {
+      op_.jacobian(t, x, J_);
+      op_.rhs(t, x, f0_);
+      op_.time_derivative(t, x, dfdt_);
+      ++n_rhs_;
+      t_start_ = t;
+      x_start_ = x;
+      have_start_ = true;
+      ++n_jacobian_;
+    }
     G_ = -J_;
     G_.diagonal().array() += 1.0 / (dt * gamma);
     lu_.compute(G_);
     ++n_lu_;
 
-    // Stage 1 and 2 use f(t_n, x_n) (a21 = 0): RODAS3 needs 3 new f evaluations per step.
+    // Stage 1 and 2 use f(t_n, x_n) (a21 = 0): RODAS3 needs 3 new f evaluations per step (2
+    // on a retry).
     Vector rhs = f0_ + gsum1 * dt * dfdt_;
     k1_ = lu_.solve(rhs);
     rhs = f0_ + (c21 / dt) * k1_ + gsum2 * dt * dfdt_;
@@ -111,7 +122,7 @@ public:
     op_.rhs(t + alpha4 * dt, y_, f_);
     rhs = f_ + (c41 * k1_ + c42 * k2_ + c43 * k3_) / dt;
     k4_ = lu_.solve(rhs);
-    n_rhs_ += 3;
+    n_rhs_ += 2;
 
     const Vector xn = x + m1 * k1_ + m2 * k2_ + m3 * k3_ + m4 * k4_;
     // Weighted RMS norm of the error estimate k4 (Hairer-Wanner (4.11)).
@@ -154,6 +165,8 @@ public:
   std::size_t n_rejected() const { return n_rejected_; }
   std::size_t n_rhs() const { return n_rhs_; }
   std::size_t n_lu() const { return n_lu_; }
+  /// Jacobian evaluations (one per step from a new (t, x); a retried step reuses it).
+  std::size_t n_jacobian() const { return n_jacobian_; }
   const IntegratorOptions& options() const { return opt_; }
 
 private:
@@ -162,7 +175,10 @@ private:
   Matrix J_, G_;
   Eigen::PartialPivLU<Matrix> lu_;
   Vector f0_, f_, dfdt_, k1_, k2_, k3_, k4_, y_;
-  std::size_t n_accepted_ = 0, n_rejected_ = 0, n_rhs_ = 0, n_lu_ = 0;
+  Vector x_start_;
+  double t_start_ = 0;
+  bool have_start_ = false;
+  std::size_t n_accepted_ = 0, n_rejected_ = 0, n_rhs_ = 0, n_lu_ = 0, n_jacobian_ = 0;
 };
 
 } // namespace judder

@@ -23,14 +23,23 @@ AmplitudeSpectrum hann_amplitude_spectrum(
     detail::remove_linear_trend(frame);
 
   const std::size_t n_fft = n * static_cast<std::size_t>(zero_pad_factor);
-  std::vector<double> x(n_fft, 0.0);
-  double w_sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double w = 0.5 * (1.0 - std::cos(2.0 * M_PI * static_cast<double>(i) / n));
-    x[i] = w * frame[i];
-    w_sum += w;
+  // The window of the last frame length and the FFT's plans (twiddles per length) are kept: an
+  // order map or an STFT takes hundreds of frames of one length. Same values as computed anew.
+  thread_local std::vector<double> window;
+  thread_local double window_sum = 0.0;
+  if (window.size() != n) {
+    window.resize(n);
+    window_sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      window[i] = 0.5 * (1.0 - std::cos(2.0 * M_PI * static_cast<double>(i) / n));
+      window_sum += window[i];
+    }
   }
-  Eigen::FFT<double> fft;
+  std::vector<double> x(n_fft, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    x[i] = window[i] * frame[i];
+  const double w_sum = window_sum;
+  thread_local Eigen::FFT<double> fft;
   std::vector<std::complex<double>> X;
   fft.fwd(X, x); // kissfft returns the half spectrum for real input unless told otherwise
 
