@@ -15,6 +15,7 @@ import json
 import os
 import signal
 import sys
+import warnings
 
 try:
     import numpy as np
@@ -43,8 +44,19 @@ def read(path):
         sys.stderr.write("plot_judder.py: missing %s\n" % path)
         sys.exit(2)
     with open(path) as f:
+        header = f.readline()
+        while header and (not header.strip() or header.lstrip().startswith("#")):
+            header = f.readline()
+        names = [n.strip() for n in header.split(",")]
+        try:  # numpy's C reader: ~10 times faster than the loop below on a 13 000-row table
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # "input contained no data" for an empty table
+                values = np.loadtxt(f, delimiter=",", comments="#", ndmin=2)
+            return Table(names, values.reshape(-1, len(names)))
+        except ValueError:  # empty fields (missing values): the general reader below
+            pass
+    with open(path) as f:
         lines = [l for l in f if l.strip() and not l.lstrip().startswith("#")]
-    names = [n.strip() for n in lines[0].split(",")]
     rows = [[float(x) if x.strip() else np.nan for x in l.split(",")] for l in lines[1:]]
     values = np.array(rows, dtype=float).reshape(len(rows), len(names))
     return Table(names, values)
