@@ -202,6 +202,15 @@ void JudderModel::time_derivative(double t,
   dfdt = (fp - fm) / (2 * d);
 }
 
+std::vector<std::pair<int, int>> JudderModel::kinematic_pairs() const {
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < n_dofs; ++i)
+    pairs.push_back({i, n_dofs + i});
+  if (!p_.kinematics)
+    pairs.push_back({angle_index, speed_index});
+  return pairs;
+}
+
 JudderModel::Outputs JudderModel::outputs(double t, const Eigen::Ref<const Vector>& x) const {
   Outputs o;
   evaluate<false>(t, x, nullptr, nullptr, &o);

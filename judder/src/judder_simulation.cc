@@ -85,6 +85,9 @@ public:
     model_.jacobian(0.0, x, J);
     J.row(JudderModel::speed_index).setZero();
   }
+  std::vector<std::pair<int, int>> kinematic_pairs() const override {
+    return model_.kinematic_pairs();
+  }
 
 private:
   const JudderModel& model_;

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -195,6 +198,49 @@ TEST(Rodas3, ARetriedStepReusesTheJacobianAndGivesTheResultOfAFreshStep) {
   z(0) = 0.5;
   other.step(z, tz, 1e-6);
   EXPECT_EQ(op3.n_jacobian, 2);
+}
+
+// The oscillator with its kinematic pair declared (x' = v): the integrator solves for k_v alone.
+class KinematicOscillator : public Oscillator {
+public:
+  std::vector<std::pair<int, int>> kinematic_pairs() const override { return {{0, 1}}; }
+};
+
+TEST(Rodas3, DeclaredKinematicPairsGiveTheStepsOfTheFullSolveToRounding) {
+  judder::IntegratorOptions o;
+  o.relative_tolerance = 1e-8;
+  o.absolute_tolerance = Eigen::VectorXd::Constant(2, 1e-10);
+  o.max_step = 1e-2;
+  Oscillator full_op;
+  KinematicOscillator reduced_op;
+  judder::RosenbrockIntegrator<2> full(full_op, o), reduced(reduced_op, o);
+  Vec2 xf(1, 0), xr(1, 0);
+  double tf = 0, tr = 0, dtf = 1e-5, dtr = 1e-5;
+  for (int n = 0; n < 200; ++n) {
+    dtf = full.step(xf, tf, dtf).dt_next;
+    dtr = reduced.step(xr, tr, dtr).dt_next;
+  }
+  EXPECT_EQ(full.n_accepted(), reduced.n_accepted());
+  EXPECT_NEAR(tf, tr, 1e-12 * tf);
+  EXPECT_LT((xf - xr).norm(), 1e-9 * xf.norm());
+  // Both against the exact solution, so that "equal" is not "equally wrong".
+  EXPECT_LT((xr - reduced_op.exact(tr)).norm(), 1e-5);
+}
+
+// A declaration that the Jacobian does not honour is refused at the first step.
+class WronglyDeclaredOscillator : public Oscillator {
+public:
+  std::vector<std::pair<int, int>> kinematic_pairs() const override { return {{1, 0}}; }
+};
+
+TEST(Rodas3, AKinematicPairTheJacobianDoesNotHaveIsAProgrammingError) {
+  WronglyDeclaredOscillator op;
+  judder::IntegratorOptions o;
+  o.absolute_tolerance = Eigen::VectorXd::Constant(2, 1e-8);
+  judder::RosenbrockIntegrator<2> integ(op, o);
+  Vec2 x(1, 0);
+  double t = 0;
+  EXPECT_THROW(integ.step(x, t, 1e-4), std::logic_error);
 }
 
 } // namespace

@@ -108,6 +108,56 @@ TEST(JudderModel, JacobianMatchesCentralFiniteDifferences) {
   }
 }
 
+// The model without its kinematic-pair declaration: the integrator's full 18 x 18 solve.
+class UndeclaredPairs : public judder::OdeOperator<18> {
+public:
+  explicit UndeclaredPairs(const JudderModel& m)
+      : m_(m) {}
+  void rhs(double t, const Eigen::Ref<const Vector>& x, Eigen::Ref<Vector> f) const override {
+    m_.rhs(t, x, f);
+  }
+  void jacobian(double t, const Eigen::Ref<const Vector>& x, Eigen::Ref<Matrix> J) const override {
+    m_.jacobian(t, x, J);
+  }
+  void time_derivative(double t, const Eigen::Ref<const Vector>& x,
+                       Eigen::Ref<Vector> d) const override {
+    m_.time_derivative(t, x, d);
+  }
+
+private:
+  const JudderModel& m_;
+};
+
+TEST(JudderModel, ReducedStageSolvesOnItsKinematicPairsFollowTheFullSolve) {
+  // 0.05 s of the paper's stop (two revolutions, ~700 steps) with the thermal table's time
+  // dependence absent and the magic formula on: the integrator's reduced (10 unknowns) and full
+  // (18) solves of the same stage systems give the same trajectory up to rounding and its
+  // amplification by the step-size control.
+  auto rp = judder::testing::parameters({"Excitation/DTV0 harmonics=2:46:0"});
+  const auto ex = judder::make_excitation(rp);
+  judder::JudderSimulation sim(rp, ex);
+  const JudderModel& model = sim.model();
+  ASSERT_EQ(model.kinematic_pairs().size(), 9u);
+  const UndeclaredPairs full_op(model);
+  judder::IntegratorOptions o;
+  o.relative_tolerance = 1e-7;
+  o.absolute_tolerance = Eigen::VectorXd::Constant(18, 1e-12);
+  o.max_step = 5e-4;
+  judder::RosenbrockIntegrator<18> reduced(model, o), full(full_op, o);
+  JudderModel::Vector xr = sim.quasi_static_state(0.0), xf = xr;
+  double tr = 0, tf = 0, hr = 1e-6, hf = 1e-6;
+  while (tr < 0.05)
+    hr = reduced.step(xr, tr, std::min(hr, 0.05 - tr)).dt_next;
+  while (tf < 0.05)
+    hf = full.step(xf, tf, std::min(hf, 0.05 - tf)).dt_next;
+  const auto pr = model.outputs(tr, xr), pf = model.outputs(tf, xf);
+  EXPECT_NEAR(pr.pressure_Pa, pf.pressure_Pa, 1e-6 * pf.pressure_Pa);
+  EXPECT_NEAR(pr.torque_Nm, pf.torque_Nm, 1e-6 * pf.torque_Nm);
+  EXPECT_NEAR(xr(JudderModel::speed_index), xf(JudderModel::speed_index),
+              1e-12 * xf(JudderModel::speed_index));
+  EXPECT_GT(reduced.n_accepted(), 100u);
+}
+
 TEST(JudderModel, UniformOneMicronThickeningRaisesPressureBy0_0746Bar) {
   const JudderModel::Parameters p = paper_parameters();
   // Independent derivation (NOTES 3), by hand from Eqs. (1)-(4) at rest, frictionless: the inner

@@ -102,6 +102,9 @@ public:
   void time_derivative(double t,
                        const Eigen::Ref<const Vector>& x,
                        Eigen::Ref<Vector> dfdt) const override;
+  /// The 8 positions and their velocities (x_i' = v_i), and the disc angle and speed unless
+  /// the speed is prescribed (then it is an input, not a state).
+  std::vector<std::pair<int, int>> kinematic_pairs() const override;
 
   /// Everything an output sample needs, at (t, x).
   struct Outputs {

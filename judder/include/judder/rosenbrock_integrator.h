@@ -16,6 +16,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace judder {
 
@@ -36,6 +39,12 @@ public:
   time_derivative(double t, const Eigen::Ref<const Vector>& x, Eigen::Ref<Vector> dfdt) const {
     dfdt.setZero();
   }
+  /// Kinematic pairs (i, j): component i obeys x_i' = x_j, i.e. row i of the Jacobian is the
+  /// unit row e_j, for every (t, x) (a position and its velocity). The integrator then solves
+  /// its stage systems on the other components only (a Schur complement: 10 instead of 18
+  /// unknowns for the judder model); j must not itself be the first of a pair. The declaration
+  /// is checked against every Jacobian (std::logic_error if a row is not e_j). Default: none.
+  virtual std::vector<std::pair<int, int>> kinematic_pairs() const { return {}; }
 };
 
 struct IntegratorOptions {
@@ -71,6 +80,23 @@ public:
     common::require(opt_.absolute_tolerance.size() == N,
                     "RosenbrockIntegrator: absolute tolerance vector of the wrong size");
     common::require(opt_.relative_tolerance > 0, "RosenbrockIntegrator: relative tolerance <= 0");
+    std::vector<bool> kinematic(N, false);
+    for (const auto& [i, j] : op_.kinematic_pairs()) {
+      if (i < 0 || i >= N || j < 0 || j >= N || i == j || kinematic[i])
+        throw std::logic_error("RosenbrockIntegrator: invalid kinematic pair");
+      kinematic[i] = true;
+      pairs_.push_back({i, j});
+    }
+    for (const auto& [i, j] : pairs_)
+      if (kinematic[j])
+        throw std::logic_error("RosenbrockIntegrator: a kinematic pair's velocity is itself a "
+                               "position of a pair");
+    for (int i = 0; i < N; ++i)
+      if (!kinematic[i])
+        free_.push_back(i);
+    slot_.assign(N, -1);
+    for (std::size_t q = 0; q < free_.size(); ++q)
+      slot_[free_[q]] = static_cast<int>(q);
   }
 
   /// Attempts one step of size dt from (t, x).
@@ -102,26 +128,24 @@ public:
       have_start_ = true;
       ++n_jacobian_;
     }
-    G_ = -J_;
-    G_.diagonal().array() += 1.0 / (dt * gamma);
-    lu_.compute(G_);
+    factorize(1.0 / (dt * gamma));
     ++n_lu_;
 
     // Stage 1 and 2 use f(t_n, x_n) (a21 = 0): RODAS3 needs 3 new f evaluations per step (2
     // on a retry).
     Vector rhs = f0_ + gsum1 * dt * dfdt_;
-    k1_ = lu_.solve(rhs);
+    k1_ = solve(rhs);
     rhs = f0_ + (c21 / dt) * k1_ + gsum2 * dt * dfdt_;
     (void)a21;
-    k2_ = lu_.solve(rhs);
+    k2_ = solve(rhs);
     y_ = x + a31 * k1_ + a32 * k2_;
     op_.rhs(t + alpha3 * dt, y_, f_);
     rhs = f_ + (c31 * k1_ + c32 * k2_) / dt;
-    k3_ = lu_.solve(rhs);
+    k3_ = solve(rhs);
     y_ = x + a41 * k1_ + a42 * k2_ + a43 * k3_;
     op_.rhs(t + alpha4 * dt, y_, f_);
     rhs = f_ + (c41 * k1_ + c42 * k2_ + c43 * k3_) / dt;
-    k4_ = lu_.solve(rhs);
+    k4_ = solve(rhs);
     n_rhs_ += 2;
 
     const Vector xn = x + m1 * k1_ + m2 * k2_ + m3 * k3_ + m4 * k4_;
@@ -170,10 +194,72 @@ public:
   const IntegratorOptions& options() const { return opt_; }
 
 private:
+  using Reduced = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
+  using ReducedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
+
+  /// Factorises G = d I - J, on the non-kinematic components if there are kinematic pairs:
+  /// row i of a pair (i, j) reads d k_i - k_j = b_i, so k_i = (b_i + k_j) / d, and the other
+  /// rows become S k_free = b_free - G(free, i) b_i / d with S = G(free, free) + G(free, i) / d
+  /// added to column j.
+  void factorize(double d) {
+    d_ = d;
+    if (pairs_.empty()) {
+      G_ = -J_;
+      G_.diagonal().array() += d;
+      lu_.compute(G_);
+      return;
+    }
+    for (const auto& [i, j] : pairs_)
+      for (int c = 0; c < N; ++c)
+        if (J_(i, c) != (c == j ? 1.0 : 0.0))
+          throw std::logic_error(common::cat("RosenbrockIntegrator: Jacobian row ", i,
+                                             " is not the unit row of the declared pair (", i,
+                                             ", ", j, ")"));
+    const int m = static_cast<int>(free_.size());
+    S_.resize(m, m);
+    for (int q = 0; q < m; ++q)
+      for (int p = 0; p < m; ++p)
+        S_(p, q) = -J_(free_[p], free_[q]) + (p == q ? d : 0.0);
+    for (const auto& [i, j] : pairs_) {
+      const int q = slot_[j];
+      for (int p = 0; p < m; ++p)
+        S_(p, q) -= J_(free_[p], i) / d; // G(free, i) = -J(free, i)
+    }
+    reduced_lu_.compute(S_);
+  }
+
+  /// k = G^-1 b with the factorisation of factorize().
+  Vector solve(const Vector& b) {
+    if (pairs_.empty())
+      return lu_.solve(b);
+    const int m = static_cast<int>(free_.size());
+    ReducedVector r(m);
+    for (int p = 0; p < m; ++p)
+      r(p) = b(free_[p]);
+    for (const auto& [i, j] : pairs_) {
+      const double bi = b(i) / d_;
+      for (int p = 0; p < m; ++p)
+        r(p) += J_(free_[p], i) * bi; // - G(free, i) b_i / d
+    }
+    const ReducedVector kf = reduced_lu_.solve(r);
+    Vector k;
+    for (int p = 0; p < m; ++p)
+      k(free_[p]) = kf(p);
+    for (const auto& [i, j] : pairs_)
+      k(i) = (b(i) + k(j)) / d_;
+    return k;
+  }
+
   const OdeOperator<N>& op_;
   IntegratorOptions opt_;
   Matrix J_, G_;
   Eigen::PartialPivLU<Matrix> lu_;
+  std::vector<std::pair<int, int>> pairs_; // kinematic pairs (i, j)
+  std::vector<int> free_;                  // the other components
+  std::vector<int> slot_;                  // component -> its index in free_ (-1: kinematic)
+  Reduced S_;
+  Eigen::PartialPivLU<Reduced> reduced_lu_;
+  double d_ = 0;
   Vector f0_, f_, dfdt_, k1_, k2_, k3_, k4_, y_;
   Vector x_start_;
   double t_start_ = 0;
