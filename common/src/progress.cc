@@ -16,13 +16,16 @@ double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
+// The step that reaches t_end is always shown, once; a run that goes on past an estimated end
+// (the judder's stop time is an estimate) is throttled as before, not printed every step.
+bool Progress::reaches_end(double t) const {
+  return t >= t_end_ * (1 - 1e-12) && !end_printed_;
+}
+
 bool Progress::due(double t) const {
   if (quiet_)
     return false;
-  // The step that reaches t_end is always shown, once; a run that goes on past an estimated end
-  // (the judder's stop time is an estimate) is throttled as before, not printed every step.
-  const bool reaches_end = t >= t_end_ * (1 - 1e-12) && !end_printed_;
-  return !printed_ || reaches_end ||
+  return !printed_ || reaches_end(t) ||
          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >=
              interval_s_;
 }
@@ -30,10 +33,9 @@ bool Progress::due(double t) const {
 void Progress::update(std::size_t step, double t, const std::string& extra) {
   if (!due(t))
     return;
-  const bool reaches_end = t >= t_end_ * (1 - 1e-12) && !end_printed_;
+  end_printed_ = end_printed_ || reaches_end(t);
   last_ = std::chrono::steady_clock::now();
   printed_ = true;
-  end_printed_ = end_printed_ || reaches_end;
   const double wall = elapsed_s();
   if (t > t_end_ * (1 + 1e-12)) {
     std::fprintf(stderr,

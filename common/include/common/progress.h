@@ -21,6 +21,8 @@ public:
   double elapsed_s() const;
 
 private:
+  bool reaches_end(double t) const;
+
   std::string label_;
   double t_end_;
   double interval_s_;

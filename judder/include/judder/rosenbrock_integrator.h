@@ -120,6 +120,7 @@ public:
     // so the result is the same as if they were evaluated again.
     if (!(have_start_ && t == t_start_ && x == x_start_)) {
       op_.jacobian(t, x, J_);
+      check_kinematic_rows();
       op_.rhs(t, x, f0_);
       op_.time_derivative(t, x, dfdt_);
       ++n_rhs_;
@@ -197,6 +198,17 @@ private:
   using Reduced = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
   using ReducedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
 
+  /// The declared kinematic pairs against a newly evaluated Jacobian (once per (t, x), not per
+  /// factorisation: a retried step refactorises the same J).
+  void check_kinematic_rows() const {
+    for (const auto& [i, j] : pairs_)
+      for (int c = 0; c < N; ++c)
+        if (J_(i, c) != (c == j ? 1.0 : 0.0))
+          throw std::logic_error(common::cat("RosenbrockIntegrator: Jacobian row ", i,
+                                             " is not the unit row of the declared pair (", i,
+                                             ", ", j, ")"));
+  }
+
   /// Factorises G = d I - J, on the non-kinematic components if there are kinematic pairs:
   /// row i of a pair (i, j) reads d k_i - k_j = b_i, so k_i = (b_i + k_j) / d, and the other
   /// rows become S k_free = b_free - G(free, i) b_i / d with S = G(free, free) + G(free, i) / d
@@ -209,12 +221,6 @@ private:
       lu_.compute(G_);
       return;
     }
-    for (const auto& [i, j] : pairs_)
-      for (int c = 0; c < N; ++c)
-        if (J_(i, c) != (c == j ? 1.0 : 0.0))
-          throw std::logic_error(common::cat("RosenbrockIntegrator: Jacobian row ", i,
-                                             " is not the unit row of the declared pair (", i,
-                                             ", ", j, ")"));
     const int m = static_cast<int>(free_.size());
     S_.resize(m, m);
     for (int q = 0; q < m; ++q)
