@@ -169,7 +169,7 @@ TEST(HostileRuns, CloseLoopOnTwoRowsIsAnErrorNotAVerdict) {
 
 TEST(HostileRuns, CloseLoopOutputInsideTheRunFolderIsRefusedAndTheRunUntouched) {
   const fs::path d = make_run("output_is_run");
-  for (const fs::path out : {d, d / "loop"}) {
+  for (const fs::path& out : {d, d / "loop"}) {
     const auto r = run_exe("close-loop " + d.string() + " --output " + out.string() + " --fast",
                            "hostile-output-in-run");
     EXPECT_EQ(r.status, 2) << r.output;

@@ -154,8 +154,9 @@ TEST(SynthCommand, RoundTripRecoversNoiseDropoutsAndTransducerGainOffset) {
     EXPECT_EQ(slurp(f).rfind(f.filename() == "dtv0.csv" ? "angle_deg," : "time_s,", 0), 0u) << f;
   for (const fs::path& d : {out, fs::path(out.string() + ".synth")}) {
     const auto csv = test_support::python_csv_check(d);
-    if (csv.available)
+    if (csv.available) {
       EXPECT_EQ(csv.status, 0) << csv.log;
+    }
   }
 }
 

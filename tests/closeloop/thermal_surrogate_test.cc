@@ -233,6 +233,7 @@ TEST(ThermalSurrogate, PaperStopThermocoupleTemperatureLiesBesideTheFeOnTheCoars
   EXPECT_NEAR(sur_peak, fe_peak, 2.0);
   EXPECT_LT(max_diff, 16.0);
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= 3.0)
+    if (t[k] >= 3.0) {
       EXPECT_NEAR(sur[k], fe_inner[k], 4.0) << "t = " << t[k];
+    }
 }

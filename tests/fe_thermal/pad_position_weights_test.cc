@@ -165,8 +165,9 @@ TEST(PadPositionWeights, ConstantHistoryGivesExactlyTheUniformRevolutionAverage)
     EXPECT_LT((rd.heat_pressure.values() - ref.mean_pressure.values()).cwiseAbs().maxCoeff(),
               1e-3 * scale)
         << t;
-    if (t == 6.0) // near standstill the dwell time varies strongly over the last revolution
+    if (t == 6.0) { // near standstill the dwell time varies strongly over the last revolution
       EXPECT_GT(max_tau_dev, 0.1);
+    }
   }
 }
 

@@ -86,8 +86,9 @@ TEST(ThermalCommand, ShortRunWritesEveryOutputWithUnitsAndAReadableDtvTable) {
   // Every table loads with pandas and numpy as it is.
   const auto csv =
       test_support::python_csv_check(out, "dtvT.csv face_displacement.csv sensors.csv energy.csv");
-  if (csv.available)
+  if (csv.available) {
     EXPECT_EQ(csv.status, 0) << csv.log;
+  }
 }
 
 TEST(ThermalCommand, MissingMeshIsAnErrorNamingTheFile) {
@@ -236,8 +237,8 @@ TEST(ThermalCommand, TwoMpiRanksGiveTheSerialDtvTWithinOneInAMillion) {
       for (vtkIdType i = 0; i < g->GetNumberOfCells(); ++i) {
         double b[6];
         g->GetCell(i)->GetBounds(b);
-        c.push_back({std::lround((b[0] + b[1]) * 5e5), std::lround((b[2] + b[3]) * 5e5),
-                     std::lround((b[4] + b[5]) * 5e5)}); // 1 um
+        c.push_back({{std::lround((b[0] + b[1]) * 5e5), std::lround((b[2] + b[3]) * 5e5),
+                      std::lround((b[4] + b[5]) * 5e5)}}); // 1 um
       }
       std::sort(c.begin(), c.end());
       return c;

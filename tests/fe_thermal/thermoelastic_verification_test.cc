@@ -54,8 +54,9 @@ void free_heating_check(const std::string& solver_name, unsigned degree) {
       EXPECT_NEAR(value(k), a * p[k], 1e-9 * a * 0.04) << solver_name << " at " << p;
     // Radial growth alpha dT r and thickness change alpha dT h.
     const double r = std::hypot(p[0], p[1]);
-    if (r > 0)
+    if (r > 0) {
       EXPECT_NEAR((value(0) * p[0] + value(1) * p[1]) / r, a * r, 1e-9 * a * 0.04);
+    }
   }
   VectorTools::point_value(mech.dof_handler(), u, Point<3>(0.03, 0.01, 0.011), value);
   EXPECT_NEAR(value(2), a * 0.011, 1e-9 * a * 0.011); // thickness change of the 11 mm block

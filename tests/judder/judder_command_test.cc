@@ -88,8 +88,9 @@ TEST(JudderCommand, ShortRunWritesSeriesParametersSummaryAndAnalysis) {
   const auto csv = test_support::python_csv_check(
       out, "timeseries.csv analysis/signals.csv analysis/revolutions.csv "
            "analysis/order_map_bpv.csv analysis/waterfall_bpv.csv");
-  if (csv.available)
+  if (csv.available) {
     EXPECT_EQ(csv.status, 0) << csv.log;
+  }
 }
 
 TEST(JudderCommand, PrintParametersDocumentsUnitsAndDefaults) {

@@ -88,8 +88,9 @@ TEST(PadLiftOff, AnOpenContactCarriesNoTensionAndItsJacobianIsExact) {
     uni.rhs(0.3, ym, fm);
     const JudderModel::Vector fd = (fp - fm) / (2 * h);
     const double scale = std::max(fd.norm(), J.col(k).norm());
-    if (scale > 0)
+    if (scale > 0) {
       EXPECT_LE((fd - J.col(k)).norm(), 1e-5 * scale) << "column " << k;
+    }
   }
 }
 

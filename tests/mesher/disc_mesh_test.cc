@@ -108,7 +108,7 @@ TEST(DiscMesh, IsConformingAndEveryBoundaryFaceHasExactlyOneKnownId) {
     std::map<std::array<std::uint32_t, 4>, int> count;
     for (const auto& hex : m.cells)
       for (const auto& f : faces) {
-        std::array<std::uint32_t, 4> k = {hex[f[0]], hex[f[1]], hex[f[2]], hex[f[3]]};
+        std::array<std::uint32_t, 4> k = {{hex[f[0]], hex[f[1]], hex[f[2]], hex[f[3]]}};
         std::sort(k.begin(), k.end());
         ++count[k];
       }

@@ -147,8 +147,9 @@ TEST(CommandLine, QuietJudderAndMeshPrintNothingAndStillWriteTheirResults) {
   EXPECT_EQ(j.status, 0) << j.log;
   EXPECT_EQ(j.log, "") << "judder --quiet printed something";
   EXPECT_TRUE(fs::exists(folder("cli/judder-quiet/timeseries.csv")));
-  if (python_has_matplotlib())
+  if (python_has_matplotlib()) {
     EXPECT_TRUE(fs::exists(folder("cli/judder-quiet/analysis/fig12_time.png")));
+  }
   EXPECT_FALSE(fs::exists(folder("cli/judder-quiet/analysis/plot.log")));
 
   const Result m = run_subcommand("mesh", "cli/mesh-quiet",

@@ -40,8 +40,9 @@ void expect_round_trip(const std::string& name,
   declare(written);
   const std::string defaults = short_prm(written);
   common::apply_overrides(written, changes);
-  if (!changes.empty())
+  if (!changes.empty()) {
     ASSERT_NE(short_prm(written), defaults) << name << ": the changes did not change anything";
+  }
   const fs::path dir = folder("parameters-json/" + name);
   fs::create_directories(dir);
   common::write_used_parameters(written, dir, "parameters");

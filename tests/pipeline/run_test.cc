@@ -121,8 +121,9 @@ TEST(PipelineRun, WholeChainOnCoarseMeshAndShortStopWritesEveryStageWithPlausibl
                           "fig13_waterfall_with_tm.png", "fig14_contribution.png"}) {
     EXPECT_TRUE(fs::exists(d / "report" / png)) << png;
     EXPECT_NE(md.find(std::string("](") + png + ")"), std::string::npos) << png;
-    if (fs::exists(d / "report" / png)) // a PNG, not an empty file
+    if (fs::exists(d / "report" / png)) { // a PNG, not an empty file
       EXPECT_EQ(slurp(d / "report" / png).substr(1, 3), "PNG") << png;
+    }
   }
   EXPECT_GE(n_links, 7u);
 }
@@ -190,8 +191,9 @@ TEST(PipelineScripts, MechanismMapCollectsEverySweepsCasesRelativeToTheDefault) 
   EXPECT_NE(md.find("| Thermal: Materials/Disc/Thermal conductivity | 35 | 0.67 | failed |"),
             std::string::npos)
       << md;
-  if (python_has_matplotlib())
+  if (python_has_matplotlib()) {
     EXPECT_EQ(slurp(d / "mechanism_map.png").substr(1, 3), "PNG");
+  }
 }
 
 TEST(PipelineRun, RerunWithUnchangedInputsReusesEveryFinishedStage) {

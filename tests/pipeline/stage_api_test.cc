@@ -89,8 +89,9 @@ TEST(StageApi, EveryStageSeesTheSharedQuantitiesWithOneDefaultAndOneRange) {
   common::ParameterHandler mesh;
   mesher::MeshStage::declare_parameters(mesh);
   for (const Shared& s : shared)
-    if (std::string(s.section) == "Brake")
+    if (std::string(s.section) == "Brake") {
       EXPECT_EQ(get(mesh, s), get(reference, s)) << s.entry;
+    }
   const std::string mesh_text = common::parameters_as_text(mesh);
   EXPECT_EQ(mesh_text.find("Line pressure"), std::string::npos) << mesh_text;
   EXPECT_NE(mesh_text.find("Effective radius"), std::string::npos) << mesh_text;

@@ -162,8 +162,9 @@ TEST(PipelineSweep, TwoPressuresRunConcurrentlyWithOneFolderAndOneFiniteTableRow
   EXPECT_NEAR(bpv45 / bpv25, 1.0, 0.03) << "BPV from DTV0 is set by stiffness, not by P0";
   // sweep.csv and every table of both cases' run folders load with pandas and numpy as they are.
   const auto csv = test_support::python_csv_check(d, "sweep.csv");
-  if (csv.available)
+  if (csv.available) {
     EXPECT_EQ(csv.status, 0) << csv.log;
+  }
 
   if (python_has_matplotlib())
     EXPECT_TRUE(fs::exists(d / "sweep.png"));

@@ -51,10 +51,11 @@ TEST(TeiMargin, TheDefaultRunsMarginIsTheTeiCommandsTableForTheSameStop) {
       const auto& theirs = o[mode];
       const bool found = theirs["onset_found"].get<bool>();
       EXPECT_EQ(mine.onset_found, found) << "order " << n << " " << mode;
-      if (found && mine.onset_found)
+      if (found && mine.onset_found) {
         EXPECT_NEAR(mine.onset.speed, theirs["critical_speed_ms"].get<double>(),
                     1e-9 * mine.onset.speed)
             << "order " << n << " " << mode;
+      }
     }
   }
 }

@@ -35,8 +35,9 @@ public:
   virtual void
   jacobian(double t, const Eigen::Ref<const Vector>& x, Eigen::Ref<Matrix> J) const = 0;
   /// df/dt at (t, x) (zero for an autonomous system).
-  virtual void
-  time_derivative(double t, const Eigen::Ref<const Vector>& x, Eigen::Ref<Vector> dfdt) const {
+  virtual void time_derivative(double /*t*/,
+                               const Eigen::Ref<const Vector>& /*x*/,
+                               Eigen::Ref<Vector> dfdt) const {
     dfdt.setZero();
   }
   /// Kinematic pairs (i, j): component i obeys x_i' = x_j, i.e. row i of the Jacobian is the

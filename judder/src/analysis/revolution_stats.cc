@@ -66,8 +66,7 @@ std::vector<RevolutionStat> revolution_stats(const std::vector<double>& time_s,
 
     while (i < time_s.size() && revolutions[i] < static_cast<double>(k))
       ++i;
-    double r_prev = static_cast<double>(k), y_prev = 0.0;
-    bool have_prev = false;
+    double r_prev = static_cast<double>(k);
     s.min = std::numeric_limits<double>::infinity();
     s.max = -std::numeric_limits<double>::infinity();
     for (std::size_t j = i; j < time_s.size() && revolutions[j] < static_cast<double>(k + 1); ++j) {
@@ -84,8 +83,6 @@ std::vector<RevolutionStat> revolution_stats(const std::vector<double>& time_s,
         s.t_at_max_s = time_s[j];
       }
       r_prev = r;
-      y_prev = y;
-      have_prev = true;
       ++s.n_samples;
     }
     s.max_gap_rev = std::max(s.max_gap_rev, static_cast<double>(k + 1) - r_prev);

@@ -95,8 +95,9 @@ TEST(TeiCommand, WritesTheTableForOrdersOneToTwenty) {
   EXPECT_EQ(meta["n_rows"], 20);
   EXPECT_GT(meta["properties"]["initial_sliding_speed_ms"].get<double>(), 0.0);
   const auto loads = test_support::python_csv_check(out, "tei.csv");
-  if (loads.available)
+  if (loads.available) {
     EXPECT_EQ(loads.status, 0) << loads.log;
+  }
 }
 
 TEST(TeiCommand, BadInputIsAnInputErrorNamingTheEntry) {
