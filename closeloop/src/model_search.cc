@@ -112,6 +112,15 @@ ModelSearch::Fit ModelSearch::fit(const std::vector<FreeParameter>& p_in,
       ranked.push_back({z.squaredNorm(), i});
     }
     std::sort(ranked.begin(), ranked.end());
+    if (log_) {
+      double first = 0;
+      for (const auto& [rss, i] : ranked)
+        if (i == 0)
+          first = rss;
+      log_(cat("  ", ranked.size(), " starts screened: weighted RSS ", fmt(ranked.front().first, 6),
+               " at start ", ranked.front().second + 1, " (the present point's ", fmt(first, 6),
+               ")"));
+    }
     const std::size_t keep = std::min<std::size_t>(expensive ? 1 : 5, ranked.size());
     std::vector<Eigen::VectorXd> kept;
     for (std::size_t i = 0; i < keep; ++i)
@@ -281,7 +290,8 @@ std::vector<ParameterEstimate> ModelSearch::estimates(const std::vector<FreePara
   return out;
 }
 
-void ModelSearch::prefit_friction(std::size_t effect, bool with_model_scale) {
+std::vector<Eigen::VectorXd> ModelSearch::prefit_friction(std::size_t effect,
+                                                          bool with_model_scale) {
   // Direct estimate of the friction curve from the measured torque (no judder run): at every
   // sample M(t) = mu(omega(t)) 2 P0 s R_e + sum_n [a_n(t) cos(n a(t)) + b_n(t) sin(n a(t))],
   // the orders' envelopes a_n, b_n (n = 1..3) linear splines in time with a knot every two
@@ -365,7 +375,7 @@ void ModelSearch::prefit_friction(std::size_t effect, bool with_model_scale) {
     }
   }
   if (n_total < 20)
-    return;
+    return {};
   const std::vector<FreeParameter> p = c_.free_parameters({effect});
   const auto f = [&](const Eigen::VectorXd& x) {
     c_.set(p, x);
@@ -402,6 +412,7 @@ void ModelSearch::prefit_friction(std::size_t effect, bool with_model_scale) {
   lo.max_iterations = 40;
   LeastSquaresResult best;
   bool have = false;
+  std::vector<std::pair<double, Eigen::VectorXd>> optima;
   const Eigen::VectorXd x_neutral = c_.get(p);
   std::vector<double> kappas = {-1.2, -0.8, -0.4, 0.0, 0.4, 0.8, 1.2};
   if (with_model_scale)
@@ -411,17 +422,56 @@ void ModelSearch::prefit_friction(std::size_t effect, bool with_model_scale) {
     if (std::isfinite(kappa))
       x0(2) = p[2].to_box(kappa);
     LeastSquaresResult r = minimize_in_box(f, x0, Eigen::VectorXd::Constant(p.size(), 1e-4), lo);
+    optima.emplace_back(r.rss, r.x);
     if (!have || r.rss < best.rss) {
       best = std::move(r);
       have = true;
     }
   }
   c_.set(p, best.x);
+  // The alternatives: where the curve was, and the other optima that fit the torque nearly as
+  // well; each distinct (a box distance above 1e-3 from every one kept).
+  std::vector<Eigen::VectorXd> alternatives;
+  const auto distinct = [&](const Eigen::VectorXd& x) {
+    if ((x - best.x).cwiseAbs().maxCoeff() <= 1e-3)
+      return false;
+    for (const auto& y : alternatives)
+      if ((x - y).cwiseAbs().maxCoeff() <= 1e-3)
+        return false;
+    return true;
+  };
+  if (distinct(x_neutral))
+    alternatives.push_back(x_neutral);
+  std::sort(optima.begin(), optima.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [rss, x] : optima)
+    if (rss <= 1.1 * best.rss && distinct(x))
+      alternatives.push_back(x);
   if (log_)
     log_(cat("friction curve pre-fit on ", n_total,
              " torque samples (orders projected out): "
              "weighted RMS ",
-             fmt(std::sqrt(best.rss / n_total), 3)));
+             fmt(std::sqrt(best.rss / n_total), 3), "; ", alternatives.size(),
+             " other curve(s) to try with the judder model"));
+  return alternatives;
+}
+
+std::vector<Eigen::VectorXd>
+ModelSearch::starts_with_curves(const std::vector<FreeParameter>& P,
+                                std::size_t friction_effect,
+                                const std::vector<Eigen::VectorXd>& curves) {
+  const std::vector<FreeParameter> fp = c_.free_parameters({friction_effect});
+  const Eigen::VectorXd x = c_.get(P);
+  std::vector<Eigen::VectorXd> out;
+  for (const auto& curve : curves) {
+    Eigen::VectorXd y = x;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      for (std::size_t j = 0; j < fp.size(); ++j)
+        if (P[i].label == fp[j].label)
+          y(static_cast<Eigen::Index>(i)) = curve(static_cast<Eigen::Index>(j));
+    out.push_back(std::move(y));
+  }
+  return out;
 }
 
 CandidateAssessment ModelSearch::assess(const std::shared_ptr<Effect>& candidate,
@@ -660,10 +710,11 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
   std::size_t runs0 = c_.n_judder_runs();
   std::vector<std::size_t> cal;
   long cal_friction = -1;
+  std::vector<Eigen::VectorXd> curves; // the pre-fit's other friction curves
   if (o_.calibrate_friction) {
     cal.push_back(c_.add(std::make_shared<FrictionCurveCalibration>(), true));
     cal_friction = static_cast<long>(cal.back());
-    prefit_friction(cal.back(), false);
+    curves = prefit_friction(cal.back(), false);
     // A campaign at several line pressures: the rig's level at each further pressure.
     const double p_ref = c_.run(0).run->conditions().line_pressure_bar;
     std::vector<double> others;
@@ -696,7 +747,13 @@ SearchResult ModelSearch::run(const std::vector<std::shared_ptr<Effect>>& candid
   Fit current;
   if (!P.empty()) {
     say(cat("calibrating ", P.size(), " rig parameters on the fit windows"));
-    current = fit(P, Fold::fit, 8);
+    // From the pre-fit's curve or, if the judder model's residual is lower there, from one of
+    // the other curves it could not tell apart, or from the default curve (so the calibration
+    // never ends above the residual it started from).
+    const std::vector<Eigen::VectorXd> starts =
+        cal_friction >= 0 ? starts_with_curves(P, static_cast<std::size_t>(cal_friction), curves)
+                          : std::vector<Eigen::VectorXd>{};
+    current = fit(P, Fold::fit, 8, nullptr, starts);
     c_.estimate_noise();
     // The weights changed: the residual and the sensitivities at the calibrated point again.
     current = fit(current.params, Fold::fit, 2);

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -72,10 +73,12 @@ void expect_found_alone(const nlohmann::json& j, const std::string& effect) {
     std::string notes;
     for (const auto& n : j["notes"])
       notes += n.get<std::string>() + "\n";
-    if (std::abs(pa - pm) > std::abs(pb - pm) + 0.005 * pm)
+    if (std::abs(pa - pm) > std::abs(pb - pm) + 0.005 * pm) {
       EXPECT_NE(notes.find("max BPV"), std::string::npos) << "BPV " << pb << " -> " << pa;
-    if (std::abs(ta - tm) > std::abs(tb - tm) + 0.005 * tm)
+    }
+    if (std::abs(ta - tm) > std::abs(tb - tm) + 0.005 * tm) {
       EXPECT_NE(notes.find("max BTV"), std::string::npos) << "BTV " << tb << " -> " << ta;
+    }
   }
 }
 
@@ -141,6 +144,39 @@ TEST(CloseLoop, DiscrepantRigsWithoutAnEffectGetOnlyTheCalibration) {
     EXPECT_LT(j["excess_before"].get<double>(), j["excess_default"].get<double>() / 10)
         << "the calibration explains the rig's difference";
   }
+}
+
+TEST(CloseLoop, ThePapersStopOnTheDefaultRigKeepsTheDefaultFrictionCurve) {
+  // The synth's defaults (the paper's 45 bar / 1200 rpm stop of 6.4 s, the loop's own baseline
+  // as the truth, with noise): the friction pre-fit's quasi-static torque is fitted to the noise
+  // by several curves (a velocity reading 20 times the true one among them), of which the judder
+  // model tells the true one apart by a factor 10^4 in its residual. The calibration must start
+  // from the curve the judder model prefers: before it did, it ended at a curve 20 times off in
+  // speed with 120 times the default's excess (found by a hostile-input probe).
+  const fs::path d = dir("default-rig");
+  fs::remove_all(d);
+  const Result s = run_exe("synth --quiet --output " + (d / "run").string(), "default-rig-synth");
+  ASSERT_EQ(s.status, 0) << s.output;
+  const Result c =
+      run_exe("close-loop " + (d / "run").string() + " --output " + (d / "loop").string() +
+                  " --fast --quiet --set \"Close loop/Plots=false\"",
+              "default-rig-loop");
+  ASSERT_EQ(c.status, 0) << c.output;
+  std::ifstream in(d / "loop" / "summary.json");
+  nlohmann::json j;
+  in >> j;
+  EXPECT_EQ(j["added"].size(), 0u) << j["verdict"];
+  EXPECT_LT(j["excess_before"].get<double>(), 2.0 * j["excess_default"].get<double>())
+      << "the calibration made the default rig's model worse";
+  std::map<std::string, double> cal;
+  for (const auto& p : j["calibration"])
+    cal[p["effect"].get<std::string>() + "." + p["parameter"].get<std::string>()] =
+        p["value"].get<double>();
+  EXPECT_NEAR(cal.at("friction_curve.friction_level"), 1.0, 0.02);
+  EXPECT_NEAR(cal.at("friction_curve.friction_speed_scale_log10"), 0.0, 0.05);
+  EXPECT_NEAR(cal.at("friction_curve.friction_asymptote_ratio"), 1.0, 0.02);
+  EXPECT_NEAR(cal.at("caliper_stiffness.inner_path_stiffness_scale"), 1.0, 0.02);
+  EXPECT_NEAR(cal.at("caliper_stiffness.outer_path_stiffness_scale"), 1.0, 0.02);
 }
 
 TEST(CloseLoop, ATorqueTransducerLagOutsideTheLibraryIsNotExplainedAndNamed) {
@@ -236,8 +272,9 @@ TEST(CloseLoop, RunWithoutDisplacementsOrTemperaturesWorksAndSaysWhatItCouldNotT
   const auto csv = test_support::python_csv_check(
       dir("nodisp"), "run/channels.csv run/dtv0.csv loop/channels_before_after.csv "
                      "loop/residual_features.csv");
-  if (csv.available)
+  if (csv.available) {
     EXPECT_EQ(csv.status, 0) << csv.log;
+  }
 }
 
 TEST(CloseLoopBadInput, MissingRunFolderExitsTwoNamingIt) {

@@ -154,8 +154,18 @@ private:
   /// Wald test of the fit's magnitudes against neutral (see assess()).
   bool wald_significant(const Fit& f, const std::vector<FreeParameter>& all) const;
   /// Direct fit of the friction curve on the measured torque; with_model_scale: with the factor
-  /// the current model's other effects (fade) put on the curve's mu held.
-  void prefit_friction(std::size_t effect, bool with_model_scale);
+  /// the current model's other effects (fade) put on the curve's mu held. Sets the curve to the
+  /// best of its starts and returns the other curves (box units of the effect's free
+  /// parameters) the judder model should also be tried from: the curve it started from and
+  /// every other start's optimum that fits the torque nearly as well (weighted RSS within 10 %
+  /// of the best's). The quasi-static torque it fits is not the judder model's: on one stop
+  /// several curves fit it to the noise and only the judder model tells them apart.
+  std::vector<Eigen::VectorXd> prefit_friction(std::size_t effect, bool with_model_scale);
+  /// Starts for a fit of P: the present point with the friction effect's parameters replaced by
+  /// each of the curves (prefit_friction()'s alternatives).
+  std::vector<Eigen::VectorXd> starts_with_curves(const std::vector<FreeParameter>& P,
+                                                  std::size_t friction_effect,
+                                                  const std::vector<Eigen::VectorXd>& curves);
   CandidateAssessment assess(const std::shared_ptr<Effect>& candidate,
                              const std::vector<std::size_t>& profiled,
                              const Eigen::MatrixXd& J_profiled,
