@@ -27,8 +27,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -440,6 +442,17 @@ int close_loop_command(const std::vector<std::string>& args) {
   }
   common::require(!run_dirs.empty(),
                   std::string("close-loop: at least one run folder is required\n\n") + usage);
+  {
+    // The same run twice (by another spelling or a symbolic link) would count its data twice.
+    std::map<std::string, std::string> seen;
+    for (const auto& dir : run_dirs) {
+      std::error_code ec;
+      const std::string key = fs::weakly_canonical(dir, ec).string();
+      const auto [it, fresh] = seen.emplace(ec ? dir.string() : key, dir.string());
+      common::require(fresh, "run folders '" + it->second + "' and '" + dir.string() +
+                                 "' are the same folder: each run may be given once");
+    }
+  }
   common::require(prm_files.size() <= 1,
                   cat("close-loop: ", prm_files.size(),
                       " parameter files given; at most one baseline (.prm or .json)\n\n", usage));

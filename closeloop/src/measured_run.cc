@@ -327,6 +327,7 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   run.reconcile_sensors(t.file);
   run.compute_disc_angle(t.file);
   run.check_complete_stop(t.file);
+  run.check_declared_conditions(jfile, t.file);
 
   // ---- dtv0.csv: common::FaceRunout implements the spec's rules; the rows are kept verbatim so
   // that a run can be written back unchanged.
@@ -433,6 +434,89 @@ void MeasuredRun::check_complete_stop(const std::string& file) {
                             " % of initial_speed_rpm) and the brake still applied (", last_pressure,
                             " bar): the stop is incomplete (file cut short?); "
                             "only the recorded part can be compared"));
+}
+
+void MeasuredRun::check_declared_conditions(const std::string& json_file, const std::string& file) {
+  // run.json's stop conditions drive the model (the line pressure P0 above all); the channels
+  // show what the rig did. A declaration the data contradict, or a channel in another unit or
+  // sign, would otherwise be fitted as a rig effect. Far apart: an error; beyond what a
+  // transducer's gain error explains (+-15 %): a warning.
+  const auto& t = channels_.time_s();
+  const auto& speed = channels_.values("speed_rpm");
+  const auto& pressure = channels_.values("pressure_bar");
+  const auto& torque = channels_.values("torque_Nm");
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  // The speed at the start: the median over the record's first 0.1 s (at least 5 samples).
+  std::vector<double> start;
+  for (std::size_t k = 0; k < t.size() && (t[k] < t.front() + 0.1 || start.size() < 5); ++k)
+    if (std::isfinite(speed[k]))
+      start.push_back(speed[k]);
+  const auto compare = [&](const char* key, double declared, double measured, const char* what,
+                           const char* unit, const char* hint) {
+    const double r = measured / declared;
+    const std::string msg =
+        cat(json_file, ": ", key, " = ", declared, " ", unit, ", but ", file, " shows ", what, " ",
+            measured, " ", unit, " (", r, " times the declared value)");
+    if (!(r >= 2.0 / 3.0 && r <= 1.5))
+      throw InputError(msg + ": check the declaration and the channel's unit (" + hint + ")");
+    if (!(r >= 0.85 && r <= 1.0 / 0.85))
+      warnings_.push_back(msg + ": more than a transducer's gain error explains; the model uses "
+                                "the declared value");
+  };
+  // The encoder's revolutions against the speed channel's (its integral over the record).
+  if (angle_source_ == AngleSource::encoder && disc_angle_deg_.size() == t.size()) {
+    double revs_speed = 0;
+    for (std::size_t k = 1; k < t.size(); ++k)
+      if (std::isfinite(speed[k]) && std::isfinite(speed[k - 1]))
+        revs_speed += 0.5 * (speed[k] + speed[k - 1]) / 60.0 * (t[k] - t[k - 1]);
+    const double revs_angle = (disc_angle_deg_.back() - disc_angle_deg_.front()) / 360.0;
+    if (revs_angle >= 1.0 && !(revs_speed >= 0.8 * revs_angle && revs_speed <= 1.25 * revs_angle))
+      throw InputError(cat(file, ": column 'speed_rpm' integrates to ", revs_speed,
+                           " revolutions over the record, the angle_deg channel to ", revs_angle,
+                           ": speed_rpm must be the disc speed in rpm (rad/s reads 9.55 times "
+                           "less) and angle_deg the disc angle in degrees"));
+  }
+  if (!start.empty() && conditions_.initial_speed_rpm > 0)
+    compare("initial_speed_rpm", conditions_.initial_speed_rpm, median(start),
+            "speed_rpm at the start (median of its first 0.1 s):", "rpm",
+            "speed_rpm in rpm; a channel in rad/s reads 9.55 times less");
+  // The braked part: pressure above half its 99th percentile, the disc turning.
+  std::vector<double> p_valid;
+  for (const double p : pressure)
+    if (std::isfinite(p))
+      p_valid.push_back(p);
+  if (p_valid.empty())
+    return;
+  std::sort(p_valid.begin(), p_valid.end());
+  const double p99 =
+      p_valid[static_cast<std::size_t>(0.99 * static_cast<double>(p_valid.size() - 1))];
+  const double n_ref = start.empty() ? 0.0 : median(start);
+  std::vector<double> p_braked;
+  double torque_sum = 0;
+  std::size_t torque_n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (std::isfinite(pressure[k]) && pressure[k] >= 0.5 * p99 && std::isfinite(speed[k]) &&
+        speed[k] > 0.05 * n_ref) {
+      p_braked.push_back(pressure[k]);
+      if (std::isfinite(torque[k])) {
+        torque_sum += torque[k];
+        ++torque_n;
+      }
+    }
+  if (p_braked.size() < 5 || !(p99 > 0))
+    return;
+  if (conditions_.line_pressure_bar > 0)
+    compare("line_pressure_bar", conditions_.line_pressure_bar, median(p_braked),
+            "pressure_bar while braking (median):", "bar",
+            "pressure_bar in bar, gauge; 1 MPa = 10 bar");
+  if (torque_n >= 5 && torque_sum / static_cast<double>(torque_n) < 0)
+    throw InputError(cat(file, ": column 'torque_Nm' is negative while braking (mean ",
+                         torque_sum / static_cast<double>(torque_n), " N m over ", torque_n,
+                         " samples with the brake applied): the brake torque is positive while "
+                         "braking (measured-run format)"));
 }
 
 void MeasuredRun::reconcile_sensors(const std::string& file) {

@@ -109,7 +109,17 @@ MagicFormulaFriction::Factors MagicFormulaFriction::factors(double p_bar) const 
   double v[4], d[4];
   interpolate(p_bar, v, d);
   const Factors f{v[0], v[1], v[2], v[3]};
-  check_factors(f, options_.c1, common::cat("friction factors interpolated at ", p_bar, " bar"));
+  const auto& P = options_.pressures_bar;
+  if (p_bar >= P.front() && p_bar <= P.back())
+    check_factors(f, options_.c1, common::cat("friction factors interpolated at ", p_bar, " bar"));
+  else
+    check_factors(f, options_.c1,
+                  common::cat("friction factors extrapolated to ", p_bar,
+                              " bar, outside the friction table's pressures (Friction/Table "
+                              "pressures: ",
+                              P.front(), "-", P.back(),
+                              " bar; the brake pressure follows Stop/Line pressure): the table "
+                              "cannot be extended that far; give the table at that pressure"));
   return f;
 }
 

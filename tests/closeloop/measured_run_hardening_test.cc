@@ -193,3 +193,72 @@ TEST(HostileRuns, SynthRecordEqualToTheRunFolderIsRefused) {
   EXPECT_HAS(r.output, "synth --record");
   EXPECT_FALSE(fs::exists(d / "run" / "truth.json"));
 }
+
+// run.json's conditions drive the model; the channels show what the rig did. A declaration the
+// data contradict, or a channel in another unit or sign, is an error naming both (not a rig
+// effect to fit); a difference beyond a transducer's gain error is a warning.
+TEST(HostileRuns, ALinePressureTheChannelContradictsIsAnErrorNamingBoth) {
+  const auto m = read_error(make_run(
+      "pressure15", replace(run_json, "\"line_pressure_bar\": 40.0", "\"line_pressure_bar\": 15")));
+  EXPECT_HAS(m, "run.json: line_pressure_bar = 15 bar");
+  EXPECT_HAS(m, "channels.csv shows pressure_bar while braking (median): 40 bar");
+}
+
+TEST(HostileRuns, ALinePressureTwentyPercentOffWarns) {
+  const MeasuredRun run = MeasuredRun::read(make_run("pressure48", run_json, channels(2.4, 48.0)));
+  std::string w;
+  for (const auto& s : run.warnings())
+    w += s + "\n";
+  EXPECT_HAS(w, "line_pressure_bar = 40 bar");
+  EXPECT_HAS(w, "more than a transducer's gain error explains");
+}
+
+TEST(HostileRuns, AnInitialSpeedTheChannelContradictsIsAnError) {
+  const auto m = read_error(make_run("speed1200", replace(run_json, "\"initial_speed_rpm\": 600.0",
+                                                          "\"initial_speed_rpm\": 1200")));
+  EXPECT_HAS(m, "initial_speed_rpm = 1200 rpm");
+  EXPECT_HAS(m, "speed_rpm at the start");
+}
+
+TEST(HostileRuns, ASpeedChannelInRadiansPerSecondIsAnErrorNamingTheUnit) {
+  // The speed channel in rad/s, the encoder's angle right: caught against the declaration...
+  std::string ch = "time_s,speed_rpm,pressure_bar,torque_Nm,angle_deg\n";
+  double a = 0;
+  for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
+    const double t = k * 0.002, n = std::max(0.0, 600.0 - 300.0 * t);
+    ch += std::to_string(t) + "," + std::to_string(n * M_PI / 30.0) + "," + (n > 0 ? "40" : "0") +
+          "," + (n > 0 ? "500" : "0") + "," + std::to_string(std::fmod(a, 360.0)) + "\n";
+    a += n * 6.0 * 0.002; // rpm -> deg/s
+  }
+  EXPECT_HAS(read_error(make_run("radps", run_json, ch)), "rad/s reads 9.55 times less");
+  // ... and against the encoder when the declaration was written in the same unit.
+  const auto m = read_error(make_run(
+      "radps-declared",
+      replace(replace(run_json, "\"initial_speed_rpm\": 600.0", "\"initial_speed_rpm\": 62.83"),
+              "  \"disc_angle_at_t0_deg\": 0.0\n", "  \"name2\": 0\n"),
+      ch));
+  EXPECT_HAS(m, "column 'speed_rpm' integrates to");
+  EXPECT_HAS(m, "the angle_deg channel to");
+}
+
+TEST(HostileRuns, ANegatedTorqueIsAnErrorNamingTheSignConvention) {
+  std::string ch = channels();
+  std::string out;
+  std::istringstream is(ch);
+  for (std::string l; std::getline(is, l);)
+    out += (l.size() > 4 && l.substr(l.size() - 4) == ",500" ? l.substr(0, l.size() - 3) + "-500"
+                                                             : l) +
+           "\n";
+  const auto m = read_error(make_run("torqueneg", run_json, out));
+  EXPECT_HAS(m, "column 'torque_Nm' is negative while braking");
+}
+
+TEST(HostileRuns, CloseLoopGivenTheSameRunTwiceIsAnError) {
+  const fs::path d = make_run("twice");
+  const auto r = run_exe("close-loop " + d.string() + " " + (d / ".").string() + " --output " +
+                             (d.string() + "-loop") + " --fast",
+                         "hostile-twice");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "are the same folder");
+  EXPECT_FALSE(fs::exists(d.string() + "-loop"));
+}

@@ -88,3 +88,21 @@ TEST(MagicFormulaFriction, MismatchedTableLengthsAreRejected) {
 }
 
 } // namespace
+
+TEST(MagicFormulaFriction, APressureTheTableCannotBeExtendedToNamesTheTableAndTheLinePressure) {
+  // Table 1 (15-45 bar) extended linearly to 500 bar gives D < 0: the error says it is an
+  // extrapolation and which settings to change (found by a hostile-input probe: the message
+  // named no parameter).
+  const MagicFormulaFriction f(MagicFormulaFriction::Options{});
+  EXPECT_NO_THROW((void)f.factors(45.0));
+  EXPECT_NO_THROW((void)f.factors(49.0)); // a BPV excursion just above the table: extended
+  try {
+    (void)f.factors(500.0);
+    FAIL() << "accepted 500 bar";
+  } catch (const common::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("extrapolated to 500 bar"), std::string::npos) << m;
+    EXPECT_NE(m.find("Friction/Table pressures: 15-45 bar"), std::string::npos) << m;
+    EXPECT_NE(m.find("Stop/Line pressure"), std::string::npos) << m;
+  }
+}

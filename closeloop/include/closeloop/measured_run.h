@@ -111,6 +111,7 @@ private:
   void validate_channels(const std::string& file, const std::vector<std::size_t>& line_of_row);
   void reconcile_sensors(const std::string& file);
   void check_complete_stop(const std::string& file);
+  void check_declared_conditions(const std::string& json_file, const std::string& file);
   void compute_disc_angle(const std::string& file);
 
   RunConditions conditions_;

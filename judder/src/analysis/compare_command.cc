@@ -101,9 +101,16 @@ compare_runs(const JudderSeries& without, const JudderSeries& with, const Analys
   if (c.judder_order == 0)
     c.judder_order = std::isfinite(c.with.btv_dominant_order) ? c.with.btv_dominant_order
                                                               : c.without.btv_dominant_order;
-  common::require(std::isfinite(c.judder_order) && c.judder_order > 0,
-                  "compare: the judder order could not be determined from the BTV order maps "
-                  "(no window faster than Analysis/Order min speed?); set Analysis/Judder order");
+  if (!(std::isfinite(c.judder_order) && c.judder_order > 0)) {
+    const std::vector<double> r = revolutions_of(with);
+    const double revs = r.empty() ? 0.0 : r.back() - r.front();
+    throw common::InputError(common::cat(
+        "compare: the judder order could not be determined from the BTV order maps: they have no "
+        "window of Analysis/Order window = ",
+        o.order_window_revolutions, " revolutions at or above Analysis/Order min speed = ",
+        o.order_min_speed_rpm, " rpm (the run with T-M turns ", revs,
+        " revolutions in all); set Analysis/Judder order (e.g. 2), or a shorter Order window"));
+  }
 
   EnvelopeOptions eo;
   eo.t_begin_s = o.t_begin_s;
