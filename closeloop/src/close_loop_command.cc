@@ -469,6 +469,12 @@ int close_loop_command(const std::vector<std::string>& args) {
   const std::vector<std::shared_ptr<Effect>> candidates = make_effects(eprm, jp, selection);
   for (const auto& dir : run_dirs)
     common::require_output_outside(dir, cl.value("--output"), "close-loop --output", "the run");
+  common::require_output_holds_no_input(
+      cl.value("--output"), "close-loop --output",
+      {{"the parameter file", prm_files.empty() ? fs::path() : fs::path(prm_files.front())},
+       {"the DTV0 file (Excitation/DTV0 file)",
+        jp.dtv0_source == "file" ? fs::path(jp.dtv0_file) : fs::path()},
+       {"the thermal table (Excitation/Thermal table)", fs::path(jp.thermal_file)}});
   common::OutputFolder out_folder(cl.value("--output"), "close-loop");
   const fs::path out = out_folder.path();
 

@@ -78,6 +78,24 @@ int synth_command(const std::vector<std::string>& args) {
   prm.leave_subsection();
 
   judder::JudderRunParameters jp = judder::JudderRunParameters::parse(prm);
+  std::filesystem::path out = std::filesystem::path(cl.value("--output")).lexically_normal();
+  if (out.filename().empty())
+    out = out.parent_path();
+  const std::filesystem::path record = cl.has("--record")
+                                           ? std::filesystem::path(cl.value("--record"))
+                                           : std::filesystem::path(out.string() + ".synth");
+  common::require_output_outside(out, record, "synth --record", "the run folder (--output)");
+  {
+    // Both output folders are replaced as a whole: neither may hold an input.
+    const std::vector<common::CommandInput> inputs = {
+        {"the parameter file", common::parameter_source(cl).file},
+        {"the DTV0 file (--dtv / Excitation/DTV0 file)",
+         jp.dtv0_source == "file" ? std::filesystem::path(jp.dtv0_file) : std::filesystem::path()},
+        {"the thermal table (--dtvT / Excitation/Thermal table)", jp.thermal_file},
+        {"--sensors", cl.has("--sensors") ? cl.value("--sensors") : std::string()}};
+    common::require_output_holds_no_input(out, "synth --output", inputs);
+    common::require_output_holds_no_input(record, "synth --record", inputs);
+  }
   const auto chain = MeasurementChain::Options::from_parameters(prm);
   auto options = SyntheticRun::Options::from_parameters(prm);
   // A truth that differs from the baseline the way a real rig does (off by default).
@@ -93,13 +111,6 @@ int synth_command(const std::vector<std::string>& args) {
   judder::require_physical_results(r.model.series, jp); // a negative pressure is no measurement
   r.record["discrepant_truth"] = discrepant_record;
 
-  std::filesystem::path out = std::filesystem::path(cl.value("--output")).lexically_normal();
-  if (out.filename().empty())
-    out = out.parent_path();
-  const std::filesystem::path record = cl.has("--record")
-                                           ? std::filesystem::path(cl.value("--record"))
-                                           : std::filesystem::path(out.string() + ".synth");
-  common::require_output_outside(out, record, "synth --record", "the run folder (--output)");
   common::OutputFolder staged_run(out, "synth"), staged_record(record, "synth --record");
   r.run.write(staged_run.path(), options.digits);
   // Read back what was written: the folder must pass the reader's validation.

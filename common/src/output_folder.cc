@@ -257,4 +257,14 @@ void require_output_outside(const fs::path& input,
                                  "the input; choose a folder outside it"));
 }
 
+void require_output_holds_no_input(const fs::path& output,
+                                   const std::string& output_what,
+                                   const std::vector<CommandInput>& inputs) {
+  if (output.empty())
+    return;
+  for (const auto& in : inputs)
+    if (!in.path.empty())
+      require_output_outside(in.path, output, output_what, in.what);
+}
+
 } // namespace common

@@ -67,6 +67,20 @@ std::string ThermalStage::parameters_text(const Inputs& in) {
 ThermalStage::Outputs ThermalStage::run(const Inputs& in) {
   common::ParameterHandler prm;
   resolve_parameters(in, prm);
+  {
+    // The output folder is replaced as a whole: it must not hold an input (it would be deleted).
+    prm.enter_subsection("Mesh");
+    const std::filesystem::path mesh = prm.get("File");
+    prm.leave_subsection();
+    prm.enter_subsection("Stop");
+    const std::filesystem::path history = prm.get("History file");
+    prm.leave_subsection();
+    common::require_output_holds_no_input(
+        in.output, "thermal --output",
+        {{"the parameter file", in.parameters.file},
+         {"the mesh (--mesh / Mesh/File)", mesh},
+         {"the history (--history / Stop/History file)", history}});
+  }
   install_mpi_backend(); // (also links the backend into every program that runs the stage)
   common::mpi::ensure_initialized(); // the FE's collective calls start here
   common::OutputFolder out_folder(in.output, "thermal");

@@ -98,6 +98,14 @@ JudderStage::Outputs JudderStage::run(const Inputs& in) {
   const JudderRunParameters params = JudderRunParameters::parse(prm);
   analysis::AnalysisOptions aopt = analysis::AnalysisOptions::from_parameters(prm);
   aopt.check();
+  // The output folder is replaced as a whole: it must not hold an input (it would be deleted).
+  common::require_output_holds_no_input(
+      in.output, "judder --output",
+      {{"the parameter file", in.parameters.file},
+       {"the DTV0 file (--dtv / Excitation/DTV0 file)",
+        params.dtv0_source == "file" ? std::filesystem::path(params.dtv0_file)
+                                     : std::filesystem::path()},
+       {"the thermal table (--dtvT / Excitation/Thermal table)", params.thermal_file}});
   common::OutputFolder out_folder(in.output, "judder");
   const std::filesystem::path out = out_folder.path();
 

@@ -99,6 +99,18 @@ MeshStage::Outputs MeshStage::run(const Inputs& in) {
   common::ParameterHandler prm;
   resolve_parameters(in, prm);
 
+  {
+    // The output folder is replaced as a whole: it must not hold an input (it would be deleted).
+    prm.enter_subsection("Face run-out");
+    std::filesystem::path runout_file(common::trim(prm.get("Measured run-out file")));
+    prm.leave_subsection();
+    if (!runout_file.empty() && runout_file.is_relative() && !in.parameters.file.empty())
+      runout_file = in.parameters.file.parent_path() / runout_file;
+    common::require_output_holds_no_input(
+        in.output, "mesh --output",
+        {{"the parameter file", in.parameters.file},
+         {"the run-out file (--dtv / Face run-out/Measured run-out file)", runout_file}});
+  }
   // Everything is read and checked before the first output file is written.
   const DiscGeometry geometry = DiscGeometry::from_parameters(prm);
   const common::FaceRunout runout = make_runout(prm, in.parameters.file.parent_path());

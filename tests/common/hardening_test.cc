@@ -546,6 +546,40 @@ TEST(OutputFolderTest, OutputInsideOrAroundTheInputIsRefused) {
   EXPECT_NO_THROW(common::require_output_outside(d / "run", d / "run-loop", "--output", "run"));
 }
 
+TEST(OutputFolderTest, AnOutputFolderHoldingAnInputIsRefusedNamingTheOptionAndBothPaths) {
+  const auto d = tmp_dir("holds_input");
+  fs::create_directories(d / "m00");
+  write_text(d / "m00" / "disc.msh", "mesh");
+  const auto m = input_error_of([&] {
+    common::require_output_holds_no_input(d / "m00", "thermal --output",
+                                          {{"the parameter file", ""},
+                                           {"the mesh (--mesh / Mesh/File)", d / "m00/disc.msh"}});
+  });
+  EXPECT_HAS(m, "thermal --output '" + (d / "m00").string() + "' contains the mesh (--mesh");
+  EXPECT_HAS(m, (d / "m00/disc.msh").string());
+  // Through a symbolic link to the folder, and with ".." in the path.
+  fs::create_directory_symlink(d / "m00", d / "link");
+  EXPECT_HAS(input_error_of([&] {
+               common::require_output_holds_no_input(d / "link", "judder --output",
+                                                     {{"--dtvT", d / "x/../m00/disc.msh"}});
+             }),
+             "contains --dtvT");
+  // An output folder inside an input folder, or the input itself.
+  EXPECT_HAS(input_error_of([&] {
+               common::require_output_holds_no_input(d / "m00/sub", "o", {{"the run", d / "m00"}});
+             }),
+             "is inside the run");
+  EXPECT_HAS(input_error_of([&] {
+               common::require_output_holds_no_input(d / "m00/disc.msh", "o",
+                                                     {{"--mesh", d / "m00/disc.msh"}});
+             }),
+             "is --mesh");
+  // Beside it: fine; empty inputs are skipped.
+  EXPECT_NO_THROW(common::require_output_holds_no_input(
+      d / "thermal", "thermal --output", {{"--mesh", d / "m00/disc.msh"}, {"--history", ""}}));
+  EXPECT_EQ(slurp(d / "m00" / "disc.msh"), "mesh");
+}
+
 // ------------------------------------------------------------------------------ interruption
 namespace {
 // A child that registers temporaries and a grandchild, reports ready through a pipe, then waits

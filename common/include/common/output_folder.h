@@ -65,4 +65,18 @@ void require_output_outside(const std::filesystem::path& input,
                             const std::string& output_what,
                             const std::string& input_what);
 
+/// One input of a command: how messages name it (the option and/or parameter, e.g. "--mesh
+/// (Mesh/File)") and its path (empty: not given, skipped).
+struct CommandInput {
+  std::string what;
+  std::filesystem::path path;
+};
+
+/// require_output_outside for every input: InputError, before any work, if the output folder
+/// is one of the inputs, contains one (replacing the folder would delete it) or lies inside an
+/// input folder. output_what names the output option ("thermal --output").
+void require_output_holds_no_input(const std::filesystem::path& output,
+                                   const std::string& output_what,
+                                   const std::vector<CommandInput>& inputs);
+
 } // namespace common

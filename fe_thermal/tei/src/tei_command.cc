@@ -69,6 +69,9 @@ int tei_command(const std::vector<std::string>& args) {
   common::ParameterHandler prm;
   common::declare_and_apply(prm, TeiParameters::declare, common::parameter_source(cl));
   const TeiParameters params = TeiParameters::parse(prm);
+  // The output folder is replaced as a whole: it must not hold the parameter file.
+  common::require_output_holds_no_input(cl.value("--output", "results/tei"), "tei --output",
+                                        {{"the parameter file", common::parameter_source(cl).file}});
   common::OutputFolder out_folder(cl.value("--output", "results/tei"), "tei");
   const std::filesystem::path out = out_folder.path();
 

@@ -193,6 +193,11 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
   Outputs o;
   o.options = AnalysisOptions::from_parameters(prm);
   const AnalysisOptions& options = o.options;
+  // The output folder is replaced as a whole: it must not hold an input (it would be deleted).
+  common::require_output_holds_no_input(in.output, "compare --output",
+                                        {{"the parameter file", in.parameters.file},
+                                         {"--without", in.without},
+                                         {"--with", in.with}});
   const auto input = [&](const std::filesystem::path& file, const std::string& option) {
     std::error_code ec;
     common::require(!file.empty() && std::filesystem::is_regular_file(file, ec),

@@ -1,0 +1,116 @@
+// What a command may delete (docs/hardening.md, "Output folders are replaced as a whole"): never
+// its own input, never a measured run, never a user's files in the thermal checkpoint folder;
+// `run` and `sweep` write only into their own (or empty) folders; Case/Name is one folder name.
+// Each case runs the executable and checks the files afterwards.
+#include "pipeline_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using namespace pipeline_test;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = folder("safety") / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+// The coarse disc (mesh stage) into `out`.
+Result coarse_mesh(const fs::path& out, const std::string& log) {
+  return run_command_line("mesh " + q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm") +
+                              " --quiet --set 'Output/Write VTU=false' --output " + q(out),
+                          log);
+}
+
+// A short judder stop into `out`.
+Result short_judder(const fs::path& out, const std::string& extra, const std::string& log) {
+  return run_command_line("judder --quiet --set 'Stop/Initial speed=300' --set 'Output/Sample "
+                          "rate=1000' --set 'Output/Write analysis=false' --output " +
+                              q(out) + extra,
+                          log);
+}
+
+// A short thermal stage (0.2 s) on `mesh` into `out`.
+Result short_thermal(const fs::path& mesh, const fs::path& out, const std::string& extra,
+                     const std::string& log) {
+  return run_command_line("thermal --quiet --mesh " + q(mesh) +
+                              " --set 'Time stepping/Time step=0.05' --set 'Time stepping/End "
+                              "time=0.2' --set 'Time stepping/Output interval=0.05' --output " +
+                              q(out) + extra,
+                          log);
+}
+
+#define EXPECT_LOG_HAS(r, fragment)                                                                \
+  EXPECT_NE((r).log.find(fragment), std::string::npos) << "missing \"" << (fragment) << "\" in\n" \
+                                                       << (r).log
+
+} // namespace
+
+// ---------------------------------------------------------------- 1. the command's own input
+TEST(Hardening, AnOutputFolderHoldingTheCommandsOwnInputIsRefusedAndTheInputKept) {
+  const fs::path d = fresh("own_input");
+  ASSERT_EQ(coarse_mesh(d / "m00", "safety/own_input/mesh").status, 0);
+  const std::string mesh = slurp(d / "m00" / "disc.msh");
+  ASSERT_FALSE(mesh.empty());
+
+  // thermal --mesh m00/disc.msh --output m00: deleted disc.msh with exit 0.
+  Result r = short_thermal(d / "m00" / "disc.msh", d / "m00", "", "safety/own_input/thermal");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "thermal --output '" + (d / "m00").string() + "' contains the mesh (--mesh");
+  EXPECT_LOG_HAS(r, (d / "m00" / "disc.msh").string());
+  EXPECT_EQ(slurp(d / "m00" / "disc.msh"), mesh);
+
+  // The same through a symbolic link to the folder.
+  fs::create_directory_symlink(d / "m00", d / "link");
+  r = short_thermal(d / "m00" / "disc.msh", d / "link", "", "safety/own_input/thermal_link");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "contains the mesh");
+  EXPECT_EQ(slurp(d / "m00" / "disc.msh"), mesh);
+
+  // compare --without j06/timeseries.csv --output j06.
+  ASSERT_EQ(short_judder(d / "j02", "", "safety/own_input/j02").status, 0);
+  ASSERT_EQ(short_judder(d / "j06", "", "safety/own_input/j06").status, 0);
+  const std::string series = slurp(d / "j06" / "timeseries.csv");
+  r = run_command_line("compare --quiet --without " + q(d / "j06" / "timeseries.csv") +
+                           " --with " + q(d / "j02" / "timeseries.csv") + " --output " +
+                           q(d / "j06"),
+                       "safety/own_input/compare");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "compare --output '" + (d / "j06").string() + "' contains --without");
+  EXPECT_EQ(slurp(d / "j06" / "timeseries.csv"), series);
+
+  // judder --dtvT th/dtvT.csv --output th: deleted the thermal results.
+  ASSERT_EQ(short_thermal(d / "m00" / "disc.msh", d / "th", "", "safety/own_input/th").status, 0)
+      << slurp(folder("safety/own_input/th.log"));
+  const std::string dtvT = slurp(d / "th" / "dtvT.csv");
+  r = short_judder(d / "th", " --dtvT " + q(d / "th" / "dtvT.csv"), "safety/own_input/judder");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "contains the thermal table (--dtvT");
+  EXPECT_EQ(slurp(d / "th" / "dtvT.csv"), dtvT);
+
+  // A parameter file inside the output folder (any command).
+  write_text(d / "j02" / "my.prm", "subsection Stop\n  set Initial speed = 300\nend\n");
+  r = run_command_line("judder " + q(d / "j02" / "my.prm") + " --output " + q(d / "j02"),
+                       "safety/own_input/prm");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "contains the parameter file");
+  EXPECT_TRUE(fs::exists(d / "j02" / "my.prm"));
+  EXPECT_TRUE(fs::exists(d / "j02" / "timeseries.csv"));
+}
