@@ -74,8 +74,19 @@ void write_manifest(const fs::path& folder,
     throw InputError("cannot write '" + m.string() + "': " + ec.message());
 }
 
-// Checks that replacing `final` loses nothing brake-judder did not write.
-void require_replaceable(const fs::path& final) {
+// The command named in the manifest's first line ("" without a manifest).
+std::string manifest_command(const fs::path& folder) {
+  std::ifstream in(folder / OutputFolder::manifest_name);
+  std::string line;
+  std::getline(in, line);
+  const std::string tag = "brake-judder-output/1";
+  if (line.rfind(tag, 0) != 0)
+    return {};
+  return trim(line.substr(tag.size()));
+}
+
+// Checks that replacing `final` loses nothing brake-judder did not write, and no measured run.
+void require_replaceable(const fs::path& final, const std::string& command) {
   std::error_code ec;
   if (!fs::exists(final, ec))
     return;
@@ -84,6 +95,18 @@ void require_replaceable(const fs::path& final) {
   const auto present = files_in(final);
   if (present.empty())
     return;
+  // A measured run (run.json + channels.csv, the brake-dyno-run layout) is an input of
+  // close-loop, never a result to throw away -- even one `synth` wrote (it carries the manifest):
+  // only `synth` may replace a run that `synth` wrote.
+  if (std::binary_search(present.begin(), present.end(), std::string("run.json")) &&
+      std::binary_search(present.begin(), present.end(), std::string("channels.csv")) &&
+      !(command == "synth" && manifest_command(final) == "synth"))
+    throw InputError("output folder '" + final.string() +
+                     "' holds a measured run (run.json, channels.csv" +
+                     (manifest_command(final) == "synth" ? ", written by synth" : "") +
+                     "): " + (command.empty() ? std::string("a command") : command) +
+                     " replaces its output folder as a whole and would delete it; only synth "
+                     "may replace a run synth wrote. Choose a new or empty folder for --output");
   const auto listed = read_manifest(final);
   std::vector<std::string> foreign;
   for (const auto& f : present)
@@ -145,7 +168,7 @@ OutputFolder::OutputFolder(fs::path final_path, std::string command)
   }
   staging_ = final_.parent_path() / (final_.filename().string() + ".tmp-" + std::to_string(pid));
   if (root_) {
-    require_replaceable(final_);
+    require_replaceable(final_, command_);
     (void)remove_stale_temporaries_of(final_, /*whole_name=*/true);
     std::error_code ec;
     fs::remove_all(staging_, ec);

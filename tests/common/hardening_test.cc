@@ -580,6 +580,40 @@ TEST(OutputFolderTest, AnOutputFolderHoldingAnInputIsRefusedNamingTheOptionAndBo
   EXPECT_EQ(slurp(d / "m00" / "disc.msh"), "mesh");
 }
 
+TEST(OutputFolderTest, AMeasuredRunIsReplacedOnlyBySynthOverARunSynthWrote) {
+  const auto d = tmp_dir("measured_run");
+  const auto make_run = [&](const fs::path& run, const std::string& command) {
+    common::OutputFolder f(run, command);
+    write_text(f.path() / "run.json", "{}");
+    write_text(f.path() / "channels.csv", "time_s\n0\n");
+    write_text(f.path() / "dtv0.csv", "angle_deg\n0\n");
+    f.commit();
+  };
+  make_run(d / "r5", "synth"); // the manifest lists every file, the command is synth
+  for (const char* command : {"judder", "compare", "close-loop", "thermal", "mesh", "tei"}) {
+    const auto m = input_error_of([&] { common::OutputFolder f(d / "r5", command); });
+    EXPECT_HAS(m, "holds a measured run");
+    EXPECT_HAS(m, (d / "r5").string());
+  }
+  EXPECT_EQ(slurp(d / "r5" / "run.json"), "{}");
+  EXPECT_NO_THROW(make_run(d / "r5", "synth")); // synth rewrites its own run
+  // A run with a manifest of another command (copied around, edited): not even synth.
+  make_run(d / "r6", "synth");
+  {
+    std::ofstream m(d / "r6" / common::OutputFolder::manifest_name, std::ios::trunc);
+    m << "brake-judder-output/1 judder\nchannels.csv\ndtv0.csv\nrun.json\n";
+  }
+  EXPECT_HAS(input_error_of([&] { common::OutputFolder f(d / "r6", "synth"); }),
+             "holds a measured run");
+  // Other results of synth's folder name: replaced as before.
+  {
+    common::OutputFolder f(d / "j", "judder");
+    write_text(f.path() / "timeseries.csv", "t\n");
+    f.commit();
+  }
+  EXPECT_NO_THROW(common::OutputFolder f(d / "j", "judder"));
+}
+
 // ------------------------------------------------------------------------------ interruption
 namespace {
 // A child that registers temporaries and a grandchild, reports ready through a pipe, then waits

@@ -114,3 +114,32 @@ TEST(Hardening, AnOutputFolderHoldingTheCommandsOwnInputIsRefusedAndTheInputKept
   EXPECT_TRUE(fs::exists(d / "j02" / "my.prm"));
   EXPECT_TRUE(fs::exists(d / "j02" / "timeseries.csv"));
 }
+
+// ---------------------------------------------------------------- 2. measured runs
+TEST(Hardening, AMeasuredRunIsNeverReplacedByAnotherCommandEvenWithItsManifest) {
+  const fs::path d = fresh("measured_run");
+  Result r = run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " +
+                                  q(d / "r5"),
+                              "safety/measured_run/synth");
+  ASSERT_EQ(r.status, 0) << r.log;
+  const std::string channels = slurp(d / "r5" / "channels.csv");
+  r = short_judder(d / "r5", "", "safety/measured_run/judder");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "'" + (d / "r5").string() + "' holds a measured run");
+  for (const char* f : {"run.json", "channels.csv", "dtv0.csv"})
+    EXPECT_TRUE(fs::exists(d / "r5" / f)) << f;
+  EXPECT_EQ(slurp(d / "r5" / "channels.csv"), channels);
+  // synth may rewrite the run it wrote.
+  r = run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " + q(d / "r5"),
+                       "safety/measured_run/synth_again");
+  EXPECT_EQ(r.status, 0) << r.log;
+  // The shipped example run carries the manifest too.
+  fs::copy(fs::path(BRAKE_SOURCE_DIR) / "closeloop/examples/synthetic-stop-45bar-1200rpm",
+           d / "example", fs::copy_options::recursive);
+  ASSERT_TRUE(fs::exists(d / "example" / ".brake-judder-output"));
+  r = short_judder(d / "example", "", "safety/measured_run/example");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "holds a measured run");
+  EXPECT_TRUE(fs::exists(d / "example" / "run.json"));
+  EXPECT_TRUE(fs::exists(d / "example" / "channels.csv"));
+}
