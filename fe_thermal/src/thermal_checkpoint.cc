@@ -7,12 +7,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace fe_thermal {
 
@@ -66,6 +69,72 @@ void link_or_copy(const fs::path& from, const fs::path& to) {
     fs::copy_file(from, to, fs::copy_options::overwrite_existing);
 }
 
+// A file name the checkpoint writes into its folder: state.bin, checkpoint.json, their
+// temporaries ("state.tmp-<pid>.bin", "checkpoint.tmp-<pid>.json") and the linked ParaView
+// pieces ("solution-*" / "faces-*" .pvtu/.vtu). Nothing else in the folder is the stage's.
+bool checkpoint_file_name(const std::string& name) {
+  const auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
+  const auto ends = [&](const std::string& e) {
+    return name.size() >= e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0;
+  };
+  if (name == "state.bin" || name == "checkpoint.json")
+    return true;
+  if (starts("state.tmp-") || starts("checkpoint.tmp-"))
+    return true;
+  return (starts("solution-") || starts("faces-")) && (ends(".vtu") || ends(".pvtu")) &&
+         name.find('/') == std::string::npos;
+}
+
+// Checks up front that the checkpoint folder can be the stage's: a folder holding only
+// checkpoint files (or nothing), or a path that does not exist yet under a writable folder.
+// A folder with any other file is refused: the stage removes its checkpoint when it completes.
+void require_usable_folder(const fs::path& folder, bool given) {
+  const std::string what =
+      given ? "Checkpoint/Folder '" + folder.string() + "'"
+            : "the checkpoint folder '" + folder.string() + "' (Checkpoint/Folder empty: "
+              "'<output folder>.checkpoint')";
+  std::error_code ec;
+  const auto st = fs::status(folder, ec);
+  if (fs::exists(st)) {
+    common::require(fs::is_directory(st),
+                    what + " exists and is not a folder: give a folder the stage may use for "
+                           "its checkpoint (it is removed when the stage completes)");
+    std::vector<std::string> foreign;
+    for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+         it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (it->is_directory(ec) || !checkpoint_file_name(name))
+        foreign.push_back(name);
+    }
+    common::require(!ec, what + ": cannot list the folder: " + ec.message());
+    if (!foreign.empty()) {
+      std::sort(foreign.begin(), foreign.end());
+      std::string names;
+      for (std::size_t i = 0; i < foreign.size() && i < 3; ++i)
+        names += (i ? ", '" : "'") + foreign[i] + "'";
+      if (foreign.size() > 3)
+        names += common::cat(" and ", foreign.size() - 3, " more");
+      throw common::InputError(
+          what + " holds files that are not a checkpoint of the thermal stage (" + names +
+          "): the stage writes state.bin, checkpoint.json and ParaView pieces there and removes "
+          "them when it completes; give a new or empty folder, or one only the stage uses");
+    }
+    return;
+  }
+  // Not there yet: its nearest existing ancestor must be a writable folder.
+  fs::path p = fs::absolute(folder, ec).lexically_normal();
+  while (!p.empty() && p != p.root_path() && !fs::exists(fs::status(p, ec)))
+    p = p.parent_path();
+  if (p.empty())
+    p = fs::current_path();
+  common::require(fs::is_directory(p, ec),
+                  what + " cannot be created: '" + p.string() +
+                      "' exists and is not a folder; give a folder the stage may create");
+  common::require(::access(p.c_str(), W_OK | X_OK) == 0,
+                  what + " cannot be created: the folder '" + p.string() +
+                      "' is not writable; give a folder the stage may create");
+}
+
 } // namespace
 
 std::vector<double>
@@ -101,7 +170,8 @@ void ThermalCheckpoint::declare_parameters(ParameterHandler& prm) {
                     "mesh and history) if one exists");
   prm.declare_entry("Folder", "", Patterns::Anything(),
                     "[-] Where the checkpoint lives; empty: '<output folder>.checkpoint' beside "
-                    "the output folder (removed when the stage completes)");
+                    "the output folder. Its files are removed when the stage completes; a "
+                    "folder holding any other file is refused");
   prm.leave_subsection();
 }
 
@@ -113,12 +183,14 @@ ThermalCheckpoint::Settings ThermalCheckpoint::from_parameters(ParameterHandler&
   s.resume = prm.get_bool("Resume");
   s.folder = prm.get("Folder");
   prm.leave_subsection();
-  if (s.folder.empty()) {
+  const bool given = !s.folder.empty();
+  if (!given) {
     fs::path out = output.lexically_normal();
     if (!out.has_filename())
       out = out.parent_path();
     s.folder = out.string() + ".checkpoint";
   }
+  require_usable_folder(s.folder, given);
   return s;
 }
 
@@ -141,7 +213,12 @@ void ThermalCheckpoint::write(unsigned next_step,
                               const fs::path& output,
                               const std::vector<std::string>& files) const {
   if (Utilities::MPI::this_mpi_process(comm_) == 0) {
-    fs::create_directories(settings_.folder);
+    std::error_code ec;
+    fs::create_directories(settings_.folder, ec);
+    if (ec || !fs::is_directory(settings_.folder))
+      throw common::InputError("Checkpoint/Folder '" + settings_.folder.string() +
+                               "': cannot create the checkpoint folder (" +
+                               (ec ? ec.message() : std::string("not a folder")) + ")");
     common::AtomicPath bin(settings_.folder / "state.bin");
     {
       std::ofstream out(bin.temporary(), std::ios::binary);
@@ -223,9 +300,22 @@ std::optional<ThermalCheckpoint::Loaded> ThermalCheckpoint::load(const fs::path&
 }
 
 void ThermalCheckpoint::remove() const {
+  // Only the checkpoint's own files, then the folder if that left it empty: never a file the
+  // stage did not write (the folder was checked up front, require_usable_folder).
   if (Utilities::MPI::this_mpi_process(comm_) == 0) {
     std::error_code ec;
-    fs::remove_all(settings_.folder, ec);
+    if (!fs::is_directory(settings_.folder, ec))
+      return;
+    std::vector<fs::path> own;
+    for (auto it = fs::directory_iterator(settings_.folder, ec);
+         !ec && it != fs::directory_iterator(); it.increment(ec))
+      if (!it->is_directory(ec) && checkpoint_file_name(it->path().filename().string()))
+        own.push_back(it->path());
+    if (own.empty())
+      return; // nothing of ours (e.g. a user's empty folder, checkpoints off): leave it
+    for (const auto& f : own)
+      fs::remove(f, ec);
+    fs::remove(settings_.folder, ec); // fails (and keeps it) unless empty
   }
 }
 

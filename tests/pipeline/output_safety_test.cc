@@ -143,3 +143,43 @@ TEST(Hardening, AMeasuredRunIsNeverReplacedByAnotherCommandEvenWithItsManifest) 
   EXPECT_TRUE(fs::exists(d / "example" / "run.json"));
   EXPECT_TRUE(fs::exists(d / "example" / "channels.csv"));
 }
+
+// ---------------------------------------------------------------- 3. the checkpoint folder
+TEST(Hardening, TheThermalCheckpointFolderNeverDeletesAUsersFiles) {
+  const fs::path d = fresh("checkpoint_folder");
+  ASSERT_EQ(coarse_mesh(d / "m01", "safety/checkpoint_folder/mesh").status, 0);
+  fs::create_directories(d / "usr");
+  write_text(d / "usr" / "notes.txt", "x");
+  fs::copy_file(d / "m01" / "disc.msh", d / "usr" / "disc.msh");
+  const std::string interval = " --set 'Checkpoint/Interval=0.1'";
+  Result r = short_thermal(d / "usr" / "disc.msh", d / "th",
+                           " --set 'Checkpoint/Folder=" + (d / "usr").string() + "'" + interval,
+                           "safety/checkpoint_folder/usr");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "Checkpoint/Folder '" + (d / "usr").string() + "' holds files");
+  EXPECT_LOG_HAS(r, "notes.txt");
+  EXPECT_EQ(slurp(d / "usr" / "notes.txt"), "x");
+  EXPECT_TRUE(fs::exists(d / "usr" / "disc.msh"));
+  EXPECT_FALSE(fs::exists(d / "th"));
+
+  // A regular file, or a path below one: a clear error naming the parameter.
+  write_text(d / "afile", "x");
+  for (const fs::path& cp : {d / "afile", d / "afile" / "sub"}) {
+    r = short_thermal(d / "m01" / "disc.msh", d / "th",
+                      " --set 'Checkpoint/Folder=" + cp.string() + "'" + interval,
+                      "safety/checkpoint_folder/file");
+    EXPECT_EQ(r.status, 2) << r.log;
+    EXPECT_LOG_HAS(r, "Checkpoint/Folder '" + cp.string() + "'");
+    EXPECT_EQ(r.log.find("internal error"), std::string::npos) << r.log;
+  }
+  EXPECT_EQ(slurp(d / "afile"), "x");
+
+  // A folder of its own: the checkpoints are written there and removed when the stage
+  // completes, the folder with them.
+  r = short_thermal(d / "m01" / "disc.msh", d / "th",
+                    " --set 'Checkpoint/Folder=" + (d / "cp").string() + "'" + interval,
+                    "safety/checkpoint_folder/own");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_TRUE(fs::exists(d / "th" / "dtvT.csv"));
+  EXPECT_FALSE(fs::exists(d / "cp"));
+}

@@ -8,7 +8,10 @@
 // beside the output folder, so that a caller who empties the output folder before a rerun keeps
 // it). A run whose inputs have the same key (the code, every parameter, the mesh's geometry and
 // ids, the history file's contents) resumes from it; any other run ignores it and overwrites it.
-// The folder is removed when the stage completes.
+// When the stage completes it removes its own files (the names below), then the folder if that
+// left it empty. A Checkpoint/Folder holding any other file (a user's folder), one that is a
+// regular file or one that cannot be created is refused up front (from_parameters), naming it:
+// the stage never deletes what it did not write.
 //
 // Files: state.bin (a Boost binary archive, the format of deal.II's own serialization) and
 // checkpoint.json (key, time, step, a hash of state.bin), each written atomically, the json last;
@@ -36,6 +39,7 @@ public:
   };
   /// Declares subsection "Checkpoint".
   static void declare_parameters(common::ParameterHandler& prm);
+  /// Also checks the folder (InputError naming Checkpoint/Folder, see above).
   static Settings from_parameters(common::ParameterHandler& prm,
                                   const std::filesystem::path& output);
 
@@ -60,7 +64,8 @@ public:
   /// rank gets it). Restores the linked files into `output` where missing. A checkpoint with
   /// another key is ignored (`why_not` says why).
   std::optional<Loaded> load(const std::filesystem::path& output, std::string* why_not) const;
-  /// Removes the folder (rank 0), after the stage completed.
+  /// Removes the checkpoint's own files and then the folder if empty (rank 0), after the stage
+  /// completed.
   void remove() const;
   const std::filesystem::path& folder() const { return settings_.folder; }
 
