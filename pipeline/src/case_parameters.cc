@@ -146,8 +146,26 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
   c.name = common::trim(prm.get("Name"));
   c.description = prm.get("Description");
   prm.leave_subsection();
-  common::require(!c.name.empty() && c.name.find('/') == std::string::npos,
-                  "Case/Name: '" + c.name + "' must be a non-empty name without '/'");
+  {
+    // The name is a folder under results/: one plain path component, printable.
+    std::string shown;
+    bool control = false;
+    for (const char ch : c.name) {
+      const auto u = static_cast<unsigned char>(ch);
+      if (u < 0x20 || u == 0x7f) {
+        control = true;
+        shown += common::cat("\\x", "0123456789abcdef"[u >> 4], "0123456789abcdef"[u & 15]);
+      } else {
+        shown += ch;
+      }
+    }
+    common::require(!c.name.empty() && c.name != "." && c.name != ".." &&
+                        c.name.find_first_of("/\\") == std::string::npos && !control,
+                    "Case/Name: '" + shown +
+                        "' is not a usable case name: the results go to results/<Case/Name>, so "
+                        "it must be one non-empty folder name, not '.' or '..', without '/', '\\' "
+                        "or control characters");
+  }
 
   prm.enter_subsection("Inputs");
   const std::string file = common::trim(prm.get("DTV0 file"));

@@ -183,3 +183,22 @@ TEST(Hardening, TheThermalCheckpointFolderNeverDeletesAUsersFiles) {
   EXPECT_TRUE(fs::exists(d / "th" / "dtvT.csv"));
   EXPECT_FALSE(fs::exists(d / "cp"));
 }
+
+// ---------------------------------------------------------------- 5. Case/Name
+TEST(Hardening, CaseNameMustBeOnePlainFolderName) {
+  // Without --output the run goes to results/<Case/Name> below the working directory d: '..'
+  // was d itself, '.' results/ itself, a newline a folder that failed three stages later.
+  const fs::path d = fresh("case_name");
+  for (const std::string& name : {std::string(".."), std::string("."), std::string("a/b"),
+                                  std::string("a\nb"), std::string("a\\b")}) {
+    const fs::path log = folder("safety/case_name.log");
+    const int rc = std::system(("cd " + q(d) + " && " + BRAKE_JUDDER_EXE + " run --set 'Case/Name=" +
+                                name + "' > " + q(log) + " 2>&1")
+                                   .c_str());
+    const Result r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+    EXPECT_EQ(r.status, 2) << name << ": " << r.log;
+    EXPECT_LOG_HAS(r, "Case/Name: '");
+    EXPECT_LOG_HAS(r, "is not a usable case name");
+  }
+  EXPECT_TRUE(fs::is_empty(d)) << "a folder was created in the working directory";
+}
