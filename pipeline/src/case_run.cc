@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -352,6 +353,100 @@ nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
   return summary;
 }
 
+std::vector<common::CommandInput> case_inputs(const CaseParameters& p,
+                                              const fs::path& case_file) {
+  return {{"the case file", case_file},
+          {"the case's Inputs/DTV0 file", p.dtv0_file},
+          {"the case's Mesh/Parameter file", p.mesh.file},
+          {"the case's Thermal/Parameter file", p.thermal.file},
+          {"the case's Judder/Parameter file", p.judder.file},
+          {"the case's Analysis/Parameter file", p.analysis.file}};
+}
+
+namespace {
+
+// Is `name` (an entry at the top of a folder) one that `run` or its sweep writes there?
+bool run_entry(const std::string& name, bool is_folder) {
+  if (name.find(".tmp-") != std::string::npos)
+    return true; // a staging folder or an atomic write's temporary (of this tool's pid)
+  if (!is_folder)
+    return name == "original.prm" || name == "parameters.prm" || name == "parameters.json" ||
+           name == "summary.json" || name == "report-figures.log" || name == "run.log";
+  std::string stem = name;
+  const std::string cp = ".checkpoint";
+  if (stem.size() > cp.size() && stem.compare(stem.size() - cp.size(), cp.size(), cp) == 0)
+    stem.resize(stem.size() - cp.size());
+  if (stem == "thermal")
+    return true;
+  if (stem.rfind("thermal_pass", 0) == 0 && stem.size() > 12 &&
+      stem.find_first_not_of("0123456789", 12) == std::string::npos)
+    return true;
+  return name == "inputs" || name == "mesh" || name == "judder" || name == "compare" ||
+         name == "report";
+}
+
+std::vector<std::string> foreign_entries(const fs::path& folder,
+                                         const std::function<bool(const fs::directory_entry&)>& own) {
+  std::vector<std::string> foreign;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec))
+    if (!own(*it))
+      foreign.push_back(it->path().filename().string() + (it->is_directory(ec) ? "/" : ""));
+  std::sort(foreign.begin(), foreign.end());
+  return foreign;
+}
+
+bool is_run_folder_entry(const fs::directory_entry& e) {
+  std::error_code ec;
+  return run_entry(e.path().filename().string(), e.is_directory(ec));
+}
+
+void require_folder_of(const fs::path& folder,
+                       const std::string& what,
+                       const std::string& kind,
+                       const std::function<bool(const fs::directory_entry&)>& own) {
+  std::error_code ec;
+  const auto st = fs::status(folder, ec);
+  if (!fs::exists(st))
+    return;
+  common::require(fs::is_directory(st),
+                  what + " '" + folder.string() + "' exists and is not a folder");
+  const auto foreign = foreign_entries(folder, own);
+  if (foreign.empty())
+    return;
+  std::string names;
+  for (std::size_t i = 0; i < foreign.size() && i < 3; ++i)
+    names += (i ? ", '" : "'") + foreign[i] + "'";
+  if (foreign.size() > 3)
+    names += common::cat(" and ", foreign.size() - 3, " more");
+  throw common::InputError(what + " '" + folder.string() + "' is not empty and not " + kind +
+                           ": it holds files that brake-judder did not write there (" + names +
+                           "); the results would be mixed with them and a rerun replaces its "
+                           "folders; choose a new or empty folder, or move those files");
+}
+
+} // namespace
+
+void require_run_folder(const fs::path& folder, const std::string& what) {
+  require_folder_of(folder, what, "a folder of an earlier `run`", is_run_folder_entry);
+}
+
+void require_sweep_folder(const fs::path& folder, const std::string& what) {
+  require_folder_of(folder, what, "a folder of an earlier `sweep`",
+                    [](const fs::directory_entry& e) {
+                      std::error_code ec;
+                      const std::string name = e.path().filename().string();
+                      if (name.find(".tmp-") != std::string::npos)
+                        return true;
+                      if (!e.is_directory(ec))
+                        return name == "sweep.csv" || name == "sweep.meta.json" ||
+                               name == "sweep.json" || name == "sweep.png";
+                      // A case folder: a run folder itself.
+                      return foreign_entries(e.path(), is_run_folder_entry).empty();
+                    });
+}
+
 int run_command(const std::vector<std::string>& args) {
   static const char* usage =
       "usage: brake-judder run [case.prm|.json] [--output DIR] [--set \"Section/Entry=value\"]...\n"
@@ -359,7 +454,8 @@ int run_command(const std::vector<std::string>& args) {
       "Runs the whole chain on one case: mesh -> judder without T-M -> thermal FE (T-M coupling)\n"
       "-> judder with T-M (DTV0 + DTV_T) -> compare -> report. Without a case file: the embedded\n"
       "default (the paper's disc, 45 bar, 1200 rpm, 50 C, calibrated DTV0). Results in DIR\n"
-      "(default results/<Case/Name>); finished stages whose inputs are unchanged are reused\n"
+      "(default results/<Case/Name>): new, empty or an earlier run's folder (anything else is\n"
+      "refused); finished stages whose inputs are unchanged are reused\n"
       "(--force reruns everything). Stage parameters: Mesh|Thermal|Judder|Analysis/Overrides,\n"
       "e.g. --set \"Judder/Overrides=Output/Sample rate=1000 | Integrator/Maximum step=1e-3\".\n"
       "Two-way coupling (FE <-> judder with T-M until DTV_T settles): --set "
@@ -399,6 +495,11 @@ int run_command(const std::vector<std::string>& args) {
   }
   const CaseParameters p = CaseParameters::parse(prm, case_folder);
   const fs::path out = cl.value("--output", (fs::path("results") / p.name).string());
+  // Before any work: the run folder holds no input, and it is empty or an earlier run's.
+  common::require_output_holds_no_input(
+      out, "run --output",
+      case_inputs(p, cl.positional().empty() ? fs::path() : fs::path(cl.positional()[0])));
+  require_run_folder(out, "run --output");
   // --quiet: no progress lines of the chain or its stages; warnings and errors still appear.
   std::ostream null_stream(nullptr);
   CaseRun run(p, case_text, out, cl.flag("--force"), cl.flag("--quiet") ? null_stream : std::cerr);

@@ -1,5 +1,7 @@
 #include "pipeline/sweep_command.h"
 
+#include "pipeline/case_run.h"
+
 #include "common/atomic_file.h"
 #include "common/child_process.h"
 #include "common/command_line.h"
@@ -208,6 +210,10 @@ int sweep_command(const std::vector<std::string>& args) {
   };
   const fs::path out = fs::absolute(
       cl.value("--output", (fs::path("results") / ("sweep-" + slug(parameter))).string()));
+  // Before any case starts: the sweep folder holds no input of the cases, and it is empty or
+  // an earlier sweep's (its case folders are run folders).
+  common::require_output_holds_no_input(out, "sweep --output", case_inputs(base, case_file));
+  require_sweep_folder(out, "sweep --output");
   fs::create_directories(out);
 
   std::error_code ec;

@@ -2,12 +2,15 @@
 // its own input, never a measured run, never a user's files in the thermal checkpoint folder;
 // `run` and `sweep` write only into their own (or empty) folders; Case/Name is one folder name.
 // Each case runs the executable and checks the files afterwards.
+#include "common/errors.h"
+#include "pipeline/case_run.h"
 #include "pipeline_test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include <sys/wait.h>
@@ -201,4 +204,76 @@ TEST(Hardening, CaseNameMustBeOnePlainFolderName) {
     EXPECT_LOG_HAS(r, "is not a usable case name");
   }
   EXPECT_TRUE(fs::is_empty(d)) << "a folder was created in the working directory";
+}
+
+// ---------------------------------------------------------------- 4. run and sweep folders
+TEST(Hardening, RunAndSweepRefuseAFolderThatIsNotTheirOwn) {
+  const fs::path d = fresh("run_folder");
+  fs::create_directories(d / "usr");
+  write_text(d / "usr" / "notes.txt", "x");
+  Result r = run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " +
+                                  q(d / "measured"),
+                              "safety/run_folder/synth");
+  ASSERT_EQ(r.status, 0) << r.log;
+  for (const char* command : {"run", "sweep"})
+    for (const fs::path& out : {d / "usr", d / "measured"}) {
+      r = run_command_line(std::string(command) + " --quiet --output " + q(out),
+                           "safety/run_folder/" + std::string(command));
+      EXPECT_EQ(r.status, 2) << r.log;
+      EXPECT_LOG_HAS(r, std::string(command) + " --output '");
+      EXPECT_LOG_HAS(r, out.string());
+      EXPECT_LOG_HAS(r, out == d / "usr" ? "notes.txt" : "channels.csv");
+      EXPECT_EQ(r.log.find("starting case"), std::string::npos) << r.log;
+    }
+  EXPECT_EQ(fs::directory_iterator(d / "usr")->path().filename(), "notes.txt");
+  EXPECT_FALSE(fs::exists(d / "usr" / "mesh"));
+  EXPECT_FALSE(fs::exists(d / "measured" / "inputs"));
+  EXPECT_FALSE(fs::exists(d / "measured" / "original.prm"));
+  // The case file inside the run folder.
+  write_text(d / "usr" / "case.prm", "subsection Stop\n  set Initial speed = 300\nend\n");
+  r = run_command_line("run " + q(d / "usr" / "case.prm") + " --output " + q(d / "usr"),
+                       "safety/run_folder/case");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_LOG_HAS(r, "contains the case file");
+}
+
+// The folders `run` and `sweep` accept: their own layout (what a finished, a failed and an
+// interrupted run leave), never anything else (unit test of the check the commands call).
+TEST(Hardening, RunAndSweepAcceptTheirOwnEarlierFolders) {
+  const fs::path d = fresh("own_folders");
+  const auto touch = [](const fs::path& p) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << "x";
+  };
+  const auto error_of = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const common::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const fs::path run = d / "sweep" / "default_stop-initial-speed_300";
+  for (const char* f : {"original.prm", "parameters.prm", "parameters.json", "summary.json",
+                        "run.log", "report-figures.log", "summary.tmp-123.json", "inputs/mesh.prm",
+                        "mesh/disc.msh", "judder/without_tm/timeseries.csv", "thermal/dtvT.csv",
+                        "thermal.checkpoint/state.bin", "thermal_pass2/dtvT.csv",
+                        "thermal_pass2.checkpoint/state.bin", "compare/comparison.json",
+                        "report/report.md", "thermal.tmp-77/x"})
+    touch(run / f);
+  for (const char* f : {"sweep.csv", "sweep.meta.json", "sweep.json", "sweep.png"})
+    touch(d / "sweep" / f);
+  EXPECT_EQ(error_of([&] { pipeline::require_run_folder(run, "run --output"); }), "");
+  EXPECT_EQ(error_of([&] { pipeline::require_run_folder(d / "new", "run --output"); }), "");
+  EXPECT_EQ(error_of([&] { pipeline::require_sweep_folder(d / "sweep", "sweep --output"); }), "");
+  // One foreign entry in the case folder: neither is accepted any more.
+  touch(run / "notes.txt");
+  EXPECT_NE(error_of([&] { pipeline::require_run_folder(run, "run --output"); }).find("notes.txt"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { pipeline::require_sweep_folder(d / "sweep", "sweep --output"); })
+                .find("default_stop-initial-speed_300/"),
+            std::string::npos);
+  touch(d / "thermal_passx" / "a");
+  EXPECT_NE(error_of([&] { pipeline::require_run_folder(d, "run --output"); }).find("thermal_passx"),
+            std::string::npos);
 }

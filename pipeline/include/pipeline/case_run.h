@@ -23,6 +23,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/output_folder.h"
+
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -58,6 +60,22 @@ private:
   common::Dtv0Input dtv0_; ///< the case's DTV0, scaled: inputs/dtv0.csv or harmonics
   StageInputs mesh_, thermal_, judder_, analysis_; ///< with parameter files copied to inputs/
 };
+
+/// The inputs of a case (case file, Inputs/DTV0 file, the stages' parameter files), for
+/// common::require_output_holds_no_input.
+std::vector<common::CommandInput> case_inputs(const CaseParameters& p,
+                                              const std::filesystem::path& case_file);
+
+/// InputError unless `folder` may take a run's results: absent, empty, or a run folder (every
+/// entry one `run` writes: original.prm, parameters.*, summary.json, inputs/, mesh/, judder/,
+/// thermal*/, compare/, report/, the sweep's run.log, temporaries). A rerun reuses the finished
+/// stages of its own folder; any other folder is refused, naming the foreign entries. what:
+/// the option ("run --output").
+void require_run_folder(const std::filesystem::path& folder, const std::string& what);
+
+/// The same for a sweep's folder: sweep.csv (+ .meta.json), sweep.json, sweep.png, temporaries
+/// and run folders (its cases).
+void require_sweep_folder(const std::filesystem::path& folder, const std::string& what);
 
 /// `brake-judder run [case.prm|.json] [--output DIR] [--set "S/E=v"]... [--force]
 ///  [--print-parameters]`; returns the exit status.
