@@ -72,7 +72,8 @@ CsvTable
 parse_csv(const std::string& text, const std::string& name, const CsvReadOptions& options) {
   CsvTable t;
   t.file = name;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheet exports write one) is not part of the header.
+  std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);
   std::string line;
   std::size_t line_no = 0;
   bool have_header = false;

@@ -17,8 +17,10 @@ void parse_parameter_text(ParameterHandler& prm, const std::string& text, const 
   const std::string ext = std::filesystem::path(name).extension().string();
   if (ext != ".prm" && ext != ".json")
     throw InputError("parameter file '" + name + "': unknown extension, expected .prm or .json");
+  // A UTF-8 byte-order mark (editors on Windows write one) is not part of the text.
+  const std::string body = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
   const std::size_t n_entries =
-      ext == ".json" ? prm.parse_json(text, name) : prm.parse_prm(text, name);
+      ext == ".json" ? prm.parse_json(body, name) : prm.parse_prm(body, name);
   if (n_entries == 0)
     std::cerr << "warning: parameter file '" << name << "' sets no parameter (empty, or only "
               << "comments and subsections): the documented defaults are used\n";

@@ -72,6 +72,22 @@ TEST(Csv, ReadsCommentsHeaderMissingValues) {
   EXPECT_EQ(t.line_of_row[1], 5u);
 }
 
+TEST(Csv, AUtf8ByteOrderMarkBeforeTheHeaderIsNotPartOfTheFirstName) {
+  // Spreadsheet exports write one; before, "required column 'angle_deg' is missing (columns:
+  // angle_deg, ...)" showed the invisible character (found by a hostile-input probe).
+  const auto t = common::parse_csv("\xEF\xBB\xBF"
+                                   "angle_deg,b\n1,2\n",
+                                   "x.csv", {true, 1});
+  EXPECT_EQ(t.header.front(), "angle_deg");
+  EXPECT_DOUBLE_EQ(t.column_values("angle_deg").front(), 1.0);
+  // Only at the very start: a BOM inside a name stays an error-worthy byte.
+  const auto u = common::parse_csv("a,\xEF\xBB\xBF"
+                                   "b\n1,2\n",
+                                   "x.csv", {true, 1});
+  EXPECT_EQ(u.header.back(), "\xEF\xBB\xBF"
+                             "b");
+}
+
 TEST(Csv, NonNumericValueNamesFileLineAndColumn) {
   expect_input_error([] { common::parse_csv("a,b\n1,2\n3,x\n", "f.csv"); },
                      {"f.csv:3", "column 'b'", "'x'"});

@@ -371,6 +371,25 @@ TEST(ParameterFiles, AnEmptyPrmWarnsThatTheDefaultsAreUsed) {
   EXPECT_HAS(w3, "sets no parameter");
 }
 
+TEST(ParameterFiles, AUtf8ByteOrderMarkAtTheStartIsSkipped) {
+  common::ParameterHandler prm;
+  declare_two(prm);
+  common::parse_parameter_text(prm,
+                               "\xEF\xBB\xBF"
+                               "subsection Stop\n  set Speed = 600\nend\n",
+                               "bom.prm");
+  prm.enter_subsection("Stop");
+  EXPECT_DOUBLE_EQ(prm.get_double("Speed"), 600.0);
+  prm.leave_subsection();
+  common::parse_parameter_text(prm,
+                               "\xEF\xBB\xBF"
+                               "{\"Stop\": {\"Speed\": 700}}",
+                               "bom.json");
+  prm.enter_subsection("Stop");
+  EXPECT_DOUBLE_EQ(prm.get_double("Speed"), 700.0);
+  prm.leave_subsection();
+}
+
 TEST(ParameterFiles, JsonDuplicateOverflowNestingAndTopLevelAreErrors) {
   common::ParameterHandler prm;
   declare_two(prm);
