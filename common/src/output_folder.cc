@@ -98,12 +98,13 @@ void require_replaceable(const fs::path& final, const std::string& command) {
   // A measured run (run.json + channels.csv, the brake-dyno-run layout) is an input of
   // close-loop, never a result to throw away -- even one `synth` wrote (it carries the manifest):
   // only `synth` may replace a run that `synth` wrote.
+  const bool by_synth = manifest_command(final) == "synth";
   if (std::binary_search(present.begin(), present.end(), std::string("run.json")) &&
       std::binary_search(present.begin(), present.end(), std::string("channels.csv")) &&
-      !(command == "synth" && manifest_command(final) == "synth"))
+      !(command == "synth" && by_synth))
     throw InputError("output folder '" + final.string() +
                      "' holds a measured run (run.json, channels.csv" +
-                     (manifest_command(final) == "synth" ? ", written by synth" : "") +
+                     (by_synth ? ", written by synth" : "") +
                      "): " + (command.empty() ? std::string("a command") : command) +
                      " replaces its output folder as a whole and would delete it; only synth "
                      "may replace a run synth wrote. Choose a new or empty folder for --output");
@@ -233,16 +234,13 @@ void OutputFolder::commit() {
 }
 
 void OutputFolder::adopt(const fs::path& folder, const std::vector<std::string>& files) {
-  std::ifstream in(folder / manifest_name);
-  std::string first;
-  std::getline(in, first);
-  if (first.rfind("brake-judder-output/1", 0) != 0)
+  const std::string command = manifest_command(folder);
+  if (command.empty())
     return; // not an output folder of a command: nothing to record
-  const std::string command = first.substr(std::string("brake-judder-output/1").size());
   auto listed = read_manifest(folder);
   for (const auto& f : files)
     listed.insert(f);
-  write_manifest(folder, trim(command), {listed.begin(), listed.end()});
+  write_manifest(folder, command, {listed.begin(), listed.end()});
 }
 
 void require_output_outside(const fs::path& input,
