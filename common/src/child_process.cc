@@ -84,7 +84,7 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOpti
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent)
       ::_exit(127); // the parent died already
-    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGXFSZ}) {
       struct sigaction sa {};
       sa.sa_handler = SIG_DFL;
       ::sigaction(sig, &sa, nullptr);

@@ -140,14 +140,17 @@ void on_signal(int sig) {
     if (t.state.load() == active)
       remove_tree_at(AT_FDCWD, t.path, 0);
   // 3. message and status
-  const char* name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP";
+  const char* name = sig == SIGINT    ? "SIGINT"
+                     : sig == SIGTERM ? "SIGTERM"
+                     : sig == SIGHUP  ? "SIGHUP"
+                                      : "SIGPIPE (the reader of the output went away)";
   write_stderr("brake-judder: interrupted by ");
   write_stderr(name);
   write_stderr("; temporary files removed, earlier results left as they were\n");
   ::_exit(128 + sig);
 }
 
-const int handled_signals[] = {SIGINT, SIGTERM, SIGHUP};
+const int handled_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
 
 } // namespace
 
@@ -165,6 +168,13 @@ void install_interrupt_handlers() {
     sa.sa_flags = 0;
     ::sigaction(sig, &sa, nullptr);
   }
+  // A file beyond the size limit (ulimit -f): the write fails with EFBIG, which the writers turn
+  // into an error naming the file, instead of the signal's default (the process dies where it
+  // stands and leaves its staging folder behind).
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  ::sigaction(SIGXFSZ, &ignore, nullptr);
 }
 
 namespace interrupt {

@@ -209,6 +209,68 @@ TEST(Hardening, SigtermDuringTheComputationEndsWith143AndKeepsThePreviousResults
   EXPECT_TRUE(temporaries_in(d).empty());
 }
 
+// `brake-judder judder 2>&1 | head -1` (the progress goes to stderr): the reader goes away while
+// the stage computes. Before, SIGPIPE killed the process where it stood (exit 141) and left its
+// staging folder judder.tmp-<pid>; now the interruption's cleanup runs as for SIGTERM.
+TEST(Hardening, AReaderOfTheOutputThatGoesAwayEndsWith141AndLeavesNoStagingFolder) {
+  const fs::path d = fresh("sigpipe");
+  const fs::path out = d / "judder";
+  ASSERT_EQ(wait_status(launch(short_judder(out), d / "first.log").pid), 0);
+  const std::string before = slurp(out / "timeseries.csv");
+  auto args = short_judder(out);
+  args.erase(args.begin() + 1); // not --quiet: the progress goes to the pipe
+  args[2] = "Stop/Initial speed=3000";
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  std::cout.flush();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    dup2(fds[1], 1);
+    dup2(fds[1], 2);
+    std::vector<std::string> all = {BRAKE_JUDDER_EXE};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    signal(SIGPIPE, SIG_DFL);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  ::close(fds[1]);
+  // Read the first line (the run has started), wait for its staging folder, then go away.
+  char first[16];
+  ASSERT_GT(::read(fds[0], first, sizeof first), 0);
+  ASSERT_TRUE(
+      eventually([&] { return fs::exists(d / ("judder.tmp-" + std::to_string(pid))); }, 30));
+  ::close(fds[0]);
+  EXPECT_EQ(wait_status(pid), 141);
+  EXPECT_EQ(slurp(out / "timeseries.csv"), before);
+  EXPECT_TRUE(temporaries_in(d).empty());
+}
+
+// A result file beyond the file size limit (`ulimit -f`, a quota): before, SIGXFSZ killed the
+// process (exit 153) with a truncated CSV inside its staging folder, which stayed; now the write
+// fails as on a full disk: an error naming the file, nothing staged left, the earlier results kept.
+TEST(Hardening, AFileBeyondTheSizeLimitIsAnErrorNamingTheFileAndLeavesNoStagingFolder) {
+  const fs::path d = fresh("sigxfsz");
+  const fs::path out = d / "judder";
+  ASSERT_EQ(wait_status(launch(short_judder(out), d / "first.log").pid), 0);
+  const std::string before = slurp(out / "timeseries.csv");
+  ASSERT_GT(before.size(), 200000u);
+  std::string args;
+  for (const auto& a : short_judder(out))
+    args += " '" + a + "'";
+  // 256 blocks of 512 bytes (POSIX sh): 128 kB, below the time series' size.
+  const Result r = sh("ulimit -f 256;", args, d / "second.log");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("timeseries.csv"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("File too large"), std::string::npos) << r.log;
+  EXPECT_EQ(slurp(out / "timeseries.csv"), before);
+  EXPECT_TRUE(temporaries_in(d).empty());
+}
+
 // `run` of the short coarse case into `out`: short_case_args() as separate arguments (it is
 // written for a shell), with the given Thermal/Overrides.
 std::vector<std::string> short_run_args(const fs::path& out, const std::string& thermal) {

@@ -1,6 +1,8 @@
 #pragma once
-// Interruption: SIGINT (Ctrl-C), SIGTERM (kill, a batch system) and SIGHUP (terminal closed)
-// stop a brake-judder command cleanly.
+// Interruption: SIGINT (Ctrl-C), SIGTERM (kill, a batch system), SIGHUP (terminal closed) and
+// SIGPIPE (the reader of the output went away: `brake-judder ... | head`) stop a brake-judder
+// command cleanly. SIGXFSZ (a file beyond `ulimit -f`) is ignored, so that the write fails with
+// EFBIG and the writer reports the file as for a full disk.
 //
 // install_interrupt_handlers() (called once by main) installs a handler that, on the first of
 // these signals,
@@ -11,7 +13,7 @@
 //      OutputFolder register theirs), so that nothing half-written is left behind, while the
 //      previous results, which are only ever replaced by a complete new set, stay intact;
 //   3. prints one line to stderr and ends the process with status 128 + signal (130 for SIGINT,
-//      143 for SIGTERM, 129 for SIGHUP).
+//      143 for SIGTERM, 129 for SIGHUP, 141 for SIGPIPE).
 // The handler runs on the thread that installed it (a signal caught by another thread is passed
 // on with pthread_kill), so no file is created while it cleans up, and makes only
 // async-signal-safe calls (kill, waitpid, nanosleep, unlink, rmdir via getdents64, write, _exit). A
