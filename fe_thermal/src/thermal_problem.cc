@@ -363,6 +363,14 @@ void ThermalProblem::Impl::read_parameters() {
       ThermalCheckpoint::from_parameters(prm, final_output.empty() ? output : final_output);
 
   common::require(dt > 0, common::cat("Time stepping/Time step = ", dt, " s: expected > 0"));
+  // Refused before anything is built: a time step many orders below the stop's time scales
+  // (1e-9 s: 6e9 steps) would run for days with nothing to show, and the count would not fit.
+  constexpr double max_steps = 1e6;
+  common::require(t_end / dt <= max_steps,
+                  common::cat("Time stepping/Time step = ", dt, " s makes ", t_end / dt,
+                              " steps for End time = ", t_end, " s; at most ", max_steps,
+                              " steps are accepted (the stop's heating and diffusion need time "
+                              "steps of 1 ms to 0.1 s; the default is 0.01 s)"));
   n_steps = static_cast<unsigned>(std::lround(t_end / dt));
   common::require(n_steps >= 1 && std::abs(n_steps * dt - t_end) < 1e-9 * t_end,
                   common::cat("Time stepping/End time = ", t_end,

@@ -452,3 +452,21 @@ TEST(Hardening, AThermalRefinementThatCannotFitIsRefusedUpFront) {
   EXPECT_NE(r.log.find("Mesh/Global refinements = 3"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("GB"), std::string::npos) << r.log;
 }
+
+// A time step many orders below the stop's time scales: before, `thermal` accepted 1e-9 s and
+// set out on 6e9 steps (and the step count did not fit its integer); now it is refused before
+// anything is assembled.
+TEST(Hardening, AThermalTimeStepThatMakesBillionsOfStepsIsRefusedUpFront) {
+  const fs::path d = fresh("tiny_step");
+  ASSERT_EQ(run_subcommand("mesh", "hardening/tiny_step/mesh",
+                           std::string(" ") + BRAKE_SOURCE_DIR + "/meshes/paper-disc-coarse.prm")
+                .status,
+            0);
+  const Result r = run_subcommand("thermal", "hardening/tiny_step/out",
+                                  " --quiet --mesh " + (d / "mesh" / "disc.msh").string() +
+                                      " --set 'Time stepping/Time step=1e-9'"
+                                      " --set 'Time stepping/Output interval=1e-6'");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("Time stepping/Time step = 1e-09 s makes"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("at most 1000000 steps"), std::string::npos) << r.log;
+}
