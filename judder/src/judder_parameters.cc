@@ -74,8 +74,14 @@ void JudderRunParameters::declare(common::ParameterHandler& prm) {
     prm.declare_entry("Outer pad inertia", "9e-7", Double(1e-12, 1), "[kg m^2] J_po (paper: 9e-7)");
     prm.declare_entry("Piston mass", "0.77", Double(1e-4, 100), "[kg] m_h (paper: 0.77)");
     prm.declare_entry("Caliper mass", "2.65", Double(1e-3, 1000), "[kg] m_c (paper: 2.65)");
-    prm.declare_entry("Disc-pad stiffness", "7.4e7", Double(1e3, 1e12),
-                      "[N/m] k_p1 = k_p2 = k_p3 = k_pd/3, each of the 3 disc contacts per pad");
+    // The maximum: 1e10 N/m is just above the stiffest pad a compressibility test gives
+    // (80 kN on a 50 cm^2 pad at 160 bar over ~10 um: 8e9 N/m). Beyond it the back-plate
+    // stick-slip on the stiff contact takes sub-microsecond steps (300 rpm stop: 0.2 s of
+    // integration at 1e10, 2.3 s at 3e10, 74 s at 1e11 with the torque dropping to 0 and the
+    // BTV 12 times that of 1e10; 1e12: ~10 min for the start-up alone): outside the model's use.
+    prm.declare_entry("Disc-pad stiffness", "7.4e7", Double(1e3, 1e10),
+                      "[N/m] k_p1 = k_p2 = k_p3 = k_pd/3, each of the 3 disc contacts per pad "
+                      "(at most 1e10: docs/judder.md)");
     prm.declare_entry("Disc-pad damping", "1e3", Double(0, 1e8),
                       "[N s/m] c_p1 = c_p2 = c_p3 = c_pd/3");
     prm.declare_entry("Unilateral pad contact", m.unilateral_contact ? "true" : "false", Bool(),

@@ -139,11 +139,25 @@ JudderModel::Vector JudderSimulation::initial_state(std::size_t* n_startup_steps
   const FrozenSpeedOperator frozen(*model_);
   RosenbrockIntegrator<18> integrator(frozen, integrator_options());
   const double t_end = 2 * M_PI * n_rev / omega0;
+  // Progress lines once it takes longer than 2 s (usually it takes 0.1 s and stays silent): a
+  // stiff contact (Caliper/Disc-pad stiffness near its maximum) makes the integrator resolve a
+  // lightly damped mode of 100s of kHz here, for minutes.
+  const auto wall0 = std::chrono::steady_clock::now();
+  common::Progress progress("judder start-up", t_end, 1.0, params_.quiet);
+  bool reporting = false;
   double t = 0, dt = params_.initial_step_s;
-  while (t < t_end * (1 - 1e-14)) {
+  for (std::size_t k = 1; t < t_end * (1 - 1e-14); ++k) {
     const double h = std::min(dt, t_end - t);
     dt = integrator.step(x, t, h).dt_next; // on rejection x, t unchanged and a smaller dt
+    if (!reporting && k % 256 == 0)
+      reporting = std::chrono::steady_clock::now() - wall0 > std::chrono::seconds(2);
+    if (reporting && progress.due(t))
+      progress.update(integrator.n_accepted(), t,
+                      common::cat("revolution ", omega0 * t / (2 * M_PI), " of ", n_rev,
+                                  " at the frozen speed before t = 0, step ", dt, " s"));
   }
+  if (reporting)
+    progress.finish(common::cat(integrator.n_accepted(), " steps"));
   // The angle advanced by omega_0 t_end = 2 pi n_rev: exact up to rounding; set it exactly.
   x(JudderModel::angle_index) = a0;
   x(JudderModel::speed_index) = omega0;

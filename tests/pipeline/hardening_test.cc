@@ -470,3 +470,15 @@ TEST(Hardening, AThermalTimeStepThatMakesBillionsOfStepsIsRefusedUpFront) {
   EXPECT_NE(r.log.find("Time stepping/Time step = 1e-09 s makes"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("at most 1000000 steps"), std::string::npos) << r.log;
 }
+
+// The disc-pad stiffness beyond the stiffest real pad: before, 1e12 N/m (then its declared
+// maximum) sat silent for tens of minutes in the start-up run; now the range ends at 1e10
+// (docs/judder.md, Integrator) and the entry is refused by name.
+TEST(Hardening, ADiscPadStiffnessBeyondTheStiffestPadIsRefusedByName) {
+  const Result r = run_subcommand(
+      "judder", "hardening/stiff_pad",
+      " --quiet --set 'Stop/Initial speed=300' --set 'Caliper/Disc-pad stiffness=1e12'");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("Disc-pad stiffness"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("1e12"), std::string::npos) << r.log;
+}
