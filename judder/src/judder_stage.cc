@@ -92,12 +92,33 @@ std::string JudderStage::parameters_text(const Inputs& in) {
   return common::parameters_as_text(prm);
 }
 
+// A line pressure outside the friction table's pressures is legal (the factors are extended
+// linearly, and the brake pressure varies a few bar around it anyway), but the further it lies
+// the more the friction curve is a guess: say so, with the peak mu it comes to.
+static void warn_if_friction_table_extended(const JudderRunParameters& params) {
+  if (params.model.constant_mu)
+    return;
+  const auto& P = params.friction.pressures_bar;
+  const double p = params.stop.line_pressure_bar;
+  if (P.empty() || (p >= P.front() && p <= P.back()))
+    return;
+  const MagicFormulaFriction law(params.friction);
+  const double p_end = p > P.back() ? P.back() : P.front();
+  std::cerr << common::cat("[judder] warning: Stop/Line pressure = ", p,
+                           " bar lies outside Friction/Table pressures (", P.front(), "-", P.back(),
+                           " bar): the friction factors are extended linearly, to a "
+                           "peak mu D = ",
+                           law.factors(p).D, " against ", law.factors(p_end).D, " at ", p_end,
+                           " bar; give the table at that pressure if it is known\n");
+}
+
 JudderStage::Outputs JudderStage::run(const Inputs& in) {
   common::ParameterHandler prm;
   resolve_parameters(in, prm);
   const JudderRunParameters params = JudderRunParameters::parse(prm);
   analysis::AnalysisOptions aopt = analysis::AnalysisOptions::from_parameters(prm);
   aopt.check();
+  warn_if_friction_table_extended(params);
   // The output folder is replaced as a whole: it must not hold an input (it would be deleted).
   common::require_output_holds_no_input(
       in.output, "judder --output",

@@ -482,3 +482,23 @@ TEST(Hardening, ADiscPadStiffnessBeyondTheStiffestPadIsRefusedByName) {
   EXPECT_NE(r.log.find("Disc-pad stiffness"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("1e12"), std::string::npos) << r.log;
 }
+
+// A line pressure beyond the friction table: legal (the factors are extended linearly), but the
+// curve is then a guess. Before, 300 bar ran with a peak mu of 0.13 (0.459 at the table's 45
+// bar) without a word; now a warning names both and the table's pressures.
+TEST(Hardening, ALinePressureBeyondTheFrictionTableWarnsWithThePeakMuItComesTo) {
+  const std::string common_args = " --quiet --set 'Stop/Initial speed=300' --set "
+                                  "'Output/Sample rate=1000' --set 'Analysis/Judder order=2'";
+  const Result beyond = run_subcommand("judder", "hardening/p_beyond",
+                                       common_args + " --set 'Stop/Line pressure=60'");
+  EXPECT_EQ(beyond.status, 0) << beyond.log;
+  EXPECT_NE(beyond.log.find("warning: Stop/Line pressure = 60 bar lies outside Friction/Table "
+                            "pressures (15-45 bar)"),
+            std::string::npos)
+      << beyond.log;
+  EXPECT_NE(beyond.log.find("at 45 bar"), std::string::npos) << beyond.log;
+  const Result inside = run_subcommand("judder", "hardening/p_inside",
+                                       common_args + " --set 'Stop/Line pressure=30'");
+  EXPECT_EQ(inside.status, 0) << inside.log;
+  EXPECT_EQ(inside.log.find("warning"), std::string::npos) << inside.log;
+}
