@@ -317,6 +317,28 @@ JudderRunParameters JudderRunParameters::parse(common::ParameterHandler& prm) {
                   common::cat("Stop/Standstill speed = ", r.standstill_speed_rpm,
                               " rpm must be below Stop/Initial speed = ", r.stop.initial_speed_rpm,
                               " rpm"));
+  {
+    // The disc must turn at least once before it stops, or there is no judder to compute (a
+    // rotating inertia of 1e-12 kg m^2 stopped it in 1e-14 s: the integrator failed naming no
+    // parameter). Bound from below: the largest mu the friction law can give.
+    double mu_max = m.mu_constant;
+    if (!m.constant_mu)
+      for (std::size_t i = 0; i < r.friction.D.size(); ++i)
+        mu_max = std::max({mu_max, r.friction.D[i], r.friction.y_s[i]});
+    const double torque = mu_max * 2 * r.stop.line_pressure_bar * 1e5 * r.brake.piston_area_m2 *
+                          r.brake.effective_radius_m();
+    const double omega0 = r.stop.initial_speed_rpm * 2 * M_PI / 60;
+    const double t_stop = r.inertia() * omega0 / torque;
+    const double t_rev = 2 * M_PI / omega0;
+    common::require(
+        t_stop >= t_rev,
+        common::cat("the disc would stop within ", t_stop, " s, before its first revolution (",
+                    t_rev, " s at Stop/Initial speed = ", r.stop.initial_speed_rpm,
+                    " rpm): the rotating inertia ", r.inertia(),
+                    " kg m^2 (Stop/Rotating inertia, or Stop/Quarter vehicle mass x Stop/Rolling "
+                    "radius^2 when it is 0) is too small for a brake torque of up to ",
+                    torque, " N m; expected of the order of 1-100 kg m^2 (paper: 34.1)"));
+  }
   prm.enter_subsection("Excitation");
   r.dtv0_source = prm.get("DTV0 source");
   r.dtv0_harmonics = prm.get("DTV0 harmonics");

@@ -502,3 +502,14 @@ TEST(Hardening, ALinePressureBeyondTheFrictionTableWarnsWithThePeakMuItComesTo) 
   EXPECT_EQ(inside.status, 0) << inside.log;
   EXPECT_EQ(inside.log.find("warning"), std::string::npos) << inside.log;
 }
+
+// A rotating inertia that stops the disc before its first revolution: before, 1e-12 kg m^2 ended
+// in "Rosenbrock integrator: step size 1e-14 s ... below the minimum", naming no parameter.
+TEST(Hardening, ARotatingInertiaThatStopsTheDiscWithinARevolutionIsRefusedByName) {
+  const Result r = run_subcommand("judder", "hardening/no_inertia",
+                                  " --quiet --set 'Stop/Rotating inertia=1e-12'");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("before its first revolution"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("Stop/Rotating inertia"), std::string::npos) << r.log;
+  EXPECT_EQ(r.log.find("Rosenbrock"), std::string::npos) << r.log;
+}
