@@ -306,8 +306,11 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
     run.channels_ = std::move(ch);
   }
   run.validate_channels(t.file, t.line_of_row);
+  run.place_time_origin(t.file);
 
-  if (!rate_given) {
+  if (rate_given)
+    run.check_sample_rate(jfile, t.file, t.line_of_row);
+  else {
     // Median sampling interval: robust to jitter and to gaps.
     const auto& time = run.channels_.time_s();
     std::vector<double> dt;
@@ -328,6 +331,8 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   run.compute_disc_angle(t.file);
   run.check_complete_stop(t.file);
   run.check_declared_conditions(jfile, t.file);
+  run.check_stop_mechanics(jfile, t.file, t.line_of_row);
+  run.check_encoder_angle(t.file, t.line_of_row);
 
   // ---- dtv0.csv: common::FaceRunout implements the spec's rules; the rows are kept verbatim so
   // that a run can be written back unchanged.
@@ -449,11 +454,7 @@ void MeasuredRun::check_declared_conditions(const std::string& json_file, const 
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
     return v[v.size() / 2];
   };
-  // The speed at the start: the median over the record's first 0.1 s (at least 5 samples).
-  std::vector<double> start;
-  for (std::size_t k = 0; k < t.size() && (t[k] < t.front() + 0.1 || start.size() < 5); ++k)
-    if (std::isfinite(speed[k]))
-      start.push_back(speed[k]);
+  const double n_start = start_speed_rpm();
   const auto compare = [&](const char* key, double declared, double measured, const char* what,
                            const char* unit, const char* hint) {
     const double r = measured / declared;
@@ -468,10 +469,10 @@ void MeasuredRun::check_declared_conditions(const std::string& json_file, const 
   };
   // The encoder's revolutions against the speed channel's (its integral over the record).
   if (angle_source_ == AngleSource::encoder && disc_angle_deg_.size() == t.size()) {
-    double revs_speed = 0;
-    for (std::size_t k = 1; k < t.size(); ++k)
-      if (std::isfinite(speed[k]) && std::isfinite(speed[k - 1]))
-        revs_speed += 0.5 * (speed[k] + speed[k - 1]) / 60.0 * (t[k] - t[k - 1]);
+    // Dropouts bridged linearly (as for the unwrapping): a channel sampled at a lower rate than
+    // the table (every other row empty, a multi-rate logger's export) is a speed all the same.
+    const double revs_speed =
+        common::integrate_speed_deg(t, common::fill_gaps(t, speed)).back() / 360.0;
     const double revs_angle = (disc_angle_deg_.back() - disc_angle_deg_.front()) / 360.0;
     if (revs_angle >= 1.0 && !(revs_speed >= 0.8 * revs_angle && revs_speed <= 1.25 * revs_angle))
       throw InputError(cat(file, ": column 'speed_rpm' integrates to ", revs_speed,
@@ -479,8 +480,8 @@ void MeasuredRun::check_declared_conditions(const std::string& json_file, const 
                            ": speed_rpm must be the disc speed in rpm (rad/s reads 9.55 times "
                            "less) and angle_deg the disc angle in degrees"));
   }
-  if (!start.empty() && conditions_.initial_speed_rpm > 0)
-    compare("initial_speed_rpm", conditions_.initial_speed_rpm, median(start),
+  if (std::isfinite(n_start) && conditions_.initial_speed_rpm > 0)
+    compare("initial_speed_rpm", conditions_.initial_speed_rpm, n_start,
             "speed_rpm at the start (median of its first 0.1 s):", "rpm",
             "speed_rpm in rpm; a channel in rad/s reads 9.55 times less");
   // The braked part: pressure above half its 99th percentile, the disc turning.
@@ -493,7 +494,7 @@ void MeasuredRun::check_declared_conditions(const std::string& json_file, const 
   std::sort(p_valid.begin(), p_valid.end());
   const double p99 =
       p_valid[static_cast<std::size_t>(0.99 * static_cast<double>(p_valid.size() - 1))];
-  const double n_ref = start.empty() ? 0.0 : median(start);
+  const double n_ref = std::isfinite(n_start) ? n_start : 0.0;
   std::vector<double> p_braked;
   double torque_sum = 0;
   std::size_t torque_n = 0;
@@ -517,6 +518,181 @@ void MeasuredRun::check_declared_conditions(const std::string& json_file, const 
                          torque_sum / static_cast<double>(torque_n), " N m over ", torque_n,
                          " samples with the brake applied): the brake torque is positive while "
                          "braking (measured-run format)"));
+}
+
+double MeasuredRun::start_speed_rpm() const {
+  const auto& t = channels_.time_s();
+  const auto& speed = channels_.values("speed_rpm");
+  std::vector<double> start;
+  for (std::size_t k = 0; k < t.size() && (t[k] < t.front() + 0.1 || start.size() < 5); ++k)
+    if (std::isfinite(speed[k]))
+      start.push_back(speed[k]);
+  if (start.empty())
+    return std::nan("");
+  std::nth_element(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(start.size() / 2),
+                   start.end());
+  return start[start.size() / 2];
+}
+
+namespace {
+// A hint at the unit of time_s when a ratio of time spans (found / expected) is that of a
+// common wrong unit.
+std::string time_unit_hint(double ratio) {
+  if (ratio >= 300 && ratio <= 3000)
+    return "; time_s must be in seconds: milliseconds?";
+  if (ratio >= 3e5 && ratio <= 3e6)
+    return "; time_s must be in seconds: microseconds?";
+  if (ratio >= 1.0 / 180 && ratio <= 1.0 / 20)
+    return "; time_s must be in seconds: minutes?";
+  return "";
+}
+} // namespace
+
+void MeasuredRun::place_time_origin(const std::string& file) {
+  // The format fixes no time origin ("time_s is strictly increasing"); the models start the stop
+  // at t = 0 with initial_speed_rpm, and the reader compares that declaration with the record's
+  // first 0.1 s. A record whose clock did not start at the brake application (a logger's
+  // absolute time) is legal: its times are taken from its first sample, with a warning. Small
+  // offsets (a first sample just after the application) and records holding t = 0 (a
+  // pre-trigger part at negative times) are kept as they are.
+  auto& t = channels_.time_s();
+  const double t0 = t.front();
+  if (t0 <= max_start_time_s && t.back() >= 0.0)
+    return;
+  for (auto& x : t)
+    x -= t0;
+  warnings_.push_back(cat(file, ": column 'time_s' starts at ", t0,
+                          " s, not at the brake "
+                          "application (t = 0, within ",
+                          max_start_time_s,
+                          " s): the times are taken relative to the first sample (time_s - ", t0,
+                          " s), the stop beginning there",
+                          conditions_.disc_angle_at_t0_deg ? " (and disc_angle_at_t0_deg is the "
+                                                             "angle at that sample)"
+                                                           : ""));
+}
+
+void MeasuredRun::check_sample_rate(const std::string& json_file,
+                                    const std::string& file,
+                                    const std::vector<std::size_t>& line_of_row) {
+  // sample_rate_Hz is a declaration, time_s the truth; close-loop uses the rate (its fast
+  // model's output rate; the samples per revolution it requires, at the lower of the two), so
+  // the two should agree. The median interval is robust to jitter and to gaps (dropped rows). A
+  // factor that is a unit's (time_s in ms, us or min) is an error; any other disagreement beyond
+  // +-15 % a warning.
+  const auto& t = channels_.time_s();
+  std::vector<double> dt;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    dt.push_back(t[k] - t[k - 1]);
+  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
+  const double found = dt[dt.size() / 2], declared = 1.0 / conditions_.sample_rate_Hz;
+  const double r = found / declared;
+  if (r >= 0.85 && r <= 1.0 / 0.85)
+    return;
+  const std::string msg =
+      cat(file, ", column 'time_s': the samples are ", found, " s apart (the median interval; ",
+          t.size(), " samples from line ", line_of_row.empty() ? 0 : line_of_row.front(), " over ",
+          t.back() - t.front(), " s), but ", json_file,
+          " declares sample_rate_Hz = ", conditions_.sample_rate_Hz, " Hz, an interval of ",
+          declared, " s (", r, " times that)");
+  const std::string hint = time_unit_hint(r);
+  if (!hint.empty())
+    throw InputError(msg + hint);
+  warnings_.push_back(msg + ": more than sampling jitter explains (close-loop requires its "
+                            "samples per revolution at the lower of the two rates)");
+}
+
+void MeasuredRun::check_stop_mechanics(const std::string& json_file,
+                                       const std::string& file,
+                                       const std::vector<std::size_t>& line_of_row) {
+  // The time axis against the mechanics of the stop, whatever sample_rate_Hz says: on a
+  // dynamometer the brake torque decelerates the disc, so its impulse over the stop equals the
+  // angular momentum lost, I (omega_0 - omega_end). Checked on a record that reaches
+  // standstill (a drag or a cut stop has no end to measure) with the torque positive (its sign
+  // has its own check). time_s in ms makes the impulse 1000 times too large.
+  const auto& t = channels_.time_s();
+  const auto& speed = channels_.values("speed_rpm");
+  const double n0 = start_speed_rpm();
+  if (!(n0 > 0))
+    return;
+  std::size_t k_end = t.size();
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (std::isfinite(speed[k]) && speed[k] <= cut_stop_speed_fraction * n0) {
+      k_end = k;
+      break;
+    }
+  if (k_end == t.size() || k_end < 2)
+    return;
+  const std::vector<double> torque = common::fill_gaps(t, channels_.values("torque_Nm"));
+  double impulse = 0;
+  for (std::size_t k = 1; k <= k_end; ++k)
+    impulse += 0.5 * (torque[k] + torque[k - 1]) * (t[k] - t[k - 1]);
+  const double I = conditions_.inertia_kgm2;
+  const double momentum = I * (n0 - speed[k_end]) * 2.0 * M_PI / 60.0;
+  if (!(impulse > 0 && momentum > 0))
+    return;
+  const double r = impulse / momentum;
+  if (r >= 1.0 / max_momentum_ratio && r <= max_momentum_ratio)
+    return;
+  const double duration = t[k_end] - t.front();
+  const double mean_torque = impulse / duration;
+  const std::string hint = time_unit_hint(r);
+  throw InputError(cat(
+      file, ", column 'time_s': the disc slows from ", n0, " rpm to ", speed[k_end], " rpm in ",
+      duration, " s (to line ", k_end < line_of_row.size() ? line_of_row[k_end] : 0,
+      "), but its brake torque (mean ", mean_torque, " N m) stops inertia_kgm2 = ", I, " kg m^2",
+      conditions_.inertia_declared
+          ? ""
+          : " (the paper-rig default: " + json_file + " does not declare it)",
+      " from that speed in ", momentum / mean_torque, " s: the torque's impulse is ", r,
+      " times the angular momentum lost (expected about 1, within a factor ", max_momentum_ratio,
+      ")",
+      hint.empty() ? "; check the units of time_s (s), speed_rpm (rpm), torque_Nm (N m) and "
+                     "inertia_kgm2 (kg m^2)"
+                   : hint));
+}
+
+void MeasuredRun::check_encoder_angle(const std::string& file,
+                                      const std::vector<std::size_t>& line_of_row) {
+  // The angle_deg channel is the disc angle at the pad centre line: wrapped to [0, 360) and
+  // increasing while the disc turns (Angles, measured-run format), at the speed speed_rpm says.
+  // The unwrapping (compute_disc_angle) takes between two valid samples the whole turns that
+  // bring the encoder's advance closest to the speed's; what it cannot make right are samples
+  // that contradict the speed within one interval, or an angle running backwards.
+  if (angle_source_ != AngleSource::encoder)
+    return;
+  const auto& t = channels_.time_s();
+  const auto& a = channels_.values("angle_deg");
+  const auto& u = disc_angle_deg_;
+  const std::vector<double> I =
+      common::integrate_speed_deg(t, common::fill_gaps(t, channels_.values("speed_rpm")));
+  const auto line = [&](std::size_t k) { return k < line_of_row.size() ? line_of_row[k] : k; };
+  const auto loc = [&](std::size_t k) { return common::location(file, line(k), "angle_deg"); };
+  std::size_t prev = t.size(), top = t.size(); // the previous valid sample, the highest so far
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (std::isnan(a[k]))
+      continue;
+    if (prev < t.size()) {
+      const double du = u[k] - u[prev], dI = I[k] - I[prev];
+      if (dI <= 180.0 && std::abs(du - dI) > max_encoder_disagreement_deg)
+        throw InputError(
+            cat(loc(k), ": angle ", a[k], " deg after ", a[prev], " deg at line ", line(prev),
+                ": the disc turned ", du, " deg (modulo 360) in ", t[k] - t[prev],
+                " s where speed_rpm predicts ", dI,
+                " deg: angle_deg must be the disc angle in [0, 360), advancing with the speed "
+                "(a corrupt sample? a missing one is written empty or nan)"));
+      if (u[k] < u[top] - max_encoder_step_back_deg)
+        throw InputError(cat(
+            loc(k), ": angle ", a[k], " deg: the disc angle has gone back ", u[top] - u[k],
+            " deg since line ", line(top), " (", a[top], " deg) while speed_rpm shows it turning ",
+            I[k] - I[top],
+            " deg forward: angle_deg must increase with time while the disc turns (measured-run "
+            "format, Angles; an encoder counting the other way reads 360 - a)"));
+    }
+    if (top == t.size() || u[k] > u[top])
+      top = k;
+    prev = k;
+  }
 }
 
 void MeasuredRun::reconcile_sensors(const std::string& file) {
@@ -561,9 +737,18 @@ void MeasuredRun::reconcile_sensors(const std::string& file) {
     warnings_.push_back(file + ": column '" + name +
                         "' is not a channel of the format: kept, not interpreted");
   }
-  for (const auto& name : channels_.names())
-    if (channels_.missing_fraction(name) == 1.0)
+  for (const auto& name : channels_.names()) {
+    const double missing = channels_.missing_fraction(name);
+    if (missing == 1.0)
       warnings_.push_back(file + ": column '" + name + "' has no valid sample (all missing)");
+    else if (missing > max_missing_fraction_quiet &&
+             (name == "speed_rpm" || name == "pressure_bar" || name == "torque_Nm" ||
+              name == "angle_deg"))
+      warnings_.push_back(cat(file, ": column '", name, "' has ", 100.0 * missing,
+                              " % of its samples missing: more than dropouts take (a channel "
+                              "logged at a lower rate than the table?); bridged linearly between "
+                              "its valid samples"));
+  }
 }
 
 void MeasuredRun::compute_disc_angle(const std::string& file) {

@@ -1,8 +1,11 @@
 #include "closeloop/run_requirements.h"
 
+#include "common/disc_kinematics.h"
 #include "common/errors.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace closeloop {
 
@@ -13,7 +16,8 @@ void require_usable_for_close_loop(const MeasuredRun& run,
   const std::string file = (folder / "channels.csv").string();
   const auto& t = run.channels().time_s();
   const auto& a = run.disc_angle_deg();
-  const auto& n = run.channels().values("speed_rpm");
+  // Dropouts bridged linearly (common::fill_gaps, as for the disc angle).
+  const std::vector<double> n = common::fill_gaps(t, run.channels().values("speed_rpm"));
   // Angle advanced while the disc turned at >= 20 rpm (ResidualFeatures' revolution threshold).
   double turning_deg = 0;
   for (std::size_t k = 1; k < t.size(); ++k) {
@@ -28,13 +32,24 @@ void require_usable_for_close_loop(const MeasuredRun& run,
                       " disc revolutions at >= 20 rpm; close-loop compares the "
                       "residual per revolution and needs at least ",
                       min_revolutions_for_close_loop, " (the record is too short)"));
+  // The lower of the declared rate and that of time_s (its median interval): a run.json that
+  // declares more samples than the record holds does not pass for a finely sampled run.
+  std::vector<double> dt;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    dt.push_back(t[k] - t[k - 1]);
+  double rate = run.conditions().sample_rate_Hz;
+  if (!dt.empty()) {
+    std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
+    rate = std::min(rate, 1.0 / dt[dt.size() / 2]);
+  }
   const double rev_per_s = run.conditions().initial_speed_rpm / 60.0;
-  const double samples_per_rev = run.conditions().sample_rate_Hz / rev_per_s;
+  const double samples_per_rev = rate / rev_per_s;
   const int needed = 2 * (2 * max_order + 1);
   common::require(samples_per_rev >= needed,
                   cat(file, ": ", samples_per_rev, " samples per revolution at the initial speed ",
-                      run.conditions().initial_speed_rpm, " rpm (sample rate ",
-                      run.conditions().sample_rate_Hz, " Hz); the decomposition up to order ",
+                      run.conditions().initial_speed_rpm, " rpm (sample rate ", rate,
+                      " Hz, the lower of sample_rate_Hz and the rate of time_s); the "
+                      "decomposition up to order ",
                       max_order, " needs at least ", needed,
                       " (twice the coefficients fitted per revolution)"));
 }

@@ -69,6 +69,28 @@ public:
   /// A record ending above this fraction of initial_speed_rpm with the line pressure still
   /// applied (> half of line_pressure_bar) gets the warning "the stop is incomplete".
   static constexpr double cut_stop_speed_fraction = 0.05;
+  /// A record whose first time_s is later than this [s] (or whose times are all negative) is
+  /// read with the times relative to its first sample (the format fixes no time origin; the
+  /// models start the stop at t = 0), with a warning. Below it the times are kept as they are
+  /// (a first sample just after the brake application).
+  static constexpr double max_start_time_s = 0.1;
+  /// The record's time axis against the stop's mechanics: the brake torque's impulse over the
+  /// stop to standstill over the angular momentum lost, inertia_kgm2 (omega_0 - omega_end),
+  /// must lie in [1/max_momentum_ratio, max_momentum_ratio] (about 1 on a dynamometer: the
+  /// torque is what decelerates the disc; a factor 10 leaves room for an undeclared inertia,
+  /// rig drag and a transducer's gain, not for time_s in milliseconds: 1000).
+  static constexpr double max_momentum_ratio = 10.0;
+  /// The angle_deg channel between two valid samples less than half a turn apart (by the speed
+  /// integral) may differ from the speed's advance by at most this [deg]: more is a sample
+  /// that contradicts the speed (a 50 % speed error over half a turn is 90 deg).
+  static constexpr double max_encoder_disagreement_deg = 90.0;
+  /// The unwrapped angle_deg may fall below its highest value so far by at most this [deg]
+  /// (encoder dither at standstill, torsional vibration): more is an angle running backwards.
+  static constexpr double max_encoder_step_back_deg = 5.0;
+  /// A required channel or angle_deg with more than this fraction of its samples missing gets
+  /// a warning (legal: the format's dropouts; suspicious: every other row empty, a channel at a
+  /// lower rate than the table).
+  static constexpr double max_missing_fraction_quiet = 0.25;
 
   MeasuredRun() = default;
   /// Builds a run from parts (the writer's side): the channel table must contain the required
@@ -109,10 +131,21 @@ public:
 
 private:
   void validate_channels(const std::string& file, const std::vector<std::size_t>& line_of_row);
+  void place_time_origin(const std::string& file);
+  void check_sample_rate(const std::string& json_file,
+                         const std::string& file,
+                         const std::vector<std::size_t>& line_of_row);
   void reconcile_sensors(const std::string& file);
   void check_complete_stop(const std::string& file);
   void check_declared_conditions(const std::string& json_file, const std::string& file);
+  void check_stop_mechanics(const std::string& json_file,
+                            const std::string& file,
+                            const std::vector<std::size_t>& line_of_row);
   void compute_disc_angle(const std::string& file);
+  void check_encoder_angle(const std::string& file, const std::vector<std::size_t>& line_of_row);
+  /// The speed at the record's start: the median of speed_rpm over its first 0.1 s (at least 5
+  /// samples); NaN if none is valid.
+  double start_speed_rpm() const;
 
   RunConditions conditions_;
   ChannelTable channels_;

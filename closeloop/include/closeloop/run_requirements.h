@@ -9,7 +9,8 @@
 //   - at least min_revolutions complete revolutions recorded at >= 20 rpm (from the unwrapped
 //     disc angle a(t));
 //   - at least 2 (2 max_order + 1) samples per revolution at the run's initial speed (twice the
-//     coefficients fitted per revolution).
+//     coefficients fitted per revolution), at the lower of run.json's sample_rate_Hz and the
+//     rate of time_s (its median interval).
 #include "closeloop/measured_run.h"
 
 #include <filesystem>

@@ -1,0 +1,234 @@
+// Measured and compared inputs that used to fail late or unclearly (docs/hardening.md, "Left"):
+// a record whose clock does not start at the brake application, times in milliseconds, an
+// encoder channel that is random or runs backwards, a speed channel with every other sample
+// missing, two runs of different stops given to `compare`, a judder order above the Nyquist
+// frequency, and `synth --sensors` with a table shorter than the stop. Each is decided when the
+// input is read, before any simulation.
+#include "closeloop/forward_model.h"
+#include "closeloop/measured_run.h"
+#include "closeloop/run_requirements.h"
+#include "closeloop_test_support.h"
+#include "common/errors.h"
+#include "common/parameter_handler.h"
+#include "judder/judder_parameters.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using closeloop::MeasuredRun;
+using closeloop_test::run_exe;
+
+namespace {
+
+const char* run_json = R"({
+  "format": "brake-dyno-run/1",
+  "name": "checks",
+  "initial_speed_rpm": 600.0,
+  "line_pressure_bar": 40.0,
+  "initial_disc_temperature_C": 50.0,
+  "sample_rate_Hz": 500.0,
+  "disc_angle_at_t0_deg": 0.0
+}
+)";
+
+// The disc angle [deg] of the stop below: n = 600 - 300 t rpm until standstill at 2 s.
+double angle_at(double t) {
+  const double s = std::min(t, 2.0);
+  return 6.0 * (600.0 * s - 150.0 * s * s);
+}
+
+enum class Angle { none, encoder, random, backwards };
+
+// A complete stop: 600 rpm -> 0 in 2 s at 40 bar and 500 N m, then the pressure released; 500 Hz,
+// times scaled by `time_scale` and shifted by `t0`. `speed_gap`: every other speed sample empty.
+std::string channels(double t0 = 0.0,
+                     double time_scale = 1.0,
+                     Angle angle = Angle::none,
+                     bool speed_gap = false) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "time_s,speed_rpm,pressure_bar,torque_Nm" << (angle != Angle::none ? ",angle_deg" : "")
+     << "\n";
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uniform(0.0, 359.9);
+  for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
+    const double t = k * 0.002;
+    const double n = std::max(0.0, 600.0 - 300.0 * t);
+    os << t0 + time_scale * t << ",";
+    if (!(speed_gap && k % 2 == 1))
+      os << n;
+    os << "," << (n > 0 ? 40.0 : 0.0) << "," << (n > 0 ? 500.0 : 0.0);
+    const double a = std::fmod(angle_at(t), 360.0);
+    switch (angle) {
+    case Angle::none:
+      break;
+    case Angle::encoder: // and, at standstill, the encoder dithering by one count (0.5 deg)
+      os << "," << (n > 0 ? a : std::fmod(a + 0.5 * (k % 2), 360.0));
+      break;
+    case Angle::random:
+      os << "," << uniform(rng);
+      break;
+    case Angle::backwards:
+      os << "," << std::fmod(360.0 - a, 360.0);
+      break;
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string dtv0() {
+  std::string s = "angle_deg,radius_mm,inner_um,outer_um\n";
+  for (int a = 0; a < 360; a += 30)
+    s += std::to_string(a) + ",95.7,1,1\n";
+  return s;
+}
+
+fs::path make_run(const std::string& name,
+                  const std::string& json = run_json,
+                  const std::string& ch = channels()) {
+  const fs::path d = fs::path(BRAKE_TEST_TMP) / "measured_input_checks" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "run.json") << json;
+  std::ofstream(d / "channels.csv") << ch;
+  std::ofstream(d / "dtv0.csv") << dtv0();
+  return d;
+}
+
+std::string read_error(const fs::path& d) {
+  try {
+    (void)MeasuredRun::read(d);
+  } catch (const common::InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "reading " << d << " did not fail";
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+
+std::string all(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v)
+    s += x + "\n";
+  return s;
+}
+
+#define EXPECT_HAS(msg, fragment)                                                                  \
+  EXPECT_NE(std::string(msg).find(fragment), std::string::npos)                                    \
+      << "message '" << (msg) << "' lacks '" << (fragment) << "'"
+
+judder::JudderRunParameters default_judder() {
+  common::ParameterHandler prm;
+  judder::JudderRunParameters::declare(prm);
+  return judder::JudderRunParameters::parse(prm);
+}
+
+} // namespace
+
+// ------------------------------------------------------------------------------ the time axis
+// The format fixes no time origin ("time_s is strictly increasing"); the models start the stop
+// at t = 0. A logger's clock that did not start at the brake application is legal: the record is
+// read from its first sample, with a warning, and is then the same run.
+TEST(MeasuredInputChecks, ARecordStartingAt100SecondsIsReadFromItsFirstSampleWithAWarning) {
+  const MeasuredRun plain = MeasuredRun::read(make_run("t0_plain"));
+  const MeasuredRun later = MeasuredRun::read(make_run("t0_100", run_json, channels(100.0)));
+  ASSERT_EQ(later.warnings().size(), 1u) << all(later.warnings());
+  EXPECT_HAS(later.warnings().front(), "column 'time_s' starts at 100 s");
+  EXPECT_HAS(later.warnings().front(), "relative to the first sample");
+  ASSERT_EQ(later.channels().n_samples(), plain.channels().n_samples());
+  for (std::size_t k = 0; k < plain.channels().n_samples(); ++k) {
+    ASSERT_NEAR(later.channels().time_s()[k], plain.channels().time_s()[k], 1e-9) << k;
+    ASSERT_NEAR(later.disc_angle_deg()[k], plain.disc_angle_deg()[k], 1e-6) << k;
+  }
+  // The model the close-loop builds from it starts the stop at the run's initial speed (before:
+  // the kinematics extrapolated to t = 0, 100 s before the record, "start at 0 rpm").
+  closeloop::ForwardModel::Options o;
+  o.measured_kinematics = true;
+  const auto fm = closeloop::ForwardModel::for_run(later, default_judder(), o);
+  EXPECT_NEAR(fm.judder_parameters().stop.initial_speed_rpm, 600.0, 3.0);
+  // A first sample just after the brake application stays where it is, without a word.
+  const MeasuredRun soon = MeasuredRun::read(make_run("t0_soon", run_json, channels(0.05)));
+  EXPECT_TRUE(soon.warnings().empty()) << all(soon.warnings());
+  EXPECT_DOUBLE_EQ(soon.channels().time_s().front(), 0.05);
+}
+
+TEST(MeasuredInputChecks, TimeInMillisecondsIsAnErrorNamingTimeSTheIntervalAndTheHint) {
+  const auto m = read_error(make_run("ms", run_json, channels(0.0, 1000.0)));
+  EXPECT_HAS(m, "channels.csv, column 'time_s': the samples are 2 s apart");
+  EXPECT_HAS(m, "declares sample_rate_Hz = 500 Hz");
+  EXPECT_HAS(m, "milliseconds?");
+}
+
+TEST(MeasuredInputChecks, TimeInMillisecondsWithoutADeclaredRateIsCaughtByTheStopsMechanics) {
+  // No sample_rate_Hz: the brake torque's impulse over the stop against the angular momentum
+  // lost (inertia_kgm2, the paper rig's 34 kg m^2 filled in) -- about 0.47 for this stop in
+  // seconds, 470 in milliseconds.
+  const std::string json = replace(run_json, "  \"sample_rate_Hz\": 500.0,\n", "");
+  EXPECT_NO_THROW(MeasuredRun::read(make_run("ms_norate_s", json)));
+  const auto m = read_error(make_run("ms_norate", json, channels(0.0, 1000.0)));
+  // (The start speed: the median of the first 5 samples, 0.1 s being one sample in ms.)
+  EXPECT_HAS(m, "channels.csv, column 'time_s': the disc slows from 598.8 rpm to 29.4 rpm in "
+                "1902 s");
+  EXPECT_HAS(m, "the torque's impulse is 469.");
+  EXPECT_HAS(m, "inertia_kgm2 = 34 kg m^2 (the paper-rig default");
+  EXPECT_HAS(m, "milliseconds?");
+}
+
+TEST(MeasuredInputChecks, ASampleRateTheTimeAxisContradictsByNoUnitWarns) {
+  // 400 Hz declared, 500 Hz recorded: not a unit, a declaration to check (warning).
+  const MeasuredRun run = MeasuredRun::read(make_run(
+      "rate400", replace(run_json, "\"sample_rate_Hz\": 500.0", "\"sample_rate_Hz\": 400")));
+  EXPECT_HAS(all(run.warnings()), "declares sample_rate_Hz = 400 Hz");
+  EXPECT_HAS(all(run.warnings()), "more than sampling jitter explains");
+}
+
+// -------------------------------------------------------------------------- the angle channel
+TEST(MeasuredInputChecks, AConsistentEncoderDitheringAtStandstillReadsWithoutWarnings) {
+  const MeasuredRun run =
+      MeasuredRun::read(make_run("encoder", run_json, channels(0.0, 1.0, Angle::encoder)));
+  EXPECT_TRUE(run.warnings().empty()) << all(run.warnings());
+  EXPECT_EQ(run.angle_source(), closeloop::AngleSource::encoder);
+  EXPECT_NEAR(run.disc_angle_deg()[500], angle_at(1.0), 1e-6);
+}
+
+TEST(MeasuredInputChecks, ARandomAngleChannelIsAnErrorNamingLineValueAndTheSpeed) {
+  const auto m = read_error(make_run("random", run_json, channels(0.0, 1.0, Angle::random)));
+  EXPECT_HAS(m, "channels.csv:");
+  EXPECT_HAS(m, "column 'angle_deg': angle ");
+  EXPECT_HAS(m, "speed_rpm");
+  EXPECT_HAS(m, "angle_deg must");
+}
+
+TEST(MeasuredInputChecks, ABackwardsAngleChannelIsAnErrorNamingLineValueAndTheDirection) {
+  // 360 - a: 7.2 deg per sample backwards at the start, past the 5 deg tolerance at line 3
+  // (where speed_rpm predicts 7.1964 deg forward).
+  const auto m = read_error(make_run("backwards", run_json, channels(0.0, 1.0, Angle::backwards)));
+  EXPECT_HAS(m, "channels.csv:3, column 'angle_deg': angle 352.8");
+  EXPECT_HAS(m, "has gone back 7.1964 deg");
+  EXPECT_HAS(m, "since line 2 (0 deg)");
+  EXPECT_HAS(m, "must increase with time while the disc turns");
+}
+
+// A speed channel with every other sample empty is legal (the format's dropouts; a channel
+// logged at half the table's rate): bridged, with a warning. Before, the encoder check and the
+// close-loop's revolution count took only pairs of valid samples: "integrates to 0 revolutions".
+TEST(MeasuredInputChecks, ASpeedWithEveryOtherSampleMissingIsBridgedWithAWarning) {
+  const fs::path d = make_run("speed_gap", run_json, channels(0.0, 1.0, Angle::encoder, true));
+  const MeasuredRun run = MeasuredRun::read(d);
+  ASSERT_EQ(run.warnings().size(), 1u) << all(run.warnings());
+  EXPECT_HAS(run.warnings().front(), "column 'speed_rpm' has 49.9"); // 600 of 1201 rows
+  EXPECT_HAS(run.warnings().front(), "bridged linearly");
+  EXPECT_NO_THROW(closeloop::require_usable_for_close_loop(run, d, 3));
+}
