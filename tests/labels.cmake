@@ -17,7 +17,7 @@ set(_integration_suites
   Hardening HostileRuns Determinism CloseLoop CloseLoopBadInput CloseLoopThermal CloseLoopExample
   AnalysisCompareCommand AnalysisRunFigures Checkpoint CheckpointResume Monotonicity Interruption
   Children CommandLine TeiCommand TeiExecutable StageApiRun ThermalParaView PipelineTwoWay
-  PadExpansionStop)
+  PadExpansionStop MeasuredInputCommands)
 set(_verification_suites HeatConduction Thermoelasticity Rodas3)
 set(_verification_words
   "Exact|Analytic|ClosedForm|Closed|Converges|ObservedOrder|Nafems|SemiInfinite|Matches|Reproduces|Conserv|FiniteDifferences|SecondOrderAccurate|HandValues|Formula")

@@ -7,8 +7,10 @@
 #include "common/output_folder.h"
 #include "common/parameters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <tuple>
 
 namespace judder::analysis {
 
@@ -83,6 +85,89 @@ void write_contribution(const std::filesystem::path& file,
                                         {{"definition", to_string(c.definition)}}));
 }
 } // namespace
+
+void require_comparable_runs(const JudderSeries& without,
+                             const JudderSeries& with,
+                             const AnalysisOptions& o,
+                             const std::string& without_name,
+                             const std::string& with_name) {
+  using common::cat;
+  // The T-M contributions are differences between the same stop without and with the coupling:
+  // two runs of different stops would put the difference of the stops into them. The judder
+  // writes the stop's initial speed (speed_rpm at t = 0) and its line pressure P0
+  // (pressure_bar - bpv_bar) exactly (10 digits): a difference beyond the file's precision is a
+  // warning, beyond 1 % an error.
+  const auto initial_speed = [](const JudderSeries& s) {
+    return s.speed_rpm.empty() ? std::nan("") : s.speed_rpm.front();
+  };
+  const auto line_pressure = [](const JudderSeries& s) {
+    std::vector<double> p0;
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (std::isfinite(s.pressure_bar[k]) && std::isfinite(s.bpv_bar[k]))
+        p0.push_back(s.pressure_bar[k] - s.bpv_bar[k]);
+    if (p0.empty())
+      return std::nan("");
+    std::nth_element(p0.begin(), p0.begin() + static_cast<std::ptrdiff_t>(p0.size() / 2), p0.end());
+    return p0[p0.size() / 2];
+  };
+  const auto same = [&](const char* what, const char* how, const char* entry, const char* unit,
+                        double a, double b) {
+    if (!(std::isfinite(a) && std::isfinite(b)))
+      return;
+    const double d = std::abs(a - b) / std::max(std::abs(a), std::abs(b));
+    if (!(d > 1e-6))
+      return;
+    const std::string msg = cat("compare: the two runs are not of the same stop: ", what, " (", how,
+                                ") ", a, " ", unit, " in --without ", without_name, ", ", b, " ",
+                                unit, " in --with ", with_name, " (", 100.0 * d, " % apart)");
+    if (d > max_stop_difference)
+      throw common::InputError(msg +
+                               ": the T-M contributions compare one stop without and with "
+                               "the coupling; run both judder runs with the same " +
+                               std::string(entry));
+    std::cerr << "warning: " << msg
+              << ": the T-M contributions include the difference of the stops\n";
+  };
+  same("initial speed", "speed_rpm at the first sample", "Stop/Initial speed", "rpm",
+       initial_speed(without), initial_speed(with));
+  same("line pressure P0", "pressure_bar - bpv_bar", "Stop/Line pressure", "bar",
+       line_pressure(without), line_pressure(with));
+
+  // A judder order the series cannot resolve: its frequency at the window's highest speed above
+  // the Nyquist frequency of the samples (the envelope would follow an alias).
+  if (o.judder_order > 0)
+    for (const auto& [s, name, option] :
+         {std::tuple<const JudderSeries&, const std::string&, const char*>{without, without_name,
+                                                                           "--without"},
+          {with, with_name, "--with"}}) {
+      std::vector<double> dt;
+      double n_max = 0;
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        if (k > 0)
+          dt.push_back(s.time_s[k] - s.time_s[k - 1]);
+        if (s.time_s[k] >= o.t_begin_s && s.time_s[k] <= o.t_end_s && std::isfinite(s.speed_rpm[k]))
+          n_max = std::max(n_max, s.speed_rpm[k]);
+      }
+      if (dt.empty() || !(n_max > 0))
+        continue;
+      std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2),
+                       dt.end());
+      const double nyquist = 0.5 / dt[dt.size() / 2];
+      const double f = o.judder_order * n_max / 60.0;
+      if (f >= nyquist)
+        throw common::InputError(
+            cat("Analysis/Judder order = ", o.judder_order, ": at ", n_max,
+                " rpm (the highest speed of ", option, " ", name,
+                " in the analysed window) its frequency is ", f,
+                " Hz, at or above the Nyquist frequency ", nyquist, " Hz of that series (samples ",
+                dt[dt.size() / 2],
+                " s apart): the series cannot resolve that order; expected an order "
+                "below ",
+                60.0 * nyquist / n_max,
+                " (or a series written at a higher Output/Sample "
+                "rate)"));
+    }
+}
 
 Comparison
 compare_runs(const JudderSeries& without, const JudderSeries& with, const AnalysisOptions& o) {
@@ -217,6 +302,7 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
   };
   const JudderSeries without = input(in.without, "--without");
   const JudderSeries with = input(in.with, "--with");
+  require_comparable_runs(without, with, options, in.without.string(), in.with.string());
   common::OutputFolder out_folder(in.output, "compare");
   const std::filesystem::path out = out_folder.path();
   o.comparison = write_comparison(without, with, options, out);

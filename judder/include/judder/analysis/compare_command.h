@@ -30,6 +30,22 @@ struct Comparison {
   nlohmann::json json;                 ///< what comparison.json holds
 };
 
+/// Two runs differing in their stop by more than this fraction (initial speed, line pressure)
+/// are not compared; below it, and beyond the files' precision, a warning.
+inline constexpr double max_stop_difference = 0.01;
+
+/// Up-front checks of the two series that compare_runs() would otherwise accept without a word
+/// (`*_name` name the files in the messages): InputError if they are not of the same stop
+/// (initial speed, the line pressure P0 = pressure_bar - bpv_bar, more than max_stop_difference
+/// apart; a smaller difference beyond the files' 10 digits is a warning on stderr), or if
+/// options.judder_order is set and its frequency at the highest speed of a series in the
+/// analysed window reaches that series' Nyquist frequency.
+void require_comparable_runs(const JudderSeries& without,
+                             const JudderSeries& with,
+                             const AnalysisOptions& options,
+                             const std::string& without_name,
+                             const std::string& with_name);
+
 /// Computes the comparison (no files). InputError for malformed series, a window without complete
 /// revolutions or judder cycles, or an undeterminable judder order.
 Comparison
