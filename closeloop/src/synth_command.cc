@@ -108,6 +108,8 @@ int synth_command(const std::vector<std::string>& args) {
   if (cl.has("--sensors"))
     synth.set_virtual_sensors(common::read_csv(cl.value("--sensors")));
   SyntheticRun::Result r = synth.generate();
+  for (const auto& w : r.warnings)
+    std::cerr << "[synth] warning: " << w << "\n";
   judder::require_physical_results(r.model.series, jp); // a negative pressure is no measurement
   r.record["discrepant_truth"] = discrepant_record;
 

@@ -210,6 +210,49 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
   sensors_ = std::move(sensors);
 }
 
+std::vector<std::string>
+SyntheticRun::check_sensor_coverage(double t_first, double t_last, double t_stop) const {
+  // The virtual sensors are interpolated in time and held outside their table: held over the
+  // braking, the temperatures would stop rising while the disc still heats (a silently wrong
+  // run): an error. Held over the tail after standstill (no heat input; the models may ignore
+  // it): a warning. One interval of the table's own sampling is no hold to speak of.
+  std::vector<std::string> warnings;
+  const std::vector<double> ts = sensors_->column_values("time_s");
+  const std::size_t n = ts.size();
+  if (n == 0)
+    return warnings;
+  const std::string& f = sensors_->file;
+  const auto line = [&](std::size_t i) {
+    return i < sensors_->line_of_row.size() ? sensors_->line_of_row[i] : i;
+  };
+  const double first_step = n >= 2 ? ts[1] - ts[0] : 0.0;
+  const double last_step = n >= 2 ? ts[n - 1] - ts[n - 2] : 0.0;
+  common::require(
+      ts.front() <= t_first + first_step,
+      cat("synth --sensors ", f, ": the table starts at t = ", ts.front(), " s (line ", line(0),
+          "), after the stop's start at t = ", t_first,
+          " s: its first temperatures and displacements would be held back to the start; "
+          "expected a table from t = ",
+          t_first, " s (the thermal stage writes its first row at t = 0)"));
+  common::require(
+      ts.back() + last_step >= t_stop,
+      cat("synth --sensors ", f, ": the table ends at t = ", ts.back(), " s (line ", line(n - 1),
+          "), but the stop lasts ", t_stop,
+          " s (to standstill): its last temperatures and displacements would be held over the "
+          "remaining ",
+          t_stop - ts.back(),
+          " s of braking; expected a table covering the stop (the thermal stage's Time "
+          "stepping/End time >= ",
+          t_stop, " s)"));
+  if (ts.back() + last_step < t_last)
+    warnings.push_back(
+        cat("synth --sensors ", f, ": the table ends at t = ", ts.back(), " s (line ", line(n - 1),
+            "), after the standstill at ", t_stop, " s but before the record's end at ", t_last,
+            " s (Measured run/Tail after standstill): its last values are held over the last ",
+            t_last - ts.back(), " s of the tail"));
+  return warnings;
+}
+
 std::optional<SensorPosition> SyntheticRun::sensor_position(const std::string& channel) const {
   const auto it = sensor_positions_.find(channel);
   if (it != sensor_positions_.end())
@@ -303,6 +346,9 @@ SyntheticRun::Result SyntheticRun::generate() const {
   const ChannelTable truth = forward.true_signals(effects_, &details);
   Result r;
   r.model = *details.model;
+  if (sensors_)
+    r.warnings =
+        check_sensor_coverage(truth.time_s().front(), truth.time_s().back(), r.model.stop_time_s);
   judder::JudderRunParameters params = judder_;
   for (const auto& e : effects_)
     if (e->stage() == EffectStage::judder_inputs)

@@ -289,3 +289,38 @@ TEST(MeasuredInputCommands, CompareOfTwoDifferentStopsIsAnErrorNamingBothValues)
   EXPECT_HAS(r.output, "its frequency is 2500 Hz, at or above the Nyquist frequency 1000 Hz");
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(MeasuredInputCommands, SynthWithASensorTableShorterThanTheStopIsAnError) {
+  // The 300 rpm stop stands at about 1.53 s; the record's tail goes to about 1.73 s.
+  const fs::path dir = fs::path(BRAKE_TEST_TMP) / "measured_input_checks" / "sensors";
+  fs::create_directories(dir);
+  const auto table = [&](double end) {
+    const fs::path f = dir / ("sensors-" + std::to_string(static_cast<int>(end * 100)) + ".csv");
+    std::ofstream os(f);
+    os << "time_s,temp_inner_C,temp_outer_C\n";
+    for (int k = 0; 0.05 * k <= end + 1e-9; ++k)
+      os << 0.05 * k << "," << 50 + k << "," << 50 + k << "\n";
+    return f;
+  };
+  const std::string stop = " --quiet --set 'Stop/Initial speed=300' --set 'Measured run/Tail "
+                           "after standstill=0.2' --set 'Measured run/Model output rate=8000'";
+  const fs::path out = dir / "run";
+  fs::remove_all(out);
+  auto r = run_exe("synth --sensors " + table(1.0).string() + " --output " + out.string() + stop,
+                   "checks-sensors-short");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "synth --sensors ");
+  EXPECT_HAS(r.output, "the table ends at t = 1 s (line 22), but the stop lasts 1.5");
+  EXPECT_FALSE(fs::exists(out));
+  // Past the standstill, short of the tail: a warning.
+  r = run_exe("synth --sensors " + table(1.6).string() + " --output " + out.string() + stop,
+              "checks-sensors-tail");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_HAS(r.output, "warning: synth --sensors ");
+  EXPECT_HAS(r.output, "held over the last");
+  // Covering the record: no word.
+  r = run_exe("synth --sensors " + table(2.0).string() + " --output " + out.string() + stop,
+              "checks-sensors-full");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+}

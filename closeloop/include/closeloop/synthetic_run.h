@@ -65,6 +65,7 @@ public:
     ChannelTable truth;      ///< true signals at the run's sampling instants
     judder::JudderRun model; ///< the model's own output
     nlohmann::json record;   ///< ground truth: effects, artefacts, stop time, ...
+    std::vector<std::string> warnings; ///< e.g. virtual sensors held over the tail
   };
 
   SyntheticRun(judder::JudderRunParameters judder_params,
@@ -84,6 +85,9 @@ public:
   /// rig's.
   std::optional<SensorPosition> sensor_position(const std::string& channel) const;
 
+  /// InputError naming the --sensors file if its table starts after the record (t_first) or
+  /// ends before the standstill (t_stop) by more than one of its own intervals; it ending
+  /// before the record's end (t_last, the tail after standstill) is a warning (returned).
   Result generate() const;
 
   /// The cold face run-out the run's dtv0.csv holds (DTV0 of the judder parameters plus the
@@ -91,6 +95,9 @@ public:
   std::vector<std::array<double, 4>> dtv0_rows() const;
 
 private:
+  std::vector<std::string>
+  check_sensor_coverage(double t_first, double t_last, double t_stop) const;
+
   judder::JudderRunParameters judder_;
   Options options_;
   MeasurementChain chain_;
