@@ -1,6 +1,7 @@
 #include "common/stop_conditions.h"
 
 #include "common/errors.h"
+#include "common/stop_ranges.h"
 
 #include <charconv>
 #include <cmath>
@@ -12,9 +13,12 @@ namespace {
 
 using common::Patterns::Double;
 
-// The one range of each shared quantity [unit of the entry].
-constexpr double p_min = 0.1, p_max = 500; // bar
-constexpr double n_min = 1, n_max = 30000; // rpm
+// The one range of each shared quantity [unit of the entry] (line pressure and initial speed from
+// common/stop_ranges.h, which the FE's stop-history reader shares).
+constexpr double p_min = stop_ranges::line_pressure_min_bar,
+                 p_max = stop_ranges::line_pressure_max_bar;
+constexpr double n_min = stop_ranges::initial_speed_min_rpm,
+                 n_max = stop_ranges::initial_speed_max_rpm;
 constexpr double T_min = -50, T_max = 800; // C: the material data's validity
 constexpr double r_min = 1, r_max = 2000;  // mm
 constexpr double s_min = 1e-6, s_max = 1;  // m^2

@@ -2,6 +2,7 @@
 
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/stop_ranges.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,13 @@ namespace fe_thermal {
 
 namespace {
 constexpr double rpm_to_rad_s = 2.0 * M_PI / 60.0;
-}
+// The plausible range of a history's samples, from the judder's declared stop ranges
+// (common/stop_ranges.h): the speed never exceeds the initial speed (the disc decelerates); the
+// brake pressure P_b = P0 + BPV stays >= 0, so for an oscillation about P0 its peaks stay
+// below 2 P0.
+constexpr double max_speed_rpm = common::stop_ranges::initial_speed_max_rpm;
+constexpr double max_pressure_bar = 2 * common::stop_ranges::line_pressure_max_bar;
+} // namespace
 
 StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_end_s) {
   const common::CsvTable table = common::read_csv(file);
@@ -32,10 +39,19 @@ StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_en
       common::require(t[i] > t[i - 1],
                       common::cat(where, ", column 'time_s': ", t[i],
                                   " s is not after the previous row's ", t[i - 1], " s"));
-    common::require(n[i] >= 0,
-                    common::cat(where, ", column 'speed_rpm': ", n[i], " rpm; expected >= 0"));
-    common::require(p[i] >= 0,
-                    common::cat(where, ", column 'pressure_bar': ", p[i], " bar; expected >= 0"));
+    common::require(n[i] >= 0 && n[i] <= max_speed_rpm,
+                    common::cat(where, ", column 'speed_rpm': ", n[i],
+                                " rpm; expected a disc speed in [0, ", max_speed_rpm,
+                                "] rpm (a stop decelerates from its initial speed, at most "
+                                "Stop/Initial speed's ",
+                                max_speed_rpm, " rpm)"));
+    common::require(p[i] >= 0 && p[i] <= max_pressure_bar,
+                    common::cat(where, ", column 'pressure_bar': ", p[i],
+                                " bar; expected a brake pressure in [0, ", max_pressure_bar,
+                                "] bar (it varies about the line pressure, at most Stop/Line "
+                                "pressure's ",
+                                common::stop_ranges::line_pressure_max_bar,
+                                " bar, and cannot fall below 0: twice that)"));
     common::require(m[i] >= 0 && m[i] < 2,
                     common::cat(where, ", column 'mu': ", m[i], "; expected in [0, 2)"));
   }

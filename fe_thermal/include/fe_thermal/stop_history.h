@@ -17,8 +17,10 @@ namespace fe_thermal {
 class StopHistory {
 public:
   /// Reads a timeseries.csv. InputError naming file and column if a required column is missing,
-  /// a value is non-finite or negative (speed, pressure, mu), time is not strictly increasing,
-  /// or the series does not cover [0, t_end_s] (t_end_s: the simulated time needed).
+  /// a value is non-finite or outside its plausible range (speed_rpm [0, 30000], the maximum of
+  /// Stop/Initial speed; pressure_bar [0, 1000], twice the maximum of Stop/Line pressure;
+  /// mu [0, 2)), time is not strictly increasing, or the series does not cover [0, t_end_s]
+  /// (t_end_s: the simulated time needed).
   static StopHistory read_csv(const std::filesystem::path& file, double t_end_s);
 
   /// omega(t) = omega0 (1 - t / t_stop) (0 after), constant pressure and mu, a(0) = angle0.
