@@ -37,6 +37,7 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -171,6 +172,7 @@ struct ThermalProblem::Impl {
   // The lifecycle, in the order run() calls it.
   void read_parameters();
   void make_grid();
+  void check_pads_lie_on_the_friction_faces(const std::string& name) const;
   void setup_system();
   void setup_coupling_and_outputs();
   unsigned resume_or_start();
@@ -442,11 +444,48 @@ void ThermalProblem::Impl::make_grid() {
     common::require(known, common::cat("mesh '", name, "' has boundary faces with id ", int(id),
                                        ", which is not one of common/mesh_ids.h (10 ... 16)"));
   }
+  check_pads_lie_on_the_friction_faces(name);
   prm.enter_subsection("Mesh");
   const unsigned n_ref = prm.get_integer("Global refinements");
   prm.leave_subsection();
   if (n_ref > 0)
     tria.refine_global(n_ref);
+}
+
+// The pads (Brake/Pad inner radius, Pad outer radius) must lie on each friction face of the
+// mesh, whose coordinates are metres. Checked on the coarse mesh, before anything is
+// assembled: a mesh written in millimetres failed only when the first pad grid point was looked
+// up ("not on the mesh face"), with no word about units.
+void ThermalProblem::Impl::check_pads_lie_on_the_friction_faces(const std::string& name) const {
+  for (const auto id : {mesh_ids::inboard_friction_face, mesh_ids::outboard_friction_face}) {
+    double r_min = std::numeric_limits<double>::infinity(), r_max = 0;
+    for (const auto& cell : tria.active_cell_iterators())
+      for (const auto f : cell->face_indices())
+        if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == id)
+          for (const auto v : cell->face(f)->vertex_indices()) {
+            const Point<3>& x = cell->face(f)->vertex(v);
+            const double r = std::hypot(x[0], x[1]);
+            r_min = std::min(r_min, r), r_max = std::max(r_max, r);
+          }
+    // Only a gross mismatch here (the pads' mean radius off the face): a pad that overhangs the
+    // face's edge is the samplers' to name, point by point.
+    const PadContactModel::Geometry& g = pad_in->geometry();
+    const double r_pad = 0.5 * (g.inner_radius_m + g.outer_radius_m);
+    if (r_min <= r_pad && r_pad <= r_max)
+      continue;
+    const double ratio = r_max / g.outer_radius_m;
+    const std::string hint =
+        ratio > 300 && ratio < 3000 ? ": a mesh in millimetres? MSH coordinates are read as metres"
+        : ratio > 15 && ratio < 80  ? ": a mesh in inches? MSH coordinates are read as metres"
+        : ratio > 3 && ratio < 30   ? ": a mesh in centimetres? MSH coordinates are read as metres"
+                                    : ": check Brake/Pad inner radius and Pad outer radius against "
+                                      "the mesh (coordinates in metres)";
+    throw common::InputError(common::cat("mesh '", name, "': the friction face with boundary id ",
+                                         int(id), " spans radii ", r_min * 1e3, " to ", r_max * 1e3,
+                                         " mm (coordinates taken as metres), but the pads cover ",
+                                         g.inner_radius_m * 1e3, " to ", g.outer_radius_m * 1e3,
+                                         " mm (Brake/Pad inner radius, Pad outer radius)", hint));
+  }
 }
 
 // All five mesh materials (hat, neck, plates, vanes) are the disc's grey iron (paper Table 2).

@@ -9,6 +9,8 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -512,4 +514,52 @@ TEST(Hardening, ARotatingInertiaThatStopsTheDiscWithinARevolutionIsRefusedByName
   EXPECT_NE(r.log.find("before its first revolution"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("Stop/Rotating inertia"), std::string::npos) << r.log;
   EXPECT_EQ(r.log.find("Rosenbrock"), std::string::npos) << r.log;
+}
+
+// A mesh written in millimetres (the disc's coordinates times 1000): before, `thermal` failed
+// when it looked up the first pad grid point ("not on the mesh face"), with no word about units;
+// now the friction faces' radii are checked against the pads' before anything is assembled.
+TEST(Hardening, AMeshInMillimetresIsAnErrorThatSaysSo) {
+  const fs::path d = fresh("mesh_mm");
+  ASSERT_EQ(run_subcommand("mesh", "hardening/mesh_mm/mesh",
+                           std::string(" ") + BRAKE_SOURCE_DIR + "/meshes/paper-disc-coarse.prm")
+                .status,
+            0);
+  // The MSH 4.1 $Nodes section: per entity block a header "dim tag parametric n", n tags, then
+  // n lines "x y z"; scale the coordinates.
+  std::istringstream in(slurp(d / "mesh" / "disc.msh"));
+  std::ostringstream out;
+  std::string line;
+  while (std::getline(in, line)) {
+    out << line << "\n";
+    if (line != "$Nodes")
+      continue;
+    std::getline(in, line);
+    out << line << "\n";
+    std::size_t blocks = 0;
+    std::istringstream(line) >> blocks;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      std::getline(in, line);
+      out << line << "\n";
+      int dim = 0, tag = 0, parametric = 0;
+      std::size_t n = 0;
+      std::istringstream(line) >> dim >> tag >> parametric >> n;
+      for (std::size_t k = 0; k < n; ++k) {
+        std::getline(in, line);
+        out << line << "\n";
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        std::getline(in, line);
+        double x = 0, y = 0, z = 0;
+        std::istringstream(line) >> x >> y >> z;
+        out << std::setprecision(17) << 1e3 * x << " " << 1e3 * y << " " << 1e3 * z << "\n";
+      }
+    }
+  }
+  write_text(d / "disc_mm.msh", out.str());
+  const Result r = run_subcommand("thermal", "hardening/mesh_mm/out",
+                                  " --quiet --mesh " + (d / "disc_mm.msh").string());
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("a mesh in millimetres?"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("Brake/Pad inner radius"), std::string::npos) << r.log;
 }
