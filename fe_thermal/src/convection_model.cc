@@ -59,7 +59,18 @@ ConvectionModel::ConvectionModel(const Options& o)
 AirProperties ConvectionModel::air(double surface_temperature_C) const {
   if (options_.air_temperature == AirTemperature::fixed)
     return AirProperties::at(options_.fixed_air_temperature_C);
-  return AirProperties::at(0.5 * (surface_temperature_C + options_.ambient_temperature_C));
+  const double film = 0.5 * (surface_temperature_C + options_.ambient_temperature_C);
+  // Inside a stop the film temperature leaves the correlations' range only when the disc is far
+  // beyond anything a brake survives: say that, not just which air property failed.
+  common::require(!(film > 1000.0),
+                  common::cat("the disc surface reached ", surface_temperature_C,
+                              " °C (air film at ", film,
+                              " °C, beyond the air-property correlations' 1000 °C; grey iron "
+                              "melts near 1150 °C): the stop puts more energy into the disc than "
+                              "the model is meant for; check the stop's energy (Stop/Line "
+                              "pressure, Stop/Initial speed, the rotating inertia, or the "
+                              "pressure_bar and speed_rpm of the stop history)"));
+  return AirProperties::at(film);
 }
 
 double ConvectionModel::face_coefficient_raw(double omega, const AirProperties& a) const {

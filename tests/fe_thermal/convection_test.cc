@@ -130,3 +130,20 @@ TEST(ConvectionModel, VentDiametersInTheWrongOrderAreRejected) {
     EXPECT_NE(std::string(e.what()).find("vent inner diameter 300"), std::string::npos) << e.what();
   }
 }
+
+// A surface far beyond what a brake survives (a stop of 1e5 bar, in the probe): the message says
+// that the disc is too hot and what to check, not only "air properties requested at ... °C".
+TEST(ConvectionModel, ASurfaceBeyondTheCorrelationsNamesTheDiscTemperatureAndTheStopsEnergy) {
+  ConvectionModel::Options o;
+  o.air_temperature = ConvectionModel::AirTemperature::film;
+  const ConvectionModel c(o);
+  EXPECT_NO_THROW((void)c.coefficient(rpm(1200), mesh_ids::inboard_friction_face, 900.0));
+  try {
+    (void)c.coefficient(rpm(1200), mesh_ids::inboard_friction_face, 2500.0);
+    FAIL() << "no error at 2500 °C";
+  } catch (const common::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("the disc surface reached 2500 °C"), std::string::npos) << m;
+    EXPECT_NE(m.find("Stop/Line pressure"), std::string::npos) << m;
+  }
+}
