@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -38,31 +39,31 @@ std::vector<Harmonic> parse_harmonics(const std::string& text, const std::string
     std::istringstream ps(item);
     for (std::string p; std::getline(ps, p, ':');)
       parts.push_back(trim(p));
+    const std::string shown = what + ": harmonic '" + printable(item) + "'";
     if (parts.size() != 3)
-      throw InputError(what + ": harmonic '" + item +
-                       "' is not of the form order:amplitude_um:phase_deg");
+      throw InputError(shown + " is not of the form order:amplitude_um:phase_deg");
+    // Each field on its own, so that the message says which one is wrong and how.
+    const auto number = [&](const std::string& field, const char* name) {
+      char* end = nullptr;
+      const double v = std::strtod(field.c_str(), &end);
+      if (field.empty() || end != field.c_str() + field.size())
+        throw InputError(shown + ": " + name + " '" + printable(field) +
+                         "' is not a number (order:amplitude_um:phase_deg)");
+      return v;
+    };
     Harmonic h;
-    try {
-      std::size_t used = 0;
-      h.order = std::stoi(parts[0], &used);
-      if (used != parts[0].size())
-        throw std::invalid_argument("order");
-      h.amplitude_um = std::stod(parts[1], &used);
-      if (used != parts[1].size())
-        throw std::invalid_argument("amplitude");
-      h.phase_deg = std::stod(parts[2], &used);
-      if (used != parts[2].size())
-        throw std::invalid_argument("phase");
-    } catch (const std::exception&) {
-      throw InputError(what + ": harmonic '" + item + "' has a non-numeric field");
-    }
-    if (h.order < 1 || h.order > 200)
-      throw InputError(what + ": harmonic '" + item + "': order " + std::to_string(h.order) +
-                       " outside [1, 200]");
+    const double order = number(parts[0], "order");
+    if (!(order == std::floor(order)) || order < 1 || order > 200)
+      throw InputError(shown + ": order " + parts[0] +
+                       " must be a whole number in [1, 200] (the circumferential order n of "
+                       "A cos(n phi - psi))");
+    h.order = static_cast<int>(order);
+    h.amplitude_um = number(parts[1], "amplitude");
+    h.phase_deg = number(parts[2], "phase");
     if (!std::isfinite(h.amplitude_um) || std::abs(h.amplitude_um) > 5000.0)
-      throw InputError(what + ": harmonic '" + item + "': amplitude outside [-5000, 5000] um");
+      throw InputError(shown + ": amplitude outside [-5000, 5000] um");
     if (!std::isfinite(h.phase_deg))
-      throw InputError(what + ": harmonic '" + item + "': phase is not finite");
+      throw InputError(shown + ": phase is not finite");
     out.push_back(h);
   }
   return out;

@@ -28,8 +28,11 @@ public:
 /// "file:line" or "file:line, column 'name'" for messages about a location in a text file.
 std::string location(const std::string& file, std::size_t line, const std::string& column = "");
 
-/// A value read from a file as a message can show it: control bytes (a NUL, an escape, ...)
-/// written as \xNN, so that what the reader saw is visible in the message.
+/// A value read from a file or the command line as a message can show it: control bytes (a
+/// NUL, an escape, C1 controls, ...) and bytes that are not well-formed UTF-8 (Latin-1 text, a
+/// cut multi-byte sequence, binary) written as \xNN, so that what the reader saw is visible in
+/// the message and the terminal gets no raw bytes; well-formed UTF-8 ("°C", a file name with
+/// umlauts) is kept as it is.
 std::string printable(const std::string& text);
 
 /// Throws InputError(message) unless cond holds. Always on (also in Release builds).
