@@ -16,7 +16,7 @@ set(_integration_suites
   JudderCommand MeshCommand ThermalCommand SynthCommand PipelineRun PipelineSweep PipelineScripts
   Hardening HostileRuns Determinism CloseLoop CloseLoopBadInput CloseLoopThermal CloseLoopExample
   AnalysisCompareCommand AnalysisRunFigures Checkpoint CheckpointResume Monotonicity Interruption
-  Children CommandLine TeiCommand TeiExecutable StageApiRun ThermalParaView PipelineTwoWay
+  Children CommandLine CliInputChecks TeiCommand TeiExecutable StageApiRun ThermalParaView PipelineTwoWay
   PadExpansionStop)
 set(_verification_suites HeatConduction Thermoelasticity Rodas3)
 set(_verification_words

@@ -14,6 +14,7 @@
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
 #include "common/script_path.h"
@@ -437,8 +438,9 @@ int close_loop_command(const std::vector<std::string>& args) {
     else if (fs::is_regular_file(a, ec))
       prm_files.push_back(a);
     else
-      throw common::InputError("close-loop: '" + a +
-                               "' is neither a run folder nor a parameter file\n\n" + usage);
+      throw common::InputError("close-loop: '" + common::printable(a) +
+                               "' is neither a run folder nor a parameter file (it is " +
+                               common::describe_file_type(a) + ")\n\n" + usage);
   }
   common::require(!run_dirs.empty(),
                   std::string("close-loop: at least one run folder is required\n\n") + usage);

@@ -5,6 +5,7 @@
 #include "common/atomic_file.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/json_file.h"
 
 #include <nlohmann/json.hpp>
@@ -207,13 +208,15 @@ std::string read_text(const std::filesystem::path& p) {
 }
 
 void require_file(const std::filesystem::path& folder, const char* name) {
-  if (!std::filesystem::is_directory(folder))
-    throw InputError("measured run '" + folder.string() +
-                     "': not a folder (a run is a folder "
-                     "with run.json, channels.csv and dtv0.csv)");
-  if (!std::filesystem::exists(folder / name))
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec))
+    throw InputError("measured run '" + common::printable(folder.string()) +
+                     "': not a folder (it is " + common::describe_file_type(folder) +
+                     "; a run is a folder with run.json, channels.csv and dtv0.csv)");
+  if (!std::filesystem::exists(std::filesystem::symlink_status(folder / name, ec)))
     throw InputError((folder / name).string() + ": required file is missing (a " +
                      MeasuredRun::format_id + " run holds run.json, channels.csv, dtv0.csv)");
+  common::require_regular_file(folder / name, "measured run file");
 }
 
 } // namespace

@@ -59,6 +59,7 @@ int synth_command(const std::vector<std::string>& args) {
   if (const auto status = common::answer_help_or_print_parameters(cl, usage, declare))
     return *status;
   cl.require_at_most_positional(1, usage);
+  cl.require_files({"--dtv", "--dtvT", "--sensors"});
   common::require(cl.has("--output"),
                   std::string("synth: --output RUN_DIR is required\n\n") + usage);
   common::ParameterHandler prm;

@@ -1,7 +1,9 @@
 #include "common/command_line.h"
 
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/mpi_session.h"
+#include "common/output_folder.h"
 
 #include <cctype>
 #include <iostream>
@@ -33,6 +35,9 @@ CommandLine::CommandLine(const std::vector<std::string>& args,
             throw InputError("option '" + a + "' needs a value");
           value = args[++i];
         }
+        // An output folder in the one form the folder code works with ("jt/." is "jt").
+        if (a == "--output" || a == "--record")
+          value = output_folder_argument(value, a).string();
         values_[a].push_back(value);
       } else {
         std::string known;
@@ -59,8 +64,19 @@ std::vector<std::string> CommandLine::values(const std::string& option) const {
 }
 
 void CommandLine::require_at_most_positional(std::size_t n, const std::string& usage) const {
-  if (positional_.size() > n)
-    throw InputError("too many arguments ('" + positional_[n] + "'); usage: " + usage);
+  if (positional_.size() <= n)
+    return;
+  // The usage texts begin with "usage:" themselves; no second one in front.
+  const bool titled = usage.rfind("usage:", 0) == 0;
+  throw InputError(cat("too many arguments ('", printable(positional_[n]), "'): at most ", n,
+                       n == 1 ? " positional argument" : " positional arguments", "\n\n",
+                       titled ? "" : "usage: ", usage));
+}
+
+void CommandLine::require_files(const std::vector<std::string>& options) const {
+  for (const auto& o : options)
+    for (const auto& v : values(o))
+      require_regular_file(v, o);
 }
 
 ParameterSource parameter_source(const CommandLine& cl) {
@@ -83,6 +99,13 @@ std::optional<int> answer_help_or_print_parameters(const CommandLine& cl,
   if (cl.flag("--print-parameters")) {
     common::ParameterHandler prm;
     declare(prm);
+    // The defaults are printed, but a --set given with the flag is still checked: an invalid
+    // one is an error (exit != 0), not silently dropped.
+    {
+      common::ParameterHandler check;
+      declare(check);
+      apply_overrides(check, cl.values("--set"));
+    }
     // Under mpirun every rank runs the command: one copy of the file, not N interleaved.
     if (mpi::rank() == 0)
       print_default_parameters(prm, std::cout);

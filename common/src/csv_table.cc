@@ -2,6 +2,7 @@
 
 #include "common/atomic_file.h"
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/json_file.h"
 
 #include <cctype>
@@ -138,9 +139,7 @@ parse_csv(const std::string& text, const std::string& name, const CsvReadOptions
 }
 
 CsvTable read_csv(const std::filesystem::path& path, const CsvReadOptions& options) {
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw InputError("'" + path.string() + "' is not a regular file (a folder or a device)");
+  require_regular_file(path, "file");
   std::ifstream in(path);
   if (!in)
     throw InputError("cannot open '" + path.string() + "' (missing or unreadable)");

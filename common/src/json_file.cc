@@ -1,6 +1,7 @@
 #include "common/json_file.h"
 
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 
 #include <fstream>
 #include <set>
@@ -166,6 +167,7 @@ parse_json_strict(const std::string& text, const std::string& name, const JsonLi
 }
 
 nlohmann::json read_json_file(const std::filesystem::path& file, const JsonLimits& limits) {
+  require_regular_file(file, "file");
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw InputError("cannot open '" + file.string() + "' (missing or unreadable)");

@@ -1,6 +1,7 @@
 #include "common/msh_precheck.h"
 
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 
 #include <cctype>
 #include <cerrno>
@@ -415,6 +416,7 @@ MshSummary check_msh_structure_text(const std::string& text, const std::string& 
 }
 
 MshSummary check_msh_structure(const std::filesystem::path& file) {
+  require_regular_file(file, "mesh file");
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw InputError("mesh file '" + file.string() + "' does not exist or cannot be read");

@@ -14,6 +14,8 @@
 #include <sstream>
 
 #include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace common {
@@ -141,12 +143,90 @@ bool exchange(const fs::path& a, const fs::path& b) {
 
 } // namespace
 
+fs::path output_folder_argument(const std::string& value, const std::string& what) {
+  common::require(!value.empty(), what + ": empty folder name");
+  fs::path p(value);
+  // "jt/" has the empty filename, "jt/." the filename ".": both name jt itself.
+  while (p.has_relative_path() && (p.filename().empty() || p.filename() == ".") &&
+         p.parent_path() != p && !p.parent_path().empty())
+    p = p.parent_path();
+  // "..", "../..": always a folder holding the working directory (refused by OutputFolder with
+  // that reason). "jt/..": which folder depends on whether jt is a symbolic link.
+  bool only_up = true;
+  for (const auto& part : p)
+    only_up = only_up && (part == ".." || part.empty());
+  if (p.filename() == ".." && !only_up)
+    throw InputError(what + " '" + printable(value) +
+                     "' ends in '..': the output folder is replaced as a whole, so name it "
+                     "directly (e.g. --output results/x)");
+  return p;
+}
+
+fs::path FolderLock::lock_file_of(const fs::path& folder) {
+  return folder.parent_path() / (folder.filename().string() + ".tmp-lock");
+}
+
+FolderLock::FolderLock(const fs::path& folder, const std::string& what, const std::string& command)
+    : file_(lock_file_of(folder)) {
+  std::error_code ec;
+  if (!file_.parent_path().empty())
+    fs::create_directories(file_.parent_path(), ec);
+  // A holder removes the file before it lets go: a file opened just before that is no longer
+  // the lock file, so after locking, the open file must still be the one at the path.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = ::open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw InputError(what + " '" + printable(folder.string()) +
+                       "': cannot create the lock file '" + printable(file_.string()) +
+                       "': " + std::strerror(errno));
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      if (err != EWOULDBLOCK) { // no flock on this file system: no lock, as before
+        ::close(fd);
+        return;
+      }
+      std::string owner(256, '\0');
+      const ssize_t n = ::pread(fd, owner.data(), owner.size(), 0);
+      ::close(fd);
+      owner.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+      owner = trim(owner);
+      throw InputError(what + " '" + printable(folder.string()) +
+                       "' is in use: another brake-judder process (" +
+                       (owner.empty() ? std::string("starting") : printable(owner)) +
+                       ") is writing into it; wait until it has finished, or choose another "
+                       "folder (two commands into one folder would replace each other's "
+                       "results)");
+    }
+    struct stat held {
+    }, named{};
+    if (::fstat(fd, &held) != 0 || ::stat(file_.c_str(), &named) != 0 ||
+        held.st_ino != named.st_ino || held.st_dev != named.st_dev) {
+      ::close(fd); // removed (and maybe recreated) by its previous owner meanwhile
+      continue;
+    }
+    const std::string me = cat("pid ", static_cast<long>(::getpid()), ", ", command);
+    if (::ftruncate(fd, 0) == 0)
+      (void)!::pwrite(fd, me.data(), me.size(), 0);
+    fd_ = fd;
+    slot_ = interrupt::register_temporary(file_);
+    return;
+  }
+  throw InputError(what + " '" + printable(folder.string()) + "': cannot take the lock file '" +
+                   printable(file_.string()) + "' (it keeps being replaced)");
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ < 0)
+    return;
+  // Removed while still held: a process waiting on it then finds another file at the path.
+  ::unlink(file_.c_str());
+  ::close(fd_);
+  interrupt::release_temporary(slot_);
+}
+
 OutputFolder::OutputFolder(fs::path final_path, std::string command)
-    : final_(std::move(final_path))
+    : final_(output_folder_argument(final_path.string(), "--output"))
     , command_(std::move(command)) {
-  if (final_.filename().empty()) // "out/" -> "out"
-    final_ = final_.parent_path();
-  common::require(!final_.empty(), "--output: empty folder name");
   {
     // The working directory (or a folder holding it) cannot be replaced: the process would go on
     // in a deleted folder. "--output ." is the usual way to ask for that.
@@ -169,6 +249,8 @@ OutputFolder::OutputFolder(fs::path final_path, std::string command)
   }
   staging_ = final_.parent_path() / (final_.filename().string() + ".tmp-" + std::to_string(pid));
   if (root_) {
+    // Before anything is checked or removed: a second process into this folder stops here.
+    lock_ = std::make_unique<FolderLock>(final_, "output folder", command_);
     require_replaceable(final_, command_);
     (void)remove_stale_temporaries_of(final_, /*whole_name=*/true);
     std::error_code ec;

@@ -3,12 +3,14 @@
 #include "common/atomic_file.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/json_file.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace common {
@@ -27,27 +29,45 @@ void parse_parameter_text(ParameterHandler& prm, const std::string& text, const 
 }
 
 void parse_parameter_file(ParameterHandler& prm, const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file))
-    throw InputError("parameter file '" + file.string() + "' does not exist");
+  // A FIFO would block the reader, a directory reads as nothing, a link loop makes
+  // std::filesystem throw: all refused here, naming the file and what it is.
+  require_regular_file(file, "parameter file");
   const auto ext = file.extension().string();
   if (ext != ".prm" && ext != ".json")
     throw InputError("parameter file '" + file.string() +
                      "': unknown extension, expected .prm or .json");
   std::ifstream in(file, std::ios::binary);
-  if (!in || std::filesystem::is_directory(file))
+  if (!in)
     throw InputError("parameter file '" + file.string() + "' cannot be read");
   std::ostringstream ss;
   ss << in.rdbuf();
   parse_parameter_text(prm, ss.str(), file.string());
 }
 
+std::string override_key(const std::string& override_text) {
+  const auto eq = override_text.find('=');
+  std::istringstream is(trim(override_text.substr(0, eq)));
+  std::string key;
+  for (std::string p; std::getline(is, p, '/');)
+    key += (key.empty() ? "" : "/") + trim(p);
+  return key;
+}
+
 void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& overrides) {
-  for (const auto& o : overrides) {
-    const auto eq = o.find('=');
+  // One entry set twice is an error, as in a .prm file (parse_prm): "the last wins" would let a
+  // forgotten earlier --set pass unnoticed.
+  std::map<std::string, std::string> seen; // key -> the --set that set it
+  for (const auto& o_raw : overrides) {
+    const std::string o = printable(o_raw);
+    const auto eq = o_raw.find('=');
     if (eq == std::string::npos)
       throw InputError("--set '" + o + "': expected Subsection/Entry=value");
-    const auto path = trim(o.substr(0, eq));
-    const auto value = trim(o.substr(eq + 1));
+    if (const auto [it, fresh] = seen.emplace(override_key(o_raw), o); !fresh)
+      throw InputError("--set '" + o + "': entry '" + printable(it->first) +
+                       "' is already set by --set '" + it->second +
+                       "' (each entry may be set once, as in a parameter file)");
+    const auto path = trim(o_raw.substr(0, eq));
+    const auto value = trim(o_raw.substr(eq + 1));
     std::vector<std::string> parts;
     std::istringstream is(path);
     for (std::string p; std::getline(is, p, '/');)
@@ -95,13 +115,20 @@ void print_default_parameters(const ParameterHandler& prm, std::ostream& out) {
 
 std::vector<double> parse_double_list(const std::string& text, const std::string& what) {
   std::vector<double> out;
-  for (const auto& f : split_csv_line(text)) {
+  if (trim(text).empty())
+    return out; // the empty list
+  const auto fields = split_csv_line(text);
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const std::string& f = fields[k];
+    // "45,,35" or "45, 35,": a value lost in editing, not a shorter list.
     if (f.empty())
-      continue;
+      throw InputError(cat(what, ": element ", k + 1, " of ", fields.size(), " is empty (in list '",
+                           printable(text), "'); give one number between each two commas"));
     char* end = nullptr;
     const double v = std::strtod(f.c_str(), &end);
     if (end == f.c_str() || end != f.c_str() + f.size() || !std::isfinite(v))
-      throw InputError(what + ": '" + f + "' is not a number (in list '" + text + "')");
+      throw InputError(what + ": '" + printable(f) + "' is not a number (in list '" +
+                       printable(text) + "')");
     out.push_back(v);
   }
   return out;

@@ -37,6 +37,7 @@ int thermal_command(const std::vector<std::string>& args) {
           common::answer_help_or_print_parameters(cl, usage, ThermalStage::declare_parameters))
     return *status;
   cl.require_at_most_positional(1, usage);
+  cl.require_files({"--mesh", "--history"});
   // The command line onto the stage's inputs: the file and --set give the stage's parameters
   // (the shared Stop and Brake entries among them), --mesh and --history the input files.
   ThermalStage::Inputs in;

@@ -1,6 +1,7 @@
 #include "fe_thermal/thermal_problem.h"
 
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/mesh_ids.h"
 #include "common/msh_precheck.h"
 #include "common/parameters.h"
@@ -8,10 +9,10 @@
 #include "common/stop_conditions.h"
 #include "fe_thermal/contact_coupling.h"
 #include "fe_thermal/convection_model.h"
-#include "fe_thermal/mpi_backend.h"
 #include "fe_thermal/frictional_heat_flux.h"
 #include "fe_thermal/heat_partition.h"
 #include "fe_thermal/material_properties.h"
+#include "fe_thermal/mpi_backend.h"
 #include "fe_thermal/pad_contact_model.h"
 #include "fe_thermal/radiation_model.h"
 #include "fe_thermal/swept_pad_load.h"
@@ -398,8 +399,9 @@ void ThermalProblem::Impl::make_grid() {
   if (mesh_builder) {
     mesh_builder(tria);
   } else {
+    common::require_regular_file(mesh_file, "mesh file (Mesh/File or --mesh)");
     std::ifstream in(mesh_file);
-    common::require(fs::is_regular_file(mesh_file) && in.good(),
+    common::require(in.good(),
                     common::cat("mesh file '", mesh_file.string(),
                                 "' does not exist or cannot be read (Mesh/File or --mesh)"));
     common::check_msh_structure(mesh_file); // deal.II's reader trusts the file: msh_precheck.h

@@ -34,6 +34,7 @@ int judder_command(const std::vector<std::string>& args) {
           common::answer_help_or_print_parameters(cl, usage, JudderStage::declare_parameters))
     return *status;
   cl.require_at_most_positional(1, usage);
+  cl.require_files({"--dtv", "--dtvT"});
   // The command line onto the stage's inputs: the file and --set give the stage's parameters
   // (the shared Stop and Brake entries among them), --dtv DTV0, --dtvT the thermal table.
   JudderStage::Inputs in;

@@ -47,6 +47,7 @@ int mesh_command(const std::vector<std::string>& args) {
           common::answer_help_or_print_parameters(cl, usage, MeshStage::declare_parameters))
     return *status;
   cl.require_at_most_positional(1, usage);
+  cl.require_files({"--dtv"});
   // The command line onto the stage's inputs: the file and --set give the stage's parameters
   // (the shared Brake entries among them), --dtv the run-out.
   MeshStage::Inputs in;

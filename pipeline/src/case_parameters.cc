@@ -3,8 +3,11 @@
 #include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/face_runout.h"
+#include "common/file_input_checks.h"
 #include "judder/judder_parameters.h"
 
+#include <cmath>
+#include <iostream>
 #include <sstream>
 
 namespace pipeline {
@@ -55,9 +58,7 @@ StageInputs parse_stage(common::ParameterHandler& prm,
     s.file = file;
     if (s.file.is_relative())
       s.file = folder / s.file;
-    common::require(std::filesystem::is_regular_file(s.file),
-                    common::cat(section, "/Parameter file: '", s.file.string(),
-                                "' does not exist or is not a file"));
+    common::require_regular_file(s.file, section + "/Parameter file");
   }
   s.overrides = split_override_list(overrides, section + "/Overrides");
   return s;
@@ -102,7 +103,8 @@ void CaseParameters::declare(common::ParameterHandler& prm) {
                     "Default: the judder stage's DTV0, CALIBRATED against the paper's without-T-M "
                     "max BPV 6.5 bar (Fig. 9 is not available)");
   prm.declare_entry("DTV0 scale", "1", Double(0, 100),
-                    "[-] Factor on every DTV0 amplitude (harmonics or file values), for sweeps");
+                    "[-] Factor on every DTV0 amplitude (harmonics or file values), for sweeps; 0 "
+                    "(no DTV0) only with Chain/Coupling = none");
   prm.leave_subsection();
 
   // Stop/Line pressure, Initial speed, Initial disc temperature and Brake/Effective radius,
@@ -176,8 +178,16 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
     c.dtv0_file = file;
     if (c.dtv0_file.is_relative())
       c.dtv0_file = folder / c.dtv0_file;
-    common::require(std::filesystem::is_regular_file(c.dtv0_file),
-                    "Inputs/DTV0 file: '" + c.dtv0_file.string() + "' does not exist");
+    common::require_regular_file(c.dtv0_file, "Inputs/DTV0 file");
+    // The file replaces the harmonics. Harmonics other than the declared default were given on
+    // purpose: ignoring them would run a DTV0 the user did not ask for. (The default itself
+    // cannot be told from an explicit setting of the same text; it is ignored, as documented.)
+    common::require(c.dtv0_harmonics.empty() || c.dtv0_harmonics == judder_default_dtv0(),
+                    "Inputs/DTV0 file ('" + common::printable(file) +
+                        "') and Inputs/DTV0 harmonics ('" + common::printable(c.dtv0_harmonics) +
+                        "') are both given: the case has one DTV0, either measured (the file) or "
+                        "as harmonics; remove one of them (an empty Inputs/DTV0 harmonics with "
+                        "the file is fine)");
   } else if (!c.dtv0_harmonics.empty()) {
     (void)common::parse_harmonics(c.dtv0_harmonics, "Inputs/DTV0 harmonics"); // checks syntax
   }
@@ -193,6 +203,35 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
   c.coupling_passes = static_cast<unsigned>(prm.get_integer("Passes"));
   c.coupling_tolerance = prm.get_double("Tolerance");
   prm.leave_subsection();
+  {
+    // A DTV0 that is zero everywhere leaves the judder without excitation: the run without T-M
+    // is a constant pressure and torque, the FE heats an axisymmetric disc (no DTV_T order to
+    // feed back), and the comparison has zero excursions to relate (it would fail at the end,
+    // naming no parameter). Refused before any stage; with Chain/Coupling = none (no
+    // comparison) it is a warning.
+    std::string zero;
+    if (c.dtv0_scale == 0)
+      zero = "Inputs/DTV0 scale = 0 multiplies every DTV0 amplitude by zero";
+    else if (c.dtv0_file.empty()) {
+      double sum = 0;
+      for (const auto& h : common::parse_harmonics(c.dtv0_harmonics, "Inputs/DTV0 harmonics"))
+        sum += std::abs(h.amplitude_um);
+      if (sum == 0)
+        zero = c.dtv0_harmonics.empty()
+                   ? "no DTV0 is given (Inputs/DTV0 file and Inputs/DTV0 harmonics are empty)"
+                   : "every amplitude of Inputs/DTV0 harmonics = '" +
+                         common::printable(c.dtv0_harmonics) + "' is zero";
+    }
+    if (!zero.empty() && c.thermo_mechanical)
+      throw common::InputError(
+          zero + ": the DTV0 is zero everywhere, so nothing excites the judder and the "
+                 "comparison without/with T-M has zero pressure and torque excursions to relate; "
+                 "give a DTV0 (Inputs/DTV0 scale > 0, a non-zero harmonic or a DTV0 file), or "
+                 "set Chain/Coupling = none for a run without excitation");
+    if (!zero.empty())
+      std::cerr << "warning: " << zero
+                << ": the judder run has no excitation (constant pressure and torque)\n";
+  }
   common::require(c.coupling_passes == 1 || c.thermo_mechanical,
                   common::cat("the case's Coupling/Passes = ", c.coupling_passes,
                               " needs Chain/Coupling = thermo-mechanical (with none there is no "

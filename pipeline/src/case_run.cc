@@ -5,6 +5,8 @@
 #include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/face_runout.h"
+#include "common/file_input_checks.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
 #include "fe_thermal/thermal_stage.h"
 #include "judder/analysis/compare_command.h"
@@ -478,8 +480,7 @@ int run_command(const std::vector<std::string>& args) {
   fs::path case_folder = fs::current_path();
   if (!cl.positional().empty()) {
     const fs::path file = cl.positional()[0];
-    common::require(fs::is_regular_file(file),
-                    "case file '" + file.string() + "' does not exist or is not a file");
+    common::require_regular_file(file, "case file");
     common::parse_parameter_file(prm, file);
     case_text = read_text(file);
     case_folder = file.parent_path().empty() ? fs::current_path() : file.parent_path();
@@ -499,6 +500,8 @@ int run_command(const std::vector<std::string>& args) {
   common::require_output_holds_no_input(
       out, "run --output",
       case_inputs(p, cl.positional().empty() ? fs::path() : fs::path(cl.positional()[0])));
+  // One process per run folder: a second `run` into it stops here, naming the first one.
+  const common::FolderLock lock(out, "run --output", "run");
   require_run_folder(out, "run --output");
   // --quiet: no progress lines of the chain or its stages; warnings and errors still appear.
   std::ostream null_stream(nullptr);

@@ -7,6 +7,8 @@
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/file_input_checks.h"
+#include "common/output_folder.h"
 #include "common/parameters.h"
 #include "fe_thermal/thermal_stage.h"
 #include "judder/analysis/compare_command.h"
@@ -158,8 +160,7 @@ int sweep_command(const std::vector<std::string>& args) {
   fs::path case_file;
   if (!cl.positional().empty()) {
     case_file = fs::absolute(cl.positional()[0]);
-    common::require(fs::is_regular_file(case_file),
-                    "case file '" + case_file.string() + "' does not exist or is not a file");
+    common::require_regular_file(case_file, "case file");
     common::parse_parameter_file(prm, case_file);
   }
   const auto sets = cl.values("--set");
@@ -168,6 +169,12 @@ int sweep_command(const std::vector<std::string>& args) {
   // option, not the --set it is passed as.
   const StageEntry swept = stage_entry_of(parameter);
   if (swept.stage.empty()) {
+    // The sweep sets the entry for each case: a --set of it too would be set twice.
+    for (const auto& s : sets)
+      common::require(common::override_key(s) != common::override_key(parameter),
+                      "sweep --parameter '" + common::printable(parameter) +
+                          "' is also given by --set '" + common::printable(s) +
+                          "': the sweep sets it for each case from --values; drop the --set");
     for (double v : values) {
       try {
         common::apply_overrides(prm, {parameter + "=" + common::cat(v)});
@@ -203,7 +210,17 @@ int sweep_command(const std::vector<std::string>& args) {
   const auto case_setting = [&](double v) {
     if (swept.stage.empty())
       return parameter + "=" + common::cat(v);
-    std::string list = stage_overrides;
+    // The case's own setting of a swept entry (its base value) gives way to the swept one:
+    // dropped from the list, which may set each entry once.
+    std::string list;
+    for (const std::string& item :
+         split_override_list(stage_overrides, swept.stage + "/Overrides")) {
+      bool is_swept = false;
+      for (const std::string& entry : swept.entries)
+        is_swept = is_swept || common::override_key(item) == common::override_key(entry);
+      if (!is_swept)
+        list += (list.empty() ? "" : " | ") + item;
+    }
     for (const std::string& entry : swept.entries)
       list += (list.empty() ? "" : " | ") + entry + "=" + common::cat(v);
     return swept.stage + "/Overrides=" + list;
@@ -213,6 +230,8 @@ int sweep_command(const std::vector<std::string>& args) {
   // Before any case starts: the sweep folder holds no input of the cases, and it is empty or
   // an earlier sweep's (its case folders are run folders).
   common::require_output_holds_no_input(out, "sweep --output", case_inputs(base, case_file));
+  // One process per sweep folder: a second `sweep` into it stops here, naming the first one.
+  const common::FolderLock lock(out, "sweep --output", "sweep");
   require_sweep_folder(out, "sweep --output");
   fs::create_directories(out);
 
@@ -255,8 +274,15 @@ int sweep_command(const std::vector<std::string>& args) {
       std::vector<std::string> argv = {exe, "run"};
       if (!case_file.empty())
         argv.push_back(case_file.string());
-      for (const auto& s : sets)
+      // The user's --set, less those the case's own settings below replace (each entry may be
+      // set once): Case/Name (the case name is derived from it) and the swept stage's
+      // Overrides (merged into the case's list).
+      for (const auto& s : sets) {
+        const std::string key = common::override_key(s);
+        if (key == "Case/Name" || (!swept.stage.empty() && key == swept.stage + "/Overrides"))
+          continue;
         argv.insert(argv.end(), {"--set", s});
+      }
       argv.insert(argv.end(), {"--set", case_setting(c.value), "--set", "Case/Name=" + c.name,
                                "--output", c.folder.string()});
       if (cl.flag("--force"))

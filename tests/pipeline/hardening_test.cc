@@ -159,7 +159,7 @@ TEST(Hardening, RunWithAHugeDtv0BlamesTheCaseSettingNotAnIntermediateFile) {
   fs::remove_all(folder("hardening/huge_dtv_run"));
   // The paper's 1200 rpm (at the short case's 300 rpm the pads follow quasi-statically).
   const Result r = run_subcommand("run", "hardening/huge_dtv_run",
-                                  short_case_args() + " --set 'Stop/Initial speed=1200'" +
+                                  short_case_args({{"Stop/Initial speed", "1200"}}) +
                                       " --set 'Inputs/DTV0 harmonics=2:5000:0'");
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_NE(r.log.find("stage 'judder (without T-M)' failed"), std::string::npos) << r.log;

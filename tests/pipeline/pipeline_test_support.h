@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace pipeline_test {
 
@@ -36,15 +38,31 @@ inline fs::path folder(const std::string& name) {
 }
 
 // The coarse disc and a 300 rpm stop (about 1.5 s, 7 revolutions) with a 50 ms FE step: the
-// whole chain in well under a minute. Everything else is the default case.
-inline std::string short_case_args() {
-  return std::string(" --set 'Mesh/Parameter file=") + BRAKE_SOURCE_DIR +
-         "/meshes/paper-disc-coarse.prm'"
-         " --set 'Stop/Initial speed=300'"
-         " --set 'Judder/Overrides=Output/Sample rate=1000'"
-         " --set 'Analysis/Overrides=Analysis/Judder order=2'"
-         " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | Time stepping/Output "
-         "interval=0.05 | Output/ParaView interval=0.5'";
+// whole chain in well under a minute. Everything else is the default case. `replace` gives
+// other values to some of these entries (one entry may be set once: a second --set of it is an
+// error), e.g. short_case_args({{"Stop/Initial speed", "1200"}}).
+inline std::string
+short_case_args(const std::vector<std::pair<std::string, std::string>>& replace = {}) {
+  std::vector<std::pair<std::string, std::string>> sets = {
+      {"Mesh/Parameter file", std::string(BRAKE_SOURCE_DIR) + "/meshes/paper-disc-coarse.prm"},
+      {"Stop/Initial speed", "300"},
+      {"Judder/Overrides", "Output/Sample rate=1000"},
+      {"Analysis/Overrides", "Analysis/Judder order=2"},
+      {"Thermal/Overrides",
+       "Time stepping/Time step=0.05 | Time stepping/Output interval=0.05 | Output/ParaView "
+       "interval=0.5"}};
+  for (const auto& [key, value] : replace) {
+    bool found = false;
+    for (auto& s : sets)
+      if (s.first == key)
+        s.second = value, found = true;
+    if (!found)
+      sets.emplace_back(key, value);
+  }
+  std::string out;
+  for (const auto& [key, value] : sets)
+    out += " --set '" + key + "=" + value + "'";
+  return out;
 }
 
 /// `brake-judder <args>` (a shell command line), stdout and stderr in <scratch>/<log_name>.log.

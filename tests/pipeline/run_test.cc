@@ -212,10 +212,11 @@ TEST(PipelineRun, RerunWithUnchangedInputsReusesEveryFinishedStage) {
   EXPECT_GT(s["stages"]["thermal"]["elapsed_when_run_s"].get<double>(), 0.0);
 
   // A thermal parameter changes thermal, judder with T-M and compare, and nothing upstream.
-  const Result c =
-      run("reuse", short_case_args() + " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | "
-                                       "Time stepping/Output interval=0.05 | Output/ParaView "
-                                       "interval=0.5 | Convection/Coefficient multiplier=2'");
+  const Result c = run(
+      "reuse",
+      short_case_args({{"Thermal/Overrides", "Time stepping/Time step=0.05 | Time stepping/Output "
+                                             "interval=0.05 | Output/ParaView interval=0.5 | "
+                                             "Convection/Coefficient multiplier=2"}}));
   ASSERT_EQ(c.status, 0) << c.log;
   const nlohmann::json s2 = json_of(folder("reuse") / "summary.json");
   EXPECT_TRUE(s2["stages"]["mesh"]["reused"].get<bool>());
@@ -229,8 +230,9 @@ TEST(PipelineRun, AnalysisParameterChangeRerunsOnlyTheComparison) {
   fs::remove_all(folder("analysis-change"));
   ASSERT_EQ(run("analysis-change", short_case_args()).status, 0);
   const Result r =
-      run("analysis-change", short_case_args() + " --set 'Analysis/Overrides=Analysis/Judder "
-                                                 "order=2 | Analysis/Contribution smoothing=0.3'");
+      run("analysis-change",
+          short_case_args({{"Analysis/Overrides",
+                            "Analysis/Judder order=2 | Analysis/Contribution smoothing=0.3"}}));
   ASSERT_EQ(r.status, 0) << r.log;
   const nlohmann::json s = json_of(folder("analysis-change") / "summary.json");
   for (const char* stage : {"mesh", "judder (without T-M)", "thermal", "judder (with T-M)"})
@@ -240,9 +242,10 @@ TEST(PipelineRun, AnalysisParameterChangeRerunsOnlyTheComparison) {
   // same values in another order, plus an entry set to its default (as the declaration writes it),
   // reuse every stage.
   const Result same =
-      run("analysis-change", short_case_args() + " --set 'Analysis/Overrides=Analysis/Contribution "
-                                                 "smoothing=0.3 | Analysis/Judder order=2 | "
-                                                 "Analysis/Contribution grid=0.01'");
+      run("analysis-change",
+          short_case_args({{"Analysis/Overrides", "Analysis/Contribution smoothing=0.3 | "
+                                                  "Analysis/Judder order=2 | "
+                                                  "Analysis/Contribution grid=0.01"}}));
   ASSERT_EQ(same.status, 0) << same.log;
   const nlohmann::json s3 = json_of(folder("analysis-change") / "summary.json");
   for (const char* stage :
@@ -252,9 +255,9 @@ TEST(PipelineRun, AnalysisParameterChangeRerunsOnlyTheComparison) {
 
 TEST(PipelineRun, FailingStageIsNamedAndLeavesEarlierStagesIntactAndReusable) {
   fs::remove_all(folder("fail"));
-  const std::string bad = short_case_args() +
-                          " --set 'Thermal/Overrides=Time stepping/Time step=0.05 | "
-                          "Materials/No such material/Density=1'";
+  const std::string bad =
+      short_case_args({{"Thermal/Overrides",
+                        "Time stepping/Time step=0.05 | Materials/No such material/Density=1"}});
   const Result r = run("fail", bad);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.log.find("stage 'thermal' failed"), std::string::npos) << r.log;

@@ -172,7 +172,7 @@ TEST(StageApiRun, TheCommandLineAndTheTypedInputsGiveTheSameParameters) {
 TEST(StageApiRun, RunRefusesAStageFileThatContradictsTheCasesStopConditions) {
   const auto r =
       run_subcommand("run", "stage-api-conflict",
-                     short_case_args() + " --quiet --set 'Judder/Overrides=Stop/Line pressure=30'");
+                     short_case_args({{"Judder/Overrides", "Stop/Line pressure=30"}}) + " --quiet");
   EXPECT_EQ(r.status, 2) << r.log;
   for (const char* s : {"judder", "Stop/Line pressure = 30", "Stop/Line pressure = 45", "case"})
     EXPECT_NE(r.log.find(s), std::string::npos) << s << " in " << r.log;

@@ -5,7 +5,8 @@
 //
 // Positional arguments, options that take one value (may repeat: the values are collected) and
 // flags. An option the subcommand did not declare is an InputError naming it. "-h" is "--help"
-// wherever the subcommand declares --help.
+// wherever the subcommand declares --help. The values of --output and --record are output
+// folders, normalised by common::output_folder_argument ("jt/." is "jt"; "jt/.." is refused).
 #include "common/parameters.h"
 
 #include <functional>
@@ -33,6 +34,10 @@ public:
   std::vector<std::string> values(const std::string& option) const;
   /// InputError unless at most n positional arguments were given.
   void require_at_most_positional(std::size_t n, const std::string& usage) const;
+  /// InputError, before any work, unless every value given for these file options is a
+  /// regular file after resolving symbolic links (common::require_regular_file: a FIFO, a
+  /// directory, a device or a link loop is named with the option and the path).
+  void require_files(const std::vector<std::string>& options) const;
 
 private:
   std::vector<std::string> positional_;

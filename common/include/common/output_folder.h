@@ -17,13 +17,52 @@
 // Replacing a folder deletes what was in it. The constructor therefore refuses (InputError) a
 // final folder that exists and holds anything the manifest does not list (a user's files, a
 // measured run, another command's results): only an empty folder or one written by a
-// brake-judder command is replaced. Under MPI all ranks use rank 0's staging name; rank 0
+// brake-judder command is replaced. Two processes never write one folder at a time: the
+// constructor takes a FolderLock (below), and a second command into the same folder is refused
+// at its start, naming the first one's pid. Under MPI all ranks use rank 0's staging name; rank 0
 // creates and commits it (constructor and commit() are collective).
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace common {
+
+/// An output folder as the user named it (--output, --record), in the form the folder code
+/// works with: trailing separators and trailing "." components dropped ("jt/", "jt/." and
+/// "jt/./" are "jt": the same folder; a symbolic link "ln/." is the link "ln", as "ln/" always
+/// was). InputError naming `what` and the value for an empty name and for a name whose last
+/// component is ".." after a folder name ("jt/.."): which folder that is depends on symbolic
+/// links, and the folder is replaced as a whole, so it must be named directly ("..", "../.."
+/// are kept: they hold the working directory, which OutputFolder refuses with that reason). Inner
+/// "." and ".." are kept (the safety checks resolve them on the real file system).
+std::filesystem::path output_folder_argument(const std::string& value, const std::string& what);
+
+/// Exclusive use of an output folder by one process: flock(2) on "<folder>.tmp-lock" beside it
+/// (created if needed; it holds the owner's pid and command, so that a second process can name
+/// it). A second FolderLock on the same folder, in any process, throws InputError naming the
+/// folder and the owner; sibling folders have their own lock files. The lock ends with the
+/// object, or with its process however it ends (the kernel drops flock locks); the file is
+/// removed by the destructor and the interrupt handler, and a file left behind by a killed
+/// process is reused by the next owner (the ".tmp-" name is one the folder checks accept).
+/// A file system without flock support gives no lock (no error).
+class FolderLock {
+public:
+  FolderLock(const std::filesystem::path& folder,
+             const std::string& what,
+             const std::string& command);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+  /// "<folder>.tmp-lock".
+  static std::filesystem::path lock_file_of(const std::filesystem::path& folder);
+
+private:
+  std::filesystem::path file_;
+  int fd_ = -1;
+  int slot_ = -1; // interrupt registry
+};
 
 class OutputFolder {
 public:
@@ -54,6 +93,7 @@ private:
   bool root_ = true; // MPI rank 0 (or no MPI)
   bool committed_ = false;
   int slot_ = -1; // interrupt registry
+  std::unique_ptr<FolderLock> lock_; // rank 0: the folder is this process's until destruction
 };
 
 /// InputError unless `output` lies outside `input` (not the same folder, not inside it, and not

@@ -28,8 +28,13 @@ void parse_parameter_text(ParameterHandler& prm,
                           const std::string& name);
 
 /// Applies "Subsection/Sub/Entry=value" overrides (command line --set). Throws InputError if the
-/// entry does not exist or the value does not match its pattern.
+/// entry does not exist, the value does not match its pattern, or one entry is set twice in the
+/// list (as a .prm file may not set one entry twice).
 void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& overrides);
+
+/// The entry an override sets, "Subsection/Sub/Entry" with blanks around each part trimmed (so
+/// that "Stop / Line pressure=1" and "Stop/Line pressure=2" name one entry).
+std::string override_key(const std::string& override_text);
 
 /// A stage's own parameters as its user gave them: a parameter file (may be empty: the stage's
 /// defaults) and "Section/Entry=value" overrides applied after it (--set, or a case file's
@@ -57,7 +62,8 @@ void write_used_parameters(const ParameterHandler& prm,
 /// Prints the documented default parameter file (every entry with help text) to out.
 void print_default_parameters(const ParameterHandler& prm, std::ostream& out);
 
-/// Splits "a, b, c" into doubles; InputError naming `what` if an element is not a number.
+/// Splits "a, b, c" into doubles (blank text: the empty list); InputError naming `what` if an
+/// element is not a number or is empty ("45,,35", a trailing comma), naming its position.
 std::vector<double> parse_double_list(const std::string& text, const std::string& what);
 
 } // namespace common

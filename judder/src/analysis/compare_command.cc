@@ -4,6 +4,7 @@
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
 
@@ -206,9 +207,7 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
                                          {"--without", in.without},
                                          {"--with", in.with}});
   const auto input = [&](const std::filesystem::path& file, const std::string& option) {
-    std::error_code ec;
-    common::require(!file.empty() && std::filesystem::is_regular_file(file, ec),
-                    option + ": file '" + file.string() + "' not found");
+    common::require_regular_file(file, option);
     try {
       return JudderSeries::read_csv(file);
     } catch (const common::InputError& e) {
@@ -248,6 +247,7 @@ int compare_command(const std::vector<std::string>& args) {
           common::answer_help_or_print_parameters(cl, usage, CompareStage::declare_parameters))
     return *status;
   cl.require_at_most_positional(1, usage);
+  cl.require_files({"--without", "--with"});
   CompareStage::Inputs in;
   in.parameters = common::parameter_source(cl);
   for (const char* option : {"--without", "--with"})

@@ -1,0 +1,106 @@
+// common::require_regular_file / describe_file_type (common/file_input_checks.h) and
+// common::printable (common/errors.h) on the inputs a hostile user gives.
+#include "common/errors.h"
+#include "common/file_input_checks.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/stat.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(BRAKE_TEST_TMP) / "file-input-checks" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string error_of(const fs::path& p, const std::string& what) {
+  try {
+    common::require_regular_file(p, what);
+  } catch (const common::InputError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(FileInputChecks, EachKindOfNonRegularFileIsNamedWithTheOptionAndThePath) {
+  const fs::path d = scratch("kinds");
+  std::ofstream(d / "plain.csv") << "a\n1\n";
+  ASSERT_EQ(::mkfifo((d / "pipe").c_str(), 0644), 0);
+  fs::create_directories(d / "folder");
+  fs::create_symlink(d / "b", d / "a");
+  fs::create_symlink(d / "a", d / "b");
+  fs::create_symlink(d / "nowhere.csv", d / "dangling");
+  fs::create_symlink(d / "plain.csv", d / "link-to-plain");
+
+  EXPECT_EQ(error_of(d / "plain.csv", "--dtv"), "accepted");
+  EXPECT_EQ(error_of(d / "link-to-plain", "--dtv"), "accepted") << "links are resolved";
+  const std::string p = d.string();
+  EXPECT_EQ(error_of(d / "pipe", "--mesh"),
+            "--mesh '" + p + "/pipe' is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(error_of(d / "folder", "--mesh"),
+            "--mesh '" + p + "/folder' is a directory, not a regular file");
+  EXPECT_EQ(error_of("/dev/null", "--history"),
+            "--history '/dev/null' is a character device, not a regular file");
+  EXPECT_EQ(error_of(d / "a", "parameter file"),
+            "parameter file '" + p +
+                "/a' cannot be read: it is a symbolic-link loop (too many levels of symbolic "
+                "links)");
+  EXPECT_EQ(error_of(d / "dangling", "--sensors"),
+            "--sensors '" + p +
+                "/dangling' cannot be read: it is a symbolic link to a missing "
+                "file ('" +
+                p + "/nowhere.csv')");
+  EXPECT_EQ(error_of(d / "missing.csv", "--dtvT"), "--dtvT '" + p + "/missing.csv' does not exist");
+  EXPECT_EQ(error_of(d / "plain.csv" / "below", "--dtvT"),
+            "--dtvT '" + p + "/plain.csv/below' does not exist");
+  EXPECT_EQ(error_of("", "--dtvT"), "--dtvT: empty file name");
+  EXPECT_EQ(common::describe_file_type(d / "folder"), "a directory");
+  EXPECT_EQ(common::describe_file_type(d / "plain.csv"), "a regular file");
+  EXPECT_EQ(common::describe_file_type(d / "missing"), "missing");
+}
+
+TEST(FileInputChecks, ThePathInTheMessageIsPrintable) {
+  const fs::path d = scratch("printable");
+  EXPECT_EQ(error_of(d / "a\x1b[31m", "--dtv"),
+            "--dtv '" + d.string() + "/a\\x1b[31m' does not exist");
+}
+
+TEST(Printable, KeepsWellFormedUtf8AndEscapesEverythingElse) {
+  // Readable text a user writes: unchanged.
+  EXPECT_EQ(common::printable("30°C"), "30°C");
+  EXPECT_EQ(common::printable("Prüfstand Müller.prm"), "Prüfstand Müller.prm");
+  EXPECT_EQ(common::printable("€ 日本 \xF0\x9F\x98\x80"), "€ 日本 \xF0\x9F\x98\x80"); // 2-4 bytes
+  EXPECT_EQ(common::printable("plain ASCII ~"), "plain ASCII ~");
+  // Control bytes, as before.
+  EXPECT_EQ(common::printable(std::string("a\0b", 3)), "a\\x00b");
+  EXPECT_EQ(common::printable("a\tb\x7f"), "a\\x09b\\x7f");
+  // Not UTF-8: each offending byte as \xNN, the rest kept.
+  EXPECT_EQ(common::printable("30\xb0"
+                              "C"),
+            "30\\xb0C"); // Latin-1 degree sign
+  EXPECT_EQ(common::printable("M\xfcller"), "M\\xfcller");
+  EXPECT_EQ(common::printable("\xff\xfe"), "\\xff\\xfe");
+  EXPECT_EQ(common::printable("ab\xc3"), "ab\\xc3");                        // cut at the end
+  EXPECT_EQ(common::printable("\xe2\x82x"), "\\xe2\\x82x");                 // cut in the middle
+  EXPECT_EQ(common::printable("\xc0\xaf"), "\\xc0\\xaf");                   // overlong '/'
+  EXPECT_EQ(common::printable("\xe0\x80\xaf"), "\\xe0\\x80\\xaf");          // overlong, 3 bytes
+  EXPECT_EQ(common::printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");          // a UTF-16 surrogate
+  EXPECT_EQ(common::printable("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80"); // above U+10FFFF
+  EXPECT_EQ(common::printable("\x80"), "\\x80");                            // a lone continuation
+  // C1 control characters (well-formed, but controls): escaped.
+  EXPECT_EQ(common::printable("a\xc2\x9b"
+                              "31m"),
+            "a\\xc2\\x9b31m");
+  EXPECT_EQ(common::printable("\xc2\xa0"), "\xc2\xa0"); // no-break space: printable
+}
+
+} // namespace
