@@ -214,6 +214,9 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
       throw common::InputError(option + ": " + e.what());
     }
   };
+  // Both files checked before either is read (a FIFO would block the reader).
+  common::require_regular_file(in.without, "--without");
+  common::require_regular_file(in.with, "--with");
   const JudderSeries without = input(in.without, "--without");
   const JudderSeries with = input(in.with, "--with");
   common::OutputFolder out_folder(in.output, "compare");
@@ -247,7 +250,6 @@ int compare_command(const std::vector<std::string>& args) {
           common::answer_help_or_print_parameters(cl, usage, CompareStage::declare_parameters))
     return *status;
   cl.require_at_most_positional(1, usage);
-  cl.require_files({"--without", "--with"});
   CompareStage::Inputs in;
   in.parameters = common::parameter_source(cl);
   for (const char* option : {"--without", "--with"})
