@@ -4,6 +4,7 @@
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
 
@@ -291,15 +292,16 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
                                          {"--without", in.without},
                                          {"--with", in.with}});
   const auto input = [&](const std::filesystem::path& file, const std::string& option) {
-    std::error_code ec;
-    common::require(!file.empty() && std::filesystem::is_regular_file(file, ec),
-                    option + ": file '" + file.string() + "' not found");
+    common::require_regular_file(file, option);
     try {
       return JudderSeries::read_csv(file);
     } catch (const common::InputError& e) {
       throw common::InputError(option + ": " + e.what());
     }
   };
+  // Both files checked before either is read (a FIFO would block the reader).
+  common::require_regular_file(in.without, "--without");
+  common::require_regular_file(in.with, "--with");
   const JudderSeries without = input(in.without, "--without");
   const JudderSeries with = input(in.with, "--with");
   require_comparable_runs(without, with, options, in.without.string(), in.with.string());
