@@ -33,9 +33,11 @@ using closeloop_test::fitted;
 using closeloop_test::run_exe;
 using Result = closeloop_test::ExeResult;
 
-std::string short_stop(int seed) {
+std::string short_stop(int seed, const std::string& tail_s = "0.2") {
   return " --quiet --set \"Stop/Initial speed=300\""
-         " --set \"Measured run/Tail after standstill=0.2\""
+         " --set \"Measured run/Tail after standstill=" +
+         tail_s +
+         "\""
          " --set \"Measured run/Model output rate=8000\""
          " --set \"Measured run/Cold displacement channels=true\""
          " --set \"Discrepant truth/Seed=" +
@@ -49,8 +51,10 @@ fs::path dir(const std::string& tag) {
 nlohmann::json synth_and_close(const std::string& tag,
                                int seed,
                                const std::string& effect_args,
-                               const std::string& loop_args = "") {
-  return closeloop_test::synth_and_close(dir(tag), short_stop(seed) + effect_args, loop_args);
+                               const std::string& loop_args = "",
+                               const std::string& tail_s = "0.2") {
+  return closeloop_test::synth_and_close(dir(tag), short_stop(seed, tail_s) + effect_args,
+                                         loop_args);
 }
 
 // The issue's acceptance for one effect: ranked first after calibration, added alone, the
@@ -122,9 +126,9 @@ TEST(CloseLoop, TransducerErrorsOnADiscrepantRigAreFoundAsTheCombinationTheRunId
   // the loop holds one of them and fits the reading error at 45 bar (0.05 x 45 = 2.25 bar);
   // the torque offset shows after standstill (0.5 s tail) and in the speed balance.
   const auto j = synth_and_close("transducer", 34,
-                                 " --set \"Measured run/Tail after standstill=0.5\""
                                  " --set \"Effects/Transducer gain offset/Pressure gain=1.05\""
-                                 " --set \"Effects/Transducer gain offset/Torque offset=15\"");
+                                 " --set \"Effects/Transducer gain offset/Torque offset=15\"",
+                                 "", "0.5");
   ASSERT_NO_FATAL_FAILURE(expect_found_alone(j, "transducer_gain_offset"));
   const auto& a = j["added"][0];
   const double error_at_45 = fitted(a, "pressure_gain") * 45 + fitted(a, "pressure_offset") - 45;

@@ -245,14 +245,15 @@ fs::path judder_run(const std::string& name, const std::string& sets) {
   return d / "timeseries.csv";
 }
 
+// compare of the two series at Analysis/Judder order = `order` (each entry may be set once).
 closeloop_test::ExeResult compare(const fs::path& without,
                                   const fs::path& with,
-                                  const std::string& sets,
+                                  const std::string& order,
                                   const fs::path& out) {
   fs::remove_all(out);
   return run_exe("compare --quiet --set 'Analysis/Write PNG=false' --set 'Analysis/Judder "
-                 "order=2' " +
-                     sets + " --without " + without.string() + " --with " + with.string() +
+                 "order=" +
+                     order + "' --without " + without.string() + " --with " + with.string() +
                      " --output " + out.string(),
                  "checks-" + out.filename().string());
 }
@@ -264,7 +265,7 @@ TEST(MeasuredInputCommands, CompareOfTwoDifferentStopsIsAnErrorNamingBothValues)
   const fs::path c =
       judder_run("j300p", "--set 'Stop/Initial speed=300' --set 'Stop/Line pressure=44.9'");
   const fs::path out = fs::path(BRAKE_TEST_TMP) / "measured_input_checks" / "cmp";
-  auto r = compare(a, b, "", out);
+  auto r = compare(a, b, "2", out);
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_HAS(r.output, "not of the same stop: initial speed");
   EXPECT_HAS(r.output, "300 rpm in --without");
@@ -272,18 +273,18 @@ TEST(MeasuredInputCommands, CompareOfTwoDifferentStopsIsAnErrorNamingBothValues)
   EXPECT_HAS(r.output, "Stop/Initial speed");
   EXPECT_FALSE(fs::exists(out));
   // 0.2 % apart in the line pressure: compared, with a warning naming both.
-  r = compare(a, c, "", out);
+  r = compare(a, c, "2", out);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_HAS(r.output, "warning: compare: the two runs are not of the same stop: line pressure");
   EXPECT_HAS(r.output, "45 bar in --without");
   EXPECT_HAS(r.output, "44.9 bar in --with");
   // The same stop: no word.
-  r = compare(a, a, "", out);
+  r = compare(a, a, "2", out);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
   // A judder order above the Nyquist frequency (2 kHz output: 1 kHz; order 500 at 300 rpm is
   // 2.5 kHz).
-  r = compare(a, a, "--set 'Analysis/Judder order=500'", out);
+  r = compare(a, a, "500", out);
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_HAS(r.output, "Analysis/Judder order = 500: at 300 rpm");
   EXPECT_HAS(r.output, "its frequency is 2500 Hz, at or above the Nyquist frequency 1000 Hz");
