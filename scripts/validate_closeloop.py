@@ -59,9 +59,10 @@ def effect_cases(seeds):
                  SHORT + d + ['Effects/Hub run-out/Amplitude=30', 'Effects/Hub run-out/Phase=60']),
             case('j-transducer-%d' % s, 'transducer_gain_offset',
                  {'pressure_reading_error': 0.05 * 45.0, 'torque_offset': 15.0},
-                 SHORT + d + ['Measured run/Tail after standstill=0.5',
-                              'Effects/Transducer gain offset/Pressure gain=1.05',
-                              'Effects/Transducer gain offset/Torque offset=15']),
+                 [x for x in SHORT if not x.startswith('Measured run/Tail after standstill=')] + d +
+                 ['Measured run/Tail after standstill=0.5',
+                  'Effects/Transducer gain offset/Pressure gain=1.05',
+                  'Effects/Transducer gain offset/Torque offset=15']),
             case('b-radiation-%d' % s, 'disc_radiation', {'emissivity': 0.6},
                  HOT + d + ['Stop/Initial disc temperature=300', 'Effects/Disc radiation/Emissivity=0.6']),
             case('d-convection-%d' % s, 'convection_error', {'convection_scale': 1.6},
