@@ -1,6 +1,9 @@
 #pragma once
 // Shared by the closeloop command-line tests: run the built executable with a log, read files,
 // and the synth -> close-loop round of the acceptance tests.
+#include "closeloop/measured_run.h"
+#include "common/errors.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -36,6 +39,42 @@ inline ExeResult run_exe(const std::string& args, const std::string& log_name) {
       std::string(BRAKE_JUDDER_EXE) + " " + args + " > " + log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
+}
+
+/// A measured-run folder d (emptied first) of run.json, channels.csv and a uniform 1 um dtv0.csv
+/// at 95.7 mm, for the reader's tests.
+inline std::string uniform_dtv0() {
+  std::string s = "angle_deg,radius_mm,inner_um,outer_um\n";
+  for (int a = 0; a < 360; a += 30)
+    s += std::to_string(a) + ",95.7,1,1\n";
+  return s;
+}
+inline fs::path
+write_run_folder(const fs::path& d, const std::string& json, const std::string& channels) {
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "run.json") << json;
+  std::ofstream(d / "channels.csv") << channels;
+  std::ofstream(d / "dtv0.csv") << uniform_dtv0();
+  return d;
+}
+
+/// The InputError MeasuredRun::read(d) throws (a test failure if it reads).
+inline std::string read_error(const fs::path& d) {
+  try {
+    (void)closeloop::MeasuredRun::read(d);
+  } catch (const common::InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "reading " << d << " did not fail";
+  return "";
+}
+
+/// s with the first `from` replaced by `to` (a test failure if there is none).
+inline std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
 }
 
 /// The acceptance round: `synth` with synth_args into <folder>/run, then `close-loop --fast`

@@ -14,6 +14,8 @@
 
 namespace fs = std::filesystem;
 using closeloop::MeasuredRun;
+using closeloop_test::read_error;
+using closeloop_test::replace;
 using closeloop_test::run_exe;
 using closeloop_test::slurp;
 
@@ -43,39 +45,11 @@ std::string channels(double t_end = 2.4, double pressure = 40.0) {
   return os.str();
 }
 
-std::string dtv0() {
-  std::string s = "angle_deg,radius_mm,inner_um,outer_um\n";
-  for (int a = 0; a < 360; a += 30)
-    s += std::to_string(a) + ",95.7,1,1\n";
-  return s;
-}
-
 fs::path make_run(const std::string& name,
                   const std::string& json = run_json,
                   const std::string& ch = channels()) {
-  const fs::path d = fs::path(BRAKE_TEST_TMP) / "hostile_runs" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  std::ofstream(d / "run.json") << json;
-  std::ofstream(d / "channels.csv") << ch;
-  std::ofstream(d / "dtv0.csv") << dtv0();
-  return d;
-}
-
-std::string read_error(const fs::path& d) {
-  try {
-    (void)MeasuredRun::read(d);
-  } catch (const common::InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "reading " << d << " did not fail";
-  return "";
-}
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  return s.replace(p, from.size(), to);
+  return closeloop_test::write_run_folder(fs::path(BRAKE_TEST_TMP) / "hostile_runs" / name, json,
+                                          ch);
 }
 
 #define EXPECT_HAS(msg, fragment)                                                                  \
