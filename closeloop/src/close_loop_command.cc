@@ -420,7 +420,8 @@ int close_loop_command(const std::vector<std::string>& args) {
   const common::CommandLine cl(
       args, {"--output", "--set", "--effects"},
       {"--fast", "--print-parameters", "--print-priors", "--help", "--quiet"});
-  if (const auto status = common::answer_help_or_print_parameters(cl, usage, declare))
+  // Its positional arguments are run folders: --print-parameters applies --set only.
+  if (const auto status = common::answer_help_or_print_parameters(cl, usage, declare, false))
     return *status;
   common::ParameterHandler prm;
   declare(prm);

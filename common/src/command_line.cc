@@ -89,7 +89,8 @@ ParameterSource parameter_source(const CommandLine& cl) {
 
 std::optional<int> answer_help_or_print_parameters(const CommandLine& cl,
                                                    const std::string& usage,
-                                                   const DeclareParameters& declare) {
+                                                   const DeclareParameters& declare,
+                                                   bool positional_is_parameter_file) {
   if (cl.flag("--help")) {
     std::cout << usage;
     if (!usage.empty() && usage.back() != '\n')
@@ -97,15 +98,16 @@ std::optional<int> answer_help_or_print_parameters(const CommandLine& cl,
     return 0;
   }
   if (cl.flag("--print-parameters")) {
+    // Alone: the documented defaults. With a parameter file or --set: the parameters as they
+    // resolve (the file read and checked, then --set), which is what `judder my.prm
+    // --print-parameters` asks for; before, the file was ignored and the defaults printed, even
+    // for a file that did not exist.
+    ParameterSource source;
+    if (positional_is_parameter_file && !cl.positional().empty())
+      source.file = cl.positional().front();
+    source.overrides = cl.values("--set");
     common::ParameterHandler prm;
-    declare(prm);
-    // The defaults are printed, but a --set given with the flag is still checked: an invalid
-    // one is an error (exit != 0), not silently dropped.
-    {
-      common::ParameterHandler check;
-      declare(check);
-      apply_overrides(check, cl.values("--set"));
-    }
+    declare_and_apply(prm, declare, source);
     // Under mpirun every rank runs the command: one copy of the file, not N interleaved.
     if (mpi::rank() == 0)
       print_default_parameters(prm, std::cout);

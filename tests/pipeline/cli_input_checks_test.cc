@@ -455,3 +455,22 @@ TEST(CliInputChecks, ASecondRunIntoTheSameRunFolderIsRefusedAtItsStart) {
 }
 
 } // namespace
+
+// `judder case.prm --print-parameters`: before, the file was ignored and the defaults printed
+// (a file that did not exist: exit 0); now the parameters as the file and --set resolve them,
+// each still documented, and a missing file is an error.
+TEST(CliInputChecks, PrintParametersWithAParameterFilePrintsWhatTheFileResolvesTo) {
+  const fs::path d = fresh("print-file");
+  std::ofstream(d / "p30.prm") << "subsection Stop\n  set Line pressure = 30\nend\n";
+  const Result r =
+      run_timed("judder " + q(d / "p30.prm") + " --print-parameters --set 'Stop/Initial speed=600'",
+                "cli-checks/print-file");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "set Line pressure            = 30   # default: 45");
+  EXPECT_HAS(r.log, "set Initial speed            = 600");
+  EXPECT_HAS(r.log, "[bar] Applied brake line pressure P0");
+  const Result missing = run_timed("judder " + q(d / "missing.prm") + " --print-parameters",
+                                   "cli-checks/print-missing");
+  EXPECT_EQ(missing.status, 2) << missing.log;
+  EXPECT_HAS(missing.log, "missing.prm' does not exist");
+}

@@ -53,12 +53,15 @@ ParameterSource parameter_source(const CommandLine& cl);
 using DeclareParameters = std::function<void(common::ParameterHandler&)>;
 
 /// The preamble every subcommand shares, in one order: -h/--help prints `usage`;
-/// --print-parameters prints the documented defaults that `declare` gives (on the first MPI
-/// rank only, when MPI runs). Returns the exit status (0) when one of them was given, else
-/// nothing: the command goes on with its input.
+/// --print-parameters prints the parameters that `declare` gives, documented (on the first MPI
+/// rank only, when MPI runs): the defaults, or, with a parameter file (the first positional
+/// argument, unless positional_is_parameter_file is false) or --set, the values they resolve to
+/// (an invalid file or --set is an error). Returns the exit status (0) when one of them was
+/// given, else nothing: the command goes on with its input.
 std::optional<int> answer_help_or_print_parameters(const CommandLine& cl,
                                                    const std::string& usage,
-                                                   const DeclareParameters& declare);
+                                                   const DeclareParameters& declare,
+                                                   bool positional_is_parameter_file = true);
 
 /// Declares the command's parameters into `prm` and applies `source` (its file, then --set):
 /// every value checked against its pattern, an InputError naming the file or the --set.
