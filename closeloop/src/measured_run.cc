@@ -315,12 +315,7 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
     run.check_sample_rate(jfile, t.file, t.line_of_row);
   else {
     // Median sampling interval: robust to jitter and to gaps.
-    const auto& time = run.channels_.time_s();
-    std::vector<double> dt;
-    for (std::size_t k = 1; k < time.size(); ++k)
-      dt.push_back(time[k] - time[k - 1]);
-    std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-    c.sample_rate_Hz = 1.0 / dt[dt.size() / 2];
+    c.sample_rate_Hz = 1.0 / common::median_spacing(run.channels_.time_s());
     run.filled_.push_back(cat("sample_rate_Hz = ", c.sample_rate_Hz,
                               " (estimated from the median interval of time_s)"));
   }
@@ -584,11 +579,7 @@ void MeasuredRun::check_sample_rate(const std::string& json_file,
   // factor that is a unit's (time_s in ms, us or min) is an error; any other disagreement beyond
   // +-15 % a warning.
   const auto& t = channels_.time_s();
-  std::vector<double> dt;
-  for (std::size_t k = 1; k < t.size(); ++k)
-    dt.push_back(t[k] - t[k - 1]);
-  std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-  const double found = dt[dt.size() / 2], declared = 1.0 / conditions_.sample_rate_Hz;
+  const double found = common::median_spacing(t), declared = 1.0 / conditions_.sample_rate_Hz;
   const double r = found / declared;
   if (r >= 0.85 && r <= 1.0 / 0.85)
     return;

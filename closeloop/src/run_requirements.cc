@@ -34,14 +34,9 @@ void require_usable_for_close_loop(const MeasuredRun& run,
                       min_revolutions_for_close_loop, " (the record is too short)"));
   // The lower of the declared rate and that of time_s (its median interval): a run.json that
   // declares more samples than the record holds does not pass for a finely sampled run.
-  std::vector<double> dt;
-  for (std::size_t k = 1; k < t.size(); ++k)
-    dt.push_back(t[k] - t[k - 1]);
   double rate = run.conditions().sample_rate_Hz;
-  if (!dt.empty()) {
-    std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2), dt.end());
-    rate = std::min(rate, 1.0 / dt[dt.size() / 2]);
-  }
+  if (const double dt = common::median_spacing(t); dt > 0)
+    rate = std::min(rate, 1.0 / dt);
   const double rev_per_s = run.conditions().initial_speed_rpm / 60.0;
   const double samples_per_rev = rate / rev_per_s;
   const int needed = 2 * (2 * max_order + 1);

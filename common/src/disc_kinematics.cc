@@ -10,6 +10,16 @@
 
 namespace common {
 
+double median_spacing(const std::vector<double>& x) {
+  if (x.size() < 2)
+    return 0.0;
+  std::vector<double> d(x.size() - 1);
+  for (std::size_t i = 1; i < x.size(); ++i)
+    d[i - 1] = x[i] - x[i - 1];
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
 std::vector<double> fill_gaps(const std::vector<double>& t, const std::vector<double>& y) {
   const std::size_t n = y.size();
   std::vector<double> out(y);

@@ -20,6 +20,10 @@ namespace common {
 /// value. All NaN: zeros. Pre: t strictly increasing, same length as y.
 std::vector<double> fill_gaps(const std::vector<double>& t, const std::vector<double>& y);
 
+/// Median spacing of x (the nominal sampling interval of jittery data, robust to gaps); 0 for
+/// fewer than two samples.
+double median_spacing(const std::vector<double>& x);
+
 /// Cumulative trapezoidal integral of a speed [rpm] over t [s] in degrees, starting at 0.
 std::vector<double> integrate_speed_deg(const std::vector<double>& t,
                                         const std::vector<double>& speed_rpm);

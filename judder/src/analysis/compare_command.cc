@@ -3,6 +3,7 @@
 #include "common/atomic_file.h"
 #include "common/command_line.h"
 #include "common/csv_table.h"
+#include "common/disc_kinematics.h"
 #include "common/errors.h"
 #include "common/file_input_checks.h"
 #include "common/output_folder.h"
@@ -141,32 +142,26 @@ void require_comparable_runs(const JudderSeries& without,
          {std::tuple<const JudderSeries&, const std::string&, const char*>{without, without_name,
                                                                            "--without"},
           {with, with_name, "--with"}}) {
-      std::vector<double> dt;
       double n_max = 0;
-      for (std::size_t k = 0; k < s.size(); ++k) {
-        if (k > 0)
-          dt.push_back(s.time_s[k] - s.time_s[k - 1]);
+      for (std::size_t k = 0; k < s.size(); ++k)
         if (s.time_s[k] >= o.t_begin_s && s.time_s[k] <= o.t_end_s && std::isfinite(s.speed_rpm[k]))
           n_max = std::max(n_max, s.speed_rpm[k]);
-      }
-      if (dt.empty() || !(n_max > 0))
+      const double dt = common::median_spacing(s.time_s);
+      if (!(dt > 0) || !(n_max > 0))
         continue;
-      std::nth_element(dt.begin(), dt.begin() + static_cast<std::ptrdiff_t>(dt.size() / 2),
-                       dt.end());
-      const double nyquist = 0.5 / dt[dt.size() / 2];
+      const double nyquist = 0.5 / dt;
       const double f = o.judder_order * n_max / 60.0;
       if (f >= nyquist)
-        throw common::InputError(
-            cat("Analysis/Judder order = ", o.judder_order, ": at ", n_max,
-                " rpm (the highest speed of ", option, " ", name,
-                " in the analysed window) its frequency is ", f,
-                " Hz, at or above the Nyquist frequency ", nyquist, " Hz of that series (samples ",
-                dt[dt.size() / 2],
-                " s apart): the series cannot resolve that order; expected an order "
-                "below ",
-                60.0 * nyquist / n_max,
-                " (or a series written at a higher Output/Sample "
-                "rate)"));
+        throw common::InputError(cat(
+            "Analysis/Judder order = ", o.judder_order, ": at ", n_max,
+            " rpm (the highest speed of ", option, " ", name,
+            " in the analysed window) its frequency is ", f,
+            " Hz, at or above the Nyquist frequency ", nyquist, " Hz of that series (samples ", dt,
+            " s apart): the series cannot resolve that order; expected an order "
+            "below ",
+            60.0 * nyquist / n_max,
+            " (or a series written at a higher Output/Sample "
+            "rate)"));
     }
 }
 

@@ -49,16 +49,6 @@ Samples finite_samples(const std::vector<double>& x, const std::vector<double>& 
   return s;
 }
 
-double median_spacing(const std::vector<double>& x) {
-  if (x.size() < 2)
-    return 0.0;
-  std::vector<double> d(x.size() - 1);
-  for (std::size_t i = 1; i < x.size(); ++i)
-    d[i - 1] = x[i] - x[i - 1];
-  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-  return d[d.size() / 2];
-}
-
 void interpolate(const Samples& s,
                  const std::vector<double>& xq,
                  double max_gap,

@@ -5,6 +5,8 @@
 // Measured dynamometer runs (../shared/spec/measured-run-format.md) have jittery sampling and NaN
 // dropouts; every routine here therefore works on (abscissa, value) pairs with arbitrary spacing
 // and treats NaN as "no sample", never as a number.
+#include "common/disc_kinematics.h"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -26,8 +28,8 @@ struct Samples {
 };
 Samples finite_samples(const std::vector<double>& x, const std::vector<double>& y);
 
-/// Median spacing of x (the nominal sampling interval of jittery data).
-double median_spacing(const std::vector<double>& x);
+/// Median spacing of x (the nominal sampling interval of jittery data): common's.
+using common::median_spacing;
 
 /// Linear interpolation of the samples s at the (ascending) points xq. A point is `valid` when it
 /// lies inside [s.x.front(), s.x.back()] and the gap between its two bracketing samples is at most
