@@ -26,7 +26,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp:print_suppressions=0}
   cd build-sanitize
-  ctest --output-on-failure -j "$jobs" --timeout 2700 "$@"
+  # The slowest test (the shipped close-loop example, 261 s plain) took 2757 s sanitized on the
+  # loaded 2-core machine (docs/hardening.md): 5400 s leaves room, a hang still ends.
+  ctest --output-on-failure -j "$jobs" --timeout 5400 "$@"
   exit
 fi
 bash scripts/build.sh

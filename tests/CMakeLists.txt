@@ -45,8 +45,15 @@ add_test(NAME Install.UserProgramBuiltOnTheInstalledPackageMatchesTheSlabSolutio
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tmp/consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+# Under the sanitizers the install and the consumer's build take 6 min on an idle core (2 min
+# plain); CTest's --timeout does not override a test's own TIMEOUT, so the sanitized build sets it.
+if(BRAKE_SANITIZE)
+  set(_install_timeout 3600)
+else()
+  set(_install_timeout 900)
+endif()
 set_tests_properties(Install.UserProgramBuiltOnTheInstalledPackageMatchesTheSlabSolution PROPERTIES
-  LABELS "install;integration;slow" TIMEOUT 900
+  LABELS "install;integration;slow" TIMEOUT ${_install_timeout}
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Python users (docs/formats.md): every CSV of the smoke run of `brake-judder run`
