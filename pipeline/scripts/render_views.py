@@ -63,8 +63,11 @@ def restart_under_xvfb_if_headless(args):
         fail("no DISPLAY and no xvfb-run: Debian's VTK renders through X; install the package "
              "xvfb (scripts/install-deps.sh does) or run inside an X session")
     env = dict(os.environ, **{UNDER_XVFB: "1"})
-    screen = "-screen 0 %dx%dx24" % (max(args.width, 640), max(args.height, 480))
-    os.execve(xvfb_run, [xvfb_run, "-a", "-s", screen, sys.executable] + sys.argv, env)
+    # -noreset: each view opens and closes its own X connection, and by default Xvfb resets
+    # when its last client leaves; a view connecting during that reset was refused ("bad X
+    # server connection", seen once on a loaded machine after the first PNG had been written).
+    server = "-noreset -screen 0 %dx%dx24" % (max(args.width, 640), max(args.height, 480))
+    os.execve(xvfb_run, [xvfb_run, "-a", "-s", server, sys.executable] + sys.argv, env)
 
 
 def series(pvd):
