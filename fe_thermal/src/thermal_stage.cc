@@ -1,6 +1,7 @@
 #include "fe_thermal/thermal_stage.h"
 
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/mpi_session.h"
 #include "common/output_folder.h"
 #include "fe_thermal/mpi_backend.h"
@@ -75,6 +76,9 @@ ThermalStage::Outputs ThermalStage::run(const Inputs& in) {
     prm.enter_subsection("Stop");
     const std::filesystem::path history = prm.get("History file");
     prm.leave_subsection();
+    // Named by its parameter before the mesh is read (the reader would say "file ..." only).
+    if (!history.empty())
+      common::require_regular_file(history, "Stop/History file");
     common::require_output_holds_no_input(
         in.output, "thermal --output",
         {{"the parameter file", in.parameters.file},

@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/face_runout.h"
+#include "common/file_input_checks.h"
 #include "common/progress.h"
 #include "common/thermal_dtv_table.h"
 
@@ -25,6 +26,7 @@ std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& 
     common::require(!p.dtv0_file.empty(),
                     "Excitation/DTV0 source = file but no file given (Excitation/DTV0 file or "
                     "--dtv)");
+    common::require_regular_file(p.dtv0_file, "Excitation/DTV0 file");
     const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
     e->set_dtv0_runout(runout, r_mm, p.dtv0_file_harmonics);
   }
@@ -32,6 +34,8 @@ std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& 
                   common::cat("judder: both an in-memory thermal table (thermal_table) and "
                               "Excitation/Thermal table = '",
                               p.thermal_file, "' are set; give one DTV_T source"));
+  if (!p.thermal_table && !p.thermal_file.empty())
+    common::require_regular_file(p.thermal_file, "Excitation/Thermal table");
   if (p.thermal_table || !p.thermal_file.empty()) {
     const auto table =
         p.thermal_table ? *p.thermal_table : common::ThermalDtvTable::read(p.thermal_file);

@@ -6,6 +6,7 @@
 #include "common/file_input_checks.h"
 #include "judder/judder_parameters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -221,6 +222,24 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
                    ? "no DTV0 is given (Inputs/DTV0 file and Inputs/DTV0 harmonics are empty)"
                    : "every amplitude of Inputs/DTV0 harmonics = '" +
                          common::printable(c.dtv0_harmonics) + "' is zero";
+    } else {
+      // A measured file: the judder model is excited by the thickness variation alone
+      // (common::FaceRunout::dtv_um, what judder's excitation samples at 0.05 deg), so a file
+      // whose thickness inner + outer is the same at every angle of each radius (all zeros, or a
+      // pure axial run-out inner = -outer) is a zero DTV0 too. Read here, so that a bad file is
+      // reported before any stage runs.
+      const common::FaceRunout runout = common::FaceRunout::read_csv(c.dtv0_file);
+      double peak_um = 0;
+      for (const double r : runout.radii_mm())
+        for (int k = 0; k < 7200; ++k)
+          peak_um = std::max(peak_um, std::abs(runout.dtv_um(0.05 * k, r)));
+      // 1e-9 um: the rounding of the circumferential mean, not a measurable thickness.
+      if (peak_um < 1e-9)
+        zero = "Inputs/DTV0 file = '" + common::printable(c.dtv0_file.string()) +
+               "' has the same thickness (inner_um + outer_um) at every angle of each of its " +
+               std::to_string(runout.radii_mm().size()) +
+               " radii (the judder model is excited by the thickness variation only, not by "
+               "run-out)";
     }
     if (!zero.empty() && c.thermo_mechanical)
       throw common::InputError(

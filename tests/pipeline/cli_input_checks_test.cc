@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -160,6 +161,31 @@ TEST(CliInputChecks, FilesOfACaseAndOfARunFolderAreRefusedUpFrontUnlessRegular) 
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_HAS(r.log, "measured run file '" + (runf / "run.json").string() + "'");
   EXPECT_HAS(r.log, "a FIFO (named pipe)");
+}
+
+// The stages' own file parameters (set by --set or a parameter file, not by an option) are
+// named by the parameter, before anything is read: a FIFO would block a reader.
+TEST(CliInputChecks, FileParametersOfTheStagesAreNamedWhenNotRegular) {
+  const fs::path d = fresh("stage-files");
+  const Special s = make_special(d);
+  struct Case {
+    std::string command, entry, extra;
+    fs::path path;
+    std::string kind;
+  };
+  for (const Case& c :
+       std::vector<Case>{{"judder", "Excitation/DTV0 file", " --set 'Excitation/DTV0 source=file'",
+                          s.fifo, "a FIFO (named pipe)"},
+                         {"judder", "Excitation/Thermal table", "", s.dir, "a directory"},
+                         {"thermal", "Stop/History file", "", s.fifo, "a FIFO (named pipe)"}}) {
+    const fs::path out = d / ("out-" + c.command);
+    const Result r = run_timed(c.command + " --set " + q(c.entry + "=" + c.path.string()) +
+                                   c.extra + " --output " + q(out),
+                               "cli-checks/stage-" + c.command);
+    EXPECT_EQ(r.status, 2) << c.entry << ": " << r.log;
+    EXPECT_HAS(r.log, c.entry + " '" + c.path.string() + "' is " + c.kind);
+    EXPECT_FALSE(fs::exists(out)) << c.entry;
+  }
 }
 
 TEST(CliInputChecks, OutputWithATrailingDotIsTheFolderItselfAndDotDotIsRefused) {
@@ -363,6 +389,35 @@ TEST(CliInputChecks, AZeroDtv0IsRefusedUpFrontNamingInputsDtv0Scale) {
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_HAS(r.log, "Inputs/DTV0 scale = 0");
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A dtv0.csv whose thickness inner_um + outer_um is the same at every angle of each radius
+// gives the judder no excitation (it samples the thickness variation only): all zeros, or a pure
+// axial run-out (inner = -outer, 30 um first order). One reading 1 um thicker makes a DTV0.
+TEST(CliInputChecks, ADtv0FileOfConstantThicknessIsAZeroDtv0NamingTheFile) {
+  const fs::path d = folder("cli-checks/dtv0-file-zero");
+  fs::create_directories(d);
+  const auto write = [&](const std::string& name, double bump_um) {
+    std::ofstream f(d / name);
+    f << "angle_deg,radius_mm,inner_um,outer_um\n";
+    for (const double r : {85.0, 105.0})
+      for (int k = 0; k < 72; ++k) {
+        const double lro = name == "zeros.csv" ? 0.0 : 30 * std::cos(k * 5 * M_PI / 180);
+        f << k * 5 << ',' << r << ',' << lro + (k == 7 && r == 105.0 ? bump_um : 0.0) << ',' << -lro
+          << '\n';
+      }
+    return (d / name).string();
+  };
+  for (const std::string name : {"zeros.csv", "runout.csv"}) {
+    const std::string m = case_error({"Inputs/DTV0 file=" + write(name, 0)});
+    EXPECT_HAS(m, "Inputs/DTV0 file = '" + (d / name).string() + "' has the same thickness");
+    EXPECT_HAS(m, "each of its 2 radii");
+    EXPECT_HAS(m, "the DTV0 is zero everywhere");
+    // Without the comparison it is a warning, as for harmonics.
+    EXPECT_NO_THROW(
+        (void)parse_case({"Inputs/DTV0 file=" + (d / name).string(), "Chain/Coupling=none"}));
+  }
+  EXPECT_NO_THROW((void)parse_case({"Inputs/DTV0 file=" + write("bump.csv", 1.0)}));
 }
 
 // Runs f in a forked child; its exit status (0: f returned true).
