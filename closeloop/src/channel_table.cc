@@ -58,6 +58,13 @@ void ChannelTable::remove(const std::string& name) {
   values_.erase(values_.begin() + static_cast<std::ptrdiff_t>(j));
 }
 
+void ChannelTable::drop_front(std::size_t n) {
+  n = std::min(n, time_s_.size());
+  time_s_.erase(time_s_.begin(), time_s_.begin() + static_cast<std::ptrdiff_t>(n));
+  for (auto& v : values_)
+    v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
+}
+
 double interpolate_linear(const std::vector<double>& x, const std::vector<double>& y, double xq) {
   const std::size_t n = x.size();
   if (n == 0)

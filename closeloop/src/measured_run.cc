@@ -310,9 +310,11 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   }
   run.validate_channels(t.file, t.line_of_row);
   run.place_time_origin(t.file);
+  std::vector<std::size_t> line_of_row = t.line_of_row; // of the rows kept
+  run.drop_pre_trigger(t.file, line_of_row);
 
   if (rate_given)
-    run.check_sample_rate(jfile, t.file, t.line_of_row);
+    run.check_sample_rate(jfile, t.file, line_of_row);
   else {
     // Median sampling interval: robust to jitter and to gaps.
     c.sample_rate_Hz = 1.0 / common::median_spacing(run.channels_.time_s());
@@ -329,8 +331,8 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   run.compute_disc_angle(t.file);
   run.check_complete_stop(t.file);
   run.check_declared_conditions(jfile, t.file);
-  run.check_stop_mechanics(jfile, t.file, t.line_of_row);
-  run.check_encoder_angle(t.file, t.line_of_row);
+  run.check_stop_mechanics(jfile, t.file, line_of_row);
+  run.check_encoder_angle(t.file, line_of_row);
 
   // ---- dtv0.csv: common::FaceRunout implements the spec's rules; the rows are kept verbatim so
   // that a run can be written back unchanged.
@@ -533,6 +535,19 @@ double MeasuredRun::start_speed_rpm() const {
 }
 
 namespace {
+// The speed integral I (integrate_speed_deg of rpm over t) at time tq: interpolated inside the
+// record, extrapolated linearly with the end speeds outside it.
+double speed_integral_at(const std::vector<double>& t,
+                         const std::vector<double>& rpm,
+                         const std::vector<double>& I,
+                         double tq) {
+  if (tq <= t.front())
+    return -6.0 * rpm.front() * (t.front() - tq);
+  if (tq >= t.back())
+    return I.back() + 6.0 * rpm.back() * (tq - t.back());
+  return interpolate_linear(t, I, tq);
+}
+
 // A hint at the unit of time_s when a ratio of time spans (found / expected) is that of a
 // common wrong unit.
 std::string time_unit_hint(double ratio) {
@@ -568,6 +583,60 @@ void MeasuredRun::place_time_origin(const std::string& file) {
                           conditions_.disc_angle_at_t0_deg ? " (and disc_angle_at_t0_deg is the "
                                                              "angle at that sample)"
                                                            : ""));
+}
+
+void MeasuredRun::drop_pre_trigger(const std::string& file, std::vector<std::size_t>& line_of_row) {
+  // A logger triggered before the brake is applied records the disc turning without pressure
+  // first. The models apply the line pressure at t = 0, so that part would be fitted as a stop
+  // that does not slow down: it is left out, and the times (and a declared a(0)) are taken
+  // from the application. A pressure's rise shorter than max_start_time_s stays as it is.
+  auto& t = channels_.time_s();
+  const auto& pressure = channels_.values("pressure_bar");
+  std::vector<double> p_valid;
+  for (const double p : pressure)
+    if (std::isfinite(p))
+      p_valid.push_back(p);
+  if (p_valid.size() < 2)
+    return;
+  std::sort(p_valid.begin(), p_valid.end());
+  const double p99 =
+      p_valid[static_cast<std::size_t>(0.99 * static_cast<double>(p_valid.size() - 1))];
+  if (!(p99 > 0))
+    return;
+  const double threshold = application_pressure_fraction * p99;
+  std::size_t k_app = 0;
+  while (k_app < t.size() && !(pressure[k_app] >= threshold))
+    ++k_app;
+  if (k_app == t.size() || !(t[k_app] - t.front() > max_start_time_s))
+    return;
+  const double t_app = t[k_app];
+  const std::vector<double> rpm = common::fill_gaps(t, channels_.values("speed_rpm"));
+  double advance_deg = 0;
+  if (conditions_.disc_angle_at_t0_deg) {
+    // a(0) was declared at time_s = 0 of the record as read: carried to the application.
+    const std::vector<double> I = common::integrate_speed_deg(t, rpm);
+    advance_deg = I[k_app] - speed_integral_at(t, rpm, I, 0.0);
+    conditions_.disc_angle_at_t0_deg =
+        common::wrap_degrees(*conditions_.disc_angle_at_t0_deg + advance_deg);
+  }
+  const std::size_t line_app = k_app < line_of_row.size() ? line_of_row[k_app] : k_app;
+  warnings_.push_back(
+      cat(file, ": the brake is applied at time_s = ", t_app, " s (line ", line_app,
+          ": pressure_bar first reaches ", application_pressure_fraction * 100,
+          " % of its 99th percentile ", p99, " bar, at ", rpm[k_app], " rpm), ", t_app - t.front(),
+          " s after the first sample: the ", k_app,
+          " samples before it (a pre-trigger part) are left out and the times taken from the "
+          "application (time_s - ",
+          t_app, " s)",
+          conditions_.disc_angle_at_t0_deg
+              ? cat(", disc_angle_at_t0_deg carried to it (", advance_deg,
+                    " deg later: ", *conditions_.disc_angle_at_t0_deg, " deg)")
+              : std::string()));
+  channels_.drop_front(k_app);
+  for (auto& x : t)
+    x -= t_app;
+  line_of_row.erase(line_of_row.begin(), line_of_row.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                                                   k_app, line_of_row.size())));
 }
 
 void MeasuredRun::check_sample_rate(const std::string& json_file,
@@ -775,13 +844,7 @@ void MeasuredRun::compute_disc_angle(const std::string& file) {
   }
   // a(t) = a(0) + int_0^t 6 n dt; a(0) is at time_s = 0 (I interpolated there, extrapolated
   // linearly with the end speeds if the record does not contain t = 0).
-  double I0;
-  if (0.0 <= t.front())
-    I0 = -6.0 * rpm.front() * (t.front() - 0.0);
-  else if (0.0 >= t.back())
-    I0 = I.back() + 6.0 * rpm.back() * (0.0 - t.back());
-  else
-    I0 = interpolate_linear(t, I, 0.0);
+  const double I0 = speed_integral_at(t, rpm, I, 0.0);
   const double a0 = conditions_.disc_angle_at_t0_deg.value_or(0.0);
   for (std::size_t k = 0; k < n; ++k)
     disc_angle_deg_[k] = a0 + I[k] - I0;

@@ -49,20 +49,31 @@ enum class Angle { none, encoder, random, backwards };
 
 // A complete stop: 600 rpm -> 0 in 2 s at 40 bar and 500 N m, then the pressure released; 500 Hz,
 // times scaled by `time_scale` and shifted by `t0`. `speed_gap`: every other speed sample empty.
+// `pre_trigger_s`: the logger starts that long before the application (at t0), the disc turning
+// at 600 rpm without pressure (a gauge zero of 0.3 bar, a drag of 3 N m).
 std::string channels(double t0 = 0.0,
                      double time_scale = 1.0,
                      Angle angle = Angle::none,
-                     bool speed_gap = false) {
+                     bool speed_gap = false,
+                     double pre_trigger_s = 0.0) {
   std::ostringstream os;
   os.precision(12);
   os << "time_s,speed_rpm,pressure_bar,torque_Nm" << (angle != Angle::none ? ",angle_deg" : "")
      << "\n";
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> uniform(0.0, 359.9);
+  const int n_pre = static_cast<int>(std::lround(pre_trigger_s / 0.002));
+  for (int k = -n_pre; k < 0; ++k) {
+    const double t = k * 0.002; // before the application at t = 0: a = 3600 t deg
+    os << t0 + pre_trigger_s + t << ",600,0.3,3";
+    if (angle == Angle::encoder)
+      os << "," << std::fmod(std::fmod(3600.0 * t, 360.0) + 360.0, 360.0);
+    os << "\n";
+  }
   for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
     const double t = k * 0.002;
     const double n = std::max(0.0, 600.0 - 300.0 * t);
-    os << t0 + time_scale * t << ",";
+    os << t0 + pre_trigger_s + time_scale * t << ",";
     if (!(speed_gap && k % 2 == 1))
       os << n;
     os << "," << (n > 0 ? 40.0 : 0.0) << "," << (n > 0 ? 500.0 : 0.0);
@@ -136,6 +147,55 @@ TEST(MeasuredInputChecks, ARecordStartingAt100SecondsIsReadFromItsFirstSampleWit
   const MeasuredRun soon = MeasuredRun::read(make_run("t0_soon", run_json, channels(0.05)));
   EXPECT_TRUE(soon.warnings().empty()) << all(soon.warnings());
   EXPECT_DOUBLE_EQ(soon.channels().time_s().front(), 0.05);
+}
+
+// A logger triggered before the brake application (0.55 s of the disc at 600 rpm without
+// pressure, 3.3 turns): the models apply the pressure at t = 0, so that part would be fitted as a
+// stop that does not slow down. It is left out with a warning, and the run is then the same as
+// one recorded from the application: the same samples at the same times, and the declared
+// disc_angle_at_t0_deg (at time_s = 0 of the file) carried over the 3.3 turns (1980 deg).
+TEST(MeasuredInputChecks, APreTriggerPartBeforeTheBrakeApplicationIsLeftOutWithAWarning) {
+  const MeasuredRun plain = MeasuredRun::read(make_run("pre_plain"));
+  const MeasuredRun pre = MeasuredRun::read(
+      make_run("pre_trigger", run_json, channels(0.0, 1.0, Angle::none, false, 0.55)));
+  ASSERT_EQ(pre.warnings().size(), 1u) << all(pre.warnings());
+  EXPECT_HAS(pre.warnings().front(), "the brake is applied at time_s = 0.55 s (line 277:");
+  EXPECT_HAS(pre.warnings().front(), "the 275 samples before it (a pre-trigger part) are left out");
+  EXPECT_HAS(pre.warnings().front(),
+             "disc_angle_at_t0_deg carried to it (1980 deg later: 180 deg)");
+  ASSERT_EQ(pre.channels().n_samples(), plain.channels().n_samples());
+  for (std::size_t k = 0; k < plain.channels().n_samples(); ++k) {
+    ASSERT_NEAR(pre.channels().time_s()[k], plain.channels().time_s()[k], 1e-9) << k;
+    ASSERT_NEAR(pre.channels().values("pressure_bar")[k],
+                plain.channels().values("pressure_bar")[k], 0.0)
+        << k;
+    ASSERT_NEAR(pre.disc_angle_deg()[k], plain.disc_angle_deg()[k] + 180.0, 1e-6) << k;
+  }
+  // With an encoder the angle channel carries the phase itself: the rows kept are the plain
+  // run's, angles included (the encoder of this stop reads 0 at the application in both).
+  const MeasuredRun enc_plain =
+      MeasuredRun::read(make_run("pre_enc_plain", run_json, channels(0.0, 1.0, Angle::encoder)));
+  const MeasuredRun enc = MeasuredRun::read(
+      make_run("pre_enc", run_json, channels(0.0, 1.0, Angle::encoder, false, 0.55)));
+  ASSERT_EQ(enc.channels().n_samples(), enc_plain.channels().n_samples());
+  for (const std::size_t k : {std::size_t{0}, std::size_t{300}, std::size_t{900}})
+    EXPECT_NEAR(std::remainder(enc.disc_angle_deg()[k] - enc_plain.disc_angle_deg()[k], 360.0), 0.0,
+                1e-6)
+        << k;
+  // A pre-trigger part at negative times (the trigger at time_s = 0): left out as well; a(0) is
+  // at the application already.
+  const MeasuredRun neg = MeasuredRun::read(
+      make_run("pre_negative", run_json, channels(-0.55, 1.0, Angle::none, false, 0.55)));
+  ASSERT_EQ(neg.warnings().size(), 1u) << all(neg.warnings());
+  EXPECT_HAS(neg.warnings().front(), "(0 deg later: 0 deg)");
+  ASSERT_EQ(neg.channels().n_samples(), plain.channels().n_samples());
+  EXPECT_NEAR(neg.channels().time_s().front(), 0.0, 1e-9);
+  EXPECT_NEAR(neg.disc_angle_deg()[500], plain.disc_angle_deg()[500], 1e-6);
+  // A pressure reaching half its level within 0.1 s of the first sample: kept as it is.
+  const MeasuredRun soon = MeasuredRun::read(
+      make_run("pre_short", run_json, channels(0.0, 1.0, Angle::none, false, 0.06)));
+  EXPECT_TRUE(soon.warnings().empty()) << all(soon.warnings());
+  EXPECT_EQ(soon.channels().n_samples(), plain.channels().n_samples() + 30);
 }
 
 TEST(MeasuredInputChecks, TimeInMillisecondsIsAnErrorNamingTimeSTheIntervalAndTheHint) {

@@ -29,6 +29,8 @@ public:
   /// Replaces or adds.
   void set(const std::string& name, std::vector<double> values);
   void remove(const std::string& name);
+  /// Removes the first n samples of the time column and of every channel (n <= n_samples()).
+  void drop_front(std::size_t n);
 
   /// Linear interpolation of channel `name` at time t [s]; held at the ends. NaN samples are
   /// skipped (the nearest valid neighbours on each side are used). NaN if no valid sample.

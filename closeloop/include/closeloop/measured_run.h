@@ -74,6 +74,12 @@ public:
   /// models start the stop at t = 0), with a warning. Below it the times are kept as they are
   /// (a first sample just after the brake application).
   static constexpr double max_start_time_s = 0.1;
+  /// The brake application: the first sample whose pressure_bar reaches this fraction of the
+  /// record's 99th percentile (the models apply the line pressure as a step at t = 0; half
+  /// way up a pressure's rise is where a step lines up with it). A record with more than
+  /// max_start_time_s before it (a logger's pre-trigger part, at positive or negative times)
+  /// is read from the application on, the times taken from there, with a warning.
+  static constexpr double application_pressure_fraction = 0.5;
   /// The record's time axis against the stop's mechanics: the brake torque's impulse over the
   /// stop to standstill over the angular momentum lost, inertia_kgm2 (omega_0 - omega_end),
   /// must lie in [1/max_momentum_ratio, max_momentum_ratio] (about 1 on a dynamometer: the
@@ -132,6 +138,7 @@ public:
 private:
   void validate_channels(const std::string& file, const std::vector<std::size_t>& line_of_row);
   void place_time_origin(const std::string& file);
+  void drop_pre_trigger(const std::string& file, std::vector<std::size_t>& line_of_row);
   void check_sample_rate(const std::string& json_file,
                          const std::string& file,
                          const std::vector<std::size_t>& line_of_row);
