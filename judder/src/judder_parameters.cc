@@ -317,6 +317,10 @@ JudderRunParameters JudderRunParameters::parse(common::ParameterHandler& prm) {
                   common::cat("Stop/Standstill speed = ", r.standstill_speed_rpm,
                               " rpm must be below Stop/Initial speed = ", r.stop.initial_speed_rpm,
                               " rpm"));
+  // The friction table first (its counts and ranges, naming the entries): the bound below reads
+  // it (a Table D of 1e308 was blamed on the rotating inertia).
+  if (!m.constant_mu)
+    (void)MagicFormulaFriction(r.friction);
   {
     // The disc must turn at least once before it stops, or there is no judder to compute (a
     // rotating inertia of 1e-12 kg m^2 stopped it in 1e-14 s: the integrator failed naming no
@@ -351,6 +355,12 @@ JudderRunParameters JudderRunParameters::parse(common::ParameterHandler& prm) {
   prm.leave_subsection();
   if (r.dtv0_source == "harmonics")
     (void)common::parse_harmonics(r.dtv0_harmonics, "Excitation/DTV0 harmonics");
+  // A file the source does not select would be ignored without a word.
+  common::require(r.dtv0_source == "file" || r.dtv0_file.empty(),
+                  common::cat("Excitation/DTV0 file = '", common::printable(r.dtv0_file),
+                              "' is set, but Excitation/DTV0 source = ", r.dtv0_source,
+                              " would ignore it: set Excitation/DTV0 source = file (or give the "
+                              "file with --dtv), or leave Excitation/DTV0 file empty"));
   prm.enter_subsection("Integrator");
   r.relative_tolerance = prm.get_double("Relative tolerance");
   r.displacement_tolerance_m = prm.get_double("Displacement tolerance");

@@ -6,6 +6,7 @@
 #include "common/progress.h"
 #include "common/thermal_dtv_table.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -15,6 +16,40 @@ namespace judder {
 namespace {
 constexpr double rpm = 2 * M_PI / 60;
 constexpr double deg = M_PI / 180;
+} // namespace
+
+namespace {
+// A measured DTV0 that cannot be what was meant: legal (the run goes on), but said. The judder
+// is excited by the thickness variation at r_mm alone (FaceRunout::dtv_um, sampled at 0.05 deg).
+void warn_about_dtv0_file(const common::FaceRunout& runout,
+                          const JudderRunParameters& p,
+                          double r_mm) {
+  double lo = 0, hi = 0;
+  for (int k = 0; k < 7200; ++k) {
+    const double v = runout.dtv_um(0.05 * k, r_mm);
+    lo = k == 0 ? v : std::min(lo, v);
+    hi = k == 0 ? v : std::max(hi, v);
+  }
+  const std::string file = "Excitation/DTV0 file = '" + common::printable(p.dtv0_file) + "'";
+  if (hi - lo < 1e-9)
+    std::cerr << "[judder] warning: " << file << ": the thickness (inner_um + outer_um) is the "
+              << "same at every angle at r = " << r_mm
+              << " mm: a zero DTV0, nothing excites the judder (run-out alone does not)\n";
+  else if (hi - lo < 0.1)
+    std::cerr << common::cat("[judder] warning: ", file, ": DTV0 is ", hi - lo,
+                             " um peak-to-peak at r = ", r_mm,
+                             " mm, below what a run-out gauge resolves (0.1 um): are the "
+                             "inner_um, outer_um values in mm?\n");
+  const auto radii = runout.radii_mm();
+  const double ri = p.brake.pad_inner_radius_mm, ro = p.brake.pad_outer_radius_mm;
+  if (!radii.empty() && (radii.back() < ri || radii.front() > ro))
+    std::cerr << common::cat("[judder] warning: ", file, ": its radii (", radii.front(), "-",
+                             radii.back(),
+                             " mm) lie outside the pads' (Brake/Pad inner radius, "
+                             "Pad outer radius: ",
+                             ri, "-", ro, " mm): the DTV0 at r = ", r_mm,
+                             " mm is held from the nearest ring; radius_mm in another unit?\n");
+}
 } // namespace
 
 std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& p) {
@@ -28,6 +63,7 @@ std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& 
                     "--dtv)");
     common::require_regular_file(p.dtv0_file, "Excitation/DTV0 file");
     const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
+    warn_about_dtv0_file(runout, p, r_mm);
     e->set_dtv0_runout(runout, r_mm, p.dtv0_file_harmonics);
   }
   common::require(!(p.thermal_table && !p.thermal_file.empty()),

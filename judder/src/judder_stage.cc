@@ -112,12 +112,35 @@ static void warn_if_friction_table_extended(const JudderRunParameters& params) {
                            " bar; give the table at that pressure if it is known\n");
 }
 
+// The analysis needs the orders it maps resolved and at least one revolution: checked before the
+// integration, naming the settings (after it, "no complete revolution" named none of them).
+static void require_analysable_output(const JudderRunParameters& params,
+                                      const analysis::AnalysisOptions& aopt) {
+  const double n0 = params.stop.initial_speed_rpm;
+  const double f_max = aopt.max_order * n0 / 60.0;
+  common::require(params.sample_rate_Hz > 2.0 * f_max,
+                  common::cat("Output/Sample rate = ", params.sample_rate_Hz,
+                              " Hz cannot resolve Analysis/Max order = ", aopt.max_order,
+                              " at Stop/Initial speed = ", n0, " rpm (", f_max,
+                              " Hz): expected above twice that, ", 2.0 * f_max,
+                              " Hz (default 2000 Hz), or Output/Write analysis = false"));
+  const double t_rev = 60.0 / n0;
+  common::require(params.max_duration_s >= t_rev,
+                  common::cat("Stop/Maximum duration = ", params.max_duration_s,
+                              " s ends the run before the disc's first revolution (", t_rev,
+                              " s at Stop/Initial speed = ", n0,
+                              " rpm): the analysis needs whole revolutions; expected at least ",
+                              t_rev, " s, or Output/Write analysis = false"));
+}
+
 JudderStage::Outputs JudderStage::run(const Inputs& in) {
   common::ParameterHandler prm;
   resolve_parameters(in, prm);
   const JudderRunParameters params = JudderRunParameters::parse(prm);
   analysis::AnalysisOptions aopt = analysis::AnalysisOptions::from_parameters(prm);
   aopt.check();
+  if (params.write_analysis)
+    require_analysable_output(params, aopt);
   warn_if_friction_table_extended(params);
   // The output folder is replaced as a whole: it must not hold an input (it would be deleted).
   common::require_output_holds_no_input(

@@ -51,9 +51,9 @@ MagicFormulaFriction::MagicFormulaFriction(Options o)
                     common::cat("Friction/Table pressures: not strictly increasing at ",
                                 options_.pressures_bar[i], " bar"));
   for (std::size_t i = 0; i < n; ++i)
-    check_factors({options_.y_s[i], options_.D[i], options_.E[i], options_.alpha_deg[i]},
-                  options_.c1,
-                  common::cat("Friction table at ", options_.pressures_bar[i], " bar"));
+    check_factors(
+        {options_.y_s[i], options_.D[i], options_.E[i], options_.alpha_deg[i]}, options_.c1,
+        common::cat("Friction/Table y_s, D, E, alpha at ", options_.pressures_bar[i], " bar"));
   if (options_.interpolation == PressureInterpolation::quadratic_fit) {
     common::require(n >= 3, "Friction/Pressure interpolation = quadratic fit needs at least 3 "
                             "table pressures");

@@ -297,8 +297,21 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
   // Both files checked before either is read (a FIFO would block the reader).
   common::require_regular_file(in.without, "--without");
   common::require_regular_file(in.with, "--with");
+  {
+    std::error_code ec;
+    common::require(!std::filesystem::equivalent(in.without, in.with, ec),
+                    "--without '" + common::printable(in.without.string()) + "' and --with '" +
+                        common::printable(in.with.string()) +
+                        "' are the same file: the T-M contributions compare two runs of one "
+                        "stop, without and with the coupling (every contribution would be 0)");
+  }
   const JudderSeries without = input(in.without, "--without");
   const JudderSeries with = input(in.with, "--with");
+  if (without.pressure_bar == with.pressure_bar && without.torque_Nm == with.torque_Nm &&
+      without.time_s == with.time_s)
+    std::cerr << "[compare] warning: --without '" << common::printable(in.without.string())
+              << "' and --with '" << common::printable(in.with.string())
+              << "' hold the same pressure and torque series: every T-M contribution is 0\n";
   require_comparable_runs(without, with, options, in.without.string(), in.with.string());
   common::OutputFolder out_folder(in.output, "compare");
   const std::filesystem::path out = out_folder.path();

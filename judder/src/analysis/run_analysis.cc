@@ -389,6 +389,15 @@ void AnalysisOptions::check() const {
   require(max_order > 0, cat("Analysis/Max order: ", max_order, ", expected > 0"));
   require(stft_frame_s > 0, cat("Analysis/STFT frame: ", stft_frame_s, " s, expected > 0"));
   require(stft_hop_s > 0, cat("Analysis/STFT hop: ", stft_hop_s, " s, expected > 0"));
+  // A frame (or a step between frames, or the envelopes' grid) longer than the analysed window
+  // fits no frame; refused before the integration (a frame of 1e9 s would be allocated).
+  for (const auto& [name, value] : {std::pair<const char*, double>{"STFT frame", stft_frame_s},
+                                    {"STFT hop", stft_hop_s},
+                                    {"Contribution grid", contribution_grid_s}})
+    require(value <= t_end_s - t_begin_s,
+            cat("Analysis/", name, " = ", value,
+                " s is longer than the analysed window (Analysis/Start time, End time = [",
+                t_begin_s, ", ", t_end_s, "] s): expected at most ", t_end_s - t_begin_s, " s"));
   require(stft_max_frequency_Hz > 0,
           cat("Analysis/STFT max frequency: ", stft_max_frequency_Hz, " Hz, expected > 0"));
   require(stft_zero_pad_factor >= 1 && stft_zero_pad_factor <= 64,

@@ -37,6 +37,17 @@ Waterfall compute_waterfall(const std::vector<double>& time_s,
   Waterfall wf;
   const double dt = detail::median_spacing(time_s);
   wf.sample_rate_Hz = 1.0 / dt;
+  {
+    // The window clipped to the data: a frame longer than it fits nowhere (and is not
+    // allocated).
+    const double t_first = std::max(time_s.front(), o.t_begin_s);
+    const double t_last = std::min(time_s.back(), o.t_end_s);
+    common::require(o.frame_s <= t_last - t_first + 0.5 * dt,
+                    common::cat("STFT frame of ", o.frame_s,
+                                " s is longer than the analysed window [", t_first, ", ", t_last,
+                                "] s of the data (Analysis/Start time, End time clipped to the "
+                                "record): shorten Analysis/STFT frame"));
+  }
   const std::size_t n = static_cast<std::size_t>(std::lround(o.frame_s / dt));
   common::require(n >= 8, common::cat("waterfall: frame of ", o.frame_s, " s holds only ", n,
                                       " samples at ", wf.sample_rate_Hz,
