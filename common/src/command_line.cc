@@ -38,6 +38,10 @@ CommandLine::CommandLine(const std::vector<std::string>& args,
         // An output folder in the one form the folder code works with ("jt/." is "jt").
         if (a == "--output" || a == "--record")
           value = output_folder_argument(value, a).string();
+        // Only --set may repeat: a second --output (or --dtv ...) would win without a word.
+        if (a != "--set" && values_.count(a))
+          throw InputError("option '" + a + "' is given twice ('" + printable(values_[a].front()) +
+                           "' and '" + printable(value) + "'): give it once");
         values_[a].push_back(value);
       } else {
         std::string known;

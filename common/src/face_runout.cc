@@ -62,8 +62,11 @@ std::vector<Harmonic> parse_harmonics(const std::string& text, const std::string
     h.phase_deg = number(parts[2], "phase");
     if (!std::isfinite(h.amplitude_um) || std::abs(h.amplitude_um) > 5000.0)
       throw InputError(shown + ": amplitude outside [-5000, 5000] um");
-    if (!std::isfinite(h.phase_deg))
-      throw InputError(shown + ": phase is not finite");
+    // An angle: any real in principle, but beyond 1e6 deg a double holds no fraction of a
+    // degree the cosine could use (1e308 deg has no digits below 1e292).
+    if (!std::isfinite(h.phase_deg) || std::abs(h.phase_deg) > 1e6)
+      throw InputError(shown + ": phase " + printable(parts[2]) +
+                       " deg outside [-1e6, 1e6] deg (an angle: give it in [0, 360))");
     out.push_back(h);
   }
   return out;

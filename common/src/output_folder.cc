@@ -241,6 +241,19 @@ OutputFolder::OutputFolder(fs::path final_path, std::string command)
                         "' is the working directory or contains it; a command replaces its "
                         "output folder as a whole: give a new folder, e.g. --output results/x");
   }
+  {
+    // The folder is replaced as a whole by renames, which act on a link itself: through a link
+    // the results would replace the link (or, when it dangles, fail after the whole run).
+    std::error_code ec;
+    if (fs::is_symlink(fs::symlink_status(final_, ec))) {
+      const fs::path target = fs::read_symlink(final_, ec);
+      throw InputError("--output '" + printable(final_.string()) + "' is a symbolic link (to '" +
+                       printable(target.string()) + "'" +
+                       (fs::exists(final_, ec) ? std::string() : ", which does not exist") +
+                       "): the output folder is replaced as a whole, so name the folder itself "
+                       "(or remove the link)");
+    }
+  }
   long pid = static_cast<long>(::getpid());
   const bool parallel = mpi_parallel();
   if (parallel) {

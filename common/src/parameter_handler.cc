@@ -506,9 +506,11 @@ std::string ParameterHandler::get(const std::string& name) const {
   const Section& s = current();
   const auto it = s.entries.find(name);
   if (it == s.entries.end()) {
-    std::string msg = "no parameter '" + full_name(name) + "' is declared";
-    if (const auto c = s.closest(name); !c.empty())
-      msg += " (did you mean '" + full_name(c) + "'?)";
+    std::string msg = "no parameter '" + printable(full_name(name)) + "' is declared";
+    if (s.subsections.count(name))
+      msg += " ('" + printable(full_name(name)) + "' is a subsection, not an entry)";
+    else if (const auto c = s.closest(name); !c.empty())
+      msg += " (did you mean '" + printable(full_name(c)) + "'?)";
     throw InputError(msg);
   }
   return it->second.value;
@@ -599,9 +601,12 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
     if (starts_with(line, "subsection ") || starts_with(line, "SUBSECTION ")) {
       const std::string name = trim_blanks(line.substr(11));
       if (!has_subsection(name)) {
-        std::string msg = here() + "no subsection '" + full_name(name) + "' is declared";
-        if (const auto c = current().closest(name); !c.empty())
-          msg += " (did you mean '" + full_name(c) + "'?)";
+        std::string msg = here() + "no subsection '" + printable(full_name(name)) + "' is declared";
+        if (current().entries.count(name))
+          msg += " ('" + printable(full_name(name)) + "' is an entry: 'set " + printable(name) +
+                 " = value' inside subsection '" + printable(current_path()) + "')";
+        else if (const auto c = current().closest(name); !c.empty())
+          msg += " (did you mean '" + printable(full_name(c)) + "'?)";
         throw InputError(msg);
       }
       path_.push_back(name);
@@ -621,9 +626,12 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
       const auto& entries = current().entries;
       const auto it = entries.find(name);
       if (it == entries.end()) {
-        std::string msg = here() + "no parameter '" + full_name(name) + "' is declared";
-        if (const auto c = current().closest(name); !c.empty())
-          msg += " (did you mean '" + full_name(c) + "'?)";
+        std::string msg = here() + "no parameter '" + printable(full_name(name)) + "' is declared";
+        if (current().subsections.count(name))
+          msg += " ('" + printable(full_name(name)) + "' is a subsection: 'subsection " +
+                 printable(name) + "' ... 'end')";
+        else if (const auto c = current().closest(name); !c.empty())
+          msg += " (did you mean '" + printable(full_name(c)) + "'?)";
         throw InputError(msg);
       }
       if (!it->second.pattern->match(value))

@@ -83,7 +83,7 @@ void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& over
       if (!prm.has_subsection(parts[i])) {
         const std::string where = prm.current_path();
         leave();
-        throw InputError("--set '" + o + "': no subsection '" + parts[i] + "'" +
+        throw InputError("--set '" + o + "': no subsection '" + printable(parts[i]) + "'" +
                          (where.empty() ? "" : " in '" + where + "'") + " is declared");
       } else {
         prm.enter_subsection(parts[i]);

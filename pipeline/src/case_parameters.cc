@@ -142,6 +142,41 @@ void CaseParameters::declare(common::ParameterHandler& prm) {
   declare_stage(prm, "Analysis", "compare");
 }
 
+void CaseParameters::read_settings(common::ParameterHandler& prm,
+                                   const std::filesystem::path& case_file,
+                                   const std::vector<std::string>& sets) {
+  try {
+    if (!case_file.empty())
+      common::parse_parameter_file(prm, case_file);
+    common::apply_overrides(prm, sets);
+  } catch (const common::InputError& e) {
+    // "no parameter 'Analysis/Judder order' is declared": the case's stage sections hold only
+    // their Parameter file and Overrides.
+    std::string m = e.what();
+    for (const char* stage : {"Mesh", "Thermal", "Judder", "Analysis"}) {
+      const std::string key = std::string("no parameter '") + stage + "/";
+      const auto at = m.find(key);
+      if (at == std::string::npos)
+        continue;
+      const auto end = m.find('\'', at + key.size());
+      const std::string entry = m.substr(at + key.size(), end - at - key.size());
+      if (entry.find('/') != std::string::npos)
+        continue;
+      m += common::cat(
+          "; in a case the ", stage, " stage's own entries go through ", stage, "/Overrides (\"",
+          stage, "/Overrides=", std::string(stage) == "Analysis" ? "Analysis" : "<Section>", "/",
+          entry, "=value\", its --set) or its ", stage, "/Parameter file: `brake-judder ",
+          std::string(stage) == "Mesh"      ? "mesh"
+          : std::string(stage) == "Thermal" ? "thermal"
+          : std::string(stage) == "Judder"  ? "judder"
+                                            : "compare",
+          " --print-parameters` lists them");
+      break;
+    }
+    throw common::InputError(m);
+  }
+}
+
 CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
                                      const std::filesystem::path& folder) {
   CaseParameters c;

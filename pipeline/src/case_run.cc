@@ -481,14 +481,14 @@ int run_command(const std::vector<std::string>& args) {
   if (!cl.positional().empty()) {
     const fs::path file = cl.positional()[0];
     common::require_regular_file(file, "case file");
-    common::parse_parameter_file(prm, file);
     case_text = read_text(file);
     case_folder = file.parent_path().empty() ? fs::current_path() : file.parent_path();
   } else {
     case_text = "# brake-judder run: the embedded default case (no case file given)\n";
   }
   const auto sets = cl.values("--set");
-  common::apply_overrides(prm, sets);
+  CaseParameters::read_settings(
+      prm, cl.positional().empty() ? fs::path() : fs::path(cl.positional()[0]), sets);
   if (!sets.empty()) {
     case_text += "\n# command-line overrides (--set):\n";
     for (const auto& s : sets)

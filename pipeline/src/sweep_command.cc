@@ -161,10 +161,9 @@ int sweep_command(const std::vector<std::string>& args) {
   if (!cl.positional().empty()) {
     case_file = fs::absolute(cl.positional()[0]);
     common::require_regular_file(case_file, "case file");
-    common::parse_parameter_file(prm, case_file);
   }
   const auto sets = cl.values("--set");
-  common::apply_overrides(prm, sets);
+  CaseParameters::read_settings(prm, case_file, sets);
   // Each value is checked against the swept entry's declared range; the message names the sweep
   // option, not the --set it is passed as.
   const StageEntry swept = stage_entry_of(parameter);
@@ -233,7 +232,6 @@ int sweep_command(const std::vector<std::string>& args) {
   // One process per sweep folder: a second `sweep` into it stops here, naming the first one.
   const common::FolderLock lock(out, "sweep --output", "sweep");
   require_sweep_folder(out, "sweep --output");
-  fs::create_directories(out);
 
   std::error_code ec;
   const std::string exe = fs::read_symlink("/proc/self/exe", ec).string();
@@ -262,6 +260,7 @@ int sweep_command(const std::vector<std::string>& args) {
     seen.emplace(c.name, v);
     cases.push_back(c);
   }
+  fs::create_directories(out); // after the checks: a refused sweep leaves no folder
 
   // Each case is a `brake-judder run` process in its own process group (common::ChildProcess):
   // an interruption of the sweep terminates them all, and so does the sweep's death.
