@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 namespace fe_thermal {
 
@@ -59,6 +60,17 @@ StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_en
                   common::cat(f, ": the history covers t = ", t.front(), " ... ", t.back(),
                               " s, but the thermal run needs 0 ... ", t_end_s,
                               " s (shorten 'Time stepping/End time' or give a longer history)"));
+  {
+    // The frictional power mu p omega heats the disc: zero at every row is a history that does
+    // not brake (legal: a cooling run, but rarely what is meant).
+    double power = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      power = std::max(power, m[i] * p[i] * n[i]);
+    if (power == 0)
+      std::cerr << "[thermal] warning: " << f
+                << ": mu x pressure_bar x speed_rpm is 0 at every row: the history does not "
+                   "brake, no frictional heat enters the disc\n";
+  }
   h.time_ = t;
   h.pressure_ = p;
   h.mu_ = m;

@@ -28,6 +28,10 @@
 
 namespace fe_thermal {
 
+namespace {
+const char* const default_map_times = "1, 2, 4, 6";
+} // namespace
+
 using namespace dealii;
 // Parameters are the project's own handler (common/parameter_handler.h), not deal.II's.
 using common::ParameterHandler;
@@ -88,7 +92,7 @@ void ThermalOutputs::declare_parameters(ParameterHandler& prm) {
                     "the closing point)");
   prm.declare_entry("Extra radii", "80, 115", Patterns::Anything(),
                     "[mm] Further radii of face_displacement.csv (comma-separated, may be empty)");
-  prm.declare_entry("Map times", "1, 2, 4, 6", Patterns::Anything(),
+  prm.declare_entry("Map times", default_map_times, Patterns::Anything(),
                     "[s] Times of the disc-frame face maps in face_maps.csv (temperature and "
                     "axial displacement of both faces, thickness change; the paper's Figs. 7, 8 "
                     "are at 4 s); each at the nearest output row, skipped if after the End "
@@ -145,10 +149,24 @@ ThermalOutputs::Settings ThermalOutputs::from_parameters(ParameterHandler& prm, 
   s.paraview_fields.clear();
   for (const std::string& f : Utilities::split_string_list(prm.get("ParaView fields"), ','))
     s.paraview_fields.insert(f);
+  std::vector<double> beyond_end;
   for (const double tm : common::parse_double_list(prm.get("Map times"), "Output/Map times")) {
     common::require(tm >= 0, common::cat("Output/Map times: ", tm, " s; expected times >= 0"));
     if (tm <= t_end * (1 + 1e-12)) // a map after the end of a shortened run is not written
       s.map_times_s.push_back(tm);
+    else
+      beyond_end.push_back(tm);
+  }
+  // The default times (the paper's 1, 2, 4, 6 s) are dropped quietly from a shortened run; times
+  // the user gave are said.
+  if (!beyond_end.empty() && prm.get("Map times") != default_map_times &&
+      Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0) {
+    std::string list;
+    for (const double tm : beyond_end)
+      list += (list.empty() ? "" : ", ") + common::cat(tm);
+    std::cerr << common::cat("[thermal] warning: Output/Map times ", list,
+                             " s lie after the run's end (", t_end,
+                             " s, Time stepping/End time): no face map is written for them\n");
   }
   s.map_radii_mm = common::parse_double_list(prm.get("Map radii"), "Output/Map radii");
   prm.leave_subsection();
