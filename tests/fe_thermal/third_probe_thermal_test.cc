@@ -1,0 +1,67 @@
+// A third hostile-input probe (e5d11e7): a stop history that does not brake, and face-map times
+// after the run's end, were accepted without a word (docs/hardening.md, "The third probe").
+#include "thermal_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <tuple>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path tmp(const std::string& name) {
+  return fs::path(BRAKE_TEST_TMP) / "third_probe_thermal" / name;
+}
+
+// A 0.3 s history at 300 rpm: zero pressure (or zero speed) at every row.
+fs::path write_history(const fs::path& file, double pressure_bar, double speed_rpm) {
+  fs::create_directories(file.parent_path());
+  std::ofstream f(file);
+  f << "time_s,speed_rpm,pressure_bar,mu\n";
+  for (int k = 0; k <= 30; ++k)
+    f << 0.01 * k << ',' << speed_rpm << ',' << pressure_bar << ",0.4\n";
+  return file;
+}
+
+const std::string short_run = " --quiet --set 'Time stepping/End time=0.2'"
+                              " --set 'Time stepping/Time step=0.05'"
+                              " --set 'Time stepping/Output interval=0.05'"
+                              " --set 'Coupling/Pressure grid angles=36' --set 'Output/Angles=36'";
+
+} // namespace
+
+TEST(ThirdProbeThermal, AHistoryThatDoesNotBrakeAndMapTimesAfterTheEndWarn) {
+  fs::remove_all(tmp(""));
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("disc.msh"));
+  for (const auto& [name, p, n] :
+       {std::tuple<const char*, double, double>{"no_pressure", 0.0, 300.0},
+        {"no_speed", 45.0, 0.0}}) {
+    const fs::path h = write_history(tmp(std::string(name) + ".csv"), p, n);
+    const auto r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
+                                                    h.string() + " --output " +
+                                                    tmp(std::string("out-") + name).string() +
+                                                    short_run + " --set 'Output/Map times=3'",
+                                                tmp(std::string(name) + ".log"));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("mu x pressure_bar x speed_rpm is 0 at every row: the history does "
+                            "not brake"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("Output/Map times 3 s lie after the run's end (0.2 s"),
+              std::string::npos)
+        << r.output;
+  }
+  // A braking history and the default map times (the paper's 1, 2, 4, 6 s, dropped quietly
+  // from a shortened run): no warning.
+  const fs::path h = write_history(tmp("braking.csv"), 45.0, 300.0);
+  const auto r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
+                                                  h.string() + " --output " +
+                                                  tmp("out-braking").string() + short_run,
+                                              tmp("braking.log"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+}

@@ -1,0 +1,244 @@
+// A third hostile-input probe (e5d11e7, by someone who had not written the code): the cases it
+// found in the judder, compare, run, sweep and command-line code, each now a clear error (named
+// setting, value, what was expected; exit 2, no output folder) or a warning with its reason
+// (docs/hardening.md, "The third probe").
+#include "common/errors.h"
+#include "common/parameter_handler.h"
+#include "common/parameters.h"
+#include "pipeline_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace pipeline_test;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = folder("third_probe") / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+#define EXPECT_HAS(text, fragment)                                                                 \
+  EXPECT_NE(std::string(text).find(fragment), std::string::npos)                                   \
+      << "'" << (text) << "' lacks '" << (fragment) << "'"
+
+// `judder` on the short 300 rpm stop with `extra`; expects exit 2, the message, no output.
+void expect_judder_error(const std::string& name,
+                         const std::string& extra,
+                         const std::string& fragment) {
+  const fs::path d = fresh(name);
+  const Result r = run_command_line("judder --quiet --set 'Stop/Initial speed=300' " + extra +
+                                        " --output " + q(d / "out"),
+                                    "third_probe/" + name);
+  EXPECT_EQ(r.status, 2) << name << ": " << r.log;
+  EXPECT_HAS(r.log, fragment);
+  EXPECT_EQ(r.log.find("internal error"), std::string::npos) << r.log;
+  EXPECT_FALSE(fs::exists(d / "out")) << name;
+}
+
+void write_dtv0(const fs::path& file, double radius_mm, double scale) {
+  std::ofstream f(file);
+  f << "angle_deg,radius_mm,inner_um,outer_um\n";
+  for (int k = 0; k < 72; ++k) {
+    const double v = scale * 23.0 * std::cos(2 * k * 5 * M_PI / 180);
+    f << k * 5 << ',' << radius_mm << ',' << v << ',' << v << '\n';
+  }
+}
+
+} // namespace
+
+// Analysis/STFT frame = 1e308: "internal error: cannot create std::vector larger than
+// max_size()" after the integration; 1e9: 44 s, then "out of memory". Now refused before the
+// integration against the analysed window; a frame longer than the data's (window clipped to
+// a 1.5 s stop) is an error naming the frame, not an empty waterfall.
+TEST(ThirdProbe, AnStftFrameLongerThanTheAnalysedWindowIsRefusedNamingIt) {
+  expect_judder_error("stft_1e308", "--set 'Analysis/STFT frame=1e308'",
+                      "Analysis/STFT frame = 1e+308 s is longer than the analysed window");
+  expect_judder_error("stft_1e9", "--set 'Analysis/STFT frame=1e9'", "expected at most 6 s");
+  expect_judder_error("stft_hop", "--set 'Analysis/STFT hop=1e300'", "Analysis/STFT hop = ");
+  expect_judder_error("stft_data",
+                      "--set 'Analysis/STFT frame=5' --set 'Analysis/End time=100'",
+                      "STFT frame of 5 s is longer than the analysed window [0, 1.53");
+}
+
+// Excitation/DTV0 file with DTV0 source = harmonics: the file was ignored without a word (even
+// one that does not exist).
+TEST(ThirdProbe, ADtv0FileTheSourceDoesNotSelectIsAnError) {
+  expect_judder_error("dtv0_ignored", "--set 'Excitation/DTV0 file=/nonexistent.csv'",
+                      "Excitation/DTV0 file = '/nonexistent.csv' is set, but Excitation/DTV0 "
+                      "source = harmonics would ignore it");
+}
+
+// Caliper/Disc-pad damping = 1e8 N s/m (in its declared range): exit 0 with 13 500 bar at a
+// 45 bar line pressure, the disc stopped in 5.7 ms. The mean brake pressure while the disc turns
+// must stay within [0.5, 2] x the line pressure (45.0 bar at 1e7 N s/m, the default 1e3 too).
+TEST(ThirdProbe, AMeanBrakePressureFarFromTheLinePressureIsOutsideTheModelsValidity) {
+  expect_judder_error("damping_1e8",
+                      "--set 'Caliper/Disc-pad damping=1e8' --set 'Output/Write analysis=false'",
+                      "times Stop/Line pressure = 45 bar: the model does not hold the applied "
+                      "line pressure");
+  expect_judder_error("damping_1e8_named",
+                      "--set 'Caliper/Disc-pad damping=1e8' --set 'Output/Write analysis=false'",
+                      "Caliper/Disc-pad damping = 100000000 N s/m");
+  const fs::path d = fresh("damping_1e7");
+  const Result ok = run_command_line(
+      "judder --quiet --set 'Stop/Initial speed=300' --set 'Caliper/Disc-pad damping=1e7' "
+      "--set 'Output/Write analysis=false' --output " +
+          q(d / "out"),
+      "third_probe/damping_1e7");
+  EXPECT_EQ(ok.status, 0) << ok.log;
+}
+
+// Output/Sample rate = 1 Hz, Stop/Maximum duration = 1e-3 s: analysis-window errors naming
+// neither setting, after the integration. Now up front.
+TEST(ThirdProbe, ASampleRateOrDurationTheAnalysisCannotUseIsNamedUpFront) {
+  expect_judder_error("rate_1", "--set 'Output/Sample rate=1'",
+                      "Output/Sample rate = 1 Hz cannot resolve Analysis/Max order = 10 at "
+                      "Stop/Initial speed = 300 rpm (50 Hz)");
+  expect_judder_error("duration", "--set 'Stop/Maximum duration=1e-3'",
+                      "Stop/Maximum duration = 0.001 s ends the run before the disc's first "
+                      "revolution (0.2 s");
+}
+
+// Friction/Table D = "1e308, 1, 1" (3 values for 4 pressures) or "5, ...": blamed on the
+// rotating inertia (its check read the table first). The table is checked first.
+TEST(ThirdProbe, AFrictionTableOutOfRangeOrOfTheWrongLengthIsNamed) {
+  expect_judder_error("table_count", "--set 'Friction/Table D=1e308, 1, 1'",
+                      "Friction/Table D: 3 values given, expected 4");
+  expect_judder_error("table_range", "--set 'Friction/Table D=5, 0.5, 0.5, 0.5'",
+                      "Friction/Table y_s, D, E, alpha at 15 bar: D = 5 outside (0, 2)");
+  expect_judder_error("phase", "--set 'Excitation/DTV0 harmonics=2:46:1e308'",
+                      "phase 1e308 deg outside [-1e6, 1e6] deg");
+}
+
+// --output twice: the last won; --output a dangling link: the whole run, then "cannot rename
+// ... Not a directory"; compare of one file with itself: 0 % everywhere; sweep "45,45": the
+// error, and an empty sweep folder left.
+TEST(ThirdProbe, OutputOptionsAndSameFileComparisonsAreRefusedBeforeAnyWork) {
+  const fs::path d = fresh("options");
+  Result r = run_command_line("judder --quiet --output " + q(d / "a") + " --output " + q(d / "b"),
+                              "third_probe/output_twice");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "option '--output' is given twice");
+  EXPECT_FALSE(fs::exists(d / "a"));
+  EXPECT_FALSE(fs::exists(d / "b"));
+
+  fs::create_directory_symlink(d / "nowhere", d / "dangling");
+  r = run_command_line("judder --quiet --set 'Stop/Initial speed=300' --output " +
+                           q(d / "dangling"),
+                       "third_probe/dangling");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "--output '" + (d / "dangling").string() + "' is a symbolic link (to '" +
+                        (d / "nowhere").string() + "', which does not exist)");
+
+  ASSERT_EQ(run_command_line("judder --quiet --set 'Stop/Initial speed=300' --output " +
+                                 q(d / "j"),
+                             "third_probe/j")
+                .status,
+            0);
+  r = run_command_line("compare --quiet --without " + q(d / "j" / "timeseries.csv") + " --with " +
+                           q(d / "j" / "timeseries.csv") + " --output " + q(d / "c"),
+                       "third_probe/compare_same");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "are the same file");
+  EXPECT_FALSE(fs::exists(d / "c"));
+  // The same series under two names: legal, but said.
+  fs::copy_file(d / "j" / "timeseries.csv", d / "copy.csv");
+  r = run_command_line("compare --quiet --without " + q(d / "j" / "timeseries.csv") + " --with " +
+                           q(d / "copy.csv") + " --set 'Analysis/Judder order=2' --output " +
+                           q(d / "c2"),
+                       "third_probe/compare_copy");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "hold the same pressure and torque series: every T-M contribution is 0");
+
+  r = run_command_line("sweep --parameter 'Stop/Line pressure' --values 45,45 --output " +
+                           q(d / "sweep"),
+                       "third_probe/sweep_twice");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "appears twice");
+  EXPECT_FALSE(fs::exists(d / "sweep")) << "a refused sweep left its folder";
+}
+
+// A DTV0 file that cannot be what was meant, given to judder: all zeros, values in mm in the
+// *_um columns (0.09 um peak-to-peak), one ring at 5000 mm. Accepted without a word before;
+// legal still (the run goes on), with a warning each. The shipped example file gets none.
+TEST(ThirdProbe, ADtv0FileOfZeroOrImplausibleValuesOrRadiiWarns) {
+  const fs::path d = fresh("dtv0_files");
+  write_dtv0(d / "zero.csv", 95.7, 0.0);
+  write_dtv0(d / "mm.csv", 95.7, 1e-3);
+  write_dtv0(d / "far.csv", 5000, 1.0);
+  const auto run = [&](const fs::path& file) {
+    const std::string name = file.stem().string();
+    const Result r = run_command_line(
+        "judder --quiet --set 'Stop/Initial speed=300' --set 'Output/Write analysis=false' --dtv " +
+            q(file) + " --output " + q(d / ("out-" + name)),
+        "third_probe/dtv0_" + name);
+    EXPECT_EQ(r.status, 0) << r.log;
+    return r.log;
+  };
+  EXPECT_HAS(run(d / "zero.csv"), "a zero DTV0, nothing excites the judder");
+  EXPECT_HAS(run(d / "mm.csv"), "um peak-to-peak at r = 95.7 mm, below what a run-out gauge "
+                                "resolves (0.1 um): are the inner_um, outer_um values in mm?");
+  EXPECT_HAS(run(d / "far.csv"), "its radii (5000-5000 mm) lie outside the pads'");
+  EXPECT_EQ(run(fs::path(BRAKE_SOURCE_DIR) / "meshes" / "dtv0-example.csv").find("warning"),
+            std::string::npos);
+}
+
+// Parameter-file messages: a byte that is not UTF-8 was printed raw; an entry opened as a
+// subsection got "did you mean" the same name.
+TEST(ThirdProbe, ParameterMessagesEscapeBadBytesAndTellEntriesFromSubsections) {
+  const fs::path d = fresh("prm");
+  const auto error_of = [&](const std::string& name, const std::string& text) {
+    std::ofstream(d / name) << text;
+    common::ParameterHandler prm;
+    prm.enter_subsection("Stop");
+    prm.declare_entry("Initial speed", "1200", common::Patterns::Double(0, 3000), "[rpm]");
+    prm.enter_subsection("History");
+    prm.declare_entry("File", "", common::Patterns::Anything(), "");
+    prm.leave_subsection();
+    prm.leave_subsection();
+    try {
+      common::parse_parameter_file(prm, d / name);
+    } catch (const common::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string latin1 = error_of("latin1.prm", "subsection Stop\n  set Initial sp\xe9" "ed = 300\nend\n");
+  EXPECT_HAS(latin1, "no parameter 'Stop/Initial sp\\xe9ed' is declared");
+  EXPECT_EQ(latin1.find('\xe9'), std::string::npos) << latin1;
+  EXPECT_HAS(error_of("entry.prm", "subsection Stop\n  subsection Initial speed\n  end\nend\n"),
+             "no subsection 'Stop/Initial speed' is declared ('Stop/Initial speed' is an entry: "
+             "'set Initial speed = value' inside subsection 'Stop')");
+  EXPECT_HAS(error_of("sub.prm", "subsection Stop\n  set History = x\nend\n"),
+             "no parameter 'Stop/History' is declared ('Stop/History' is a subsection");
+}
+
+// docs/pipeline.md's coarse smoke example set "Analysis/Judder order=2" on `run`: "no parameter
+// 'Analysis/Judder order' is declared", no hint. The example now uses Analysis/Overrides, and the
+// error says how a case sets a stage's own entry.
+TEST(ThirdProbe, AStagesOwnEntryGivenToRunSaysHowACaseSetsIt) {
+  const fs::path d = fresh("run_stage_entry");
+  const Result r = run_command_line(
+      "run --set 'Analysis/Judder order=2' --output " + q(d / "out"), "third_probe/run_entry");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "in a case the Analysis stage's own entries go through Analysis/Overrides "
+                    "(\"Analysis/Overrides=Analysis/Judder order=value\"");
+  EXPECT_FALSE(fs::exists(d / "out"));
+  std::ifstream doc(fs::path(BRAKE_SOURCE_DIR) / "docs" / "pipeline.md");
+  const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("--set \"Analysis/Judder order=2\""), std::string::npos)
+      << "docs/pipeline.md still sets a stage entry directly on run";
+}
