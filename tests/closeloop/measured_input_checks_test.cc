@@ -312,13 +312,16 @@ TEST(MeasuredInputCommands, CompareOfTwoDifferentStopsIsAnErrorNamingBothValues)
   EXPECT_HAS(r.output, "warning: compare: the two runs are not of the same stop: line pressure");
   EXPECT_HAS(r.output, "45 bar in --without");
   EXPECT_HAS(r.output, "44.9 bar in --with");
-  // The same stop: no word.
-  r = compare(a, a, "2", out);
+  // The same stop (a copy: one file given twice is an error of its own): no word about the
+  // stops (the identical series get their own warning).
+  const fs::path a2 = a.parent_path().parent_path() / "j300-copy.csv";
+  fs::copy_file(a, a2, fs::copy_options::overwrite_existing);
+  r = compare(a, a2, "2", out);
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("not of the same stop"), std::string::npos) << r.output;
   // A judder order above the Nyquist frequency (2 kHz output: 1 kHz; order 500 at 300 rpm is
   // 2.5 kHz).
-  r = compare(a, a, "500", out);
+  r = compare(a, a2, "500", out);
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_HAS(r.output, "Analysis/Judder order = 500: at 300 rpm");
   EXPECT_HAS(r.output, "its frequency is 2500 Hz, at or above the Nyquist frequency 1000 Hz");

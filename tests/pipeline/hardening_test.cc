@@ -201,6 +201,7 @@ TEST(Hardening, SigtermDuringTheComputationEndsWith143AndKeepsThePreviousResults
   // A long stop, terminated while it integrates.
   auto args = short_judder(out);
   args[3] = "Stop/Initial speed=3000";
+  args[5] = "Output/Sample rate=2000"; // above twice order 10 at 3000 rpm (the analysis's check)
   const Launched l = launch(args, d / "second.log");
   ASSERT_TRUE(
       eventually([&] { return fs::exists(d / ("judder.tmp-" + std::to_string(l.pid))); }, 30));
@@ -222,6 +223,7 @@ TEST(Hardening, AReaderOfTheOutputThatGoesAwayEndsWith141AndLeavesNoStagingFolde
   auto args = short_judder(out);
   args.erase(args.begin() + 1); // not --quiet: the progress goes to the pipe
   args[2] = "Stop/Initial speed=3000";
+  args[4] = "Output/Sample rate=2000"; // above twice order 10 at 3000 rpm (the analysis's check)
   int fds[2];
   ASSERT_EQ(pipe(fds), 0);
   std::cout.flush();

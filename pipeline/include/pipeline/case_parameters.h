@@ -56,8 +56,9 @@ struct CaseParameters {
   /// Reads the entries; relative file names are resolved against case_folder. InputError for a
   /// malformed override list or a missing file, naming the entry.
   /// Reads the case file (if any) and then the --set overrides into prm (declared by
-  /// declare()). A stage's own entry given as a case entry ("Analysis/Judder order=2") is an
-  /// error that says how the case sets it (Analysis/Overrides = "Analysis/Judder order=2").
+  /// declare()). A stage's own entry given as a case entry (Analysis/Judder order on the
+  /// command line of run) is an error that says how the case sets it (through
+  /// Analysis/Overrides).
   static void read_settings(common::ParameterHandler& prm,
                             const std::filesystem::path& case_file,
                             const std::vector<std::string>& sets);
