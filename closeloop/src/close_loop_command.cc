@@ -497,12 +497,19 @@ int close_loop_command(const std::vector<std::string>& args) {
   // ---- the campaign: each run with its forward model and features ---------------------------
   std::vector<CampaignRun> runs;
   std::vector<std::string> not_tested;
+  // Per run: the reader's warnings (and the friction-ring check's), the defaults it filled.
+  std::vector<std::vector<std::string>> input_warnings, input_defaults;
   std::set<std::string> names;
   for (const auto& dir : run_dirs) {
     auto run = std::make_shared<const MeasuredRun>(MeasuredRun::read(dir));
     require_usable_for_close_loop(*run, dir, ls.max_order);
-    for (const auto& w : run->warnings())
-      log("reader: " + dir.string() + ": warning: " + w);
+    // The reader's warnings and the ring check's are findings about the input, not progress:
+    // printed with --quiet too, and recorded in report.md and summary.json beside the verdict.
+    std::vector<std::string> run_warnings = run->warnings();
+    for (const auto& w : check_radii_against_friction_ring(*run, dir, jp.brake))
+      run_warnings.push_back(w);
+    for (const auto& w : run_warnings)
+      std::cerr << "[close-loop] warning: " << dir.string() << ": " << w << "\n";
     ForwardModel::Options fo = cl.flag("--fast")
                                    ? ForwardModel::Options::fast(run->conditions().sample_rate_Hz)
                                    : ForwardModel::Options{};
@@ -521,6 +528,8 @@ int close_loop_command(const std::vector<std::string>& args) {
     names.insert(cr.name);
     cr.folder = dir.string();
     cr.inertia_declared = run->conditions().inertia_declared;
+    input_warnings.push_back(run_warnings);
+    input_defaults.push_back(run->filled_defaults());
     for (const auto& m : run->missing_information())
       not_tested.push_back(cr.name + ": " + m);
     if (run->angle_source() == AngleSource::unknown) {
@@ -699,6 +708,17 @@ int close_loop_command(const std::vector<std::string>& args) {
   sj["not_tested"] = not_tested;
   sj["not_identifiable"] = result.not_identifiable;
   sj["notes"] = result.notes;
+  {
+    nlohmann::json w = nlohmann::json::array(), d = nlohmann::json::array();
+    for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
+      for (const auto& x : input_warnings[r])
+        w.push_back(campaign.run(r).name + ": " + x);
+      for (const auto& x : input_defaults[r])
+        d.push_back(campaign.run(r).name + ": " + x);
+    }
+    sj["input_warnings"] = w;
+    sj["filled_defaults"] = d;
+  }
   sj["removed_at_neutral"] = result.removed;
   sj["judder_runs"] = campaign.n_judder_runs();
   sj["cost"] = {
@@ -746,6 +766,8 @@ int close_loop_command(const std::vector<std::string>& args) {
     j["line_pressure_bar"] = c.line_pressure_bar;
     j["initial_disc_temperature_C"] = c.initial_disc_temperature_C;
     j["inertia_declared"] = cr.inertia_declared;
+    j["input_warnings"] = input_warnings[r];
+    j["filled_defaults"] = input_defaults[r];
     j["stop_time_measured_s"] = num(t_meas);
     j["stop_time_free_running_default_s"] =
         num(free_running_stop_time(cr.model->judder_parameters(), cr.model->inertia_kgm2()));
@@ -807,6 +829,31 @@ int close_loop_command(const std::vector<std::string>& args) {
      << (ls.measured_kinematics ? "driven by the measured kinematics" : "free speed decay") << "; "
      << campaign.n_judder_runs() << " judder runs, " << fmt(wall, 3) << " s wall.\n\n"
      << "**Verdict: " << result.verdict << ".**\n\n";
+  {
+    // The reader's warnings qualify the verdict (an incomplete stop, a contradicted
+    // declaration): next to it. The defaults it filled are listed after them.
+    bool any_warning = false, any_default = false;
+    for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
+      any_warning = any_warning || !input_warnings[r].empty();
+      any_default = any_default || !input_defaults[r].empty();
+    }
+    if (any_warning) {
+      md << "## Input warnings\n\nWhat the reader found suspicious in the runs (the verdict "
+            "is on the data as read):\n\n";
+      for (std::size_t r = 0; r < campaign.n_runs(); ++r)
+        for (const auto& w : input_warnings[r])
+          md << "- `" << campaign.run(r).name << "`: " << w << "\n";
+      md << "\n";
+    }
+    if (any_default) {
+      md << "## Defaults filled\n\nOptional run.json keys the runs did not give, taken from "
+            "the paper's rig:\n\n";
+      for (std::size_t r = 0; r < campaign.n_runs(); ++r)
+        for (const auto& d : input_defaults[r])
+          md << "- `" << campaign.run(r).name << "`: " << d << "\n";
+      md << "\n";
+    }
+  }
 
   md << "## Calibrated baseline\n\n"
      << "The quantities every rig has its own value of, fitted before any effect is searched "

@@ -169,6 +169,30 @@ read_sensors(JsonReader& r, const json& root, const std::string& key, double def
     s.channel = r.string(e, "channel", path + ".channel", std::nullopt);
     if (s.channel.empty())
       throw InputError(r.where(path + ".channel") + ": empty channel name");
+    // A sensor's channel is named by its quantity and unit (measured-run format, channels.csv):
+    // a thermocouple temp_<name>_C, a displacement sensor disp_<name>_um. Another name (a
+    // required channel above all) would be read as that sensor's signal.
+    const bool thermocouple = key == "thermocouples";
+    const bool name_ok =
+        thermocouple ? is_temperature_channel(s.channel) : is_displacement_channel(s.channel);
+    if (!name_ok) {
+      const bool required = std::find_if(MeasuredRun::required_channels.begin(),
+                                         MeasuredRun::required_channels.end(), [&](const char* c) {
+                                           return s.channel == c;
+                                         }) != MeasuredRun::required_channels.end();
+      throw InputError(
+          r.where(path + ".channel") + ": \"" + common::printable(s.channel) + "\" is " +
+          (required ? "a required channel of the format, not a sensor's"
+           : (is_temperature_channel(s.channel) || is_displacement_channel(s.channel))
+               ? "the channel of the other kind of sensor"
+               : "not a " + std::string(thermocouple ? "temperature" : "displacement") +
+                     " channel") +
+          "; a " + (thermocouple ? "thermocouple's" : "displacement sensor's") +
+          " channel is a column of channels.csv named " +
+          (thermocouple ? "temp_<name>_C (in C, e.g. temp_inner_C)"
+                        : "disp_<name>_um (in um, e.g. disp_inner_1_um)") +
+          " (measured-run format)");
+    }
     const auto def = default_sensor_position(s.channel);
     // The face is usually evident from the name (temp_inner_C): liberal, infer it if absent.
     std::optional<std::string> face_fallback;
@@ -293,6 +317,12 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   }
   c.thermocouples = read_sensors(r, root, "thermocouples", 0.0);
   c.displacement_sensors = read_sensors(r, root, "displacement_sensors", 90.0);
+  for (const char* key : {"thermocouples", "displacement_sensors"}) {
+    const auto& list =
+        std::string(key) == "thermocouples" ? c.thermocouples : c.displacement_sensors;
+    for (std::size_t i = 0; i < list.size(); ++i)
+      run.sensor_keys_[list[i].channel] = cat(key, "[", i, "]");
+  }
   const bool thermocouples_given = root.contains("thermocouples");
   const bool displacements_given = root.contains("displacement_sensors");
 
@@ -331,6 +361,7 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   run.compute_disc_angle(t.file);
   run.check_complete_stop(t.file);
   run.check_declared_conditions(jfile, t.file);
+  run.check_declared_temperature(jfile, t.file);
   run.check_stop_mechanics(jfile, t.file, line_of_row);
   run.check_encoder_angle(t.file, line_of_row);
 
@@ -345,6 +376,7 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
     for (const auto& row : d.rows)
       run.dtv0_rows_.push_back({{row[ca], row[cr], row[ci], row[co]}});
   }
+  run.check_dtv0_magnitude(dpath.string());
   return run;
 }
 
@@ -518,6 +550,106 @@ void MeasuredRun::check_declared_conditions(const std::string& json_file, const 
                          torque_sum / static_cast<double>(torque_n), " N m over ", torque_n,
                          " samples with the brake applied): the brake torque is positive while "
                          "braking (measured-run format)"));
+}
+
+void MeasuredRun::check_declared_temperature(const std::string& json_file,
+                                             const std::string& file) {
+  // initial_disc_temperature_C is the disc's uniform (soaked) temperature at the application;
+  // the thermocouples read it at the start of the record. The declaration sets the thermal
+  // model's start, so a declaration the thermocouples contradict (or a channel or declaration
+  // in K or F) would be fitted as a thermal effect. Compared per thermocouple: the median of its
+  // first start_temperature_window_s (at least 5 samples) against the declaration. Shorter than
+  // the start speed's 0.1 s: the surface heats as sqrt(t) from the application (the synth's
+  // 1200 rpm stop: +18.5 K median over 0.1 s, +6.4 K over 0.01 s), the speed barely changes.
+  const double declared = conditions_.initial_disc_temperature_C;
+  for (const auto& tc : conditions_.thermocouples) {
+    if (!channels_.has(tc.channel))
+      continue;
+    const double measured = start_median(tc.channel, start_temperature_window_s);
+    if (!std::isfinite(measured))
+      continue;
+    const double d = std::abs(measured - declared);
+    if (!(d > max_start_temperature_warning_K))
+      continue;
+    // A unit the numbers fit: the converted value within unit_fit_K.
+    const double tol = start_temperature_unit_fit_K;
+    std::string hint;
+    if (std::abs(declared - 273.15 - measured) <= tol)
+      hint = cat("initial_disc_temperature_C in kelvin? (", declared, " K = ", declared - 273.15,
+                 " C)");
+    else if (std::abs((declared - 32.0) / 1.8 - measured) <= tol)
+      hint = cat("initial_disc_temperature_C in degrees Fahrenheit? (", declared,
+                 " F = ", (declared - 32.0) / 1.8, " C)");
+    else if (std::abs(measured - 273.15 - declared) <= tol)
+      hint = cat("column '", tc.channel, "' in kelvin? (", measured, " K = ", measured - 273.15,
+                 " C)");
+    else if (std::abs((measured - 32.0) / 1.8 - declared) <= tol)
+      hint = cat("column '", tc.channel, "' in degrees Fahrenheit? (", measured,
+                 " F = ", (measured - 32.0) / 1.8, " C)");
+    const std::string msg = cat(json_file, ": initial_disc_temperature_C = ", declared, " C, but ",
+                                file, " shows column '", tc.channel, "' at ", measured,
+                                " C at the start (median of its first ", start_temperature_window_s,
+                                " s), ", d, " K apart");
+    if (!hint.empty() || d > max_start_temperature_error_K)
+      throw InputError(msg +
+                       ": the thermocouples read the soaked disc at the brake "
+                       "application; check the declaration and the channel's unit (" +
+                       (hint.empty() ? std::string("both in C") : hint) + ")");
+    warnings_.push_back(cat(msg,
+                            ": more than the surface's heating in that time and a soak's "
+                            "spread explain (",
+                            max_start_temperature_warning_K,
+                            " K); the thermal model starts from the declared value"));
+  }
+}
+
+void MeasuredRun::check_dtv0_magnitude(const std::string& file) {
+  // The judder model is excited by the thickness variation DTV0 = inner + outer minus its mean
+  // (common::FaceRunout::dtv_um, sampled at 0.05 deg as judder's excitation samples it). A file
+  // without one (all zeros, a pure axial run-out inner = -outer) excites nothing; a run-out
+  // below max_implausible_runout_um everywhere is below what a dial gauge or a displacement
+  // sensor reads on a machined disc (tens of um of run-out, DTV of a few um): mm in the *_um
+  // columns? Both legal (close-loop fits the run all the same): warnings.
+  double peak_dtv = 0, max_runout = 0;
+  for (const auto& row : dtv0_rows_)
+    max_runout = std::max({max_runout, std::abs(row[2]), std::abs(row[3])});
+  const auto radii = dtv0_.radii_mm();
+  for (const double r : radii)
+    for (int k = 0; k < 7200; ++k)
+      peak_dtv = std::max(peak_dtv, std::abs(dtv0_.dtv_um(0.05 * k, r)));
+  // 1e-9 um: the rounding of the circumferential mean, not a measurable thickness.
+  if (peak_dtv < 1e-9) {
+    warnings_.push_back(cat(
+        file,
+        ": zero DTV0: the thickness inner_um + outer_um is the same at every angle of each "
+        "of its ",
+        radii.size(), " radii (",
+        max_runout == 0 ? std::string("every value 0")
+                        : cat("largest run-out ", max_runout, " um, inner = -outer"),
+        "): nothing excites the judder in the model (its pressure and torque have no DTV-driven "
+        "orders); a placeholder file?"));
+    return;
+  }
+  if (max_runout < max_implausible_runout_um)
+    warnings_.push_back(cat(file, ": the largest run-out is ", max_runout, " um (DTV0 peak ",
+                            peak_dtv,
+                            " um): below any measurement of a machined disc (run-out of tens "
+                            "of um); inner_um and outer_um must be in um: millimetres? (x 1000: ",
+                            1000 * max_runout, " um)"));
+}
+
+double MeasuredRun::start_median(const std::string& channel, double window_s) const {
+  const auto& t = channels_.time_s();
+  const auto& v = channels_.values(channel);
+  std::vector<double> start;
+  for (std::size_t k = 0; k < t.size() && (t[k] < t.front() + window_s || start.size() < 5); ++k)
+    if (std::isfinite(v[k]))
+      start.push_back(v[k]);
+  if (start.empty())
+    return std::nan("");
+  std::nth_element(start.begin(), start.begin() + static_cast<std::ptrdiff_t>(start.size() / 2),
+                   start.end());
+  return start[start.size() / 2];
 }
 
 double MeasuredRun::start_speed_rpm() const {
@@ -854,6 +986,11 @@ void MeasuredRun::compute_disc_angle(const std::string& file) {
     warnings_.push_back(file + ": no 'angle_deg' channel and no 'disc_angle_at_t0_deg' in "
                                "run.json: the phase between dtv0.csv and the time series is "
                                "unknown and must be estimated");
+}
+
+std::string MeasuredRun::sensor_key(const std::string& channel) const {
+  const auto it = sensor_keys_.find(channel);
+  return it == sensor_keys_.end() ? std::string() : it->second;
 }
 
 std::vector<double> MeasuredRun::disc_angle_seen_by(double rig_angle_deg) const {

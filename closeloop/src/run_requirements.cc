@@ -49,4 +49,65 @@ void require_usable_for_close_loop(const MeasuredRun& run,
                       " (twice the coefficients fitted per revolution)"));
 }
 
+namespace {
+// A unit the value fits: the value times the unit's factor lies in the ring (margin included).
+std::string radius_unit_hint(double v, double lo, double hi) {
+  using common::cat;
+  if (v * 1000.0 >= lo && v * 1000.0 <= hi)
+    return cat("; radius_mm in metres? (", v, " m = ", v * 1000.0, " mm)");
+  if (v * 25.4 >= lo && v * 25.4 <= hi)
+    return cat("; radius_mm in inches? (", v, " in = ", v * 25.4, " mm)");
+  return "";
+}
+} // namespace
+
+std::vector<std::string> check_radii_against_friction_ring(const MeasuredRun& run,
+                                                           const std::filesystem::path& folder,
+                                                           const common::BrakeGeometry& brake) {
+  using common::cat;
+  std::vector<std::string> warnings;
+  const double ri = brake.pad_inner_radius_mm, ro = brake.pad_outer_radius_mm;
+  const double lo = ri - friction_ring_margin_mm, hi = ro + friction_ring_margin_mm;
+  const std::string ring = cat("the friction ring [", ri, ", ", ro,
+                               "] mm (Brake/Pad inner radius, Brake/Pad outer radius)");
+  const std::string json_file = (folder / "run.json").string();
+  for (const auto* list : {&run.conditions().thermocouples, &run.conditions().displacement_sensors})
+    for (const auto& s : *list) {
+      const double r = s.radius_mm;
+      if (r >= ri && r <= ro)
+        continue;
+      const std::string what =
+          list == &run.conditions().thermocouples ? "thermocouple" : "displacement sensor";
+      const std::string key = run.sensor_key(s.channel);
+      const std::string where =
+          key.empty()
+              ? cat(folder.string(), ": ", what, " '", s.channel,
+                    "' (not described in run.json, placed at the paper rig's radius ", r, " mm)")
+              : cat(json_file, ": key '", key, ".radius_mm' = ", r, " mm (", what, " '", s.channel,
+                    "')");
+      const double off = r < ri ? ri - r : r - ro;
+      if (r < lo || r > hi)
+        throw common::InputError(
+            cat(where, " is ", off, " mm ", r < ri ? "inside" : "outside", " ", ring,
+                ", more than the ", friction_ring_margin_mm,
+                " mm a sensor beside the pad track may be: the model computes a sensor's "
+                "reading on the friction face",
+                radius_unit_hint(r, lo, hi)));
+      warnings.push_back(
+          cat(where, " is ", off, " mm ", r < ri ? "inside" : "outside", " ", ring, ": ",
+              what == "thermocouple" ? "the thermal model gives it the ring edge's temperature"
+                                     : "its reading is modelled from the face run-out held at the "
+                                       "nearest dtv0.csv ring"));
+    }
+  const std::string dtv0_file = (folder / "dtv0.csv").string();
+  for (const double r : run.dtv0().radii_mm())
+    if (r < lo || r > hi)
+      warnings.push_back(
+          cat(dtv0_file, ": the ring at radius_mm = ", r, " is ", r < ri ? ri - r : r - ro, " mm ",
+              r < ri ? "inside" : "outside", " ", ring,
+              ": the judder model is excited by the ring nearest R_e = ", brake.effective_radius_mm,
+              " mm, held outside the measured radii", radius_unit_hint(r, lo, hi)));
+  return warnings;
+}
+
 } // namespace closeloop

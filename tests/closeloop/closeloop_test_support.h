@@ -41,12 +41,13 @@ inline ExeResult run_exe(const std::string& args, const std::string& log_name) {
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
 }
 
-/// A measured-run folder d (emptied first) of run.json, channels.csv and a uniform 1 um dtv0.csv
-/// at 95.7 mm, for the reader's tests.
+/// A measured-run folder d (emptied first) of run.json, channels.csv and a dtv0.csv at 95.7 mm,
+/// for the reader's tests: inner 11, 9, 11, 9, ... um and outer 1 um at 30 deg steps, a DTV of
+/// 2 um peak-to-peak (a thickness that does not vary is a zero DTV0, which the reader warns of).
 inline std::string uniform_dtv0() {
   std::string s = "angle_deg,radius_mm,inner_um,outer_um\n";
   for (int a = 0; a < 360; a += 30)
-    s += std::to_string(a) + ",95.7,1,1\n";
+    s += std::to_string(a) + ",95.7," + (a % 60 == 0 ? "11" : "9") + ",1\n";
   return s;
 }
 inline fs::path

@@ -20,6 +20,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -97,6 +98,25 @@ public:
   /// a warning (legal: the format's dropouts; suspicious: every other row empty, a channel at a
   /// lower rate than the table).
   static constexpr double max_missing_fraction_quiet = 0.25;
+  /// initial_disc_temperature_C against each thermocouple's start, the median of its first
+  /// start_temperature_window_s (at least 5 samples): the soaked disc, before the surface has
+  /// heated much (it heats as sqrt(t): at the paper's 1200 rpm / 45 bar stop, 675 N m and
+  /// 85 kW into the two faces of the 66-120 mm ring, 1.35 MW/m^2, a semi-infinite grey-iron
+  /// surface of effusivity 13 400 W s^0.5/(m^2 K) heats by 2 q sqrt(t / pi) / e = 11 K in
+  /// 0.01 s, about 8 K at the window's median; the synth's surrogate gives 6.4 K).
+  static constexpr double start_temperature_window_s = 0.01;
+  /// More than this apart [K] is a warning: the heating in the window (below 10 K up to about
+  /// twice the paper's power), a soak's spread and a thermocouple's tolerance (about 10 K).
+  static constexpr double max_start_temperature_warning_K = 30.0;
+  static constexpr double max_start_temperature_error_K = 100.0;
+  /// The soak's spread and a thermocouple's tolerance [K] (not the surface's heating: a
+  /// channel in F with much heating is caught by the distance instead; 123 against 50 C is
+  /// a channel in F, 95 against 50 C a warm start).
+  static constexpr double start_temperature_unit_fit_K = 10.0;
+  /// A dtv0.csv whose largest |inner_um|, |outer_um| is below this [um] gets a warning (mm in
+  /// the um columns?): a machined disc's face run-out is tens of um, its DTV a few um, and a
+  /// displacement sensor resolves about 0.1 um.
+  static constexpr double max_implausible_runout_um = 1.0;
 
   MeasuredRun() = default;
   /// Builds a run from parts (the writer's side): the channel table must contain the required
@@ -126,6 +146,10 @@ public:
   /// What the run cannot be used for ("no thermocouple channels: temperatures not compared").
   std::vector<std::string> missing_information() const;
 
+  /// The run.json key that describes a sensor's channel ("thermocouples[0]"); empty for a
+  /// channel placed at the paper rig's position (default_sensor_position).
+  std::string sensor_key(const std::string& channel) const;
+
   bool has_temperatures() const { return !conditions_.thermocouples.empty(); }
   bool has_displacements() const { return !conditions_.displacement_sensors.empty(); }
 
@@ -145,6 +169,8 @@ private:
   void reconcile_sensors(const std::string& file);
   void check_complete_stop(const std::string& file);
   void check_declared_conditions(const std::string& json_file, const std::string& file);
+  void check_declared_temperature(const std::string& json_file, const std::string& file);
+  void check_dtv0_magnitude(const std::string& file);
   void check_stop_mechanics(const std::string& json_file,
                             const std::string& file,
                             const std::vector<std::size_t>& line_of_row);
@@ -153,12 +179,15 @@ private:
   /// The speed at the record's start: the median of speed_rpm over its first 0.1 s (at least 5
   /// samples); NaN if none is valid.
   double start_speed_rpm() const;
+  /// The median of a channel over the record's first window_s (at least 5 samples); NaN if none.
+  double start_median(const std::string& channel, double window_s) const;
 
   RunConditions conditions_;
   ChannelTable channels_;
   common::FaceRunout dtv0_;
   std::vector<std::array<double, 4>> dtv0_rows_;
   std::vector<std::string> warnings_, filled_;
+  std::map<std::string, std::string> sensor_keys_; ///< channel -> run.json key of its sensor
   std::vector<double> disc_angle_deg_;
   AngleSource angle_source_ = AngleSource::unknown;
 };

@@ -13,16 +13,40 @@
 //     rate of time_s (its median interval).
 #include "closeloop/measured_run.h"
 
+#include "common/stop_conditions.h"
+
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace closeloop {
 
 inline constexpr double min_revolutions_for_close_loop = 2.0;
+
+/// How far outside the friction ring [Brake/Pad inner radius, Brake/Pad outer radius] a sensor
+/// or a dtv0.csv ring may be [mm]: real rigs read the disc just beside the pad track (the
+/// paper's disc reaches 8 mm beyond its pads' 120 mm; a displacement sensor often looks at
+/// the rim beyond the pads, a thermocouple may be embedded at the track's edge). 20 mm covers
+/// that; a radius further out is off the disc's friction face.
+inline constexpr double friction_ring_margin_mm = 20.0;
 
 /// Throws common::InputError if `run` (read from `folder`) is too short or too coarsely sampled
 /// for a residual decomposition up to `max_order`.
 void require_usable_for_close_loop(const MeasuredRun& run,
                                    const std::filesystem::path& folder,
                                    int max_order);
+
+/// The radii `run` (read from `folder`) places its sensors and its dtv0.csv rings at, against
+/// the friction ring of the model's `brake` (what the forward model computes a sensor's reading
+/// on). A thermocouple or displacement sensor more than friction_ring_margin_mm outside the
+/// ring: common::InputError naming the run.json key (thermocouples[0].radius_mm), the value,
+/// the ring and the entries that set it, with a unit hint (m, in) where the value fits one;
+/// outside the ring by less: a warning (the thermal surrogate gives it the ring edge's
+/// temperature, the cold run-out is held at the nearest measured ring). A dtv0.csv ring more
+/// than the margin outside: a warning (the model uses the ring nearest R_e, held outside the
+/// measured radii). Returns the warnings.
+std::vector<std::string> check_radii_against_friction_ring(const MeasuredRun& run,
+                                                           const std::filesystem::path& folder,
+                                                           const common::BrakeGeometry& brake);
 
 } // namespace closeloop

@@ -1,0 +1,286 @@
+// Measured runs and synth settings a hostile-input probe found accepted silently or refused with
+// the wrong cause (docs/hardening.md): a declared start temperature the thermocouples contradict
+// (or either in K or F), a sensor off the friction ring, a sensor named by a required channel, a
+// dtv0.csv that is zero, in mm or with its radii in metres, close-loop's reader warnings that
+// never reached its results, and synth settings that make a run the reader must refuse.
+#include "closeloop/measured_run.h"
+#include "closeloop/run_requirements.h"
+#include "closeloop_test_support.h"
+#include "common/errors.h"
+#include "common/stop_conditions.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using closeloop::MeasuredRun;
+using closeloop_test::read_error;
+using closeloop_test::replace;
+using closeloop_test::run_exe;
+
+namespace {
+
+const char* run_json = R"({
+  "format": "brake-dyno-run/1",
+  "name": "probe3",
+  "initial_speed_rpm": 600.0,
+  "line_pressure_bar": 40.0,
+  "initial_disc_temperature_C": 50.0,
+  "sample_rate_Hz": 500.0,
+  "disc_angle_at_t0_deg": 0.0,
+  "thermocouples": [{"channel": "temp_inner_C", "face": "inner", "radius_mm": 95.7,
+                     "angle_deg": 0.0}]
+}
+)";
+
+// A complete stop: 600 rpm -> 0 in 2 s at 40 bar and 500 N m, 500 Hz, the thermocouple
+// temp_inner_C reading `t0` + 20 K/s * t (a soaked disc at t0 warming up).
+std::string channels(double t0 = 50.0) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "time_s,speed_rpm,pressure_bar,torque_Nm,temp_inner_C\n";
+  for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
+    const double t = k * 0.002;
+    const double n = std::max(0.0, 600.0 - 300.0 * t);
+    os << t << "," << n << "," << (n > 0 ? 40.0 : 0.0) << "," << (n > 0 ? 500.0 : 0.0) << ","
+       << t0 + 20.0 * std::min(t, 2.0) << "\n";
+  }
+  return os.str();
+}
+
+fs::path make_run(const std::string& name,
+                  const std::string& json = run_json,
+                  const std::string& ch = channels(),
+                  const std::string& dtv0 = closeloop_test::uniform_dtv0()) {
+  const fs::path d = closeloop_test::write_run_folder(
+      fs::path(BRAKE_TEST_TMP) / "probe3_input_checks" / name, json, ch);
+  std::ofstream(d / "dtv0.csv") << dtv0;
+  return d;
+}
+
+std::string all(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v)
+    s += x + "\n";
+  return s;
+}
+
+#define EXPECT_HAS(msg, fragment)                                                                  \
+  EXPECT_NE(std::string(msg).find(fragment), std::string::npos)                                    \
+      << "message '" << (msg) << "' lacks '" << (fragment) << "'"
+
+// dtv0.csv rows at `radii` (in the file's unit), inner = a + b sin(2 phi), outer = a - b sin(phi)
+// [um], scaled by `scale`.
+std::string dtv0(const std::vector<double>& radii, double scale, bool zero = false) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "angle_deg,radius_mm,inner_um,outer_um\n";
+  for (const double r : radii)
+    for (int a = 0; a < 360; a += 10) {
+      const double phi = a * M_PI / 180.0;
+      const double inner = zero ? 0.0 : scale * (20.0 + 5.0 * std::sin(2 * phi));
+      const double outer = zero ? 0.0 : scale * (-20.0 + 3.0 * std::sin(phi));
+      os << a << "," << r << "," << inner << "," << outer << "\n";
+    }
+  return os.str();
+}
+
+} // namespace
+
+// ------------------------------------------------------------ the declared start temperature
+// The thermocouples read the soaked disc at the application: a declaration 350 K away, one in
+// kelvin or Fahrenheit, or a thermocouple channel in either, is an error naming both values and
+// files (before: no word, then "not explained" with an excess of thousands).
+TEST(Probe3MeasuredRun, AStartTemperatureTheThermocouplesContradictIsAnErrorWithAUnitHint) {
+  // Consistent: 50 C declared, 50 C read (the surface warming by 20 K/s): no word.
+  const MeasuredRun ok = MeasuredRun::read(make_run("temp_ok"));
+  EXPECT_TRUE(ok.warnings().empty()) << all(ok.warnings());
+
+  std::string e =
+      read_error(make_run("temp_contra", replace(run_json, "\"initial_disc_temperature_C\": 50.0",
+                                                 "\"initial_disc_temperature_C\": 400.0")));
+  EXPECT_HAS(e, "run.json: initial_disc_temperature_C = 400 C, but ");
+  EXPECT_HAS(e, "channels.csv shows column 'temp_inner_C' at 50.08 C at the start (median of its "
+                "first 0.01 s)");
+  EXPECT_HAS(e, "349.92 K apart");
+  EXPECT_HAS(e, "(both in C)");
+
+  e = read_error(make_run("temp_kelvin", replace(run_json, "\"initial_disc_temperature_C\": 50.0",
+                                                 "\"initial_disc_temperature_C\": 323.15")));
+  EXPECT_HAS(e, "initial_disc_temperature_C = 323.15 C");
+  EXPECT_HAS(e, "initial_disc_temperature_C in kelvin? (323.15 K = 50 C)");
+
+  e = read_error(
+      make_run("temp_F_declared", replace(run_json, "\"initial_disc_temperature_C\": 50.0",
+                                          "\"initial_disc_temperature_C\": 122.0")));
+  EXPECT_HAS(e, "initial_disc_temperature_C in degrees Fahrenheit? (122 F = 50 C)");
+
+  e = read_error(make_run("temp_ch_kelvin", run_json, channels(323.15)));
+  EXPECT_HAS(e, "column 'temp_inner_C' in kelvin?");
+
+  // A channel in F, 72 K from the declaration: below the 100 K of an error by distance, an
+  // error by the unit it fits.
+  e = read_error(make_run("temp_ch_F", run_json, channels(122.0)));
+  EXPECT_HAS(e, "column 'temp_inner_C' at 122.08 C");
+  EXPECT_HAS(e, "column 'temp_inner_C' in degrees Fahrenheit?");
+
+  // Moderately apart (45 K, no unit fits): a warning; the model starts from the declaration.
+  const MeasuredRun warm = MeasuredRun::read(make_run("temp_warm", run_json, channels(95.0)));
+  ASSERT_EQ(warm.warnings().size(), 1u) << all(warm.warnings());
+  EXPECT_HAS(warm.warnings().front(), "initial_disc_temperature_C = 50 C, but ");
+  EXPECT_HAS(warm.warnings().front(), "the thermal model starts from the declared value");
+  EXPECT_DOUBLE_EQ(warm.conditions().initial_disc_temperature_C, 50.0);
+  // 25 K apart (the surface's heating in the first 0.01 s, a soak's spread): no word.
+  const MeasuredRun near = MeasuredRun::read(make_run("temp_near", run_json, channels(75.0)));
+  EXPECT_TRUE(near.warnings().empty()) << all(near.warnings());
+}
+
+// --------------------------------------------------------------------- a sensor's channel name
+// thermocouples[0].channel = "speed_rpm" used to fail as "channel 'speed_rpm' added twice".
+TEST(Probe3MeasuredRun, ASensorWhoseChannelIsNotItsKindIsAnErrorNamingTheKey) {
+  std::string e =
+      read_error(make_run("tc_is_speed", replace(run_json, "\"channel\": \"temp_inner_C\"",
+                                                 "\"channel\": \"speed_rpm\"")));
+  EXPECT_HAS(e, "run.json: key 'thermocouples[0].channel': \"speed_rpm\" is a required channel "
+                "of the format, not a sensor's");
+  EXPECT_HAS(e, "temp_<name>_C");
+  EXPECT_EQ(e.find("added twice"), std::string::npos) << e;
+
+  std::string json = replace(run_json, "\"thermocouples\"", "\"displacement_sensors\"");
+  e = read_error(make_run("disp_is_temp", json));
+  EXPECT_HAS(e, "key 'displacement_sensors[0].channel': \"temp_inner_C\" is the channel of the "
+                "other kind of sensor");
+  EXPECT_HAS(e, "disp_<name>_um");
+
+  e = read_error(make_run("tc_is_other", replace(run_json, "\"channel\": \"temp_inner_C\"",
+                                                 "\"channel\": \"inner_temperature\"")));
+  EXPECT_HAS(e, "key 'thermocouples[0].channel': \"inner_temperature\" is not a temperature "
+                "channel");
+}
+
+// ------------------------------------------------------------------- radii and the friction ring
+// The model computes a sensor's reading on the friction ring [Brake/Pad inner radius, Brake/Pad
+// outer radius] = [66, 120] mm: a thermocouple at 10 m used to be accepted ("effect added").
+TEST(Probe3MeasuredRun, ASensorOffTheFrictionRingIsAnErrorAndOneBesideItAWarning) {
+  const common::BrakeGeometry brake; // the paper's: pads 66-120 mm
+  const auto radius = [&](const std::string& r) {
+    return replace(run_json, "\"radius_mm\": 95.7", "\"radius_mm\": " + r);
+  };
+  const auto check = [&](const fs::path& d) {
+    return closeloop::check_radii_against_friction_ring(MeasuredRun::read(d), d, brake);
+  };
+  EXPECT_TRUE(check(make_run("ring_ok")).empty());
+
+  const auto error = [&](const fs::path& d) {
+    try {
+      (void)check(d);
+    } catch (const common::InputError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << d << " passed";
+    return std::string();
+  };
+  std::string e = error(make_run("ring_10m", radius("10000")));
+  EXPECT_HAS(e, "run.json: key 'thermocouples[0].radius_mm' = 10000 mm (thermocouple "
+                "'temp_inner_C') is 9880 mm outside the friction ring [66, 120] mm (Brake/Pad "
+                "inner radius, Brake/Pad outer radius), more than the 20 mm");
+  e = error(make_run("ring_metres", radius("0.0957")));
+  EXPECT_HAS(e, "inside the friction ring");
+  EXPECT_HAS(e, "radius_mm in metres? (0.0957 m = 95.7 mm)");
+  // 5 mm beyond the pads (the disc's rim): a warning naming the key.
+  const auto w = check(make_run("ring_rim", radius("125")));
+  ASSERT_EQ(w.size(), 1u) << all(w);
+  EXPECT_HAS(w.front(), "key 'thermocouples[0].radius_mm' = 125 mm");
+  EXPECT_HAS(w.front(), "5 mm outside the friction ring");
+  // The ring is the model's: the same sensor inside a larger brake's pads passes.
+  common::BrakeGeometry larger = brake;
+  larger.pad_outer_radius_mm = 130;
+  const fs::path rim = make_run("ring_rim2", radius("125"));
+  EXPECT_TRUE(
+      closeloop::check_radii_against_friction_ring(MeasuredRun::read(rim), rim, larger).empty());
+}
+
+// ---------------------------------------------------------------------------------- dtv0.csv
+// A zero DTV0, one in mm in the *_um columns, rings in metres: warnings naming the file (the
+// run can still be fitted).
+TEST(Probe3MeasuredRun, AZeroOrMillimetreDtv0AndRingsInMetresGetWarnings) {
+  const common::BrakeGeometry brake;
+  const MeasuredRun ok =
+      MeasuredRun::read(make_run("dtv_ok", run_json, channels(), dtv0({80, 95.7, 115}, 1.0)));
+  EXPECT_TRUE(ok.warnings().empty()) << all(ok.warnings());
+
+  const MeasuredRun zero = MeasuredRun::read(
+      make_run("dtv_zero", run_json, channels(), dtv0({80, 95.7, 115}, 1.0, true)));
+  ASSERT_EQ(zero.warnings().size(), 1u) << all(zero.warnings());
+  EXPECT_HAS(zero.warnings().front(), "dtv0.csv: zero DTV0");
+  EXPECT_HAS(zero.warnings().front(), "of its 3 radii (every value 0)");
+  EXPECT_HAS(zero.warnings().front(), "nothing excites the judder");
+
+  // A pure axial run-out (inner = -outer: the disc wobbles, its thickness is constant).
+  std::string wobble = "angle_deg,radius_mm,inner_um,outer_um\n";
+  for (int a = 0; a < 360; a += 30)
+    wobble += std::to_string(a) + ",95.7," + std::to_string(30 * std::cos(a * M_PI / 180)) + "," +
+              std::to_string(-30 * std::cos(a * M_PI / 180)) + "\n";
+  const MeasuredRun axial = MeasuredRun::read(make_run("dtv_axial", run_json, channels(), wobble));
+  ASSERT_EQ(axial.warnings().size(), 1u) << all(axial.warnings());
+  EXPECT_HAS(axial.warnings().front(), "zero DTV0");
+  EXPECT_HAS(axial.warnings().front(), "(largest run-out 30 um, inner = -outer)");
+
+  const MeasuredRun mm =
+      MeasuredRun::read(make_run("dtv_mm", run_json, channels(), dtv0({80, 95.7, 115}, 1e-3)));
+  ASSERT_EQ(mm.warnings().size(), 1u) << all(mm.warnings());
+  EXPECT_HAS(mm.warnings().front(), "dtv0.csv: the largest run-out is 0.0249");
+  EXPECT_HAS(mm.warnings().front(), "millimetres? (x 1000: 24.9");
+
+  const fs::path m = make_run("dtv_metres", run_json, channels(), dtv0({0.08, 0.0957, 0.115}, 1.0));
+  const MeasuredRun metres = MeasuredRun::read(m);
+  EXPECT_TRUE(metres.warnings().empty()) << all(metres.warnings());
+  const auto w = closeloop::check_radii_against_friction_ring(metres, m, brake);
+  ASSERT_EQ(w.size(), 3u) << all(w);
+  EXPECT_HAS(w[0], "dtv0.csv: the ring at radius_mm = 0.08 is 65.92 mm inside the friction ring");
+  EXPECT_HAS(w[0], "radius_mm in metres? (0.08 m = 80 mm)");
+}
+
+// ------------------------------------------------------------------------ close-loop's results
+// The reader's warnings reach report.md and summary.json, and stderr with --quiet (before:
+// suppressed by --quiet, never in the results: notes = []).
+TEST(Probe3Commands, CloseLoopRecordsTheReadersWarningsAndPrintsThemWithQuiet) {
+  const fs::path dir = fs::path(BRAKE_TEST_TMP) / "probe3_input_checks" / "quiet";
+  fs::remove_all(dir);
+  const fs::path run = dir / "run";
+  auto r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --set 'Measured run/Model output "
+                   "rate=4000' --set 'Measured run/Sample rate=1000' --output " +
+                       run.string(),
+                   "probe3-quiet-synth");
+  ASSERT_EQ(r.status, 0) << r.output;
+  {
+    // An unknown key: a reader warning.
+    std::ifstream in(run / "run.json");
+    nlohmann::json j;
+    in >> j;
+    j["operator"] = "night shift";
+    std::ofstream(run / "run.json") << j.dump(2);
+  }
+  const fs::path out = dir / "loop";
+  r = run_exe("close-loop " + run.string() + " --output " + out.string() +
+                  " --fast --quiet --effects a --set 'Close loop/Plots=false'",
+              "probe3-quiet-loop");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_HAS(r.output, "warning: " + run.string() + ": " + (run / "run.json").string() +
+                           ": unknown key 'operator' ignored");
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  ASSERT_TRUE(s.contains("input_warnings")) << s.dump();
+  ASSERT_EQ(s["input_warnings"].size(), 1u) << s["input_warnings"].dump();
+  EXPECT_HAS(s["input_warnings"][0].get<std::string>(), "unknown key 'operator' ignored");
+  EXPECT_EQ(s["runs"][0]["input_warnings"].size(), 1u);
+  const std::string md = closeloop_test::slurp(out / "report.md");
+  EXPECT_HAS(md, "## Input warnings");
+  EXPECT_HAS(md, "unknown key 'operator' ignored");
+}
