@@ -509,7 +509,7 @@ int close_loop_command(const std::vector<std::string>& args) {
     for (const auto& w : check_radii_against_friction_ring(*run, dir, jp.brake))
       run_warnings.push_back(w);
     for (const auto& w : run_warnings)
-      std::cerr << "[close-loop] warning: " << dir.string() << ": " << w << "\n";
+      std::cerr << "[close-loop] warning: " << w << "\n";
     ForwardModel::Options fo = cl.flag("--fast")
                                    ? ForwardModel::Options::fast(run->conditions().sample_rate_Hz)
                                    : ForwardModel::Options{};

@@ -2,6 +2,8 @@
 
 #include "closeloop/discrepant_truth.h"
 #include "closeloop/effect_library.h"
+#include "closeloop/measurement_chain.h"
+#include "closeloop/run_requirements.h"
 #include "closeloop/synthetic_run.h"
 #include "closeloop/transducer_gain_offset.h"
 #include "common/atomic_file.h"
@@ -15,7 +17,11 @@
 
 #include "common/parameter_handler.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 
 namespace closeloop {
 
@@ -45,6 +51,80 @@ void declare(common::ParameterHandler& prm) {
   SyntheticRun::Options::declare_parameters(prm);
   DiscrepantTruth::Options::declare_parameters(prm);
   declare_effect_parameters(prm);
+}
+// The settings that make a run the reader (or close-loop) must refuse, checked before the
+// stop is simulated, naming the setting.
+void require_readable_settings(const MeasurementChain::Options& chain,
+                               const SyntheticRun::Options& options,
+                               const judder::JudderRunParameters& jp) {
+  using common::cat;
+  // The run-out rings (and the displacement sensors placed on them) on the friction ring
+  // close-loop checks them against (closeloop/run_requirements.h, the same margin).
+  const double ri = jp.brake.pad_inner_radius_mm, ro = jp.brake.pad_outer_radius_mm;
+  for (const double r : options.runout_radii_mm)
+    common::require(r >= ri - friction_ring_margin_mm && r <= ro + friction_ring_margin_mm,
+                    cat("Measured run/Run-out radii: radius ", r, " mm is more than ",
+                        friction_ring_margin_mm, " mm ", r < ri ? "inside" : "outside",
+                        " the friction ring [", ri, ", ", ro,
+                        "] mm (Brake/Pad inner radius, Brake/Pad outer radius): off the disc's "
+                        "friction face, where the run-out is measured"));
+  const double n0 = jp.stop.initial_speed_rpm;
+  // The reader compares the median of the first 0.1 s (at least 5 samples) with
+  // initial_speed_rpm; close-loop decomposes per revolution up to its Close loop/Maximum order
+  // (at least 1: 2 (2 + 1) = 6 samples per revolution at the initial speed).
+  const double min_rate = std::max(5.0 / 0.1, 6.0 * n0 / 60.0);
+  common::require(chain.sample_rate_Hz >= min_rate,
+                  cat("Measured run/Sample rate = ", chain.sample_rate_Hz, " Hz is below the ",
+                      min_rate,
+                      " Hz a measured run needs: the reader compares the first 0.1 s (at least "
+                      "5 samples) with the declared initial speed, and close-loop needs at least "
+                      "6 samples per revolution (its decomposition up to Close loop/Maximum "
+                      "order = 1) at Stop/Initial speed = ",
+                      n0, " rpm (", 6.0 * n0 / 60.0,
+                      " Hz); at the default Maximum order 3: ", 14.0 * n0 / 60.0, " Hz"));
+  // Speed noise beyond half the initial speed: the measured speed is clipped at 0 (no negative
+  // speed), which biases its integral by about sigma^2 / (2 n0^2) of the revolutions (12.5 % at
+  // half), toward the 25 % the reader allows against the encoder: a signal swamped by noise.
+  common::require(chain.noise_speed_rpm <= 0.5 * n0,
+                  cat("Measured run/Noise/Speed = ", chain.noise_speed_rpm,
+                      " rpm swamps the speed: it exceeds half of Stop/Initial speed = ", n0,
+                      " rpm (the speed channel is clipped at 0, so such noise biases the disc's "
+                      "revolutions by sigma^2 / (2 n0^2), more than the measured-run reader "
+                      "tolerates against the encoder); at most ",
+                      0.5 * n0, " rpm"));
+}
+
+// channels.csv is written with `digits` significant digits: time_s must stay strictly
+// increasing after that rounding (the reader requires it), which needs the time's resolution
+// at the record's end below the sampling interval.
+void require_digits_resolve_time(const std::vector<double>& t, int digits, double rate_Hz) {
+  using common::cat;
+  const auto rounded = [](double x, int d) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*g", d, x);
+    return std::strtod(buf, nullptr);
+  };
+  const auto resolves = [&](int d) {
+    for (std::size_t k = 1; k < t.size(); ++k)
+      if (!(rounded(t[k], d) > rounded(t[k - 1], d)))
+        return k;
+    return std::size_t(0);
+  };
+  const std::size_t k = resolves(digits);
+  if (k == 0)
+    return;
+  int needed = digits + 1;
+  while (needed < 17 && resolves(needed) != 0)
+    ++needed;
+  throw common::InputError(cat("Measured run/Digits = ", digits,
+                               " significant digits cannot hold time_s: the "
+                               "samples at t = ",
+                               t[k - 1], " s and ", t[k], " s (", 1.0 / rate_Hz,
+                               " s apart at Measured run/Sample rate = ", rate_Hz,
+                               " Hz) would both be written as ", rounded(t[k], digits),
+                               " s, which the measured-run reader refuses (time_s strictly "
+                               "increasing); the record of ",
+                               t.back() - t.front(), " s needs at least ", needed, " digits"));
 }
 } // namespace
 
@@ -99,6 +179,7 @@ int synth_command(const std::vector<std::string>& args) {
   }
   const auto chain = MeasurementChain::Options::from_parameters(prm);
   auto options = SyntheticRun::Options::from_parameters(prm);
+  require_readable_settings(chain, options, jp);
   // A truth that differs from the baseline the way a real rig does (off by default).
   const DiscrepantTruth discrepant(DiscrepantTruth::Options::from_parameters(prm));
   const nlohmann::json discrepant_record = discrepant.apply(jp);
@@ -114,10 +195,31 @@ int synth_command(const std::vector<std::string>& args) {
   judder::require_physical_results(r.model.series, jp); // a negative pressure is no measurement
   r.record["discrepant_truth"] = discrepant_record;
 
+  require_digits_resolve_time(r.run.channels().time_s(), options.digits, chain.sample_rate_Hz);
+
   common::OutputFolder staged_run(out, "synth"), staged_record(record, "synth --record");
   r.run.write(staged_run.path(), options.digits);
-  // Read back what was written: the folder must pass the reader's validation.
-  const MeasuredRun check = MeasuredRun::read(staged_run.path());
+  // Read back what was written: the folder must pass the reader's validation. Its messages
+  // name the staging folder, which is gone after an error: they are given the final one's
+  // name, and an error says that the synth settings made the run the reader refuses.
+  const std::string staged = staged_run.path().string();
+  const auto final_name = [&](std::string m) {
+    for (std::size_t at = m.find(staged); at != std::string::npos;
+         at = m.find(staged, at + out.string().size()))
+      m.replace(at, staged.size(), out.string());
+    return m;
+  };
+  std::optional<MeasuredRun> read_back;
+  try {
+    read_back.emplace(MeasuredRun::read(staged_run.path()));
+  } catch (const common::InputError& e) {
+    throw common::InputError(
+        "the run synth would write to " + out.string() +
+        " fails the measured-run reader because of the synth settings (Measured run/..., "
+        "Stop/..., the effects; nothing was written): " +
+        final_name(e.what()));
+  }
+  const MeasuredRun& check = *read_back;
 
   common::write_used_parameters(prm, staged_record.path(), "parameters");
   common::write_file_atomically(staged_record.path() / "truth.json",
@@ -144,9 +246,10 @@ int synth_command(const std::vector<std::string>& args) {
     std::cerr << "[synth] wrote " << out.string() << " (" << check.channels().n_samples()
               << " samples, " << check.channels().n_channels() + 1 << " columns, stop at "
               << r.model.stop_time_s << " s); ground truth in " << record.string() << "\n";
-    for (const auto& w : check.warnings())
-      std::cerr << "[synth] reader: warning: " << w << "\n";
   }
+  // The reader's findings on the run written are the settings' doing: printed with --quiet too.
+  for (const auto& w : check.warnings())
+    std::cerr << "[synth] reader: warning: " << final_name(w) << "\n";
   return 0;
 }
 

@@ -272,8 +272,8 @@ TEST(Probe3Commands, CloseLoopRecordsTheReadersWarningsAndPrintsThemWithQuiet) {
                   " --fast --quiet --effects a --set 'Close loop/Plots=false'",
               "probe3-quiet-loop");
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_HAS(r.output, "warning: " + run.string() + ": " + (run / "run.json").string() +
-                           ": unknown key 'operator' ignored");
+  EXPECT_HAS(r.output,
+             "[close-loop] warning: " + (run / "run.json").string() + ": unknown key 'operator'");
   nlohmann::json s;
   std::ifstream(out / "summary.json") >> s;
   ASSERT_TRUE(s.contains("input_warnings")) << s.dump();
@@ -283,4 +283,58 @@ TEST(Probe3Commands, CloseLoopRecordsTheReadersWarningsAndPrintsThemWithQuiet) {
   const std::string md = closeloop_test::slurp(out / "report.md");
   EXPECT_HAS(md, "## Input warnings");
   EXPECT_HAS(md, "unknown key 'operator' ignored");
+}
+
+// ------------------------------------------------------------------------------ synth settings
+// Settings that make a run the reader must refuse are named (before: an error about the staging
+// folder's channels.csv, run.json or units).
+TEST(Probe3Commands, SynthNamesTheSettingThatMakesAnUnreadableRun) {
+  const fs::path dir = fs::path(BRAKE_TEST_TMP) / "probe3_input_checks" / "synth";
+  fs::create_directories(dir);
+  const fs::path out = dir / "run";
+  const std::string stop = " --quiet --set 'Stop/Initial speed=300' --set 'Measured run/Model "
+                           "output rate=4000' --output " +
+                           out.string();
+  fs::remove_all(out);
+  auto r = run_exe("synth --set 'Measured run/Digits=4'" + stop, "probe3-synth-digits");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "Measured run/Digits = 4 significant digits cannot hold time_s");
+  EXPECT_HAS(r.output, "needs at least 5 digits");
+  EXPECT_EQ(r.output.find(".tmp"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  r = run_exe("synth --set 'Measured run/Sample rate=1'" + stop, "probe3-synth-rate");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "Measured run/Sample rate = 1 Hz is below the 50 Hz");
+  EXPECT_FALSE(fs::exists(out));
+
+  r = run_exe("synth --set 'Measured run/Noise/Speed=1000'" + stop, "probe3-synth-noise");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "Measured run/Noise/Speed = 1000 rpm swamps the speed");
+  EXPECT_FALSE(fs::exists(out));
+
+  r = run_exe("synth --set 'Measured run/Run-out radii=80, 5000'" + stop, "probe3-synth-radii");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "Measured run/Run-out radii: radius 5000 mm is more than 20 mm "
+                       "outside the friction ring [66, 120] mm");
+  EXPECT_FALSE(fs::exists(out));
+
+  // A run that passes these checks but not the reader: the reader's error, blamed on the synth
+  // settings and naming the run folder, not the staging one (a pressure transducer gain of 2
+  // against the declared line pressure).
+  r = run_exe("synth --set 'Effects/Transducer gain offset/Pressure gain=2'" + stop,
+              "probe3-synth-readback");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "the run synth would write to " + out.string() +
+                           " fails the measured-run reader because of the synth settings");
+  EXPECT_HAS(r.output, (out / "run.json").string() + ": line_pressure_bar = 45 bar, but " +
+                           (out / "channels.csv").string() + " shows pressure_bar");
+  EXPECT_EQ(r.output.find(".tmp"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  // A reader warning on the run written names the run folder, not the staging one.
+  r = run_exe("synth --set 'Measured run/Dropouts/Rate=1000'" + stop, "probe3-synth-dropouts");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_HAS(r.output, "[synth] reader: warning: " + (out / "channels.csv").string());
+  EXPECT_EQ(r.output.find(".tmp"), std::string::npos) << r.output;
 }
