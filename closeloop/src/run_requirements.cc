@@ -91,7 +91,8 @@ std::vector<std::string> check_radii_against_friction_ring(const MeasuredRun& ru
             cat(where, " is ", off, " mm ", r < ri ? "inside" : "outside", " ", ring,
                 ", more than the ", friction_ring_margin_mm,
                 " mm a sensor beside the pad track may be: the model computes a sensor's "
-                "reading on the friction face",
+                "reading on the friction face (a rig with other pads: set Brake/Pad inner "
+                "radius and Brake/Pad outer radius)",
                 radius_unit_hint(r, lo, hi)));
       warnings.push_back(
           cat(where, " is ", off, " mm ", r < ri ? "inside" : "outside", " ", ring, ": ",
@@ -102,11 +103,11 @@ std::vector<std::string> check_radii_against_friction_ring(const MeasuredRun& ru
   const std::string dtv0_file = (folder / "dtv0.csv").string();
   for (const double r : run.dtv0().radii_mm())
     if (r < lo || r > hi)
-      warnings.push_back(
-          cat(dtv0_file, ": the ring at radius_mm = ", r, " is ", r < ri ? ri - r : r - ro, " mm ",
-              r < ri ? "inside" : "outside", " ", ring,
-              ": the judder model is excited by the ring nearest R_e = ", brake.effective_radius_mm,
-              " mm, held outside the measured radii", radius_unit_hint(r, lo, hi)));
+      warnings.push_back(cat(
+          dtv0_file, ": the ring at radius_mm = ", r, " is ", r < ri ? ri - r : r - ro, " mm ",
+          r < ri ? "inside" : "outside", " ", ring,
+          ": the judder model takes DTV0 from the ring nearest R_e = ", brake.effective_radius_mm,
+          " mm and a sensor's cold run-out from the ring nearest it", radius_unit_hint(r, lo, hi)));
   return warnings;
 }
 
