@@ -614,9 +614,10 @@ void MeasuredRun::check_dtv0_magnitude(const std::string& file) {
   for (const auto& row : dtv0_rows_)
     max_runout = std::max({max_runout, std::abs(row[2]), std::abs(row[3])});
   const auto radii = dtv0_.radii_mm();
-  for (const double r : radii)
-    for (int k = 0; k < 7200; ++k)
-      peak_dtv = std::max(peak_dtv, std::abs(dtv0_.dtv_um(0.05 * k, r)));
+  for (const double r : radii) {
+    const auto [lo, hi] = dtv0_.dtv_range_um(r);
+    peak_dtv = std::max({peak_dtv, -lo, hi});
+  }
   // 1e-9 um: the rounding of the circumferential mean, not a measurable thickness.
   if (peak_dtv < 1e-9) {
     warnings_.push_back(cat(

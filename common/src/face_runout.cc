@@ -268,6 +268,16 @@ double FaceRunout::mean_thickness_um(double r_mm) const {
                        [&](const Ring& g) { return g.mean(g.inner_um) + g.mean(g.outer_um); });
 }
 
+std::pair<double, double> FaceRunout::dtv_range_um(double r_mm) const {
+  double lo = 0, hi = 0;
+  for (int k = 0; k < 7200; ++k) {
+    const double v = dtv_um(0.05 * k, r_mm);
+    lo = k == 0 ? v : std::min(lo, v);
+    hi = k == 0 ? v : std::max(hi, v);
+  }
+  return {lo, hi};
+}
+
 double FaceRunout::dtv_um(double phi_deg, double r_mm) const {
   return thickness_um(phi_deg, r_mm) - mean_thickness_um(r_mm);
 }

@@ -24,12 +24,7 @@ namespace {
 void warn_about_dtv0_file(const common::FaceRunout& runout,
                           const JudderRunParameters& p,
                           double r_mm) {
-  double lo = 0, hi = 0;
-  for (int k = 0; k < 7200; ++k) {
-    const double v = runout.dtv_um(0.05 * k, r_mm);
-    lo = k == 0 ? v : std::min(lo, v);
-    hi = k == 0 ? v : std::max(hi, v);
-  }
+  const auto [lo, hi] = runout.dtv_range_um(r_mm);
   const std::string file = "Excitation/DTV0 file = '" + common::printable(p.dtv0_file) + "'";
   if (hi - lo < 1e-9)
     std::cerr << "[judder] warning: " << file << ": the thickness (inner_um + outer_um) is the "

@@ -265,9 +265,10 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
       // reported before any stage runs.
       const common::FaceRunout runout = common::FaceRunout::read_csv(c.dtv0_file);
       double peak_um = 0;
-      for (const double r : runout.radii_mm())
-        for (int k = 0; k < 7200; ++k)
-          peak_um = std::max(peak_um, std::abs(runout.dtv_um(0.05 * k, r)));
+      for (const double r : runout.radii_mm()) {
+        const auto [lo, hi] = runout.dtv_range_um(r);
+        peak_um = std::max({peak_um, -lo, hi});
+      }
       // 1e-9 um: the rounding of the circumferential mean, not a measurable thickness.
       if (peak_um < 1e-9)
         zero = "Inputs/DTV0 file = '" + common::printable(c.dtv0_file.string()) +

@@ -11,6 +11,7 @@
 // linear in radius, held outside the measured radii) or a harmonic spec.
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace common {
@@ -74,6 +75,9 @@ public:
   double thickness_um(double phi_deg, double r_mm) const;
   /// Thickness minus its circumferential mean at radius r [um].
   double dtv_um(double phi_deg, double r_mm) const;
+  /// Lowest and highest dtv_um at radius r over the turn, sampled every 0.05 deg (as judder's
+  /// excitation samples it) [um]: {0, 0} for a thickness the same at every angle.
+  std::pair<double, double> dtv_range_um(double r_mm) const;
   /// Circumferential mean of the thickness change at r [um] (exact for the interpolant).
   double mean_thickness_um(double r_mm) const;
 
