@@ -18,6 +18,7 @@
 #include "common/parameter_handler.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -92,6 +93,22 @@ void require_readable_settings(const MeasurementChain::Options& chain,
                       "revolutions by sigma^2 / (2 n0^2), more than the measured-run reader "
                       "tolerates against the encoder); at most ",
                       0.5 * n0, " rpm"));
+  // Dropouts start as a Poisson process of rate lambda, each lasting max(L_exp, dt): the
+  // expected fraction of a channel lost is 1 - exp(-lambda E[len]), E[len] = dt + L e^(-dt/L)
+  // (E[max(X, dt)] of an exponential X of mean L). Beyond half, the record is mostly gaps: no
+  // revolution survives whole and close-loop has nothing to fit.
+  if (chain.dropout_rate_per_s > 0) {
+    const double dt = 1.0 / chain.sample_rate_Hz, L = chain.dropout_mean_length_s;
+    const double mean_len = dt + (L > 0 ? L * std::exp(-dt / L) : 0.0);
+    const double lost = 1.0 - std::exp(-chain.dropout_rate_per_s * mean_len);
+    common::require(lost <= 0.5,
+                    cat("Measured run/Dropouts/Rate = ", chain.dropout_rate_per_s,
+                        " 1/s with Mean length = ", L, " s at Sample rate ", chain.sample_rate_Hz,
+                        " Hz loses about ", std::round(1000 * lost) / 10,
+                        " % of every channel (1 - exp(-rate x mean dropout length)): a record "
+                        "that is mostly gaps; expected at most 50 % (lower the rate or the mean "
+                        "length)"));
+  }
 }
 
 // channels.csv is written with `digits` significant digits: time_s must stay strictly

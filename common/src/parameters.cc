@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <mutex>
+#include <set>
 #include <sstream>
 
 namespace common {
@@ -23,7 +25,12 @@ void parse_parameter_text(ParameterHandler& prm, const std::string& text, const 
   const std::string body = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
   const std::size_t n_entries =
       ext == ".json" ? prm.parse_json(body, name) : prm.parse_prm(body, name);
-  if (n_entries == 0)
+  // A command may read its parameter file more than once (to learn the stage's settings, then
+  // to run): the warning is said once per file and process.
+  static std::mutex mutex;
+  static std::set<std::string> warned;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (n_entries == 0 && warned.insert(name).second)
     std::cerr << "warning: parameter file '" << name << "' sets no parameter (empty, or only "
               << "comments and subsections): the documented defaults are used\n";
 }

@@ -130,6 +130,22 @@ StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_en
                       common::location(f, table.line_of_row[i], "torque_Nm") + ": not finite");
       h.torque_power_[i] = std::max(0.0, M[i]) * h.omega_[i];
     }
+    // The net friction work of the torque column, int M omega dt: negative when the column is
+    // mostly below zero, i.e. its sign reversed (a rig's convention), which max(0, M) would turn
+    // into a history with no friction power at all.
+    double work = 0, work_abs = 0;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const double dt = t[i] - t[i - 1];
+      work += 0.5 * (M[i] * h.omega_[i] + M[i - 1] * h.omega_[i - 1]) * dt;
+      work_abs += 0.5 * (std::abs(M[i]) * h.omega_[i] + std::abs(M[i - 1]) * h.omega_[i - 1]) * dt;
+    }
+    common::require(!(work < 0 && work_abs > 0),
+                    common::cat(f, ", column 'torque_Nm': the friction work int M omega dt is ",
+                                work,
+                                " J, negative: the torque is below zero through the stop "
+                                "(expected the brake torque >= 0, which opposes the rotation; a "
+                                "measured one dips below 0 only by its noise); is the column's "
+                                "sign reversed?"));
   }
   h.description_ =
       common::cat(f, " (", t.size(), " samples, ", t.front(), " ... ", t.back(), " s)");

@@ -75,6 +75,18 @@ std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& 
       std::cerr << "warning: " << name << ": DTV_T at r = " << table.radius_mm()
                 << " mm, but the model's R_e (Brake/Effective radius) is "
                 << p.brake.effective_radius_mm << " mm\n";
+    // Thermal growth of a disc's thickness is tens of micrometres: b alpha dT is 0.36 mm for a
+    // 30 mm cast-iron disc (alpha = 12e-6 /K) 1000 K above ambient, beyond any stop. A table
+    // reaching a millimetre is in another unit or scaled, whether or not its mean is used.
+    double peak_um = 0;
+    for (const auto& row : table.values_um())
+      for (const double v : row)
+        peak_um = std::max(peak_um, std::abs(v));
+    if (peak_um > 1000.0)
+      std::cerr << common::cat(
+          "[judder] warning: ", common::printable(name), ": DTV_T reaches ", peak_um,
+          " um, beyond any thermal thickness change (a 30 mm cast-iron disc grows 360 um at "
+          "1000 K above ambient): are the values in um (nm, or a scaled table)?\n");
     e->set_thermal_table(table, p.thermal_harmonics, p.thermal_include_mean);
   }
   return e;
@@ -314,6 +326,9 @@ JudderRun JudderSimulation::run() const {
       continue;
     }
     const double w_new = x(JudderModel::speed_index);
+    // The standstill event lands the stop in [omega_stop - speed_tol, omega_stop]: at or below
+    // the standstill speed, so the recorded last sample itself counts as stopped (the analysis'
+    // Stop speed test, speed <= Analysis/Stop speed).
     if (!kin && w_new < omega_stop - speed_tol) {
       // Overshot standstill: repeat the step with the secant estimate of the crossing.
       const double w_old = x_old(JudderModel::speed_index);
@@ -336,7 +351,7 @@ JudderRun JudderSimulation::run() const {
     if (progress.due(std::min(t, t_est)))
       progress.update(integrator.n_accepted(), std::min(t, t_est),
                       common::cat("speed = ", x(JudderModel::speed_index) / rpm, " rpm"));
-    if (!kin && w_new <= omega_stop + speed_tol) {
+    if (!kin && w_new <= omega_stop) {
       run.stopped = true;
       break;
     }
@@ -345,6 +360,11 @@ JudderRun JudderSimulation::run() const {
       break;
     }
   }
+  // The stop ends between two output samples (at standstill, or at the prescribed kinematics'
+  // end): its last state is the series' last row, so the record reaches the stop time the run
+  // reports (the rows before it stay on the Output/Sample rate grid).
+  if (t > s.time_s.back() + 1e-9 * dt_out)
+    record(t, x);
   run.stop_time_s = t;
   run.final_speed_rpm = kin ? kin->speed_rpm(t) : x(JudderModel::speed_index) / rpm;
   run.n_steps = integrator.n_accepted();

@@ -313,6 +313,14 @@ TEST(Probe3Commands, SynthNamesTheSettingThatMakesAnUnreadableRun) {
   EXPECT_HAS(r.output, "Measured run/Noise/Speed = 1000 rpm swamps the speed");
   EXPECT_FALSE(fs::exists(out));
 
+  // Dropouts/Rate = 1000 /s of 5 ms each (the default length) at 2 kHz: 1 - exp(-1000 x 5.02 ms)
+  // = 99.3 % of every channel NaN, which the reader only warned about (a gap-ridden record).
+  r = run_exe("synth --set 'Measured run/Dropouts/Rate=1000'" + stop, "probe3-synth-dropouts");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "Measured run/Dropouts/Rate = 1000 1/s with Mean length = 0.005 s at "
+                       "Sample rate 2000 Hz loses about 99.3 % of every channel");
+  EXPECT_FALSE(fs::exists(out));
+
   r = run_exe("synth --set 'Measured run/Run-out radii=80, 5000'" + stop, "probe3-synth-radii");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_HAS(r.output, "Measured run/Run-out radii: radius 5000 mm is more than 20 mm "
@@ -332,8 +340,9 @@ TEST(Probe3Commands, SynthNamesTheSettingThatMakesAnUnreadableRun) {
   EXPECT_EQ(r.output.find(".tmp"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 
-  // A reader warning on the run written names the run folder, not the staging one.
-  r = run_exe("synth --set 'Measured run/Dropouts/Rate=1000'" + stop, "probe3-synth-dropouts");
+  // A reader warning on the run written names the run folder, not the staging one (dropouts at
+  // 50 /s of 5 ms: about 22 % of each channel lost, beyond what the reader takes for dropouts).
+  r = run_exe("synth --set 'Measured run/Dropouts/Rate=50'" + stop, "probe3-synth-dropouts50");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_HAS(r.output, "[synth] reader: warning: " + (out / "channels.csv").string());
   EXPECT_EQ(r.output.find(".tmp"), std::string::npos) << r.output;

@@ -65,3 +65,39 @@ TEST(ThirdProbeThermal, AHistoryThatDoesNotBrakeAndMapTimesAfterTheEndWarn) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
 }
+
+// A history whose torque_Nm column was negated (a rig's sign convention) was read as a history
+// of no friction power (max(0, M)) and gave the same result as the braking one, without a word:
+// a friction work int M omega dt below zero is now an error naming the column. A torque that
+// dips below zero by noise near standstill stays legal.
+TEST(ThirdProbeThermal, AHistoryWhoseTorqueIsReversedIsAnError) {
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("torque/disc.msh"));
+  const auto write = [&](const std::string& name, double sign) {
+    const fs::path file = tmp("torque/" + name + ".csv");
+    std::ofstream f(file);
+    f << "time_s,speed_rpm,pressure_bar,mu,torque_Nm\n";
+    for (int k = 0; k <= 30; ++k) {
+      const double n = 300.0 * (1 - k / 30.0);
+      // 2 N m of noise: the last rows of the braking history dip below zero near standstill.
+      const double noise = (k % 2 ? 2.0 : -2.0);
+      f << 0.01 * k << ',' << n << ",45,0.4," << sign * (k < 28 ? 500.0 : 0.0) + noise << '\n';
+    }
+    return file;
+  };
+  auto r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
+                                            write("reversed", -1).string() + " --output " +
+                                            tmp("torque/out-reversed").string() + short_run,
+                                        tmp("torque/reversed.log"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("reversed.csv, column 'torque_Nm': the friction work int M omega dt "
+                          "is -"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("is the column's sign reversed?"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(tmp("torque/out-reversed")));
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
+                                       write("braking", 1).string() + " --output " +
+                                       tmp("torque/out-braking").string() + short_run,
+                                   tmp("torque/braking.log"));
+  EXPECT_EQ(r.status, 0) << r.output;
+}

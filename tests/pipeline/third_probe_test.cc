@@ -5,6 +5,7 @@
 #include "common/errors.h"
 #include "common/parameter_handler.h"
 #include "common/parameters.h"
+#include "common/thermal_dtv_table.h"
 #include "pipeline_test_support.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace pipeline_test;
@@ -241,4 +243,91 @@ TEST(ThirdProbe, AStagesOwnEntryGivenToRunSaysHowACaseSetsIt) {
   const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text.find("--set \"Analysis/Judder order=2\""), std::string::npos)
       << "docs/pipeline.md still sets a stage entry directly on run";
+}
+
+// ------------------------------------------------ the third probe's "Left" (fixed after 8221b58)
+// The judder printed "stopped at t = 1.5321 s" while its analysis figures said stopped = false:
+// the standstill fell between two output samples and the last recorded one was 1.0016 rpm, above
+// Analysis/Stop speed = 1 rpm. The record now ends with the standstill state itself, and the
+// analysis counts a speed at (not only below) its Stop speed as stopped.
+TEST(ThirdProbe, TheRecordEndsAtTheStandstillTheRunReports) {
+  const fs::path d = fresh("standstill");
+  const Result r =
+      run_command_line("judder --quiet --set 'Stop/Initial speed=300' --output " + q(d / "out"),
+                       "third_probe/standstill");
+  ASSERT_EQ(r.status, 0) << r.log;
+  const auto j = json_of(d / "out" / "summary.json");
+  ASSERT_TRUE(j["run"]["stopped"].get<bool>()) << j.dump();
+  const double t_stop = j["run"]["stop_time_s"].get<double>();
+  EXPECT_TRUE(j["figures"]["stopped"].get<bool>()) << j["figures"].dump();
+  EXPECT_DOUBLE_EQ(j["figures"]["stop_time_s"].get<double>(), t_stop);
+
+  std::ifstream in(d / "out" / "timeseries.csv");
+  std::string line, last, before;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') {
+      before = last;
+      last = line;
+    }
+  const auto field = [](const std::string& row, int k) {
+    std::size_t p = 0;
+    for (int i = 0; i < k; ++i)
+      p = row.find(',', p) + 1;
+    return std::stod(row.substr(p));
+  };
+  // The last row: the stop time, at or below the Stop/Standstill speed (1 rpm); the row before:
+  // on the 2 kHz output grid, still above it.
+  EXPECT_NEAR(field(last, 0), t_stop, 1e-8); // (timeseries.csv: 10 significant digits)
+  EXPECT_LE(field(last, 1), 1.0);
+  EXPECT_GT(field(before, 1), 1.0);
+  EXPECT_NEAR(field(before, 0) * 2000, std::round(field(before, 0) * 2000), 1e-6);
+  EXPECT_LT(t_stop - field(before, 0), 1.0 / 2000);
+}
+
+// A DTV_T table of +5000 um (5 mm of thermal thickness growth) ran without a word (its mean is
+// not used by default, so the results were plausible): a warning now names the table and the
+// value; a table of thermal size (tens of um) gives none.
+TEST(ThirdProbe, ADtvTTableBeyondAnyThermalGrowthWarns) {
+  const fs::path d = fresh("dtvT_big");
+  const auto table = [&](const std::string& name, double offset_um) {
+    std::vector<double> angles;
+    for (int k = 0; k <= 36; ++k)
+      angles.push_back(10.0 * k);
+    std::vector<std::vector<double>> values;
+    for (const double t : {0.0, 0.5, 1.0}) {
+      std::vector<double> row;
+      for (const double a : angles)
+        row.push_back(t * (offset_um + 3.0 * std::cos(2 * a * M_PI / 180)));
+      values.push_back(row);
+    }
+    const fs::path f = d / (name + ".csv");
+    common::ThermalDtvTable(95.7, {0.0, 0.5, 1.0}, angles, values).write(f);
+    return f;
+  };
+  const std::string stop = "judder --quiet --set 'Stop/Initial speed=300' "
+                           "--set 'Output/Write analysis=false' --dtvT ";
+  Result r = run_command_line(stop + q(table("big", 5000)) + " --output " + q(d / "big"),
+                              "third_probe/dtvT_big");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "big.csv: DTV_T reaches 5003 um, beyond any thermal thickness change");
+  r = run_command_line(stop + q(table("thermal", 30)) + " --output " + q(d / "thermal"),
+                       "third_probe/dtvT_thermal");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("DTV_T reaches"), std::string::npos) << r.log;
+}
+
+// An empty .prm printed its "sets no parameter" warning twice (the file is read twice).
+TEST(ThirdProbe, AnEmptyParameterFileWarnsOnce) {
+  const fs::path d = fresh("empty_prm");
+  std::ofstream(d / "empty.prm") << "# nothing set\n";
+  const Result r = run_command_line(
+      "judder " + q(d / "empty.prm") +
+          " --quiet --set 'Stop/Initial speed=300' --set 'Output/Write analysis=false' --output " +
+          q(d / "out"),
+      "third_probe/empty_prm");
+  EXPECT_EQ(r.status, 0) << r.log;
+  const std::string w = "sets no parameter";
+  const auto first = r.log.find(w);
+  ASSERT_NE(first, std::string::npos) << r.log;
+  EXPECT_EQ(r.log.find(w, first + 1), std::string::npos) << r.log;
 }

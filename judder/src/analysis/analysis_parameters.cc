@@ -35,7 +35,7 @@ void AnalysisOptions::declare_parameters(common::ParameterHandler& prm) {
                     "[rev] Largest gap between finite samples (dropouts) tolerated inside a "
                     "revolution or an order window; 0.05 rev misses a 2nd-order peak by <= 4.9 %.");
   prm.declare_entry("Stop speed", s(d.stop_speed_rpm), Double(0),
-                    "[rpm] The disc counts as stopped below this speed (stop time).");
+                    "[rpm] The disc counts as stopped at or below this speed (stop time).");
   prm.declare_entry("Order window", s(d.order_window_revolutions), Double(1, 1000),
                     "[rev] Length of the angle-domain windows of the order map; the order "
                     "resolution is its inverse.");

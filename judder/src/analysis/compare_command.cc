@@ -286,8 +286,8 @@ CompareStage::Outputs CompareStage::run(const Inputs& in) {
                                         {{"the parameter file", in.parameters.file},
                                          {"--without", in.without},
                                          {"--with", in.with}});
+  // (Both files are checked as regular files below, before either is read.)
   const auto input = [&](const std::filesystem::path& file, const std::string& option) {
-    common::require_regular_file(file, option);
     try {
       return JudderSeries::read_csv(file);
     } catch (const common::InputError& e) {

@@ -99,7 +99,7 @@ RunData analyse(const JudderSeries& s, const AnalysisOptions& o) {
   f.stopped = false;
   f.stop_time_s = nan;
   for (std::size_t i = 0; i < n; ++i)
-    if (std::isfinite(s.speed_rpm[i]) && s.speed_rpm[i] < o.stop_speed_rpm) {
+    if (std::isfinite(s.speed_rpm[i]) && s.speed_rpm[i] <= o.stop_speed_rpm) {
       f.stopped = true;
       f.stop_time_s = s.time_s[i];
       break;
