@@ -265,13 +265,17 @@ void DiscGeometry::validate() const {
                 "), differ from R_e and appear once"));
   }
   // A guard against a typo that would exhaust memory: 8 nodes of 3 doubles per cell plus ids.
+  const double n_cells_bound = max_cells();
+  require(n_cells_bound < 2e7, cat(m, "the resolution asks for up to ", n_cells_bound,
+                                   " cells (more than 2e7): lower the refinement or divisions"));
+}
+
+double DiscGeometry::max_cells() const {
   const double n_r =
       refinement * double(n_rad_ring_inside + n_rad_ring_outside + n_rad_neck +
                           ring_node_radii.size() + n_rad_hat_wall + n_rad_flange + n_rad_mounting);
   const double n_z = refinement * double(2 * n_ax_plate + n_ax_vane + n_ax_hat_wall + n_ax_flange);
-  const double n_cells_bound = n_r * n_z * n_circumferential();
-  require(n_cells_bound < 2e7, cat(m, "the resolution asks for up to ", n_cells_bound,
-                                   " cells (more than 2e7): lower the refinement or divisions"));
+  return n_r * n_z * n_circumferential();
 }
 
 std::vector<double> DiscGeometry::analytic_volume_by_material() const {

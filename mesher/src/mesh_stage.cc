@@ -7,6 +7,10 @@
 #include "mesher/disc_mesh_builder.h"
 #include "mesher/mesh_writers.h"
 
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
 namespace mesher {
 
 namespace {
@@ -118,7 +122,22 @@ MeshStage::Outputs MeshStage::run(const Inputs& in) {
   const bool write_vtu_files = prm.get_bool("Write VTU");
   prm.leave_subsection();
 
+  // Progress by phase: a fine mesh (Refinement factor 16: 4.7 million cells, ~800 MB of files)
+  // takes a minute, which a silent command would spend looking hung.
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto say = [&](const std::string& what) {
+    if (!in.quiet)
+      std::cerr << common::cat(
+          "[mesh] ", what, " (elapsed ",
+          std::round(10 *
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()) /
+              10,
+          " s)\n");
+  };
+  say(common::cat("building the hex mesh, up to ", std::round(geometry.max_cells()), " cells"));
   const DiscMesh mesh = build_disc_mesh(geometry, runout);
+  say(common::cat(mesh.n_cells(), " hexahedra, ", mesh.n_nodes(), " nodes built; writing disc.msh",
+                  write_vtu_files ? ", disc.vtu, disc_boundary.vtu" : ""));
   Outputs o;
   o.report = MeshReport::make(geometry, runout, mesh);
   o.n_cells = mesh.n_cells();
@@ -135,6 +154,7 @@ MeshStage::Outputs MeshStage::run(const Inputs& in) {
   o.report.write_json(out / "mesh_report.json");
   common::write_used_parameters(prm, out, "parameters");
   out_folder.commit();
+  say("written");
   o.folder = out_folder.final_path();
   o.msh = o.folder / "disc.msh";
   return o;

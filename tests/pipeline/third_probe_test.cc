@@ -331,3 +331,19 @@ TEST(ThirdProbe, AnEmptyParameterFileWarnsOnce) {
   ASSERT_NE(first, std::string::npos) << r.log;
   EXPECT_EQ(r.log.find(w, first + 1), std::string::npos) << r.log;
 }
+
+// mesh at Refinement factor 16 ran 69 s without a line (4.7 million cells, 825 MB written): the
+// mesher now says what it builds and writes, by phase, with the elapsed time (and nothing with
+// --quiet).
+TEST(ThirdProbe, TheMesherReportsItsPhases) {
+  const fs::path d = fresh("mesh_phases");
+  Result r = run_command_line("mesh --output " + q(d / "loud"), "third_probe/mesh_loud");
+  ASSERT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[mesh] building the hex mesh, up to ");
+  EXPECT_HAS(r.log, " hexahedra, ");
+  EXPECT_HAS(r.log, "nodes built; writing disc.msh, disc.vtu, disc_boundary.vtu (elapsed ");
+  EXPECT_HAS(r.log, "[mesh] written (elapsed ");
+  r = run_command_line("mesh --quiet --output " + q(d / "quiet"), "third_probe/mesh_quiet");
+  ASSERT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("[mesh]"), std::string::npos) << r.log;
+}

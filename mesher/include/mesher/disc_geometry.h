@@ -114,6 +114,9 @@ struct DiscGeometry {
 
   /// Exact volume of the parametric solid (flat faces) [m^3], per material id 1..5 (index = id).
   std::vector<double> analytic_volume_by_material() const;
+  /// An upper bound of the mesh's cell count (every radial by every axial division, all the way
+  /// round): the memory guard of validate() and the size the mesher announces before building.
+  double max_cells() const;
   double analytic_volume() const;
 };
 
