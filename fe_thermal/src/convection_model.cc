@@ -4,6 +4,7 @@
 #include "common/mesh_ids.h"
 
 #include <cmath>
+#include <limits>
 
 namespace fe_thermal {
 
@@ -56,13 +57,23 @@ ConvectionModel::ConvectionModel(const Options& o)
   (void)AirProperties::at(o.fixed_air_temperature_C);
 }
 
+namespace {
+constexpr double max_film_temperature_C = 1000.0; // the air-property correlations' end
+} // namespace
+
+double ConvectionModel::max_surface_temperature_C() const {
+  if (options_.air_temperature == AirTemperature::fixed)
+    return std::numeric_limits<double>::infinity();
+  return 2 * max_film_temperature_C - options_.ambient_temperature_C;
+}
+
 AirProperties ConvectionModel::air(double surface_temperature_C) const {
   if (options_.air_temperature == AirTemperature::fixed)
     return AirProperties::at(options_.fixed_air_temperature_C);
   const double film = 0.5 * (surface_temperature_C + options_.ambient_temperature_C);
   // Inside a stop the film temperature leaves the correlations' range only when the disc is far
   // beyond anything a brake survives: say that, not just which air property failed.
-  common::require(!(film > 1000.0),
+  common::require(!(film > max_film_temperature_C),
                   common::cat("the disc surface reached ", surface_temperature_C,
                               " °C (air film at ", film,
                               " °C, beyond the air-property correlations' 1000 °C; grey iron "

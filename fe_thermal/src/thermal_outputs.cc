@@ -606,6 +606,10 @@ void ThermalOutputs::write_summary(const ThermalRunSummary& s) const {
   j["n_linear_iterations"] = {{"heat", s.n_heat_iterations},
                               {"mechanics", s.n_mechanics_iterations}};
   j["peak_surface_temperature_C"] = s.peak_surface_temperature_C;
+  j["face_heating_estimate"] = {
+      {"value_C", s.face_heating_estimate_C},
+      {"time_s", s.face_heating_estimate_time_s},
+      {"model", "semi-infinite face under the swept ring's mean flux, no cooling"}};
   j["min_temperature"] = {{"value_C", s.min_temperature_C},
                           {"time_s", s.min_temperature_time_s},
                           {"radius_mm", s.min_temperature_radius_mm},

@@ -15,6 +15,7 @@
 #include "fe_thermal/mpi_backend.h"
 #include "fe_thermal/pad_contact_model.h"
 #include "fe_thermal/radiation_model.h"
+#include "fe_thermal/surface_heating_estimate.h"
 #include "fe_thermal/swept_pad_load.h"
 #include "fe_thermal/thermal_checkpoint.h"
 #include "fe_thermal/thermal_outputs.h"
@@ -172,6 +173,7 @@ struct ThermalProblem::Impl {
 
   // The lifecycle, in the order run() calls it.
   void read_parameters();
+  void check_stop_heating();
   void make_grid();
   void check_pads_lie_on_the_friction_faces(const std::string& name) const;
   void setup_system();
@@ -229,6 +231,7 @@ struct ThermalProblem::Impl {
   std::unique_ptr<RadiationModel> radiation;
   std::unique_ptr<StopHistory> history;
   double eta = 1.0;
+  double face_estimate_C = 0, face_estimate_time_s = 0; // check_stop_heating()
   bool pad_growth = false; // Pad contact/Pad thermal expansion
 
   // ---- discretisation, coupling, outputs
@@ -403,6 +406,44 @@ void ThermalProblem::Impl::read_parameters() {
   history = std::make_unique<StopHistory>(
       history_file.empty() ? StopHistory::constant_deceleration(speed0, t_stop, P0, mu0, angle0)
                            : StopHistory::read_csv(history_file, t_end));
+  check_stop_heating();
+}
+
+// Before the mesh is read: a stop whose heat alone (a semi-infinite face under the swept ring's
+// mean flux, no cooling; surface_heating_estimate.h) takes the faces past what the convection's
+// air properties hold would end the FE part-way with "the disc surface reached ..."; a face
+// past grey iron's melting is outside what the model describes.
+void ThermalProblem::Impl::check_stop_heating() {
+  // The hotter face of the two (their pads may differ).
+  double flux_factor = 0;
+  for (const PadContactModel* pad : {pad_in.get(), pad_out.get()})
+    flux_factor = std::max(flux_factor, eta * 1e5 * piston_area * pad->centroid().radial_m /
+                                            (pad->area() / pad->swept_area_fraction()));
+  const SurfaceHeatingEstimate e =
+      estimate_surface_heating(*history, t_end, flux_factor, materials->disc.effusivity());
+  const double T_face = T0 + e.peak_rise_K;
+  face_estimate_C = T_face;
+  face_estimate_time_s = e.time_s;
+  const double q0 = flux_factor * history->mu(0) * history->pressure_bar(0) * history->omega(0);
+  const std::string what =
+      common::cat("the stop's frictional heat alone raises the friction faces to about ",
+                  std::round(T_face), " °C at t = ", std::round(100 * e.time_s) / 100,
+                  " s (a semi-infinite disc face under the swept ring's mean flux, ",
+                  std::round(q0 * 1e-4) / 100, " MW/m^2 at the start, no cooling)");
+  const std::string energy = "the stop's energy (Stop/Line pressure, Stop/Initial speed, Stop/"
+                             "Stop duration, the rotating inertia, or the pressure_bar and "
+                             "speed_rpm of the stop history)";
+  common::require(T_face <= convection->max_surface_temperature_C(),
+                  common::cat(what, ", beyond the ", convection->max_surface_temperature_C(),
+                              " °C where the convection's air-property correlations end (grey "
+                              "iron melts near 1150 °C): the stop puts more energy into the disc "
+                              "than the model is meant for; check ",
+                              energy));
+  if (T_face > 1150.0 && root)
+    std::cerr << "[thermal] warning: " << what
+              << ", above grey iron's melting near 1150 °C: the results are outside what the "
+                 "model describes; check "
+              << energy << "\n";
 }
 
 void ThermalProblem::Impl::make_grid() {
@@ -837,6 +878,8 @@ ThermalRunSummary ThermalProblem::Impl::write_outputs() {
   s.mesh = mesh_builder ? "built-in" : mesh_file.string();
   s.history = history->description();
   s.heat_partition_disc_share = eta;
+  s.face_heating_estimate_C = face_estimate_C;
+  s.face_heating_estimate_time_s = face_estimate_time_s;
   s.min_pad_contact_fraction = coupling->min_contact_fraction();
   s.pad_position_weighting = coupling->settings().history_weighting ? "history" : "uniform";
   s.max_heat_weight_deviation = coupling->max_heat_weight_deviation();

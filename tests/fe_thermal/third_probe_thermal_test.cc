@@ -101,3 +101,47 @@ TEST(ThirdProbeThermal, AHistoryWhoseTorqueIsReversedIsAnError) {
                                    tmp("torque/braking.log"));
   EXPECT_EQ(r.status, 0) << r.output;
 }
+
+// Stops in range but extreme (500 bar at 3000 rpm) ran the FE until "the disc surface reached
+// X °C" ended it part-way. A hand estimate of the faces' heating (surface_heating_estimate.h)
+// now refuses such a stop before the mesh is read, naming the stop settings; a stop whose faces
+// pass grey iron's melting gets a warning; summary.json carries the estimate beside the FE's
+// peak.
+TEST(ThirdProbeThermal, AStopTooHotForTheModelIsRefusedBeforeTheFe) {
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("hot/disc.msh"));
+  auto r = fe_thermal_test::run_thermal(
+      "--mesh " + mesh.string() + " --output " + tmp("hot/out-refused").string() +
+          " --quiet --set 'Stop/Line pressure=500' --set 'Stop/Initial speed=3000'",
+      tmp("hot/refused.log"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("error: the stop's frictional heat alone raises the friction faces to "
+                          "about 2835 °C at t = 3.08 s"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("check the stop's energy (Stop/Line pressure, Stop/Initial speed"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(tmp("hot/out-refused")));
+
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --output " +
+                                       tmp("hot/out-warned").string() +
+                                       " --quiet --set 'Time stepping/End time=0.6'"
+                                       " --set 'Time stepping/Time step=0.05'"
+                                       " --set 'Time stepping/Output interval=0.05'"
+                                       " --set 'Coupling/Pressure grid angles=36'"
+                                       " --set 'Output/Angles=36'"
+                                       " --set 'Stop/Line pressure=500' --set 'Stop/Initial "
+                                       "speed=3000' --set 'Stop/Stop duration=1'",
+                                   tmp("hot/warned.log"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("above grey iron's melting near 1150 °C"), std::string::npos) << r.output;
+
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --output " +
+                                       tmp("hot/out-paper").string() + short_run,
+                                   tmp("hot/paper.log"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  std::ifstream in(tmp("hot/out-paper/summary.json"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"face_heating_estimate\""), std::string::npos) << text;
+}

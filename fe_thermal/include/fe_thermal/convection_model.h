@@ -82,6 +82,9 @@ public:
 
   double ambient_temperature_C() const { return options_.ambient_temperature_C; }
   const Options& options() const { return options_; }
+  /// The hottest surface the film-temperature air properties take (their correlations end at a
+  /// 1000 °C film): 2000 °C - ambient; no bound (infinity) with a fixed air temperature.
+  double max_surface_temperature_C() const;
 
   /// Declares subsection "Convection".
   static void declare_parameters(common::ParameterHandler& prm);

@@ -44,6 +44,10 @@ struct ThermalRunSummary {
   std::string mesh;     ///< the mesh file, or "built-in"
   std::string history;  ///< StopHistory::description()
   double heat_partition_disc_share = 0.0;
+  /// The up-front hand estimate of the friction faces' peak temperature and its time
+  /// (surface_heating_estimate.h: semi-infinite face, the swept ring's mean flux, no cooling),
+  /// beside the FE's peak_surface_temperature_C.
+  double face_heating_estimate_C = 0.0, face_heating_estimate_time_s = 0.0;
   double min_pad_contact_fraction = 1.0;
   std::string pad_position_weighting = "uniform"; ///< Coupling/Pad position weighting
   /// Largest |e_k / w_k - 1| of the history weighting over the stop (0: uniform).
