@@ -336,12 +336,18 @@ JudderRunParameters JudderRunParameters::parse(common::ParameterHandler& prm) {
     const double t_rev = 2 * M_PI / omega0;
     common::require(
         t_stop >= t_rev,
-        common::cat("the disc would stop within ", t_stop, " s, before its first revolution (",
-                    t_rev, " s at Stop/Initial speed = ", r.stop.initial_speed_rpm,
-                    " rpm): the rotating inertia ", r.inertia(),
-                    " kg m^2 (Stop/Rotating inertia, or Stop/Quarter vehicle mass x Stop/Rolling "
-                    "radius^2 when it is 0) is too small for a brake torque of up to ",
-                    torque, " N m; expected of the order of 1-100 kg m^2 (paper: 34.1)"));
+        common::cat(
+            "the disc would stop within ", t_stop, " s, before its first revolution (", t_rev,
+            " s at Stop/Initial speed = ", r.stop.initial_speed_rpm, " rpm): the rotating inertia ",
+            r.inertia(),
+            " kg m^2 (Stop/Rotating inertia, or Stop/Quarter vehicle mass x Stop/Rolling "
+            "radius^2 when it is 0) against a brake torque of up to ",
+            torque, " N m (mu up to ", mu_max, " x 2 x Stop/Line pressure = ",
+            r.stop.line_pressure_bar, " bar x Brake/Piston area = ", r.brake.piston_area_m2,
+            " m^2 x Brake/Effective radius = ", r.brake.effective_radius_mm,
+            " mm); a stop needs I omega0 >= torque x t_rev: raise the inertia or the initial "
+            "speed, or lower the line pressure, the piston area or the friction (the paper: 34.1 "
+            "kg m^2, 1200 rpm, 45 bar, 1.96e-3 m^2)"));
   }
   prm.enter_subsection("Excitation");
   r.dtv0_source = prm.get("DTV0 source");

@@ -7,6 +7,7 @@
 #include "common/thermal_dtv_table.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -44,6 +45,75 @@ void warn_about_dtv0_file(const common::FaceRunout& runout,
                              "Pad outer radius: ",
                              ri, "-", ro, " mm): the DTV0 at r = ", r_mm,
                              " mm is held from the nearest ring; radius_mm in another unit?\n");
+}
+// The integration's work limit: steps (accepted and rejected) per simulated second, and at
+// least this many in all. The paper's stop takes 2 600 steps per second, its start-up 3 400; the
+// stiffest contact the model is for (Caliper/Disc-pad stiffness 1e10 N/m) 9 400: 2e5 is 20
+// times that, ~5 s of CPU per simulated second. Beyond it an in-range setting (Geometry/L3 =
+// 0.5 m, Friction/Coulomb regularisation velocity = 1e-8 m/s) makes steps of 1e-10 s and the
+// command would run for hours: an error naming the state that limits the step.
+constexpr double max_steps_per_second = 2e5;
+constexpr double min_step_budget = 2e5;
+
+// Checked as the run goes: the steps so far against the simulated time reached.
+bool over_step_budget(std::size_t n_steps, double t_reached_s) {
+  return static_cast<double>(n_steps) > min_step_budget + max_steps_per_second * t_reached_s;
+}
+
+[[noreturn]] void throw_step_budget(const char* phase,
+                                    double t,
+                                    double t_end,
+                                    std::size_t n_steps,
+                                    double dt,
+                                    const std::array<std::size_t, 18>& dominated_by) {
+  static const char* const names[18] = {"x_ni", "x_ti",    "theta_i", "x_no", "x_to",    "theta_o",
+                                        "x_h",  "x_c",     "v_ni",    "v_ti", "omega_i", "v_no",
+                                        "v_to", "omega_o", "v_h",     "v_c",  "angle",   "speed"};
+  // The settings that make each state's motion fast.
+  const auto hint = [](int i) -> std::string {
+    switch (i) {
+    case 0:
+    case 3:
+    case 8:
+    case 11:
+      return "the pads' normal motion: Caliper/Disc-pad stiffness, Pad-piston stiffness, "
+             "Pad-caliper stiffness, Inner/Outer pad mass";
+    case 1:
+    case 4:
+    case 9:
+    case 12:
+      return "the pads' tangential motion: Caliper/Pad-carrier stiffness, Friction/Coulomb "
+             "regularisation velocity and the back-plate friction, Inner/Outer pad mass";
+    case 2:
+    case 5:
+    case 10:
+    case 13:
+      return "the pads' rotation: Caliper/Inner pad inertia, Outer pad inertia against the "
+             "contact stiffnesses at the lever arms Geometry/L1, L2i, L2o, L3, L4, L5, and the "
+             "back-plate friction's Friction/Coulomb regularisation velocity";
+    case 6:
+    case 14:
+      return "the piston: Caliper/Piston mass, Piston-caliper stiffness, Pad-piston stiffness";
+    case 7:
+    case 15:
+      return "the caliper: Caliper/Caliper mass, Caliper-carrier stiffness";
+    default:
+      return "the disc: Stop/Rotating inertia against the brake torque";
+    }
+  };
+  int worst = 0;
+  for (int i = 1; i < 18; ++i)
+    if (dominated_by[i] > dominated_by[worst])
+      worst = i;
+  throw common::InputError(common::cat(
+      "judder: the ", phase, " took ", n_steps, " integration steps to reach t = ", t, " of ~",
+      t_end, " s (the last of ", dt, " s): more than the model is meant to need (", min_step_budget,
+      " and ", max_steps_per_second,
+      " per simulated second; the paper's stop takes 2600 per second): a setting makes the model "
+      "too stiff "
+      "or its friction too sharp to integrate. The step size is set by ",
+      names[worst], " (", dominated_by[worst], " of the steps), i.e. ", hint(worst),
+      "; check those settings near the ends of their ranges"));
 }
 } // namespace
 
@@ -193,9 +263,16 @@ JudderModel::Vector JudderSimulation::initial_state(std::size_t* n_startup_steps
   common::Progress progress("judder start-up", t_end, 1.0, params_.quiet);
   bool reporting = false;
   double t = 0, dt = params_.initial_step_s;
+  std::array<std::size_t, 18> dominated_by{};
   for (std::size_t k = 1; t < t_end * (1 - 1e-14); ++k) {
     const double h = std::min(dt, t_end - t);
-    dt = integrator.step(x, t, h).dt_next; // on rejection x, t unchanged and a smaller dt
+    const StepResult r = integrator.step(x, t, h); // on rejection x, t unchanged
+    dt = r.dt_next;                                // and a smaller dt
+    if (r.dominant_component >= 0)
+      ++dominated_by[r.dominant_component];
+    if (over_step_budget(k, t))
+      throw_step_budget("start-up run (Stop/Start-up revolutions at the initial speed)", t, t_end,
+                        k, h, dominated_by);
     if (!reporting && k % 256 == 0)
       reporting = std::chrono::steady_clock::now() - wall0 > std::chrono::seconds(2);
     if (reporting && progress.due(t))
@@ -312,6 +389,9 @@ JudderRun JudderSimulation::run() const {
   double dt = params_.initial_step_s;
   const double speed_tol = 1e-9 * omega0;
   while (true) {
+    if (over_step_budget(integrator.n_accepted() + integrator.n_rejected(), t))
+      throw_step_budget("stop", t, t_est, integrator.n_accepted() + integrator.n_rejected(), dt,
+                        run.error_dominated_by);
     const double t_next = std::min(k_out * dt_out, t_max);
     // End the step on the output grid; keep the controller's proposal for the step after.
     const bool clipped = t + dt >= t_next - 1e-12 * t_next;

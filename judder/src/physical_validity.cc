@@ -26,12 +26,10 @@ void require_physical_results(const JudderSeries& s, const JudderRunParameters& 
         "judder: the ", what, " falls to ", *it, " ", unit, " at t = ", s.time_s[k],
         " s: the judder model is outside its validity there (a brake neither sucks nor pulls); "
         "the thickness variation (",
-        dtv,
-        ") is too large for the clamp load of Stop/Line "
-        "pressure = ",
-        p.stop.line_pressure_bar,
-        " bar: reduce the DTV amplitude or raise the line "
-        "pressure"));
+        dtv, ") is too large for the clamp load of Stop/Line pressure = ", p.stop.line_pressure_bar,
+        " bar x Brake/Piston area = ", p.brake.piston_area_m2, " m^2 (",
+        p.stop.line_pressure_bar * 1e5 * p.brake.piston_area_m2,
+        " N): reduce the DTV amplitude or raise the line pressure or the piston area"));
   };
   check(s.pressure_bar, "brake pressure", "bar");
   check(s.torque_Nm, "brake torque", "N m");

@@ -175,6 +175,15 @@ DiscGeometry DiscGeometry::from_parameters(common::ParameterHandler& prm) {
   }
   std::sort(d.ring_node_radii.begin(), d.ring_node_radii.end());
   d.validate();
+  // The pads run on the friction ring: a pad beyond it (Pad outer radius 200 mm on a 128 mm
+  // disc) was meshed without a word and refused only by the thermal stage.
+  common::require(brake.pad_inner_radius_mm * mm >= d.ring_inner_radius - 1e-12 &&
+                      brake.pad_outer_radius_mm * mm <= d.outer_radius + 1e-12,
+                  common::cat("Brake/Pad inner radius = ", brake.pad_inner_radius_mm,
+                              " mm, Pad outer radius = ", brake.pad_outer_radius_mm,
+                              " mm: the pads must run on the friction ring [",
+                              d.ring_inner_radius / mm, ", ", d.outer_radius / mm,
+                              "] mm (Disc geometry/Friction ring inner radius, Outer radius)"));
   return d;
 }
 

@@ -347,3 +347,47 @@ TEST(ThirdProbe, TheMesherReportsItsPhases) {
   ASSERT_EQ(r.status, 0) << r.log;
   EXPECT_EQ(r.log.find("[mesh]"), std::string::npos) << r.log;
 }
+
+// ------------------------------------------------------------------ found by the fourth probe
+// Geometry/L3 = 0.5 m (its declared maximum) made the start-up integrate at 5e-11 s steps: after
+// 600 s it had not begun the stop. The integration now has a work limit (2e5 steps, and 2e5 per
+// simulated second beyond them; the paper's stop takes 2600 per second) and past it an error
+// that names the state limiting the step and the settings behind it.
+TEST(ThirdProbe, AModelTooStiffToIntegrateIsAnErrorNamingWhatLimitsTheStep) {
+  expect_judder_error("stiff_L3", "--set 'Geometry/L3=0.5' --set 'Output/Write analysis=false'",
+                      "judder: the start-up run (Stop/Start-up revolutions at the initial speed) "
+                      "took ");
+  expect_judder_error("stiff_L3_hint",
+                      "--set 'Geometry/L3=0.5' --set 'Output/Write analysis=false'",
+                      "The step size is set by omega_i");
+  // The back-plate friction's regularisation at its declared minimum: the same, in a second.
+  expect_judder_error("stiff_coulomb",
+                      "--set 'Friction/Coulomb regularisation velocity=1e-8' "
+                      "--set 'Output/Write analysis=false'",
+                      "Friction/Coulomb regularisation velocity; check those settings");
+}
+
+// Messages that named the wrong setting or none: the disc stopping within a revolution blamed
+// the (paper's) inertia for a piston area of 1 m^2, 500 bar or a 2 rpm stop; a pulling contact
+// at a piston area of 1e-6 m^2 named only the line pressure; Analysis/Max gap = 1e-6 rev spoke of
+// dropouts where there were none; mesh accepted pads beyond the disc.
+TEST(ThirdProbe, MessagesNameEverySettingBehindTheirCause) {
+  expect_judder_error("area1", "--set 'Brake/Piston area=1'", "against a brake torque of up to ");
+  expect_judder_error("area1_named", "--set 'Brake/Piston area=1'",
+                      "x Brake/Piston area = 1 m^2 x Brake/Effective radius = 95.7 mm)");
+  expect_judder_error("area_min",
+                      "--set 'Brake/Piston area=1e-6' --set 'Output/Write analysis=false'",
+                      "x Brake/Piston area = 1e-06 m^2 (4.5 N): reduce the DTV amplitude or "
+                      "raise the line pressure or the piston area");
+  expect_judder_error("max_gap", "--set 'Analysis/Max gap=1e-6'",
+                      "Analysis/Max gap = 1e-06 rev counts any longer interval between samples as "
+                      "a dropout: raise Analysis/Max gap above ");
+  const fs::path d = fresh("mesh_pads");
+  const Result r =
+      run_command_line("mesh --quiet --set 'Brake/Pad outer radius=200' --output " + q(d / "out"),
+                       "third_probe/mesh_pads");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Brake/Pad inner radius = 66 mm, Pad outer radius = 200 mm: the pads must run "
+                    "on the friction ring [");
+  EXPECT_FALSE(fs::exists(d / "out"));
+}

@@ -122,11 +122,28 @@ RunData analyse(const JudderSeries& s, const AnalysisOptions& o) {
     else
       ++f.n_incomplete_revolutions;
   }
-  common::require(f.n_revolutions > 0,
-                  common::cat("analysis window [", f.t_begin_s, ", ", f.t_end_s,
-                              "] s holds no complete revolution without dropouts (",
-                              d.pressure_revs.size(), " revolutions, revolutions column from ",
-                              d.revolutions.front(), " to ", d.revolutions.back(), ")"));
+  if (f.n_revolutions == 0) {
+    // A record whose samples lie further apart than Analysis/Max gap: every sample interval is
+    // a "dropout" (Max gap = 1e-6 rev said "no complete revolution without dropouts" naming
+    // neither).
+    double widest = 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if (s.time_s[i] >= f.t_begin_s && s.time_s[i - 1] <= f.t_end_s)
+        widest = std::max(widest, std::abs(d.revolutions[i] - d.revolutions[i - 1]));
+    const std::string why =
+        widest > o.max_gap_rev
+            ? common::cat("; its samples lie up to ", widest,
+                          " rev apart and Analysis/Max gap = ", o.max_gap_rev,
+                          " rev counts any longer interval between samples as a dropout: raise "
+                          "Analysis/Max gap above ",
+                          widest, " rev or sample the record faster")
+            : std::string();
+    throw common::InputError(
+        common::cat("analysis window [", f.t_begin_s, ", ", f.t_end_s,
+                    "] s holds no complete revolution without dropouts (", d.pressure_revs.size(),
+                    " revolutions, revolutions column from ", d.revolutions.front(), " to ",
+                    d.revolutions.back(), ")", why));
+  }
 
   const auto per_rev = [](const std::vector<RevolutionStat>& revs, double& max_p2p,
                           double& mean_p2p, double& t_at, double& v_at) {
