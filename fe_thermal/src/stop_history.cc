@@ -115,6 +115,29 @@ StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_en
       h.angle_[i] = h.angle_[i - 1] +
                     0.5 * (h.omega_[i] + h.omega_[i - 1]) * (t[i] - t[i - 1]) * 180.0 / M_PI;
   }
+  if (table.has_column("angle_deg")) {
+    // The angle columns against the speed and the time axis: a speed_rpm in rad/s (9.55 times
+    // less) or a time_s in ms (1000 times more) heated the disc from the wrong speed without a
+    // word, the angle columns intact. The same tolerance as the measured-run reader's.
+    double revs_speed = 0;
+    for (std::size_t i = 1; i < t.size(); ++i)
+      revs_speed += 0.5 * (n[i] + n[i - 1]) * (t[i] - t[i - 1]) / 60.0;
+    const double revs_angle = (h.angle_.back() - h.angle_.front()) / 360.0;
+    if (revs_angle >= 1.0 && !(revs_speed >= 0.8 * revs_angle && revs_speed <= 1.25 * revs_angle))
+      throw common::InputError(common::cat(
+          f, ": column 'speed_rpm' integrates over time_s to ", revs_speed,
+          " revolutions, the angle columns (angle_deg",
+          table.has_column("revolutions") ? ", revolutions" : "", ") to ", revs_angle,
+          ": speed_rpm must be the disc speed in rpm (rad/s reads 9.55 times less) and time_s in "
+          "s (ms reads 1000 times more)"));
+  }
+  // A stop decelerates: a speed that ends well above where it starts is a history written in
+  // reverse (or not a stop).
+  if (n.back() > n.front() + std::max(1.0, 0.05 * n.front()))
+    std::cerr << common::cat("[thermal] warning: ", f, ": the disc speed rises from ", n.front(),
+                             " rpm (line ", table.line_of_row.front(), ") to ", n.back(),
+                             " rpm (line ", table.line_of_row.back(),
+                             "): a stop decelerates; rows in reverse order?\n");
   h.power_.resize(t.size());
   for (std::size_t i = 0; i < t.size(); ++i)
     h.power_[i] = h.mu_[i] * h.pressure_[i] * h.omega_[i];

@@ -464,12 +464,38 @@ void ThermalProblem::Impl::make_grid() {
                                            "': not a readable Gmsh MSH 4.1 hex mesh: ", e.what()));
     }
   }
+  const std::string name = mesh_builder ? std::string("built-in mesh") : mesh_file.string();
+  // Every cell a proper hexahedron: a node at x = 1e308, or every node at z = 0 (cells of no
+  // volume), made the elasticity's MUMPS factorisation fail asking "is the body supported?".
+  {
+    unsigned index = 0;
+    for (const auto& cell : tria.active_cell_iterators()) {
+      ++index;
+      for (const auto v : cell->vertex_indices()) {
+        const Point<3>& x = cell->vertex(v);
+        common::require(
+            std::isfinite(x.norm()) && x.norm() < 1e4,
+            common::cat("mesh '", name, "': cell ", index, " (material id ",
+                        int(cell->material_id()), ") has a vertex at (", x[0], ", ", x[1], ", ",
+                        x[2],
+                        ") m: expected a disc near the origin (the coordinates are metres; "
+                        "a millimetre mesh is named by the pad check)"));
+      }
+      const double volume = cell->measure();
+      common::require(std::isfinite(volume) && volume > 0,
+                      common::cat("mesh '", name, "': cell ", index, " (material id ",
+                                  int(cell->material_id()), ", centre (", cell->center()[0], ", ",
+                                  cell->center()[1], ", ", cell->center()[2],
+                                  ") m) has a volume of ", volume,
+                                  " m^3: a degenerate (flat or inverted) hexahedron; expected "
+                                  "every cell of positive volume"));
+    }
+  }
   std::set<types::boundary_id> present;
   for (const auto& cell : tria.active_cell_iterators())
     for (const auto f : cell->face_indices())
       if (cell->face(f)->at_boundary())
         present.insert(cell->face(f)->boundary_id());
-  const std::string name = mesh_builder ? std::string("built-in mesh") : mesh_file.string();
   for (const auto id : {mesh_ids::inboard_friction_face, mesh_ids::outboard_friction_face,
                         mesh_ids::mounting_face}) {
     std::string id_name;

@@ -2,8 +2,11 @@
 // after the run's end, were accepted without a word (docs/hardening.md, "The third probe").
 #include "thermal_test_support.h"
 
+#include <deal.II/grid/grid_tools.h>
+
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -35,7 +38,7 @@ const std::string short_run = " --quiet --set 'Time stepping/End time=0.2'"
 } // namespace
 
 TEST(ThirdProbeThermal, AHistoryThatDoesNotBrakeAndMapTimesAfterTheEndWarn) {
-  fs::remove_all(tmp(""));
+  // (Each test clears only its own files: ctest runs them in parallel in this folder.)
   const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("disc.msh"));
   for (const auto& [name, p, n] :
        {std::tuple<const char*, double, double>{"no_pressure", 0.0, 300.0},
@@ -71,6 +74,7 @@ TEST(ThirdProbeThermal, AHistoryThatDoesNotBrakeAndMapTimesAfterTheEndWarn) {
 // a friction work int M omega dt below zero is now an error naming the column. A torque that
 // dips below zero by noise near standstill stays legal.
 TEST(ThirdProbeThermal, AHistoryWhoseTorqueIsReversedIsAnError) {
+  fs::remove_all(tmp("torque"));
   const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("torque/disc.msh"));
   const auto write = [&](const std::string& name, double sign) {
     const fs::path file = tmp("torque/" + name + ".csv");
@@ -108,6 +112,7 @@ TEST(ThirdProbeThermal, AHistoryWhoseTorqueIsReversedIsAnError) {
 // pass grey iron's melting gets a warning; summary.json carries the estimate beside the FE's
 // peak.
 TEST(ThirdProbeThermal, AStopTooHotForTheModelIsRefusedBeforeTheFe) {
+  fs::remove_all(tmp("hot"));
   const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("hot/disc.msh"));
   auto r = fe_thermal_test::run_thermal(
       "--mesh " + mesh.string() + " --output " + tmp("hot/out-refused").string() +
@@ -144,4 +149,67 @@ TEST(ThirdProbeThermal, AStopTooHotForTheModelIsRefusedBeforeTheFe) {
   std::ifstream in(tmp("hot/out-paper/summary.json"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"face_heating_estimate\""), std::string::npos) << text;
+}
+
+// ------------------------------------------------------------------ found by the fourth probe
+// A mesh of flat cells (every node at z = 0) made the elasticity's factorisation fail asking "is
+// the body supported?"; a history whose speed_rpm was in rad/s (the angle columns intact) heated
+// the disc from the wrong speed without a word; one written in reverse likewise.
+TEST(ThirdProbeThermal, DegenerateMeshesAndHistoriesThatContradictThemselvesAreNamed) {
+  fs::remove_all(tmp("probe4"));
+  fs::create_directories(tmp("probe4"));
+  {
+    dealii::Triangulation<3> tria;
+    fe_thermal::AnnularDiscGeometry g;
+    g.inner_radius_m = 0.060;
+    g.n_radial = 4;
+    g.n_circumferential = 36;
+    g.n_axial = 2;
+    fe_thermal::make_annular_disc(tria, g);
+    dealii::GridTools::transform(
+        [](const dealii::Point<3>& p) { return dealii::Point<3>(p[0], p[1], 0.0); }, tria);
+    std::ofstream out(tmp("probe4/flat.msh"));
+    dealii::GridOut grid_out;
+    grid_out.set_flags(dealii::GridOutFlags::Msh(true));
+    grid_out.write_msh(tria, out);
+  }
+  auto r = fe_thermal_test::run_thermal("--mesh " + tmp("probe4/flat.msh").string() + " --output " +
+                                            tmp("probe4/out-flat").string() + short_run,
+                                        tmp("probe4/flat.log"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("flat.msh': cell 1 (material id "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("m^3: a degenerate (flat or inverted) hexahedron"), std::string::npos)
+      << r.output;
+
+  // 300 rpm for 0.3 s (1.5 revolutions in angle_deg and revolutions), speed_rpm in rad/s.
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("probe4/disc.msh"));
+  const auto write = [&](const std::string& name, double speed_factor, bool reversed) {
+    const fs::path file = tmp("probe4/" + name + ".csv");
+    std::ofstream f(file);
+    f << "time_s,speed_rpm,angle_deg,revolutions,pressure_bar,mu\n";
+    for (int k = 0; k <= 30; ++k) {
+      // (the rising history's revolutions integrate its speed: 0.5 t + 7.5 t^2)
+      const double t = 0.01 * k, rev = reversed ? 0.5 * t + 7.5 * t * t : 5.0 * t;
+      const double n = reversed ? 300.0 * (0.1 + 0.9 * t / 0.3) : 300.0 * speed_factor;
+      f << t << ',' << n << ',' << std::fmod(360.0 * rev, 360.0) << ',' << rev << ",45,0.4\n";
+    }
+    return file;
+  };
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
+                                       write("rad_s", 2 * M_PI / 60, false).string() +
+                                       " --output " + tmp("probe4/out-rad").string() + short_run,
+                                   tmp("probe4/rad.log"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("rad_s.csv: column 'speed_rpm' integrates over time_s to 0.15"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("the angle columns (angle_deg, revolutions) to 1.5"), std::string::npos)
+      << r.output;
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
+                                       write("rising", 1, true).string() + " --output " +
+                                       tmp("probe4/out-rising").string() + short_run,
+                                   tmp("probe4/rising.log"));
+  EXPECT_NE(r.output.find("rising.csv: the disc speed rises from 30 rpm (line 2) to 300 rpm"),
+            std::string::npos)
+      << r.output;
 }

@@ -275,7 +275,14 @@ bool DiscPadTei::critical_speed(
     throw common::NumericalError(common::cat(
         "TEI: the onset at m = ", m, " 1/m (",
         mode == DiscMode::symmetric ? "symmetric" : "antisymmetric", " mode) lies in [", lo, ", ",
-        hi, "] m/s, but neither Newton on F(i omega) = 0 nor on F(b) = 0 converged there"));
+        hi,
+        "] m/s, but neither Newton on F(i omega) = 0 nor on F(b) = 0 converged there; "
+        "with the disc's conductivity ",
+        config_.disc.conductivity, " W/(m K), diffusivity ", config_.disc.diffusivity,
+        " m^2/s and the pad's ", config_.pad.conductivity, " W/(m K), ", config_.pad.diffusivity,
+        " m^2/s (a cast-iron disc: ~50 W/(m K), 1.3e-5 m^2/s; a lining: ~1-5 W/(m K)): "
+        "properties far from a brake's put the roots beyond the search; check Materials/Disc, "
+        "Materials/Lining"));
   onset = point;
   return true;
 }
