@@ -464,6 +464,17 @@ int close_loop_command(const std::vector<std::string>& args) {
   if (!prm_files.empty())
     common::parse_parameter_file(prm, prm_files.front());
   common::apply_overrides(prm, cl.values("--set"));
+  // The stop of each fit is the measured run's (ForwardModel::for_run): a --set of it was not
+  // used, yet recorded in the results' parameters as if it had been.
+  for (const auto& o : cl.values("--set"))
+    for (const auto& [entry, key] :
+         {std::pair<const char*, const char*>{"Stop/Line pressure", "line_pressure_bar"},
+          {"Stop/Initial speed", "initial_speed_rpm"},
+          {"Stop/Initial disc temperature", "initial_disc_temperature_C"}})
+      common::require(common::override_key(o) != entry,
+                      cat("--set '", common::printable(o), "': close-loop takes ", entry,
+                          " from each measured run's run.json (", key,
+                          "), so the --set would not be used; drop it, or change run.json"));
   prm.enter_subsection("Output");
   prm.set("Quiet", "true");
   prm.set("Write analysis", "false");

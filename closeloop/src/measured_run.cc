@@ -60,6 +60,9 @@ std::optional<SensorPosition> default_sensor_position(const std::string& channel
 
 namespace {
 
+constexpr std::size_t max_name_length = 200;  // run.json "name" [characters]
+constexpr double max_plausible_dtv_um = 1000; // dtv0.csv: |DTV0| about its mean [um]
+
 bool starts_with(const std::string& s, const std::string& p) {
   return s.rfind(p, 0) == 0;
 }
@@ -287,6 +290,25 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   if (c.name.empty())
     c.name = folder.filename().string();
   c.description = r.string(root, "description", "description", std::string(), false);
+  // The name titles the report and its figures: a label, not a text (100 000 characters made
+  // the figure script fail on a raster overflow after the whole fit).
+  if (c.name.size() > max_name_length)
+    throw InputError(cat(r.where("name"), ": ", c.name.size(),
+                         " characters; expected a run's label of at most ", max_name_length,
+                         " (a longer text belongs in \"description\")"));
+  // Name and description reach the terminal and report.md: control characters (a terminal
+  // escape) and bytes that are not UTF-8 are shown escaped, \xNN, with a warning.
+  for (auto [key, text] :
+       {std::pair<const char*, std::string*>{"name", &c.name}, {"description", &c.description}}) {
+    const std::string shown = common::printable(*text);
+    if (shown != *text) {
+      run.warnings_.push_back(cat(r.where(key),
+                                  ": control characters or bytes that are not "
+                                  "UTF-8, shown escaped: '",
+                                  shown, "'"));
+      *text = shown;
+    }
+  }
   c.initial_speed_rpm = r.number(root, "initial_speed_rpm", "initial_speed_rpm", std::nullopt, 0.0,
                                  30000.0, true, "(0, 30000] rpm");
   c.line_pressure_bar =
@@ -539,6 +561,14 @@ void MeasuredRun::check_declared_conditions(const std::string& json_file, const 
         ++torque_n;
       }
     }
+  // No brake application in the pressure channel although the run declares one (all zeros: a
+  // transducer not connected, a channel from another test) ran to a verdict without a word.
+  if (!(p99 > 0.01 * conditions_.line_pressure_bar) && conditions_.line_pressure_bar > 0)
+    throw InputError(cat(file, ": column 'pressure_bar' reads at most ", p99,
+                         " bar (its 99th percentile) while ", json_file,
+                         " declares line_pressure_bar = ", conditions_.line_pressure_bar,
+                         " bar: the record shows no brake application; check the channel "
+                         "(transducer connected, pressure_bar in bar)"));
   if (p_braked.size() < 5 || !(p99 > 0))
     return;
   if (conditions_.line_pressure_bar > 0)
@@ -631,6 +661,17 @@ void MeasuredRun::check_dtv0_magnitude(const std::string& file) {
         "orders); a placeholder file?"));
     return;
   }
+  // A thickness variation of a millimetre is no brake disc's (a disc is reworked at ~15-20 um,
+  // judder studies use up to ~100 um): nm in the *_um columns, or a scaled file. The model
+  // would be far outside its validity (pad lift-off; 10 mm gave simulated pressures from -0.3
+  // to 200 bar at 45 bar without a word): an error.
+  if (peak_dtv > max_plausible_dtv_um)
+    throw InputError(cat(file, ": DTV0 reaches ", peak_dtv,
+                         " um (inner_um + outer_um about its circumferential mean), beyond any "
+                         "brake disc's thickness variation (at most ",
+                         max_plausible_dtv_um,
+                         " um; a disc is reworked at ~15-20 um): inner_um and outer_um must be "
+                         "in um (nm? a scaled file?)"));
   if (max_runout < max_implausible_runout_um)
     warnings_.push_back(cat(file, ": the largest run-out is ", max_runout, " um (DTV0 peak ",
                             peak_dtv,
@@ -782,6 +823,24 @@ void MeasuredRun::check_sample_rate(const std::string& json_file,
   // +-15 % a warning.
   const auto& t = channels_.time_s();
   const double found = common::median_spacing(t), declared = 1.0 / conditions_.sample_rate_Hz;
+  {
+    // Rows missing from the table (a logger's buffer overrun, rows deleted): a time step of
+    // more than 10 median intervals. Legal (the comparison bridges it) but said, with where.
+    std::size_t widest = 0;
+    for (std::size_t k = 1; k < t.size(); ++k)
+      if (t[k] - t[k - 1] > t[widest + 1] - t[widest])
+        widest = k - 1;
+    const double gap = t.size() > 1 ? t[widest + 1] - t[widest] : 0.0;
+    if (gap > 10 * found) {
+      const auto line = [&](std::size_t k) { return k < line_of_row.size() ? line_of_row[k] : 0; };
+      warnings_.push_back(cat(file, ", column 'time_s': a gap of ", gap, " s between line ",
+                              line(widest), " (t = ", t[widest], " s) and line ", line(widest + 1),
+                              " (t = ", t[widest + 1], " s), about ", std::round(gap / found) - 1,
+                              " samples missing at the record's ", found,
+                              " s interval: rows lost from the table; the comparison bridges "
+                              "the gap linearly"));
+    }
+  }
   const double r = found / declared;
   if (r >= 0.85 && r <= 1.0 / 0.85)
     return;
@@ -825,6 +884,16 @@ void MeasuredRun::check_stop_mechanics(const std::string& json_file,
     impulse += 0.5 * (torque[k] + torque[k - 1]) * (t[k] - t[k - 1]);
   const double I = conditions_.inertia_kgm2;
   const double momentum = I * (n0 - speed[k_end]) * 2.0 * M_PI / 60.0;
+  // The disc stops but the torque channel holds no braking impulse (all zeros: a transducer
+  // not connected): nothing stops the disc in the record, which ran to a verdict unnoticed.
+  if (momentum > 0 && !(impulse > 0.01 * momentum))
+    throw InputError(cat(file, ", column 'torque_Nm': the disc slows from ", n0, " rpm to ",
+                         speed[k_end], " rpm in ", t[k_end] - t.front(),
+                         " s, but the torque's impulse over that time is ", impulse,
+                         " N m s, against the ", momentum, " N m s of angular momentum lost (",
+                         "inertia_kgm2 = ", I,
+                         " kg m^2): the record shows no brake torque; check the channel "
+                         "(transducer connected, torque_Nm in N m)"));
   if (!(impulse > 0 && momentum > 0))
     return;
   const double r = impulse / momentum;

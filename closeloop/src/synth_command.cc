@@ -233,8 +233,9 @@ int synth_command(const std::vector<std::string>& args) {
     throw common::InputError(
         "the run synth would write to " + out.string() +
         " fails the measured-run reader because of the synth settings (Measured run/..., "
-        "Stop/..., the effects; nothing was written): " +
-        final_name(e.what()));
+        "Stop/..., the effects" +
+        (cl.has("--sensors") ? ", or the --sensors table " + cl.value("--sensors") : "") +
+        "; nothing was written): " + final_name(e.what()));
   }
   const MeasuredRun& check = *read_back;
 

@@ -6,9 +6,11 @@
 #include "common/errors.h"
 #include "common/parameters.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <regex>
 
@@ -121,6 +123,32 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
                         sensors.rows[i - 1][sensors.column("time_s")],
                     common::location(sensors.file, sensors.line_of_row[i], "time_s") +
                         ": time is not strictly increasing");
+  // The sensors' values in their columns' units (the thermal stage writes deg C and um): a
+  // table in kelvin or with absurd values was blamed on the synth settings by the reader of
+  // the run it would make.
+  for (std::size_t j = 0; j < sensors.header.size(); ++j) {
+    const std::string& c = sensors.header[j];
+    const bool temp = c.rfind("temp_", 0) == 0 && c.size() > 7 && c.substr(c.size() - 2) == "_C";
+    const bool disp = c.rfind("disp_", 0) == 0 && c.size() > 8 && c.substr(c.size() - 3) == "_um";
+    if (!temp && !disp)
+      continue;
+    double lo = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < sensors.n_rows(); ++i)
+      lo = std::min(lo, sensors.rows[i][j]);
+    for (std::size_t i = 0; i < sensors.n_rows(); ++i) {
+      const double v = sensors.rows[i][j];
+      if (temp ? (v >= -100.0 && v <= 1500.0) : std::abs(v) <= 1e4)
+        continue;
+      throw common::InputError(
+          cat(common::location(sensors.file, sensors.line_of_row[i], c), ": ", v,
+              temp ? " deg C, outside [-100, 1500] deg C (a disc's temperature in a stop)" +
+                         std::string(lo > 200.0 ? ": in kelvin? (323.15 K = 50 deg C)" : "")
+                   : std::string(" um, beyond 1e4 um (10 mm) of face displacement: in nm, or "
+                                 "metres?"),
+              "; the --sensors table's columns are in the units of their names (the thermal "
+              "stage's sensors.csv)"));
+    }
+  }
   sensor_positions_.clear();
   // Positions from the sidecar sensors.meta.json (thermal_outputs.cc writes them): an object
   // {"<channel>": {"radius_mm": r, "rig_angle_deg": a}} under properties.sensor_positions.
@@ -247,7 +275,10 @@ SyntheticRun::check_sensor_coverage(double t_first, double t_last, double t_stop
   if (ts.back() + last_step < t_last)
     warnings.push_back(
         cat("synth --sensors ", f, ": the table ends at t = ", ts.back(), " s (line ", line(n - 1),
-            "), after the standstill at ", t_stop, " s but before the record's end at ", t_last,
+            ts.back() < t_stop
+                ? cat("), within one of its intervals (", last_step, " s) of the standstill at ")
+                : std::string("), after the standstill at "),
+            t_stop, " s but before the record's end at ", t_last,
             " s (Measured run/Tail after standstill): its last values are held over the last ",
             t_last - ts.back(), " s of the tail"));
   return warnings;

@@ -67,6 +67,16 @@ namespace {
 bool is_missing(const std::string& f) {
   return f.empty() || f == "nan" || f == "NaN" || f == "NAN";
 }
+// A field as an error message shows it: escaped, and a long one cut (a 1 MB "number" was
+// echoed whole).
+std::string shown_field(const std::string& f) {
+  constexpr std::size_t max_shown = 60;
+  if (f.size() <= max_shown)
+    return "'" + printable(f) + "'";
+  return "'" + printable(f.substr(0, max_shown)) + "...' (" + std::to_string(f.size()) +
+         " characters)";
+}
+
 } // namespace
 
 CsvTable
@@ -83,6 +93,13 @@ parse_csv(const std::string& text, const std::string& name, const CsvReadOptions
     const auto s = trim(line);
     if (s.empty())
       continue;
+    // A carriage return inside a line: the file's lines end in CR alone (classic Mac OS, some
+    // loggers), so the whole file reads as one line (it was reported as a duplicate column).
+    if (s.find('\r') != std::string::npos)
+      throw InputError(location(name, line_no) +
+                       ": carriage returns (CR) without line feeds inside the line: the file's "
+                       "lines end in CR alone; expected LF or CR LF line ends (convert the file, "
+                       "e.g. tr '\\r' '\\n')");
     if (s[0] == '#') {
       t.comments.push_back(trim(s.substr(1)));
       continue;
@@ -115,16 +132,19 @@ parse_csv(const std::string& text, const std::string& name, const CsvReadOptions
         row[j] = std::numeric_limits<double>::quiet_NaN();
         continue;
       }
+      // strtod also reads C's hexadecimal forms ("0x12C" = 300, "0x1p3"): not a decimal number
+      // any logger writes, so refused as the parameter files refuse them.
+      const bool hexadecimal = f.find_first_of("xX") != std::string::npos;
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(f.c_str(), &end);
-      if (end == f.c_str() || end != f.c_str() + f.size())
-        throw InputError(location(name, line_no, t.header[j]) + ": '" + printable(f) +
-                         "' is not a number");
+      if (hexadecimal || end == f.c_str() || end != f.c_str() + f.size())
+        throw InputError(location(name, line_no, t.header[j]) + ": " + shown_field(f) +
+                         " is not a number");
       // ERANGE is also set for an underflow (1e-400 -> 0 or a subnormal): a legal tiny number.
       if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1.0))
-        throw InputError(location(name, line_no, t.header[j]) + ": '" + printable(f) +
-                         "' is not a finite number (the magnitude limit of a double is 1.8e308)");
+        throw InputError(location(name, line_no, t.header[j]) + ": " + shown_field(f) +
+                         " is not a finite number (the magnitude limit of a double is 1.8e308)");
       row[j] = v;
     }
     t.rows.push_back(std::move(row));

@@ -143,6 +143,10 @@ void on_signal(int sig) {
   const char* name = sig == SIGINT    ? "SIGINT"
                      : sig == SIGTERM ? "SIGTERM"
                      : sig == SIGHUP  ? "SIGHUP"
+                     : sig == SIGQUIT ? "SIGQUIT"
+                     : sig == SIGUSR1 ? "SIGUSR1"
+                     : sig == SIGUSR2 ? "SIGUSR2"
+                     : sig == SIGALRM ? "SIGALRM"
                                       : "SIGPIPE (the reader of the output went away)";
   write_stderr("brake-judder: interrupted by ");
   write_stderr(name);
@@ -150,7 +154,11 @@ void on_signal(int sig) {
   ::_exit(128 + sig);
 }
 
-const int handled_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+// Every signal whose default action ends the process: caught, the process would otherwise die
+// where it stands and leave its staging folder and lock file (SIGQUIT from Ctrl-backslash, SIGUSR1
+// did).
+const int handled_signals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGPIPE,
+                               SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM};
 
 } // namespace
 

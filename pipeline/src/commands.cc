@@ -31,6 +31,22 @@ const std::vector<Command>& command_summaries() {
 }
 
 namespace {
+// An error message as the terminal gets it: each line through common::printable (a value read
+// from a file may hold control characters, a terminal escape, or bytes that are not UTF-8: a
+// Latin-1 header, a UTF-16 file), the line breaks kept.
+std::string printable_lines(const std::string& text) {
+  std::string out;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = text.find('\n', begin);
+    out += common::printable(text.substr(begin, end == std::string::npos ? end : end - begin));
+    if (end == std::string::npos)
+      return out;
+    out += '\n';
+    begin = end + 1;
+  }
+}
+
 void print_help(std::ostream& out, const std::vector<Command>& list) {
   out << "brake-judder: disc-brake judder with thermo-mechanical coupling\n\n"
          "usage: brake-judder <command> [parameters.prm|.json] [options]\n"
@@ -69,10 +85,11 @@ int main_dispatch(int argc, char** argv, const BuildInfo& build, const std::vect
     try {
       return c.run(args);
     } catch (const common::InputError& e) {
-      std::cerr << "brake-judder " << name << ": error: " << e.what() << "\n";
+      std::cerr << "brake-judder " << name << ": error: " << printable_lines(e.what()) << "\n";
       return 2;
     } catch (const common::NumericalError& e) {
-      std::cerr << "brake-judder " << name << ": numerical failure: " << e.what() << "\n";
+      std::cerr << "brake-judder " << name << ": numerical failure: " << printable_lines(e.what())
+                << "\n";
       return 1;
     } catch (const std::bad_alloc&) {
       std::cerr << "brake-judder " << name
@@ -80,7 +97,8 @@ int main_dispatch(int argc, char** argv, const BuildInfo& build, const std::vect
                    "(reduce the mesh refinement, the output rate or the stop duration)\n";
       return 1;
     } catch (const std::exception& e) {
-      std::cerr << "brake-judder " << name << ": internal error: " << e.what() << "\n";
+      std::cerr << "brake-judder " << name << ": internal error: " << printable_lines(e.what())
+                << "\n";
       return 1;
     } catch (...) {
       std::cerr << "brake-judder " << name << ": internal error (unknown exception)\n";

@@ -347,3 +347,143 @@ TEST(Probe3Commands, SynthNamesTheSettingThatMakesAnUnreadableRun) {
   EXPECT_HAS(r.output, "[synth] reader: warning: " + (out / "channels.csv").string());
   EXPECT_EQ(r.output.find(".tmp"), std::string::npos) << r.output;
 }
+
+// ------------------------------------------------------------------ found by the fourth probe
+// Channels that show no brake application (pressure 0 throughout) or no brake torque while the
+// disc stops ran to a verdict without a word; a 0.5 s hole in time_s likewise; a hexadecimal
+// number was read as decimal; CR-only line ends read as one header line ("duplicate column").
+TEST(Probe4MeasuredRun, ChannelsThatShowNoBrakingOrLostRowsAreNamed) {
+  const std::string ch = channels();
+  std::string zero_p, zero_m;
+  {
+    std::istringstream in(ch);
+    std::string line;
+    std::getline(in, line);
+    zero_p = zero_m = line + "\n";
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::istringstream ls(line);
+      for (std::string x; std::getline(ls, x, ',');)
+        f.push_back(x);
+      zero_p += f[0] + "," + f[1] + ",0," + f[3] + "," + f[4] + "\n";
+      zero_m += f[0] + "," + f[1] + "," + f[2] + ",0," + f[4] + "\n";
+    }
+  }
+  std::string e = read_error(make_run("p4_pressure_zero", run_json, zero_p));
+  EXPECT_HAS(e, "channels.csv: column 'pressure_bar' reads at most 0 bar (its 99th percentile)");
+  EXPECT_HAS(e, "declares line_pressure_bar = 40 bar: the record shows no brake application");
+  e = read_error(make_run("p4_torque_zero", run_json, zero_m));
+  EXPECT_HAS(e, "column 'torque_Nm': the disc slows from 585.6 rpm"); // (its first 0.1 s)
+  EXPECT_HAS(e, "the record shows no brake torque");
+
+  // Rows 301-549 (t = 0.6 ... 1.098 s) deleted: a 0.5 s hole at the record's 2 ms interval.
+  std::string holed;
+  {
+    std::istringstream in(ch);
+    std::string line;
+    for (int k = 0; std::getline(in, line); ++k)
+      if (k < 301 || k > 549)
+        holed += line + "\n";
+  }
+  const MeasuredRun h = MeasuredRun::read(make_run("p4_time_gap", run_json, holed));
+  ASSERT_EQ(h.warnings().size(), 1u) << all(h.warnings());
+  EXPECT_HAS(h.warnings().front(), "channels.csv, column 'time_s': a gap of 0.5 s between line ");
+  EXPECT_HAS(h.warnings().front(), "about 249 samples missing");
+
+  e = read_error(make_run("p4_hex", run_json, replace(ch, "\n0.06,582,", "\n0.06,0x246,")));
+  EXPECT_HAS(e, "column 'speed_rpm': '0x246' is not a number");
+
+  std::string cr = ch;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  e = read_error(make_run("p4_cr_only", run_json, cr));
+  EXPECT_HAS(e, "channels.csv:1: carriage returns (CR) without line feeds inside the line");
+
+  std::string long_field = replace(ch, "\n0.06,582,", "\n0.06," + std::string(100000, '7') + "x,");
+  e = read_error(make_run("p4_long_field", run_json, long_field));
+  EXPECT_HAS(e, "...' (100001 characters) is not a number");
+  EXPECT_LT(e.size(), 1000u);
+}
+
+// run.json's name: 100 000 characters ran the whole fit, then the figure script failed on a
+// raster overflow; a terminal escape (ESC[31m) and a NUL reached stderr and report.md raw.
+TEST(Probe4MeasuredRun, ARunNameTooLongIsRefusedAndControlCharactersAreEscaped) {
+  std::string e = read_error(make_run(
+      "p4_name_long", replace(run_json, "\"probe3\"", "\"" + std::string(100000, 'a') + "\"")));
+  EXPECT_HAS(e, "run.json: key 'name': 100000 characters; expected a run's label of at most 200");
+  const MeasuredRun r = MeasuredRun::read(
+      make_run("p4_name_ctrl", replace(run_json, "\"probe3\"", "\"a\\u0000b\\u001b[31mred\"")));
+  EXPECT_EQ(r.conditions().name, "a\\x00b\\x1b[31mred");
+  ASSERT_EQ(r.warnings().size(), 1u) << all(r.warnings());
+  EXPECT_HAS(r.warnings().front(), "key 'name': control characters or bytes that are not UTF-8");
+}
+
+// A measured DTV0 of 10 mm peak-to-peak fitted to a verdict with simulated pressures from -0.3
+// to 200 bar at 45 bar.
+TEST(Probe4MeasuredRun, ADtv0BeyondAnyDiscIsAnError) {
+  // inner = outer = 600 sin(2 phi) um: run-outs the reader takes (at most 5000 um), a thickness
+  // variation of 1200 sin(2 phi) um.
+  std::string big = "angle_deg,radius_mm,inner_um,outer_um\n";
+  for (const double r : {80.0, 95.7, 115.0})
+    for (int a = 0; a < 360; a += 10) {
+      const double v = 600 * std::sin(2 * a * M_PI / 180);
+      big += std::to_string(a) + "," + std::to_string(r) + "," + std::to_string(v) + "," +
+             std::to_string(v) + "\n";
+    }
+  const std::string e = read_error(make_run("p4_dtv_huge", run_json, channels(), big));
+  EXPECT_HAS(e, "dtv0.csv: DTV0 reaches 1181.7"); // (2 x 600 sin 80 deg: the 10 deg samples)
+  EXPECT_HAS(e, "beyond any brake disc's thickness variation (at most 1000 um");
+}
+
+// close-loop --set "Stop/Line pressure=30" was not used (the run's run.json sets the stop) but
+// recorded in the results' parameters; synth --sensors with temperatures in kelvin was blamed on
+// the synth settings; an error message echoed a Latin-1 header byte and a terminal escape raw.
+TEST(Probe4Commands, SettingsThatWouldNotApplyAndForeignBytesAreNamed) {
+  const fs::path run = make_run("p4_cmd_run");
+  const fs::path dir = fs::path(BRAKE_TEST_TMP) / "probe3_input_checks" / "p4_cmd";
+  fs::remove_all(dir);
+  auto r = run_exe("close-loop " + run.string() + " --fast --quiet --output " +
+                       (dir / "loop").string() + " --set 'Stop/Line pressure=30'",
+                   "p4-cl-set");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "--set 'Stop/Line pressure=30': close-loop takes Stop/Line pressure from "
+                       "each measured run's run.json (line_pressure_bar)");
+  EXPECT_FALSE(fs::exists(dir / "loop"));
+
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "kelvin.csv");
+    f << "time_s,temp_inner_C,temp_outer_C\n";
+    for (int k = 0; k <= 20; ++k)
+      f << 0.1 * k << ',' << 323.15 + k << ',' << 323.15 + k << '\n';
+  }
+  r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --sensors " +
+                  (dir / "kelvin.csv").string() + " --output " + (dir / "synth").string(),
+              "p4-synth-kelvin");
+  // (323 deg C is a temperature a disc reaches: only the declared start tells kelvin, which the
+  // reader of the run compares; its message now names the --sensors table as a cause.)
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "or the --sensors table " + (dir / "kelvin.csv").string());
+  EXPECT_HAS(r.output, "in kelvin?");
+  EXPECT_FALSE(fs::exists(dir / "synth"));
+  {
+    std::ofstream f(dir / "hot.csv");
+    f << "time_s,temp_inner_C,disp_inner_1_um\n";
+    for (int k = 0; k <= 20; ++k)
+      f << 0.1 * k << ',' << (k == 7 ? 5000.0 : 50.0 + k) << ",3\n";
+  }
+  r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --sensors " +
+                  (dir / "hot.csv").string() + " --output " + (dir / "synth").string(),
+              "p4-synth-hot");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "hot.csv:9, column 'temp_inner_C': 5000 deg C, outside [-100, 1500] deg C");
+  EXPECT_FALSE(fs::exists(dir / "synth"));
+
+  const fs::path latin =
+      make_run("p4_latin1", run_json, replace(channels(), "torque_Nm,", "torque_N\xb7m,"));
+  r = run_exe("close-loop " + latin.string() + " --fast --quiet --output " +
+                  (dir / "loop-latin").string(),
+              "p4-cl-latin1");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "torque_N\\xb7m");
+  EXPECT_EQ(r.output.find('\xb7'), std::string::npos) << r.output;
+}

@@ -706,6 +706,15 @@ TEST(Interruption, SigtermEndsWithStatus143RemovesTemporariesAndKillsTheChildren
   expect_interrupt_cleans_up(SIGTERM, 143);
 }
 
+// The other signals whose default action ends the process: SIGQUIT (Ctrl-backslash) and
+// SIGUSR1 left the staging folder and the lock file (a probe found it); now handled alike.
+TEST(Interruption, SigquitSigusrAndSigalrmEndTheSameWay) {
+  expect_interrupt_cleans_up(SIGQUIT, 128 + SIGQUIT);
+  expect_interrupt_cleans_up(SIGUSR1, 128 + SIGUSR1);
+  expect_interrupt_cleans_up(SIGUSR2, 128 + SIGUSR2);
+  expect_interrupt_cleans_up(SIGALRM, 128 + SIGALRM);
+}
+
 TEST(Interruption, ASignalCaughtByAWorkerThreadIsHandledTheSameWay) {
   expect_interrupt_cleans_up(SIGINT, 130, /*to_worker_thread=*/true);
 }
