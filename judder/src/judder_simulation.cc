@@ -66,9 +66,6 @@ bool over_step_budget(std::size_t n_steps, double t_reached_s) {
                                     std::size_t n_steps,
                                     double dt,
                                     const std::array<std::size_t, 18>& dominated_by) {
-  static const char* const names[18] = {"x_ni", "x_ti",    "theta_i", "x_no", "x_to",    "theta_o",
-                                        "x_h",  "x_c",     "v_ni",    "v_ti", "omega_i", "v_no",
-                                        "v_to", "omega_o", "v_h",     "v_c",  "angle",   "speed"};
   // The settings that make each state's motion fast.
   const auto hint = [](int i) -> std::string {
     switch (i) {
@@ -112,10 +109,14 @@ bool over_step_budget(std::size_t n_steps, double t_reached_s) {
       " per simulated second; the paper's stop takes 2600 per second): a setting makes the model "
       "too stiff "
       "or its friction too sharp to integrate. The step size is set by ",
-      names[worst], " (", dominated_by[worst], " of the steps), i.e. ", hint(worst),
+      state_names[worst], " (", dominated_by[worst], " of the steps), i.e. ", hint(worst),
       "; check those settings near the ends of their ranges"));
 }
 } // namespace
+
+const std::array<const char*, 18> state_names = {
+    "x_ni", "x_ti",    "theta_i", "x_no", "x_to",    "theta_o", "x_h", "x_c",   "v_ni",
+    "v_ti", "omega_i", "v_no",    "v_to", "omega_o", "v_h",     "v_c", "angle", "speed"};
 
 std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& p) {
   auto e = std::make_shared<ThicknessExcitation>();

@@ -236,13 +236,10 @@ JudderStage::Outputs JudderStage::run(const Inputs& in) {
   r["kinetic_energy_J"] = run.kinetic_energy_J;
   r["friction_work_J"] = friction_work(run.series);
   {
-    const char* names[18] = {"x_ni", "x_ti",    "theta_i", "x_no", "x_to",    "theta_o",
-                             "x_h",  "x_c",     "v_ni",    "v_ti", "omega_i", "v_no",
-                             "v_to", "omega_o", "v_h",     "v_c",  "angle",   "speed"};
     nlohmann::json e;
     for (int i = 0; i < 18; ++i)
       if (run.error_dominated_by[i] > 0)
-        e[names[i]] = run.error_dominated_by[i];
+        e[state_names[i]] = run.error_dominated_by[i];
     r["steps_error_dominated_by"] = e;
   }
   j["run"] = r;

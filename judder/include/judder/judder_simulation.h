@@ -19,6 +19,10 @@
 
 namespace judder {
 
+/// The names of the 18 state components in JudderModel's order (x_ni ... speed): the keys of
+/// summary.json's steps_error_dominated_by and of the integration work limit's message.
+extern const std::array<const char*, 18> state_names;
+
 struct JudderRun {
   JudderSeries series;
   double stop_time_s = 0; ///< time at which the speed reached the standstill speed [s]
