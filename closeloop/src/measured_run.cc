@@ -61,7 +61,7 @@ std::optional<SensorPosition> default_sensor_position(const std::string& channel
 namespace {
 
 constexpr std::size_t max_name_length = 200;  // run.json "name" [characters]
-constexpr double max_plausible_dtv_um = 1000; // dtv0.csv: |DTV0| about its mean [um]
+constexpr double max_plausible_dtv_um = 1000; // dtv0.csv: DTV0 peak-to-peak [um]
 
 bool starts_with(const std::string& s, const std::string& p) {
   return s.rfind(p, 0) == 0;
@@ -292,8 +292,13 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   c.description = r.string(root, "description", "description", std::string(), false);
   // The name titles the report and its figures: a label, not a text (100 000 characters made
   // the figure script fail on a raster overflow after the whole fit).
-  if (c.name.size() > max_name_length)
-    throw InputError(cat(r.where("name"), ": ", c.name.size(),
+  // Characters, not bytes: UTF-8 continuation bytes (10xxxxxx) do not start one.
+  const auto characters =
+      static_cast<std::size_t>(std::count_if(c.name.begin(), c.name.end(), [](char ch) {
+        return (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
+      }));
+  if (characters > max_name_length)
+    throw InputError(cat(r.where("name"), ": ", characters,
                          " characters; expected a run's label of at most ", max_name_length,
                          " (a longer text belongs in \"description\")"));
   // Name and description reach the terminal and report.md: control characters (a terminal
@@ -640,13 +645,14 @@ void MeasuredRun::check_dtv0_magnitude(const std::string& file) {
   // below max_implausible_runout_um everywhere is below what a dial gauge or a displacement
   // sensor reads on a machined disc (tens of um of run-out, DTV of a few um): mm in the *_um
   // columns? Both legal (close-loop fits the run all the same): warnings.
-  double peak_dtv = 0, max_runout = 0;
+  double peak_dtv = 0, max_runout = 0, max_pp = 0;
   for (const auto& row : dtv0_rows_)
     max_runout = std::max({max_runout, std::abs(row[2]), std::abs(row[3])});
   const auto radii = dtv0_.radii_mm();
   for (const double r : radii) {
     const auto [lo, hi] = dtv0_.dtv_range_um(r);
     peak_dtv = std::max({peak_dtv, -lo, hi});
+    max_pp = std::max(max_pp, hi - lo);
   }
   // 1e-9 um: the rounding of the circumferential mean, not a measurable thickness.
   if (peak_dtv < 1e-9) {
@@ -665,10 +671,10 @@ void MeasuredRun::check_dtv0_magnitude(const std::string& file) {
   // judder studies use up to ~100 um): nm in the *_um columns, or a scaled file. The model
   // would be far outside its validity (pad lift-off; 10 mm gave simulated pressures from -0.3
   // to 200 bar at 45 bar without a word): an error.
-  if (peak_dtv > max_plausible_dtv_um)
-    throw InputError(cat(file, ": DTV0 reaches ", peak_dtv,
-                         " um (inner_um + outer_um about its circumferential mean), beyond any "
-                         "brake disc's thickness variation (at most ",
+  if (max_pp > max_plausible_dtv_um)
+    throw InputError(cat(file, ": DTV0 is ", max_pp,
+                         " um peak-to-peak (inner_um + outer_um over the angles of a ring), "
+                         "beyond any brake disc's thickness variation (at most ",
                          max_plausible_dtv_um,
                          " um; a disc is reworked at ~15-20 um): inner_um and outer_um must be "
                          "in um (nm? a scaled file?)"));

@@ -3,9 +3,11 @@
 namespace common {
 
 std::string location(const std::string& file, std::size_t line, const std::string& column) {
-  std::string s = file + ":" + std::to_string(line);
+  // The column name comes from the file: escaped here, where it is still a std::string (an
+  // exception's what() ends at the first NUL byte, which a UTF-16 header is full of).
+  std::string s = printable(file) + ":" + std::to_string(line);
   if (!column.empty())
-    s += ", column '" + column + "'";
+    s += ", column '" + printable(column) + "'";
   return s;
 }
 

@@ -325,6 +325,15 @@ ThermalRunSummary ThermalProblem::Impl::run() {
                     std::round(outputs->last_dtv_second_order_pp_um() * 1000) / 1000, " um pp"));
   }
   progress.finish(common::cat("peak T = ", peak_T, " C"));
+  // The up-front estimate is a semi-infinite face's: a long stop heats the plates through and
+  // runs far hotter (150 s at the paper's pressure and speed: 1940 °C against an estimate below
+  // 1150 °C). The FE's own peak says so when the estimate did not.
+  if (root && peak_T > 1150.0 && !(face_estimate_C > 1150.0))
+    std::cerr << common::cat(
+        "[thermal] warning: the disc reached ", std::round(peak_T),
+        " °C, above grey iron's melting near 1150 °C: the results are outside what the model "
+        "describes; check the stop's energy (Stop/Line pressure, Stop/Initial speed, Stop/Stop "
+        "duration, the rotating inertia, or the stop history)\n");
   const ThermalRunSummary summary = write_outputs();
   checkpoint->remove();
   return summary;

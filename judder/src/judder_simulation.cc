@@ -46,18 +46,23 @@ void warn_about_dtv0_file(const common::FaceRunout& runout,
                              ri, "-", ro, " mm): the DTV0 at r = ", r_mm,
                              " mm is held from the nearest ring; radius_mm in another unit?\n");
 }
-// The integration's work limit: steps (accepted and rejected) per simulated second, and at
-// least this many in all. The paper's stop takes 2 600 steps per second, its start-up 3 400; the
-// stiffest contact the model is for (Caliper/Disc-pad stiffness 1e10 N/m) 9 400: 2e5 is 20
-// times that, ~5 s of CPU per simulated second. Beyond it an in-range setting (Geometry/L3 =
-// 0.5 m, Friction/Coulomb regularisation velocity = 1e-8 m/s) makes steps of 1e-10 s and the
-// command would run for hours: an error naming the state that limits the step.
-constexpr double max_steps_per_second = 2e5;
-constexpr double min_step_budget = 2e5;
+// The integration's work limit for a phase (the start-up run, the stop): 1e6 steps (accepted
+// and rejected) and 2e6 per simulated second of the phase (its known or estimated length, or
+// the time reached if later), beyond the output samples the steps end on. The paper's stop
+// takes 2 600 steps per second, its start-up 3 400; the stiffest contact the model is for
+// (Caliper/Disc-pad stiffness 1e10 N/m) 9 400; Geometry/L5 = 0.5 m (its declared maximum)
+// about 1e6 in a burst of 3e-10 s steps late in its start-up (9-14 s of CPU for a 300 rpm stop).
+// At ~12-25 us a step the limit is under a minute per simulated second. Beyond it an in-range
+// setting (Geometry/L3 = 0.5 m: steps of 5e-11 s; Friction/Coulomb regularisation velocity =
+// 1e-8 m/s: 446 s for a 300 rpm stop) would run for hours: an error naming the state that
+// limits the step.
+constexpr double max_steps_per_second = 2e6;
+constexpr double min_step_budget = 1e6;
 
-// Checked as the run goes: the steps so far against the simulated time reached.
-bool over_step_budget(std::size_t n_steps, double t_reached_s) {
-  return static_cast<double>(n_steps) > min_step_budget + max_steps_per_second * t_reached_s;
+// Checked as the run goes: the steps so far against the allowance of the phase's length.
+bool over_step_budget(std::size_t n_steps, double t_reached_s, double output_rate_Hz = 0) {
+  return static_cast<double>(n_steps) >
+         min_step_budget + (max_steps_per_second + output_rate_Hz) * t_reached_s;
 }
 
 [[noreturn]] void throw_step_budget(const char* phase,
@@ -106,7 +111,8 @@ bool over_step_budget(std::size_t n_steps, double t_reached_s) {
       "judder: the ", phase, " took ", n_steps, " integration steps to reach t = ", t, " of ~",
       t_end, " s (the last of ", dt, " s): more than the model is meant to need (", min_step_budget,
       " and ", max_steps_per_second,
-      " per simulated second; the paper's stop takes 2600 per second): a setting makes the model "
+      " per simulated second beyond the output samples; the paper's stop takes 2600 per second): a "
+      "setting makes the model "
       "too stiff "
       "or its friction too sharp to integrate. The step size is set by ",
       state_names[worst], " (", dominated_by[worst], " of the steps), i.e. ", hint(worst),
@@ -271,7 +277,7 @@ JudderModel::Vector JudderSimulation::initial_state(std::size_t* n_startup_steps
     dt = r.dt_next;                                // and a smaller dt
     if (r.dominant_component >= 0)
       ++dominated_by[r.dominant_component];
-    if (over_step_budget(k, t))
+    if (over_step_budget(k, std::max(t, t_end)))
       throw_step_budget("start-up run (Stop/Start-up revolutions at the initial speed)", t, t_end,
                         k, h, dominated_by);
     if (!reporting && k % 256 == 0)
@@ -390,7 +396,8 @@ JudderRun JudderSimulation::run() const {
   double dt = params_.initial_step_s;
   const double speed_tol = 1e-9 * omega0;
   while (true) {
-    if (over_step_budget(integrator.n_accepted() + integrator.n_rejected(), t))
+    if (over_step_budget(integrator.n_accepted() + integrator.n_rejected(), std::max(t, t_est),
+                         params_.sample_rate_Hz))
       throw_step_budget("stop", t, t_est, integrator.n_accepted() + integrator.n_rejected(), dt,
                         run.error_dominated_by);
     const double t_next = std::min(k_out * dt_out, t_max);

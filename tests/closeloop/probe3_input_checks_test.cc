@@ -410,6 +410,15 @@ TEST(Probe4MeasuredRun, ARunNameTooLongIsRefusedAndControlCharactersAreEscaped) 
   std::string e = read_error(make_run(
       "p4_name_long", replace(run_json, "\"probe3\"", "\"" + std::string(100000, 'a') + "\"")));
   EXPECT_HAS(e, "run.json: key 'name': 100000 characters; expected a run's label of at most 200");
+  // Characters, not bytes: 200 x U+00DC (400 bytes) is a legal name, 201 is not.
+  std::string u200;
+  for (int k = 0; k < 200; ++k)
+    u200 += "\xc3\x9c";
+  EXPECT_NO_THROW(MeasuredRun::read(
+      make_run("p5_name_200", replace(run_json, "\"probe3\"", "\"" + u200 + "\""))));
+  e = read_error(
+      make_run("p5_name_201", replace(run_json, "\"probe3\"", "\"" + u200 + "\xc3\x9c\"")));
+  EXPECT_HAS(e, "key 'name': 201 characters");
   const MeasuredRun r = MeasuredRun::read(
       make_run("p4_name_ctrl", replace(run_json, "\"probe3\"", "\"a\\u0000b\\u001b[31mred\"")));
   EXPECT_EQ(r.conditions().name, "a\\x00b\\x1b[31mred");
@@ -430,7 +439,7 @@ TEST(Probe4MeasuredRun, ADtv0BeyondAnyDiscIsAnError) {
              std::to_string(v) + "\n";
     }
   const std::string e = read_error(make_run("p4_dtv_huge", run_json, channels(), big));
-  EXPECT_HAS(e, "dtv0.csv: DTV0 reaches 1181.7"); // (2 x 600 sin 80 deg: the 10 deg samples)
+  EXPECT_HAS(e, "dtv0.csv: DTV0 is 2363.5"); // (4 x 600 sin 80 deg: the 10 deg samples)
   EXPECT_HAS(e, "beyond any brake disc's thickness variation (at most 1000 um");
 }
 

@@ -354,13 +354,17 @@ TEST(ThirdProbe, TheMesherReportsItsPhases) {
 // simulated second beyond them; the paper's stop takes 2600 per second) and past it an error
 // that names the state limiting the step and the settings behind it.
 TEST(ThirdProbe, AModelTooStiffToIntegrateIsAnErrorNamingWhatLimitsTheStep) {
-  expect_judder_error("stiff_L3", "--set 'Geometry/L3=0.5' --set 'Output/Write analysis=false'",
-                      "judder: the start-up run (Stop/Start-up revolutions at the initial speed) "
-                      "took ");
-  expect_judder_error("stiff_L3_hint",
-                      "--set 'Geometry/L3=0.5' --set 'Output/Write analysis=false'",
-                      "The step size is set by omega_i");
-  // The back-plate friction's regularisation at its declared minimum: the same, in a second.
+  const fs::path d = fresh("stiff_L3");
+  Result r = run_command_line("judder --quiet --set 'Stop/Initial speed=300' --set "
+                              "'Geometry/L3=0.5' --set 'Output/Write analysis=false' --output " +
+                                  q(d / "out"),
+                              "third_probe/stiff_L3");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "judder: the start-up run (Stop/Start-up revolutions at the initial speed) "
+                    "took ");
+  EXPECT_HAS(r.log, "The step size is set by omega_i");
+  EXPECT_FALSE(fs::exists(d / "out"));
+  // The back-plate friction's regularisation at its declared minimum: the same.
   expect_judder_error("stiff_coulomb",
                       "--set 'Friction/Coulomb regularisation velocity=1e-8' "
                       "--set 'Output/Write analysis=false'",
@@ -390,4 +394,30 @@ TEST(ThirdProbe, MessagesNameEverySettingBehindTheirCause) {
   EXPECT_HAS(r.log, "Brake/Pad inner radius = 66 mm, Pad outer radius = 200 mm: the pads must run "
                     "on the friction ring [");
   EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+// ------------------------------------------------------------------- found by the fifth probe
+// A UTF-16 file's error message ended at the first NUL byte of its column name ("utf16.csv:2,
+// column '\xff\xfea" and nothing more): the names are escaped where the message is built.
+TEST(ThirdProbe, AUtf16FileGetsAWholeMessage) {
+  const fs::path d = fresh("utf16");
+  {
+    const std::string text = "angle_deg,radius_mm,inner_um,outer_um\n0,95.7,1,1\n";
+    std::ofstream f(d / "utf16.csv", std::ios::binary);
+    f << '\xff' << '\xfe';
+    for (const char c : text)
+      f << c << '\0';
+  }
+  const Result r = run_command_line("judder --quiet --set 'Stop/Initial speed=300' --dtv " +
+                                        q(d / "utf16.csv") + " --output " + q(d / "out"),
+                                    "third_probe/utf16");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "utf16.csv:");
+  EXPECT_HAS(r.log, "\\x00");
+  // The message goes on after the escaped column name: what is wrong and what was expected.
+  const auto col = r.log.find("column '");
+  ASSERT_NE(col, std::string::npos) << r.log;
+  const auto close = r.log.find("'", col + 8);
+  ASSERT_NE(close, std::string::npos) << r.log;
+  EXPECT_GT(r.log.size(), close + 10) << r.log;
 }
