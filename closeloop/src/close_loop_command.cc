@@ -794,8 +794,9 @@ int close_loop_command(const std::vector<std::string>& args) {
   sj["errors_after"] = errors_json(result.errors_final[0].all);
 
   sj["figures"] = false;
-  common::write_file_atomically(out / "summary.json",
-                                [&](std::ostream& os) { os << sj.dump(2) << "\n"; });
+  common::write_file_atomically(out / "summary.json", [&](std::ostream& os) {
+    os << sj.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   bool have_plots = false;
   std::string plot_note;
   if (ls.plots) {
@@ -1063,8 +1064,9 @@ int close_loop_command(const std::vector<std::string>& args) {
   md << "Data: `channels_before_after.csv`, `residual_features.csv`"
      << (campaign.n_runs() > 1 ? " (run 1; the others in `runs/`)" : "")
      << ", `summary.json`; `calibrated_baseline.prm`, `fitted_effects.prm`.\n";
-  common::write_file_atomically(out / "summary.json",
-                                [&](std::ostream& os) { os << sj.dump(2) << "\n"; });
+  common::write_file_atomically(out / "summary.json", [&](std::ostream& os) {
+    os << sj.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   common::write_file_atomically(out / "report.md", [&](std::ostream& os) { os << md.str(); });
   out_folder.commit();
   if (!quiet)

@@ -1125,8 +1125,9 @@ void MeasuredRun::write(const std::filesystem::path& folder, int digits) const {
   };
   j["thermocouples"] = sensors(c.thermocouples);
   j["displacement_sensors"] = sensors(c.displacement_sensors);
-  common::write_file_atomically(folder / "run.json",
-                                [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  common::write_file_atomically(folder / "run.json", [&](std::ostream& os) {
+    os << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
 
   // channels.csv: the required columns first, then the rest in table order.
   std::vector<std::string> header = {"time_s"};

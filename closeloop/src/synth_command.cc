@@ -240,8 +240,9 @@ int synth_command(const std::vector<std::string>& args) {
   const MeasuredRun& check = *read_back;
 
   common::write_used_parameters(prm, staged_record.path(), "parameters");
-  common::write_file_atomically(staged_record.path() / "truth.json",
-                                [&](std::ostream& os) { os << r.record.dump(2) << "\n"; });
+  common::write_file_atomically(staged_record.path() / "truth.json", [&](std::ostream& os) {
+    os << r.record.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   {
     std::vector<std::string> header = {"time_s"};
     for (const auto& n : r.truth.names())

@@ -240,7 +240,9 @@ void write_csv_sidecar(const std::filesystem::path& csv,
   j["columns"] = header;
   j["n_rows"] = n_rows;
   j["properties"] = meta.properties.is_null() ? nlohmann::json::object() : meta.properties;
-  write_file_atomically(csv_sidecar_path(csv), [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  write_file_atomically(csv_sidecar_path(csv), [&](std::ostream& os) {
+    os << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  });
 }
 
 nlohmann::json read_csv_sidecar(const std::filesystem::path& csv) {

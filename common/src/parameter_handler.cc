@@ -146,10 +146,47 @@ std::vector<std::string> break_into_lines(const std::string& original, std::size
 
 // boost::property_tree's JSON string escapes (deal.II's JSON writer): '"', '\\', '/' and the
 // control characters; bytes >= 0x80 are written as they are.
+// The length of the well-formed UTF-8 sequence at s[i] (2-4 bytes, no overlong form, no
+// surrogate, at most U+10FFFF), 0 if the bytes there are not one.
+std::size_t utf8_length_at(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const auto cont = [&](std::size_t k) { return k < s.size() && (b(k) & 0xC0) == 0x80; };
+  const unsigned char c = b(i);
+  if (c >= 0xC2 && c <= 0xDF)
+    return cont(i + 1) ? 2 : 0;
+  if (c >= 0xE0 && c <= 0xEF) {
+    if (!cont(i + 1) || !cont(i + 2) || (c == 0xE0 && b(i + 1) < 0xA0) ||
+        (c == 0xED && b(i + 1) > 0x9F))
+      return 0;
+    return 3;
+  }
+  if (c >= 0xF0 && c <= 0xF4) {
+    if (!cont(i + 1) || !cont(i + 2) || !cont(i + 3) || (c == 0xF0 && b(i + 1) < 0x90) ||
+        (c == 0xF4 && b(i + 1) > 0x8F))
+      return 0;
+    return 4;
+  }
+  return 0;
+}
+
 std::string json_escape(const std::string& s) {
   std::string out;
-  for (const char ch : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
     const auto c = static_cast<unsigned char>(ch);
+    // JSON is UTF-8: a byte that is not part of a well-formed sequence (a Latin-1 description,
+    // a path with a 0xFF byte) is written as U+FFFD, the replacement character, so that the
+    // file stays valid JSON (nlohmann's error_handler_t::replace does the same).
+    if (c >= 0x80) {
+      const std::size_t n = utf8_length_at(s, i);
+      if (n == 0) {
+        out += "\\ufffd";
+      } else {
+        out.append(s, i, n);
+        i += n - 1;
+      }
+      continue;
+    }
     if (c == 0x20 || c == 0x21 || (c >= 0x23 && c <= 0x2E) || (c >= 0x30 && c <= 0x5B) || c >= 0x5D)
       out += ch;
     else if (ch == '\b')

@@ -238,8 +238,9 @@ void ThermalCheckpoint::write(unsigned next_step,
     j["state_bytes"] = state.size();
     j["state_hash"] = hash(state);
     j["files"] = files;
-    common::write_file_atomically(settings_.folder / "checkpoint.json",
-                                  [&](std::ostream& os) { os << j.dump(1) << "\n"; });
+    common::write_file_atomically(settings_.folder / "checkpoint.json", [&](std::ostream& os) {
+      os << j.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    });
   }
   MPI_Barrier(comm_);
 }

@@ -652,8 +652,9 @@ void ThermalOutputs::write_summary(const ThermalRunSummary& s) const {
   j["time_per_setup_phase_s"] = s.setup_phases_s;
   j["resumed_from_time_s"] =
       s.resumed_from_s >= 0 ? nlohmann::json(s.resumed_from_s) : nlohmann::json();
-  common::write_file_atomically(folder_ / "summary.json",
-                                [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  common::write_file_atomically(folder_ / "summary.json", [&](std::ostream& os) {
+    os << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
 }
 
 ThermalOutputs::Rows ThermalOutputs::rows() const {

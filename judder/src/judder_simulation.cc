@@ -116,7 +116,9 @@ bool over_step_budget(std::size_t n_steps, double t_reached_s, double output_rat
       "too stiff "
       "or its friction too sharp to integrate. The step size is set by ",
       state_names[worst], " (", dominated_by[worst], " of the steps), i.e. ", hint(worst),
-      "; check those settings near the ends of their ranges"));
+      "; check those settings near the ends of their ranges, and Integrator/Relative tolerance, "
+      "Displacement tolerance (far below their defaults 1e-5, 1e-9 m they make small steps "
+      "everywhere)"));
 }
 } // namespace
 

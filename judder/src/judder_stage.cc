@@ -261,8 +261,9 @@ JudderStage::Outputs JudderStage::run(const Inputs& in) {
                 "window (the paper's 'max BPV', NOTES 1); bpv_range_bar / btv_range_Nm: global "
                 "max - min";
   }
-  common::write_file_atomically(out / "summary.json",
-                                [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  common::write_file_atomically(out / "summary.json", [&](std::ostream& os) {
+    os << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   if (params.write_analysis)
     (void)analysis::analyse_run(run.series, aopt, out / "analysis");
   out_folder.commit();

@@ -172,7 +172,9 @@ void MeshReport::write_json(const std::filesystem::path& file) const {
   j["dtv_order_amplitude_um"] = {{"1", dtv_order_amplitude_um[1]},
                                  {"2", dtv_order_amplitude_um[2]},
                                  {"3", dtv_order_amplitude_um[3]}};
-  common::write_file_atomically(file, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+  common::write_file_atomically(file, [&](std::ostream& out) {
+    out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
 }
 
 } // namespace mesher

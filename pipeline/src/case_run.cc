@@ -348,8 +348,9 @@ nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
   summary["stages"]["report"] = {{"reused", false}, {"elapsed_s", report_s}};
   summary["wall_time_s"] = total_s + report_s;
-  common::write_file_atomically(out_ / "summary.json",
-                                [&](std::ostream& os) { os << summary.dump(2) << "\n"; });
+  common::write_file_atomically(out_ / "summary.json", [&](std::ostream& os) {
+    os << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   log_ << common::cat("[run] done in ", total_s + report_s,
                       " s; report: ", (out_ / "report" / "report.md").string(), "\n");
   return summary;

@@ -160,7 +160,9 @@ StageOutcome StageRunner::run(const StageSpec& s) {
   j["outputs"] = s.outputs;
   j["elapsed_s"] = o.elapsed_s;
   j["finished_at"] = now_iso();
-  common::write_file_atomically(record, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  common::write_file_atomically(record, [&](std::ostream& os) {
+    os << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   common::OutputFolder::adopt(s.folder, {"stage.json"});
   log_ << common::cat("[run] stage ", s.name, " finished in ", o.elapsed_s, " s\n");
   return o;

@@ -366,8 +366,9 @@ int sweep_command(const std::vector<std::string>& args) {
                                          "value: the swept parameter's value; status: exit status "
                                          "of the case (cases and folders in sweep.json)"},
                                         {{"parameter", parameter}}));
-  common::write_file_atomically(out / "sweep.json",
-                                [&](std::ostream& os) { os << js.dump(2) << "\n"; });
+  common::write_file_atomically(out / "sweep.json", [&](std::ostream& os) {
+    os << js.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   if (base.figures && !common::run_plot_script(pipeline_script_folder() / "plot_report.py",
                                                {"sweep", out.string()}))
     std::cerr << "[sweep] warning: sweep.png not drawn (python3-matplotlib missing)\n";

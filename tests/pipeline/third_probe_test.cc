@@ -421,3 +421,30 @@ TEST(ThirdProbe, AUtf16FileGetsAWholeMessage) {
   ASSERT_NE(close, std::string::npos) << r.log;
   EXPECT_GT(r.log.size(), close + 10) << r.log;
 }
+
+// A path (or a parameter file's free text) holding a byte that is not UTF-8 made every command
+// fail with "internal error: [json.exception.type_error.316] invalid UTF-8 byte" when it wrote
+// its summary.json, after the whole computation; parameters.json held the raw byte (not JSON).
+// Both now write the byte as U+FFFD and stay valid JSON.
+TEST(ThirdProbe, APathThatIsNotUtf8IsRecordedInValidJson) {
+  const fs::path d = fresh("not_utf8");
+  const fs::path sub = d / "bad\xff";
+  fs::create_directories(sub);
+  write_dtv0(sub / "dtv0.csv", 95.7, 1.0);
+  const Result r = run_command_line("judder --quiet --set 'Stop/Initial speed=300' --set "
+                                    "'Output/Write analysis=false' --dtv " +
+                                        q(sub / "dtv0.csv") + " --output " + q(d / "out"),
+                                    "third_probe/not_utf8");
+  ASSERT_EQ(r.status, 0) << r.log;
+  int recorded = 0;
+  for (const char* file : {"summary.json", "parameters.json", "timeseries.meta.json"}) {
+    std::ifstream in(d / "out" / file);
+    ASSERT_TRUE(in.good()) << file;
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NO_THROW((void)nlohmann::json::parse(text)) << file;
+    // U+FFFD escaped (the parameter writer) or as its UTF-8 bytes (nlohmann's writer).
+    recorded += text.find("bad\\ufffd") != std::string::npos ||
+                text.find("bad\xef\xbf\xbd") != std::string::npos;
+  }
+  EXPECT_GE(recorded, 1);
+}

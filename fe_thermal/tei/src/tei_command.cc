@@ -140,8 +140,9 @@ int tei_command(const std::vector<std::string>& args) {
                     {"antisymmetric", to_json(o.antisymmetric)}});
   j["orders"] = rows;
   j["compute_time_s"] = wall;
-  common::write_file_atomically(out / "summary.json",
-                                [&](std::ostream& os) { os << j.dump(2) << "\n"; });
+  common::write_file_atomically(out / "summary.json", [&](std::ostream& os) {
+    os << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   if (params.figures) {
     const auto script = plot_script();
     if (script.empty())

@@ -250,8 +250,9 @@ Comparison write_comparison(const JudderSeries& without,
   write_envelopes(out / "envelopes_torque.csv", c.torque_without, c.torque_with, "Nm");
   write_contribution(out / "contribution_pressure.csv", c.pressure, "bar");
   write_contribution(out / "contribution_torque.csv", c.torque, "Nm");
-  common::write_file_atomically(out / "comparison.json",
-                                [&](std::ostream& s) { s << c.json.dump(2) << "\n"; });
+  common::write_file_atomically(out / "comparison.json", [&](std::ostream& s) {
+    s << c.json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  });
   if (o.write_png) {
     run_plot_script("run", out / "without");
     run_plot_script("run", out / "with");

@@ -491,7 +491,8 @@ RunFigures analyse_run(const JudderSeries& series,
     write_waterfall(out_dir / "waterfall_caliper_accel.csv", d.caliper_waterfall, "amplitude_ms2");
   }
   common::write_file_atomically(out_dir / "figures.json", [&](std::ostream& out) {
-    out << d.figures.to_json().dump(2) << "\n";
+    out << d.figures.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+        << "\n";
   });
   if (options.write_png)
     run_plot_script("run", out_dir);
