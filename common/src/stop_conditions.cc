@@ -125,6 +125,10 @@ void BrakeGeometry::check() const {
   in_range(piston_area_m2, s_min, s_max, "Brake/Piston area", "m^2");
   in_range(pad_inner_radius_mm, r_min, r_max, "Brake/Pad inner radius", "mm");
   in_range(pad_outer_radius_mm, r_min, r_max, "Brake/Pad outer radius", "mm");
+  require(pad_inner_radius_mm < pad_outer_radius_mm,
+          cat("Brake/Pad inner radius = ", pad_inner_radius_mm,
+              " mm: expected below Brake/Pad outer radius = ", pad_outer_radius_mm,
+              " mm (the pads' friction surface runs from the inner to the outer radius)"));
   require(pad_inner_radius_mm < effective_radius_mm && effective_radius_mm < pad_outer_radius_mm,
           cat("Brake/Effective radius = ", effective_radius_mm,
               " mm: expected between Brake/Pad inner radius = ", pad_inner_radius_mm,

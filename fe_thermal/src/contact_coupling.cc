@@ -83,7 +83,8 @@ ContactCoupling::ContactCoupling(const Settings& settings,
   for (unsigned s = 0; s < 2; ++s)
     grid_sampler_.push_back(std::make_unique<FaceSampler>(
         tria, face_id[s], points, comm,
-        common::cat("pressure grid of the ", face_name[s], " pad (Pad contact radii)")));
+        common::cat("pressure grid of the ", face_name[s],
+                    " pad (Brake/Pad inner radius to Pad outer radius)")));
 }
 
 ContactCoupling::~ContactCoupling() = default;

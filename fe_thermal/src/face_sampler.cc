@@ -112,11 +112,13 @@ FaceSampler::FaceSampler(const Triangulation<3>& tria,
   std::vector<unsigned int> owner(points.size());
   Utilities::MPI::min(found_by, comm, owner);
   for (std::size_t i = 0; i < points.size(); ++i)
-    common::require(owner[i] != std::numeric_limits<unsigned int>::max(),
-                    common::cat(what, ": the point r = ", points[i].radius_m * 1e3,
-                                " mm, phi = ", points[i].angle_rad * 180 / M_PI,
-                                " deg is not on the mesh face with boundary id ", int(face),
-                                " (is the radius inside the friction face?)"));
+    common::require(
+        owner[i] != std::numeric_limits<unsigned int>::max(),
+        common::cat(what, ": the point r = ", points[i].radius_m * 1e3,
+                    " mm, phi = ", points[i].angle_rad * 180 / M_PI,
+                    " deg is not on the mesh face with boundary id ", int(face),
+                    " (is the radius inside the friction face? a mesh of straight cells has a "
+                    "polygonal rim, inside its outer radius between the nodes)"));
   for (const Located& c : candidates)
     if (owner[c.index] == rank)
       local_.push_back(c);

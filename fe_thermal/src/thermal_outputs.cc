@@ -609,7 +609,9 @@ void ThermalOutputs::write_summary(const ThermalRunSummary& s) const {
   j["face_heating_estimate"] = {
       {"value_C", s.face_heating_estimate_C},
       {"time_s", s.face_heating_estimate_time_s},
-      {"model", "semi-infinite face under the swept ring's mean flux, no cooling"}};
+      {"model", "semi-infinite face under the swept ring's mean flux, no cooling"},
+      {"disc_mean_value_C", s.disc_mean_heating_estimate_C},
+      {"disc_mean_model", "the whole disc's mean temperature at End time, all the heat kept"}};
   j["min_temperature"] = {{"value_C", s.min_temperature_C},
                           {"time_s", s.min_temperature_time_s},
                           {"radius_mm", s.min_temperature_radius_mm},

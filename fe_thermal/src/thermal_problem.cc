@@ -174,6 +174,9 @@ struct ThermalProblem::Impl {
   // The lifecycle, in the order run() calls it.
   void read_parameters();
   void check_stop_heating();
+  void check_history_torque() const;
+  void check_disc_heating(double disc_volume_m3);
+  void refuse_or_warn_heating(double T_C, const std::string& what) const;
   void make_grid();
   void check_pads_lie_on_the_friction_faces(const std::string& name) const;
   void setup_system();
@@ -232,6 +235,7 @@ struct ThermalProblem::Impl {
   std::unique_ptr<StopHistory> history;
   double eta = 1.0;
   double face_estimate_C = 0, face_estimate_time_s = 0; // check_stop_heating()
+  double disc_mean_estimate_C = 0;                      // check_disc_heating()
   bool pad_growth = false; // Pad contact/Pad thermal expansion
 
   // ---- discretisation, coupling, outputs
@@ -328,7 +332,7 @@ ThermalRunSummary ThermalProblem::Impl::run() {
   // The up-front estimate is a semi-infinite face's: a long stop heats the plates through and
   // runs far hotter (150 s at the paper's pressure and speed: 1940 °C against an estimate below
   // 1150 °C). The FE's own peak says so when the estimate did not.
-  if (root && peak_T > 1150.0 && !(face_estimate_C > 1150.0))
+  if (root && peak_T > 1150.0 && !(std::max(face_estimate_C, disc_mean_estimate_C) > 1150.0))
     std::cerr << common::cat(
         "[thermal] warning: the disc reached ", std::round(peak_T),
         " °C, above grey iron's melting near 1150 °C: the results are outside what the model "
@@ -415,7 +419,35 @@ void ThermalProblem::Impl::read_parameters() {
   history = std::make_unique<StopHistory>(
       history_file.empty() ? StopHistory::constant_deceleration(speed0, t_stop, P0, mu0, angle0)
                            : StopHistory::read_csv(history_file, t_end));
+  check_history_torque();
   check_stop_heating();
+}
+
+// A history's torque_Nm and its mu, pressure_bar describe one friction: the torque shapes the heat
+// per disc angle (history weighting), mu P_b the heat itself. Columns that disagree by more than a
+// factor 2 in their friction work are a contradiction, not a judder (the judder's own histories
+// agree within its BTV: docs/fe_thermal.md); a mu column of 1.99 beside a torque of mu 0.437
+// heated the disc to 104 °C instead of 62 °C without a word.
+void ThermalProblem::Impl::check_history_torque() const {
+  if (history_file.empty() || !history->has_torque())
+    return;
+  double torque_per_factor = 0; // [N m] per unit of mu P_b [bar]: 1e5 s R_c, summed over the pads
+  for (const PadContactModel* pad : {pad_in.get(), pad_out.get()})
+    torque_per_factor += 1e5 * piston_area * pad->centroid().radial_m;
+  const double from_mu = torque_per_factor * history->mean_friction_power_factor(0.0, t_end);
+  const double from_torque = history->mean_torque_power_W(0.0, t_end);
+  if (!(from_mu > 0) || !(from_torque > 0))
+    return; // a history without friction power is named by the reader
+  const double ratio = from_torque / from_mu;
+  common::require(
+      ratio >= 0.5 && ratio <= 2.0,
+      common::cat(
+          "stop history '", history_file.string(),
+          "': the friction work of its torque_Nm column over [0, ", t_end, "] s is ", ratio,
+          " times the work of its mu x pressure_bar (x 2 pads x Brake/Piston area = ", piston_area,
+          " m^2 x the pads' centroid radius): the columns contradict each "
+          "other; expected within a factor 2 (check the mu and torque_Nm columns, the "
+          "torque's units, N m, and Brake/Piston area)"));
 }
 
 // Before the mesh is read: a stop whose heat alone (a semi-infinite face under the swept ring's
@@ -439,16 +471,45 @@ void ThermalProblem::Impl::check_stop_heating() {
                   std::round(T_face), " °C at t = ", std::round(100 * e.time_s) / 100,
                   " s (a semi-infinite disc face under the swept ring's mean flux, ",
                   std::round(q0 * 1e-4) / 100, " MW/m^2 at the start, no cooling)");
+  refuse_or_warn_heating(T_face, what);
+}
+
+// The semi-infinite face misses a long stop, which heats the plates through (150 s at the
+// paper's pressure and speed: 1940 °C in the FE against 545 °C estimated): once the mesh is read,
+// the disc's mean temperature with all the stop's heat kept (no cooling) bounds the faces from
+// below, and the larger of the two estimates is checked.
+void ThermalProblem::Impl::check_disc_heating(double disc_volume_m3) {
+  double power_per_factor = 0; // the disc's heat input [W] per unit of mu P_b omega [bar rad/s]
+  for (const PadContactModel* pad : {pad_in.get(), pad_out.get()})
+    power_per_factor += eta * 1e5 * piston_area * pad->centroid().radial_m;
+  const double heat_J = power_per_factor * history->mean_friction_power_factor(0.0, t_end) * t_end;
+  const double rise =
+      heat_J / (materials->disc.density * materials->disc.specific_heat * disc_volume_m3);
+  disc_mean_estimate_C = T0 + rise;
+  // Checked only where it says more than the face's estimate, which has warned above 1150 °C.
+  if (!(disc_mean_estimate_C > face_estimate_C) ||
+      (face_estimate_C > 1150.0 && disc_mean_estimate_C <= convection->max_surface_temperature_C()))
+    return;
+  refuse_or_warn_heating(
+      disc_mean_estimate_C,
+      common::cat("the stop's frictional heat, ", std::round(heat_J * 1e-3),
+                  " kJ into the disc by t = ", t_end, " s, raises the whole disc (",
+                  std::round(disc_volume_m3 * 1e6) / 1e3, " dm^3 of the mesh) to a mean of ",
+                  std::round(disc_mean_estimate_C),
+                  " °C with no cooling, and its friction faces are hotter still"));
+}
+
+void ThermalProblem::Impl::refuse_or_warn_heating(double T_C, const std::string& what) const {
   const std::string energy = "the stop's energy (Stop/Line pressure, Stop/Initial speed, Stop/"
                              "Stop duration, the rotating inertia, or the pressure_bar and "
                              "speed_rpm of the stop history)";
-  common::require(T_face <= convection->max_surface_temperature_C(),
+  common::require(T_C <= convection->max_surface_temperature_C(),
                   common::cat(what, ", beyond the ", convection->max_surface_temperature_C(),
                               " °C where the convection's air-property correlations end (grey "
                               "iron melts near 1150 °C): the stop puts more energy into the disc "
                               "than the model is meant for; check ",
                               energy));
-  if (T_face > 1150.0 && root)
+  if (T_C > 1150.0 && root)
     std::cerr << "[thermal] warning: " << what
               << ", above grey iron's melting near 1150 °C: the results are outside what the "
                  "model describes; check "
@@ -476,6 +537,7 @@ void ThermalProblem::Impl::make_grid() {
   const std::string name = mesh_builder ? std::string("built-in mesh") : mesh_file.string();
   // Every cell a proper hexahedron: a node at x = 1e308, or every node at z = 0 (cells of no
   // volume), made the elasticity's MUMPS factorisation fail asking "is the body supported?".
+  double disc_volume_m3 = 0;
   {
     unsigned index = 0;
     for (const auto& cell : tria.active_cell_iterators()) {
@@ -498,6 +560,7 @@ void ThermalProblem::Impl::make_grid() {
                                   ") m) has a volume of ", volume,
                                   " m^3: a degenerate (flat or inverted) hexahedron; expected "
                                   "every cell of positive volume"));
+      disc_volume_m3 += volume;
     }
   }
   std::set<types::boundary_id> present;
@@ -523,6 +586,7 @@ void ThermalProblem::Impl::make_grid() {
                                        ", which is not one of common/mesh_ids.h (10 ... 16)"));
   }
   check_pads_lie_on_the_friction_faces(name);
+  check_disc_heating(disc_volume_m3);
   prm.enter_subsection("Mesh");
   const unsigned n_ref = prm.get_integer("Global refinements");
   prm.leave_subsection();
@@ -915,6 +979,7 @@ ThermalRunSummary ThermalProblem::Impl::write_outputs() {
   s.heat_partition_disc_share = eta;
   s.face_heating_estimate_C = face_estimate_C;
   s.face_heating_estimate_time_s = face_estimate_time_s;
+  s.disc_mean_heating_estimate_C = disc_mean_estimate_C;
   s.min_pad_contact_fraction = coupling->min_contact_fraction();
   s.pad_position_weighting = coupling->settings().history_weighting ? "history" : "uniform";
   s.max_heat_weight_deviation = coupling->max_heat_weight_deviation();

@@ -58,6 +58,19 @@ double JudderRunParameters::inertia() const {
                                 : quarter_vehicle_mass_kg * rolling_radius_m * rolling_radius_m;
 }
 
+double JudderRunParameters::max_friction_coefficient() const {
+  double mu_max = model.mu_constant;
+  if (!model.constant_mu)
+    for (std::size_t i = 0; i < friction.D.size(); ++i)
+      mu_max = std::max({mu_max, friction.D[i], friction.y_s[i]});
+  return mu_max;
+}
+
+double JudderRunParameters::max_clamped_torque_Nm() const {
+  return max_friction_coefficient() * 2 * stop.line_pressure_Pa() * brake.piston_area_m2 *
+         brake.effective_radius_m();
+}
+
 void JudderRunParameters::declare(common::ParameterHandler& prm) {
   // P0, omega0, T0 (Stop/...) and R_e, s (Brake/...): shared with the other stages.
   common::StopConditions::declare(prm);
@@ -317,6 +330,15 @@ JudderRunParameters JudderRunParameters::parse(common::ParameterHandler& prm) {
                   common::cat("Stop/Standstill speed = ", r.standstill_speed_rpm,
                               " rpm must be below Stop/Initial speed = ", r.stop.initial_speed_rpm,
                               " rpm"));
+  // mu -> 0 at zero slip (the magic formula's x = 0, and the Coulomb regularisation's tanh) makes
+  // the last rpm decay exponentially: a standstill of 0 rpm is never reached (300 rpm with 0 rpm
+  // simulated the full Maximum duration, 30 s, down to 3e-186 rpm). A constant mu reaches 0.
+  common::require(r.standstill_speed_rpm > 0 || m.constant_mu,
+                  common::cat("Stop/Standstill speed = ", r.standstill_speed_rpm,
+                              " rpm is never reached: the magic formula's mu -> 0 at zero slip "
+                              "makes the speed decay exponentially near standstill; expected "
+                              "above 0 rpm (default 1 rpm), or Friction/Disc-pad model = "
+                              "constant"));
   // The friction table first (its counts and ranges, naming the entries): the bound below reads
   // it (a Table D of 1e308 was blamed on the rotating inertia).
   if (!m.constant_mu)
@@ -325,12 +347,8 @@ JudderRunParameters JudderRunParameters::parse(common::ParameterHandler& prm) {
     // The disc must turn at least once before it stops, or there is no judder to compute (a
     // rotating inertia of 1e-12 kg m^2 stopped it in 1e-14 s: the integrator failed naming no
     // parameter). Bound from below: the largest mu the friction law can give.
-    double mu_max = m.mu_constant;
-    if (!m.constant_mu)
-      for (std::size_t i = 0; i < r.friction.D.size(); ++i)
-        mu_max = std::max({mu_max, r.friction.D[i], r.friction.y_s[i]});
-    const double torque = mu_max * 2 * r.stop.line_pressure_bar * 1e5 * r.brake.piston_area_m2 *
-                          r.brake.effective_radius_m();
+    const double mu_max = r.max_friction_coefficient();
+    const double torque = r.max_clamped_torque_Nm();
     const double omega0 = r.stop.initial_speed_rpm * 2 * M_PI / 60;
     const double t_stop = r.inertia() * omega0 / torque;
     const double t_rev = 2 * M_PI / omega0;

@@ -26,7 +26,9 @@ void warn_about_dtv0_file(const common::FaceRunout& runout,
                           const JudderRunParameters& p,
                           double r_mm) {
   const auto [lo, hi] = runout.dtv_range_um(r_mm);
-  const std::string file = "Excitation/DTV0 file = '" + common::printable(p.dtv0_file) + "'";
+  const std::string file = p.dtv0_file_origin.empty()
+                               ? "Excitation/DTV0 file = '" + common::printable(p.dtv0_file) + "'"
+                               : common::printable(p.dtv0_file_origin);
   if (hi - lo < 1e-9)
     std::cerr << "[judder] warning: " << file << ": the thickness (inner_um + outer_um) is the "
               << "same at every angle at r = " << r_mm

@@ -124,6 +124,14 @@ static void require_analysable_output(const JudderRunParameters& params,
                               " at Stop/Initial speed = ", n0, " rpm (", f_max,
                               " Hz): expected above twice that, ", 2.0 * f_max,
                               " Hz (default 2000 Hz), or Output/Write analysis = false"));
+  // One stop, one definition: the record ends at Stop/Standstill speed, and the figures call the
+  // disc stopped at Analysis/Stop speed; above it, the run would say stopped and the figures not.
+  common::require(params.standstill_speed_rpm <= aopt.stop_speed_rpm,
+                  common::cat("Stop/Standstill speed = ", params.standstill_speed_rpm,
+                              " rpm is above Analysis/Stop speed = ", aopt.stop_speed_rpm,
+                              " rpm: the record ends before the speed the analysis calls "
+                              "stopped; expected Analysis/Stop speed >= Stop/Standstill speed "
+                              "(defaults: 1 rpm both), or Output/Write analysis = false"));
   const double t_rev = 60.0 / n0;
   common::require(params.max_duration_s >= t_rev,
                   common::cat("Stop/Maximum duration = ", params.max_duration_s,
@@ -136,7 +144,9 @@ static void require_analysable_output(const JudderRunParameters& params,
 JudderStage::Outputs JudderStage::run(const Inputs& in) {
   common::ParameterHandler prm;
   resolve_parameters(in, prm);
-  const JudderRunParameters params = JudderRunParameters::parse(prm);
+  JudderRunParameters params = JudderRunParameters::parse(prm);
+  if (in.dtv0 && in.dtv0->source == common::Dtv0Input::Source::file)
+    params.dtv0_file_origin = in.dtv0->origin;
   analysis::AnalysisOptions aopt = analysis::AnalysisOptions::from_parameters(prm);
   aopt.check();
   if (params.write_analysis)

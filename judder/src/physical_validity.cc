@@ -3,6 +3,7 @@
 #include "common/errors.h"
 
 #include <algorithm>
+#include <iostream>
 
 namespace judder {
 
@@ -39,22 +40,62 @@ void require_physical_results(const JudderSeries& s, const JudderRunParameters& 
   // no longer holds the stop asked for -- e.g. a disc-pad damping so large that the pads are
   // dragged with the faces' axial motion and the opened contacts rectify the dashpot force
   // (300 rpm stop: 45.0 bar mean at 1e7 N s/m, 13 500 bar at 1e8).
-  double sum = 0, lo = 0, hi = 0;
+  double sum = 0, lo = 0, hi = 0, sum_m = 0, lo_m = 0, hi_m = 0;
   std::size_t n = 0;
   for (std::size_t k = 0; k < s.size(); ++k)
     if (s.speed_rpm[k] > 1.0) {
       const double pb = s.pressure_bar[k];
+      const double mb = s.torque_Nm[k];
       lo = n == 0 ? pb : std::min(lo, pb);
       hi = n == 0 ? pb : std::max(hi, pb);
+      lo_m = n == 0 ? mb : std::min(lo_m, mb);
+      hi_m = n == 0 ? mb : std::max(hi_m, mb);
       sum += pb;
+      sum_m += mb;
       ++n;
     }
   const double p0 = p.stop.line_pressure_bar;
   if (n < 5 || !(p0 > 0))
     return;
   const double mean = sum / static_cast<double>(n);
-  if (mean >= max_mean_pressure_ratio_low * p0 && mean <= max_mean_pressure_ratio_high * p0)
-    return;
+  if (mean >= max_mean_pressure_ratio_low * p0 && mean <= max_mean_pressure_ratio_high * p0) {
+    // The torque the pads can transmit: mu_max times the normal load the brake pressure puts on
+    // each pad. A mean above it means pad forces the hydraulics do not supply (in-range contact
+    // stiffnesses of 1e12 and 1e10 N/m: a mean of 1531 N m at 45 bar, 1.75 times the bound, peaks
+    // of 3453 N m, the stop 2.8 s instead of 6.4 s; the paper's stop: 0.79 times).
+    const double mean_m = sum_m / static_cast<double>(n);
+    const double bound = p.max_clamped_torque_Nm() * mean / p0;
+    const auto& m = p.model;
+    const std::string stiffnesses = common::cat(
+        "Caliper/Disc-pad stiffness = ", m.k_p, ", Pad-piston stiffness = ", m.k_ph,
+        ", Pad-caliper stiffness = ", m.k_pc, ", Piston-caliper stiffness = ", m.k_hc,
+        ", Pad-carrier stiffness = ", m.k_pci, ", Caliper-carrier stiffness = ", m.k_cc, " N/m");
+    if (!(mean_m > max_mean_torque_ratio * bound)) {
+      // Above the bound itself but within the margin: legal, but more than friction at the clamp
+      // load gives (Pad-caliper 1e11 with Disc-pad 1e9 N/m: 1.16 times, the stop 4.3 s for 6.4).
+      if (mean_m > bound)
+        std::cerr << common::cat(
+            "[judder] warning: the brake torque averages ", mean_m, " N m while the disc turns, ",
+            mean_m / bound,
+            " times mu_max x 2 x the mean brake pressure x Brake/Piston area x R_e "
+            "= ",
+            bound,
+            " N m: the pads' normal forces exceed the clamp load (the caliper "
+            "self-energises); check the caliper's stiffnesses (",
+            stiffnesses, ")\n");
+      return;
+    }
+    throw common::InputError(common::cat(
+        "judder: the brake torque averages ", mean_m, " N m while the disc turns (", lo_m, " to ",
+        hi_m, " N m), ", mean_m / bound, " times the most the pads can transmit, mu_max = ",
+        p.max_friction_coefficient(), " x 2 x the mean brake pressure ", mean,
+        " bar x Brake/Piston area = ", p.brake.piston_area_m2,
+        " m^2 x Brake/Effective radius = ", p.brake.effective_radius_mm, " mm = ", bound,
+        " N m: the pads' normal forces exceed the clamp load (the caliper's contacts "
+        "self-energise or chatter) and the model is outside its validity; check the caliper's "
+        "stiffnesses (",
+        stiffnesses, ") and the excitation (", dtv, ")"));
+  }
   throw common::InputError(common::cat(
       "judder: the brake pressure averages ", mean, " bar while the disc turns (", lo, " to ", hi,
       " bar), ", mean / p0, " times Stop/Line pressure = ", p0,

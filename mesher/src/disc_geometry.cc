@@ -184,6 +184,18 @@ DiscGeometry DiscGeometry::from_parameters(common::ParameterHandler& prm) {
                               " mm: the pads must run on the friction ring [",
                               d.ring_inner_radius / mm, ", ", d.outer_radius / mm,
                               "] mm (Disc geometry/Friction ring inner radius, Outer radius)"));
+  // ... and on the meshed face, whose polygonal rim lies inside the outer radius (pads to 128 mm
+  // on the 128 mm disc were meshed, then refused by the thermal stage's pad grid).
+  common::require(brake.pad_outer_radius_mm * mm <= d.rim_inscribed_radius() * (1 + 1e-12),
+                  common::cat("Brake/Pad outer radius = ", brake.pad_outer_radius_mm,
+                              " mm reaches beyond the meshed friction face: its rim is a polygon "
+                              "of ",
+                              d.n_circumferential(), " straight edges that comes within ",
+                              d.rim_inscribed_radius() / mm, " mm of the axis (Outer radius ",
+                              d.outer_radius / mm,
+                              " mm); expected at most that, or more circumferential divisions "
+                              "(Mesh resolution/Circumferential divisions per vane, per channel, "
+                              "Refinement factor)"));
   return d;
 }
 

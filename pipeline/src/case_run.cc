@@ -132,6 +132,11 @@ void CaseRun::prepare_inputs() {
     const fs::path copy_path = in / "dtv0.csv";
     common::write_csv(copy_path, columns, rows, meta, 12);
     dtv0_ = common::Dtv0Input::from_file(copy_path);
+    // The stages' warnings name the case's setting, not the copy (probes 4 and 5).
+    dtv0_.origin = p_.dtv0_scale == 1.0
+                       ? common::cat("Inputs/DTV0 file = '", p_.dtv0_file.string(), "'")
+                       : common::cat("Inputs/DTV0 file = '", p_.dtv0_file.string(),
+                                     "' x Inputs/DTV0 scale = ", p_.dtv0_scale);
   } else if (!p_.dtv0_harmonics.empty()) {
     std::ostringstream os;
     os.precision(12);

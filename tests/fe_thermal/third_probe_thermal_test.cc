@@ -213,3 +213,63 @@ TEST(ThirdProbeThermal, DegenerateMeshesAndHistoriesThatContradictThemselvesAreN
             std::string::npos)
       << r.output;
 }
+
+// ------------------------------------------------------------------ found by the fifth probe
+// A history whose mu column (1.99) contradicts its torque_Nm (a mu of 0.437 at its pressure)
+// heated the disc from mu without a word (104 °C instead of 62 °C). The two columns' friction
+// work must agree within a factor 2.
+TEST(ThirdProbeThermal, AHistoryWhoseMuContradictsItsTorqueIsAnError) {
+  fs::remove_all(tmp("probe5_mu"));
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("probe5_mu/disc.msh"));
+  const auto write = [&](const std::string& name, double mu, double mu_of_torque) {
+    const fs::path file = tmp("probe5_mu/" + name + ".csv");
+    std::ofstream f(file);
+    f << "time_s,speed_rpm,pressure_bar,mu,torque_Nm\n";
+    for (int k = 0; k <= 30; ++k) {
+      const double n = 300.0 * (1 - k / 30.0);
+      f << 0.01 * k << ',' << n << ",45," << mu << ',' << mu_of_torque * 2 * 45e5 * 1.96e-3 * 0.0957
+        << '\n';
+    }
+    return file;
+  };
+  auto r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
+                                            write("mu_199", 1.99, 0.437).string() + " --output " +
+                                            tmp("probe5_mu/out-199").string() + short_run,
+                                        tmp("probe5_mu/199.log"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("mu_199.csv': the friction work of its torque_Nm column over [0, 0.2] "
+                          "s is 0.2"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("the columns contradict each other; expected within a factor 2"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(tmp("probe5_mu/out-199")));
+  // The same mu in both (the pads' centroid radius is not exactly R_e): accepted.
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
+                                       write("agree", 0.437, 0.437).string() + " --output " +
+                                       tmp("probe5_mu/out-agree").string() + short_run,
+                                   tmp("probe5_mu/agree.log"));
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
+// A 200 s stop at the paper's pressure and speed ran the FE to t = 99 s, then ended with "the
+// disc surface reached 1975 °C" (a 150 s one reported 1940 °C as a result): the semi-infinite
+// estimate (545 °C) misses a stop that heats the plates through. The disc's mean temperature
+// with all the heat kept, from the mesh's volume, now refuses it before the FE.
+TEST(ThirdProbeThermal, ALongStopThatHeatsTheDiscThroughIsRefusedBeforeTheFe) {
+  fs::remove_all(tmp("probe5_long"));
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("probe5_long/disc.msh"));
+  auto r = fe_thermal_test::run_thermal(
+      "--mesh " + mesh.string() + " --output " + tmp("probe5_long/out-200").string() +
+          " --quiet --set 'Stop/Stop duration=200' --set 'Time stepping/End time=200'"
+          " --set 'Time stepping/Time step=0.5' --set 'Time stepping/Output interval=0.5'",
+      tmp("probe5_long/200.log"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("raises the whole disc ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("where the convection's air-property correlations end"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(tmp("probe5_long/out-200")));
+  EXPECT_FALSE(fs::exists(tmp("probe5_long/out-200.checkpoint")));
+}

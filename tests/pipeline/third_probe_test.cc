@@ -448,3 +448,117 @@ TEST(ThirdProbe, APathThatIsNotUtf8IsRecordedInValidJson) {
   }
   EXPECT_GE(recorded, 1);
 }
+
+// ------------------------------------------------------------------ found by the fifth probe
+// Contact stiffnesses in their declared ranges (Pad-caliper 1e12, Disc-pad 1e10 N/m) ran to exit 0
+// with brake torques up to 3453 N m at 45 bar, four times what the friction law can transmit at
+// that clamp load (851 N m), and a stop of 2.8 s instead of 6.4 s. The mean torque while the
+// disc turns is now bounded by 1.5 x mu_max x 2 x P_b x s x R_e (physical_validity.h; 2.04 times
+// it on this 300 rpm stop); the default stop (0.81 times) runs without a word.
+TEST(ThirdProbe, ABrakeTorqueBeyondWhatThePadsCanTransmitIsOutsideTheModelsValidity) {
+  expect_judder_error("stiff_torque",
+                      "--set 'Caliper/Pad-caliper stiffness=1e12' --set 'Caliper/Disc-pad "
+                      "stiffness=1e10' --set 'Output/Write analysis=false'",
+                      "times the most the pads can transmit, mu_max = ");
+  expect_judder_error("stiff_torque_named",
+                      "--set 'Caliper/Pad-caliper stiffness=1e12' --set 'Caliper/Disc-pad "
+                      "stiffness=1e10' --set 'Output/Write analysis=false'",
+                      "Pad-caliper stiffness = 1e+12");
+  const fs::path d = fresh("torque_default");
+  const Result ok = run_command_line("judder --quiet --set 'Stop/Initial speed=300' --set "
+                                     "'Output/Write analysis=false' --output " +
+                                         q(d / "out"),
+                                     "third_probe/torque_default");
+  EXPECT_EQ(ok.status, 0) << ok.log;
+  EXPECT_EQ(ok.log.find("warning"), std::string::npos) << ok.log;
+  // Pad-caliper 1e11 with Disc-pad 1e9 N/m: 1.24 times the bound, within the margin: a warning.
+  const fs::path w = fresh("torque_warned");
+  const Result warned = run_command_line(
+      "judder --quiet --set 'Stop/Initial speed=300' --set 'Caliper/Pad-caliper stiffness=1e11' "
+      "--set 'Caliper/Disc-pad stiffness=1e9' --set 'Output/Write analysis=false' --output " +
+          q(w / "out"),
+      "third_probe/torque_warned");
+  EXPECT_EQ(warned.status, 0) << warned.log;
+  EXPECT_HAS(warned.log, "the pads' normal forces exceed the clamp load (the caliper "
+                         "self-energises)");
+}
+
+// Stop/Standstill speed = 0 (its declared minimum) simulated the whole Maximum duration, 30 s,
+// down to 3e-186 rpm ("stop NOT ended"); Standstill speed 5 rpm above Analysis/Stop speed 1 rpm
+// made the run say stopped and the figures not. Both are refused up front, naming the entries;
+// a constant mu (which reaches 0 rpm) keeps Standstill speed = 0.
+TEST(ThirdProbe, AStandstillTheStopNeverReachesOrTheAnalysisNeverSeesIsNamed) {
+  expect_judder_error("standstill_0", "--set 'Stop/Standstill speed=0'",
+                      "Stop/Standstill speed = 0 rpm is never reached: the magic formula's mu "
+                      "-> 0 at zero slip");
+  expect_judder_error("standstill_5", "--set 'Stop/Standstill speed=5'",
+                      "Stop/Standstill speed = 5 rpm is above Analysis/Stop speed = 1 rpm");
+  for (const auto& [name, extra] : std::vector<std::pair<std::string, std::string>>{
+           {"standstill_5_no_analysis",
+            "--set 'Stop/Standstill speed=5' --set 'Output/Write analysis=false'"},
+           {"standstill_5_analysis_5",
+            "--set 'Stop/Standstill speed=5' --set 'Analysis/Stop speed=5'"},
+           {"standstill_0_constant",
+            "--set 'Stop/Standstill speed=0' --set 'Friction/Disc-pad model=constant' "
+            "--set 'Output/Write analysis=false'"}}) {
+    const fs::path d = fresh(name);
+    const Result r = run_command_line("judder --quiet --set 'Stop/Initial speed=300' " + extra +
+                                          " --output " + q(d / "out"),
+                                      "third_probe/" + name);
+    EXPECT_EQ(r.status, 0) << name << ": " << r.log;
+  }
+}
+
+// Pad inner radius 100 mm, outer 90 mm: "Brake/Effective radius = 95 mm: expected between Brake/
+// Pad inner radius = 100 mm and Brake/Pad outer radius = 90 mm" (95 is between them) from mesh and
+// judder. The reversed pad radii are named first.
+TEST(ThirdProbe, ReversedPadRadiiAreNamedNotTheEffectiveRadius) {
+  const std::string pads = "--set 'Brake/Pad inner radius=100' --set 'Brake/Pad outer radius=90' "
+                           "--set 'Brake/Effective radius=95'";
+  expect_judder_error("pads_reversed", pads,
+                      "Brake/Pad inner radius = 100 mm: expected below Brake/Pad outer radius = "
+                      "90 mm");
+  const fs::path d = fresh("pads_reversed_mesh");
+  const Result r =
+      run_command_line("mesh " + q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm") +
+                           " " + pads + " --output " + q(d / "out"),
+                       "third_probe/pads_reversed_mesh");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Brake/Pad inner radius = 100 mm: expected below Brake/Pad outer radius");
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+// Pads to the disc's very edge (Pad outer radius 128 mm on the 128 mm disc, or 127.9 mm) were
+// meshed without a word, then refused by the thermal stage's pad grid: the mesh's rim is a
+// polygon inside the circle. The mesher now refuses a pad beyond the polygon, naming its radius
+// and the divisions, and meshes one inside it.
+TEST(ThirdProbe, PadsBeyondTheMeshedRimArePlacedOrRefusedByTheMesher) {
+  const fs::path prm = fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm";
+  for (const char* r_o : {"128", "127.9"}) {
+    const fs::path d = fresh(std::string("pad_edge_") + r_o);
+    const Result r = run_command_line("mesh " + q(prm) + " --set 'Brake/Pad outer radius=" + r_o +
+                                          "' --output " + q(d / "out"),
+                                      "third_probe/pad_edge_" + std::string(r_o));
+    EXPECT_EQ(r.status, 2) << r.log;
+    EXPECT_HAS(r.log, std::string("Brake/Pad outer radius = ") + r_o +
+                          " mm reaches beyond the meshed friction face: its rim is a polygon");
+    EXPECT_FALSE(fs::exists(d / "out"));
+  }
+}
+
+// A run's DTV0 file in mm (values 1000 times too small): the judder warned about
+// "Excitation/DTV0 file = '<output>/inputs/dtv0.csv'", the run's own copy, not the case's
+// Inputs/DTV0 file the user gave.
+TEST(ThirdProbe, ARunsDtv0WarningsNameTheCasesFile) {
+  const fs::path d = fresh("run_dtv_mm");
+  write_dtv0(d / "in_mm.csv", 95.7, 1e-3);
+  const Result r =
+      run_command_line("run --quiet" +
+                           short_case_args({{"Inputs/DTV0 file", (d / "in_mm.csv").string()},
+                                            {"Chain/Coupling", "none"}}) +
+                           " --output " + q(d / "out"),
+                       "third_probe/run_dtv_mm");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "warning: Inputs/DTV0 file = '" + (d / "in_mm.csv").string() + "': DTV0 is ");
+  EXPECT_EQ(r.log.find("inputs/dtv0.csv'"), std::string::npos) << r.log;
+}

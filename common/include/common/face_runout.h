@@ -37,10 +37,17 @@ struct Dtv0Input {
   Source source = Source::none;
   std::string harmonics;      ///< "order:amplitude_um:phase_deg; ..." (Source::harmonics)
   std::filesystem::path file; ///< dtv0.csv (Source::file)
+  /// How messages name the file (Source::file), e.g. the case setting it was copied from; empty:
+  /// the stage's own entry and `file`.
+  std::string origin;
 
   static Dtv0Input none() { return {}; }
-  static Dtv0Input from_harmonics(std::string h) { return {Source::harmonics, std::move(h), {}}; }
-  static Dtv0Input from_file(std::filesystem::path f) { return {Source::file, {}, std::move(f)}; }
+  static Dtv0Input from_harmonics(std::string h) {
+    return {Source::harmonics, std::move(h), {}, {}};
+  }
+  static Dtv0Input from_file(std::filesystem::path f) {
+    return {Source::file, {}, std::move(f), {}};
+  }
 };
 
 class FaceRunout {

@@ -65,6 +65,11 @@ public:
   /// mu P_b omega dt (the hydraulic pressure's; both have the same mean, not the same
   /// phase-locked variation: docs/fe_thermal-physics.md §3a).
   bool has_torque() const { return !torque_power_.empty(); }
+  /// (1 / (t1 - t0)) int_{t0}^{t1} max(0, M_b) omega dt [W] of the torque_Nm column; pre:
+  /// has_torque().
+  double mean_torque_power_W(double t0_s, double t1_s) const {
+    return mean_of(torque_power_, t0_s, t1_s);
+  }
 
   double start_time() const { return time_.front(); }
   double end_time() const { return time_.back(); }

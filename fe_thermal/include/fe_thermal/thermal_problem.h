@@ -48,6 +48,9 @@ struct ThermalRunSummary {
   /// (surface_heating_estimate.h: semi-infinite face, the swept ring's mean flux, no cooling),
   /// beside the FE's peak_surface_temperature_C.
   double face_heating_estimate_C = 0.0, face_heating_estimate_time_s = 0.0;
+  /// The disc's mean temperature at End time with all the stop's heat kept (no cooling), from the
+  /// mesh's volume: the up-front bound of a long stop, which heats the plates through.
+  double disc_mean_heating_estimate_C = 0.0;
   double min_pad_contact_fraction = 1.0;
   std::string pad_position_weighting = "uniform"; ///< Coupling/Pad position weighting
   /// Largest |e_k / w_k - 1| of the history weighting over the stop (0: uniform).

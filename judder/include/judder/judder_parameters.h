@@ -46,6 +46,9 @@ struct JudderRunParameters {
   std::string dtv0_source = "harmonics"; ///< "harmonics", "file" or "none"
   std::string dtv0_harmonics;
   std::string dtv0_file;
+  /// How warnings about the DTV0 file name it (not a .prm entry: set by programs such as `run`,
+  /// which passes a scaled copy of the case's file); empty: Excitation/DTV0 file.
+  std::string dtv0_file_origin;
   double dtv0_radius_mm = 0; ///< 0: R_e
   int dtv0_file_harmonics = 30;
   std::string thermal_file;
@@ -89,6 +92,12 @@ struct JudderRunParameters {
   JudderModel::Parameters model_parameters() const;
   /// `friction` with R_e = brake's and the rolling radius.
   MagicFormulaFriction::Options friction_options() const;
+  /// An upper bound of the friction coefficient the disc-pad law can give [-]: the largest of
+  /// Friction/Constant mu and (magic formula) the table's peaks D and asymptotes y_s.
+  double max_friction_coefficient() const;
+  /// The most the brake can deliver with the pads clamped by Stop/Line pressure: mu_max x 2 x
+  /// P0 x Brake/Piston area x R_e [N m] (both pads, the clamp load on each).
+  double max_clamped_torque_Nm() const;
 
   static void declare(common::ParameterHandler& prm);
   /// Reads every entry; InputError for inconsistent combinations (naming the entries).

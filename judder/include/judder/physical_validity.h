@@ -15,7 +15,10 @@
 // [max_mean_pressure_ratio_low, max_mean_pressure_ratio_high] x P0 is a model that no longer
 // holds the stop asked for (a disc-pad damping of 1e8 N s/m drags the pads with the faces and
 // the opened contacts rectify the dashpot force: 13 500 bar mean at 45 bar) -- an InputError
-// naming the caliper's contact parameters and the excitation.
+// naming the caliper's contact parameters and the excitation. Likewise a mean brake torque above
+// what the pads can transmit at that pressure (mu_max x 2 x P_b x s x R_e, max_mean_torque_ratio):
+// in-range stiffnesses of 1e12 (pad-caliper) and 1e10 N/m (disc-pad) averaged 1.75 times it at
+// 45 bar (peaks of 3453 N m, the stop 2.8 s instead of 6.4 s).
 #include "judder/judder_parameters.h"
 #include "judder/judder_series.h"
 
@@ -24,11 +27,21 @@ namespace judder {
 /// Bounds of the mean brake pressure while the disc turns, as fractions of the line pressure.
 constexpr double max_mean_pressure_ratio_low = 0.5;
 constexpr double max_mean_pressure_ratio_high = 2.0;
+/// Bound of the mean brake torque while the disc turns, as a multiple of the most the pads can
+/// transmit at the mean brake pressure, JudderRunParameters::max_clamped_torque_Nm() x mean P_b /
+/// P0. Friction cannot exceed mu_max times the normal load, and the pads' mean normal load is the
+/// clamp load unless the caliper self-energises; the 50 % margin covers the rectification of the
+/// dynamic contact forces by lift-off and the auxiliary friction's lever arms (the paper's stop:
+/// docs/judder.md, "Physical validity").
+constexpr double max_mean_torque_ratio = 1.5;
 
 /// InputError if min pressure_bar < 0 or min torque_Nm < 0 in s, or if the mean pressure_bar
 /// while the disc turns (> 1 rpm) is outside the bounds above (see above); the message names
 /// the excitation settings of p (Excitation/DTV0 harmonics or file, thermal table), the line
-/// pressure and, for the mean, the disc-pad stiffness and damping.
+/// pressure and, for the mean, the disc-pad stiffness and damping. Then InputError if the mean
+/// torque_Nm while the disc turns exceeds max_mean_torque_ratio x the clamp's torque bound,
+/// naming the caliper's stiffnesses; a mean above the bound itself (but within the margin) is a
+/// warning on stderr.
 void require_physical_results(const JudderSeries& s, const JudderRunParameters& p);
 
 } // namespace judder
