@@ -4,12 +4,14 @@
 #include "fe_thermal/annular_disc.h"
 
 #include <deal.II/grid/grid_out.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -18,9 +20,12 @@
 namespace fe_thermal_test {
 
 /// A 60-128 mm annular disc, 4 x 36 x 2 cells, 30 um 2nd-order DTV0, material and boundary ids
-/// as physical tags (GridOut's MSH writer). without_mounting_face: id 16 relabelled 13.
-inline std::filesystem::path write_disc_mesh(const std::filesystem::path& file,
-                                             bool without_mounting_face = false) {
+/// as physical tags (GridOut's MSH writer). without_mounting_face: id 16 relabelled 13; transform
+/// (if set) moves every vertex before the file is written.
+inline std::filesystem::path
+write_disc_mesh(const std::filesystem::path& file,
+                bool without_mounting_face = false,
+                const std::function<dealii::Point<3>(const dealii::Point<3>&)>& transform = {}) {
   std::filesystem::create_directories(file.parent_path());
   dealii::Triangulation<3> tria;
   fe_thermal::AnnularDiscGeometry g;
@@ -36,6 +41,8 @@ inline std::filesystem::path write_disc_mesh(const std::filesystem::path& file,
       for (const auto f : cell->face_indices())
         if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 16)
           cell->face(f)->set_boundary_id(13);
+  if (transform)
+    dealii::GridTools::transform(transform, tria);
   std::ofstream out(file);
   dealii::GridOut grid_out;
   grid_out.set_flags(dealii::GridOutFlags::Msh(true));

@@ -158,21 +158,9 @@ TEST(ThirdProbeThermal, AStopTooHotForTheModelIsRefusedBeforeTheFe) {
 TEST(ThirdProbeThermal, DegenerateMeshesAndHistoriesThatContradictThemselvesAreNamed) {
   fs::remove_all(tmp("probe4"));
   fs::create_directories(tmp("probe4"));
-  {
-    dealii::Triangulation<3> tria;
-    fe_thermal::AnnularDiscGeometry g;
-    g.inner_radius_m = 0.060;
-    g.n_radial = 4;
-    g.n_circumferential = 36;
-    g.n_axial = 2;
-    fe_thermal::make_annular_disc(tria, g);
-    dealii::GridTools::transform(
-        [](const dealii::Point<3>& p) { return dealii::Point<3>(p[0], p[1], 0.0); }, tria);
-    std::ofstream out(tmp("probe4/flat.msh"));
-    dealii::GridOut grid_out;
-    grid_out.set_flags(dealii::GridOutFlags::Msh(true));
-    grid_out.write_msh(tria, out);
-  }
+  fe_thermal_test::write_disc_mesh(tmp("probe4/flat.msh"), false, [](const dealii::Point<3>& p) {
+    return dealii::Point<3>(p[0], p[1], 0.0);
+  });
   auto r = fe_thermal_test::run_thermal("--mesh " + tmp("probe4/flat.msh").string() + " --output " +
                                             tmp("probe4/out-flat").string() + short_run,
                                         tmp("probe4/flat.log"));
