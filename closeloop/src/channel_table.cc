@@ -10,6 +10,19 @@ namespace closeloop {
 
 namespace {
 constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+
+// prefix + a non-empty name + suffix
+bool is_named_channel(const std::string& c, const std::string& prefix, const std::string& suffix) {
+  return c.size() > prefix.size() + suffix.size() && c.compare(0, prefix.size(), prefix) == 0 &&
+         c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+} // namespace
+
+bool is_temperature_channel(const std::string& channel) {
+  return is_named_channel(channel, "temp_", "_C");
+}
+bool is_displacement_channel(const std::string& channel) {
+  return is_named_channel(channel, "disp_", "_um");
 }
 
 std::size_t ChannelTable::index(const std::string& name) const {

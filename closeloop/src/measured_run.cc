@@ -63,19 +63,6 @@ namespace {
 constexpr std::size_t max_name_length = 200;  // run.json "name" [characters]
 constexpr double max_plausible_dtv_um = 1000; // dtv0.csv: DTV0 peak-to-peak [um]
 
-bool starts_with(const std::string& s, const std::string& p) {
-  return s.rfind(p, 0) == 0;
-}
-bool ends_with(const std::string& s, const std::string& p) {
-  return s.size() >= p.size() && s.compare(s.size() - p.size(), p.size(), p) == 0;
-}
-bool is_temperature_channel(const std::string& c) {
-  return starts_with(c, "temp_") && ends_with(c, "_C");
-}
-bool is_displacement_channel(const std::string& c) {
-  return starts_with(c, "disp_") && ends_with(c, "_um");
-}
-
 std::string type_name(const json& v) {
   return v.type_name();
 }

@@ -16,12 +16,6 @@ using common::Patterns::Double;
 using common::Patterns::Integer;
 
 namespace {
-bool starts_with(const std::string& s, const std::string& p) {
-  return s.rfind(p, 0) == 0;
-}
-bool ends_with(const std::string& s, const std::string& p) {
-  return s.size() >= p.size() && s.compare(s.size() - p.size(), p.size(), p) == 0;
-}
 const char* required[] = {"time_s", "speed_rpm", "pressure_bar", "torque_Nm"};
 } // namespace
 
@@ -107,9 +101,9 @@ double MeasurementChain::noise_std(const std::string& c) const {
     return options_.noise_torque_Nm;
   if (c == "caliper_accel_ms2")
     return options_.noise_accel_ms2;
-  if (starts_with(c, "temp_") && ends_with(c, "_C"))
+  if (is_temperature_channel(c))
     return options_.noise_temperature_C;
-  if (starts_with(c, "disp_") && ends_with(c, "_um"))
+  if (is_displacement_channel(c))
     return options_.noise_displacement_um;
   return 0.0;
 }

@@ -11,10 +11,10 @@ namespace closeloop {
 namespace {
 bool is_compared(const std::string& c) {
   return c == "pressure_bar" || c == "torque_Nm" || c == "caliper_accel_ms2" || c == "speed_rpm" ||
-         c.rfind("disp_", 0) == 0 || c.rfind("temp_", 0) == 0;
+         is_displacement_channel(c) || is_temperature_channel(c);
 }
 bool trend_only(const std::string& c) {
-  return c == "speed_rpm" || c.rfind("temp_", 0) == 0;
+  return c == "speed_rpm" || is_temperature_channel(c);
 }
 
 double median(std::vector<double> v) {
@@ -528,7 +528,7 @@ RunErrors compute_errors(const ResidualFeatures& features,
   double ts2 = 0, tmax = 0;
   std::size_t tn = 0;
   for (const auto& name : features.channels())
-    if (name.rfind("temp_", 0) == 0) {
+    if (is_temperature_channel(name)) {
       const auto& y = ch.values(name);
       const auto& x = sim.values(name);
       for (std::size_t k = 0; k < y.size(); ++k)

@@ -128,8 +128,8 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
   // the run it would make.
   for (std::size_t j = 0; j < sensors.header.size(); ++j) {
     const std::string& c = sensors.header[j];
-    const bool temp = c.rfind("temp_", 0) == 0 && c.size() > 7 && c.substr(c.size() - 2) == "_C";
-    const bool disp = c.rfind("disp_", 0) == 0 && c.size() > 8 && c.substr(c.size() - 3) == "_um";
+    const bool temp = is_temperature_channel(c);
+    const bool disp = is_displacement_channel(c);
     if (!temp && !disp)
       continue;
     double lo = std::numeric_limits<double>::infinity();

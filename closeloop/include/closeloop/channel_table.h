@@ -50,4 +50,10 @@ private:
 /// NaN values of y are skipped. Precondition: x.size() == y.size() >= 1.
 double interpolate_linear(const std::vector<double>& x, const std::vector<double>& y, double xq);
 
+/// The measured-run format's sensor channels by their names: a thermocouple is
+/// `temp_<name>_C` (deg C), a displacement sensor `disp_<name>_um` (um), <name> not empty. The
+/// one definition the reader, synth, the measurement chain and the residuals use.
+bool is_temperature_channel(const std::string& channel);
+bool is_displacement_channel(const std::string& channel);
+
 } // namespace closeloop
