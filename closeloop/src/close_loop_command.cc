@@ -817,8 +817,12 @@ int close_loop_command(const std::vector<std::string>& args) {
   sj["figures"] = have_plots;
 
   // ---- report.md ---------------------------------------------------------------------------
+  // Every name and free text (a run's name, a channel's, a warning with a file name) through
+  // common::markdown_text: a '|' in a run's name gave its table row an extra cell, a '<' or a
+  // backtick opened HTML or a code span.
+  const auto T = [](const std::string& text) { return common::markdown_text(text); };
   std::ostringstream md;
-  md << "# Close-loop report: " << campaign.run(0).name
+  md << "# Close-loop report: " << T(campaign.run(0).name)
      << (campaign.n_runs() > 1 ? cat(" and ", campaign.n_runs() - 1, " more run(s)") : "")
      << "\n\n";
   md << "| run | speed [rpm] | pressure [bar] | disc [C] | samples | phase from | inertia | "
@@ -826,7 +830,7 @@ int close_loop_command(const std::vector<std::string>& args) {
   for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
     const auto& cr = campaign.run(r);
     const auto& c = cr.run->conditions();
-    md << "| `" << cr.name << "` | " << fmt(c.initial_speed_rpm) << " | "
+    md << "| " << T(cr.name) << " | " << fmt(c.initial_speed_rpm) << " | "
        << fmt(c.line_pressure_bar) << " | " << fmt(c.initial_disc_temperature_C) << " | "
        << cr.run->channels().n_samples() << " | " << to_string(cr.run->angle_source()) << " | "
        << (cr.inertia_declared ? fmt(c.inertia_kgm2) + " kg m^2 (declared)" : "not declared")
@@ -840,7 +844,7 @@ int close_loop_command(const std::vector<std::string>& args) {
      << " resolution, "
      << (ls.measured_kinematics ? "driven by the measured kinematics" : "free speed decay") << "; "
      << campaign.n_judder_runs() << " judder runs, " << fmt(wall, 3) << " s wall.\n\n"
-     << "**Verdict: " << result.verdict << ".**\n\n";
+     << "**Verdict: " << T(result.verdict) << ".**\n\n";
   {
     // The reader's warnings qualify the verdict (an incomplete stop, a contradicted
     // declaration): next to it. The defaults it filled are listed after them.
@@ -854,7 +858,7 @@ int close_loop_command(const std::vector<std::string>& args) {
             "is on the data as read):\n\n";
       for (std::size_t r = 0; r < campaign.n_runs(); ++r)
         for (const auto& w : input_warnings[r])
-          md << "- `" << campaign.run(r).name << "`: " << w << "\n";
+          md << "- " << T(campaign.run(r).name) << ": " << T(w) << "\n";
       md << "\n";
     }
     if (any_default) {
@@ -862,7 +866,7 @@ int close_loop_command(const std::vector<std::string>& args) {
             "the paper's rig:\n\n";
       for (std::size_t r = 0; r < campaign.n_runs(); ++r)
         for (const auto& d : input_defaults[r])
-          md << "- `" << campaign.run(r).name << "`: " << d << "\n";
+          md << "- " << T(campaign.run(r).name) << ": " << T(d) << "\n";
       md << "\n";
     }
   }
@@ -873,30 +877,29 @@ int close_loop_command(const std::vector<std::string>& args) {
         "larger of the classical and the cluster-robust (time windows) standard deviation.\n\n"
      << "| calibration | default | calibrated |\n|---|---|---|\n";
   for (const auto& e : result.calibration)
-    md << "| " << e.effect << "." << e.parameter << (e.run.empty() ? "" : " [" + e.run + "]")
+    md << "| " << T(e.effect + "." + e.parameter + (e.run.empty() ? "" : " [" + e.run + "]"))
        << " | " << fmt(e.neutral) << " | " << pm(e) << " |\n";
   if (friction_cal) {
     const std::string reading = friction_cal->equivalent_velocity_reading(jp);
     md << "\nFriction curve's velocity reading after calibration: x of Eq. (15) scaled by "
        << fmt(std::pow(10.0, friction_cal->log10_speed_scale()), 4) << " relative to the "
        << "baseline's (" << judder::MagicFormulaFriction::to_string(jp.friction.velocity) << ")"
-       << (reading.empty() ? "" : ": that is the reading `" + reading + "`") << ".\n";
+       << (reading.empty() ? "" : ": that is the reading " + T(reading)) << ".\n";
   }
   md << "\nFeature excess (model error in noise units; 0 = noise only): default baseline "
      << fmt(result.excess_default) << ", calibrated " << fmt(result.excess_calibrated)
      << " (held-out windows " << fmt(result.excess_calibrated_held_out) << "), final "
      << fmt(result.excess_final) << " (held-out " << fmt(result.excess_final_held_out) << ").\n\n"
-     << "Signature of the default baseline's residual: " << result.signature_default.text
-     << ".\n\nSignature after calibration: " << result.signature_calibrated.text
-     << ".\n\nSignature of the final model: " << result.signature_final.text << ".\n\n";
+     << "Signature of the default baseline's residual: " << T(result.signature_default.text)
+     << ".\n\nSignature after calibration: " << T(result.signature_calibrated.text)
+     << ".\n\nSignature of the final model: " << T(result.signature_final.text) << ".\n\n";
   md << "Free-running check of the calibration (quasi-static stop I omega' = -2 mu P0 s R_e, "
         "without the measured kinematics): ";
   for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
     const auto& j = jruns[r];
     auto v = [&](const char* k) { return j[k].is_null() ? NAN : j[k].get<double>(); };
-    md << (r ? "; " : "") << "`" << campaign.run(r).name << "` stop "
-       << fmt(v("stop_time_measured_s")) << " s measured, "
-       << fmt(v("stop_time_free_running_default_s")) << " s default, "
+    md << (r ? "; " : "") << T(campaign.run(r).name) << " stop " << fmt(v("stop_time_measured_s"))
+       << " s measured, " << fmt(v("stop_time_free_running_default_s")) << " s default, "
        << fmt(v("stop_time_free_running_calibrated_s")) << " s calibrated";
   }
   md << ".\n\n";
@@ -904,20 +907,21 @@ int close_loop_command(const std::vector<std::string>& args) {
   if (!not_tested.empty()) {
     md << "## What could not be tested\n\n";
     for (const auto& s : not_tested)
-      md << "- " << s << "\n";
+      md << "- " << T(s) << "\n";
     md << "\n";
   }
   if (!result.not_identifiable.empty()) {
     md << "## Not identifiable from these runs\n\n";
     for (const auto& s : result.not_identifiable)
-      md << "- " << s << "\n";
+      md << "- " << T(s) << "\n";
     md << "\n";
   }
 
   md << "## The search\n\n";
   for (std::size_t i = 0; i < result.steps.size(); ++i) {
     const auto& s = result.steps[i];
-    md << "Step " << i + 1 << (s.added.empty() ? " (nothing added)" : " (added: " + s.added + ")")
+    md << "Step " << i + 1
+       << (s.added.empty() ? " (nothing added)" : " (added: " + T(s.added) + ")")
        << "\n\n| rank | effect | fitted (± 1 sigma) | delta BIC | own signature | held-out "
           "RSS | outcome |\n|---|---|---|---|---|---|---|\n";
     for (std::size_t r = 0; r < s.candidates.size(); ++r) {
@@ -928,12 +932,12 @@ int close_loop_command(const std::vector<std::string>& args) {
         ps += (j ? "; " : "") + a.parameters[j].parameter +
               (a.parameters[j].run.empty() ? "" : "[" + a.parameters[j].run + "]") + " = " +
               pm(a.parameters[j]);
-      md << "| " << r + 1 << " | (" << (entry ? entry->letter : "?") << ") " << a.effect << " | "
-         << ps << " | " << fmt(a.delta_bic) << " | " << fmt(a.own_signature, 2) << " | "
+      md << "| " << r + 1 << " | (" << (entry ? entry->letter : "?") << ") " << T(a.effect) << " | "
+         << T(ps) << " | " << fmt(a.delta_bic) << " | " << fmt(a.own_signature, 2) << " | "
          << (a.held_out_tested
                  ? fmt(a.held_out_rss_before, 6) + " -> " + fmt(a.held_out_rss_after, 6)
                  : "-")
-         << " | " << a.outcome << " |\n";
+         << " | " << T(a.outcome) << " |\n";
     }
     md << "\n";
   }
@@ -950,11 +954,12 @@ int close_loop_command(const std::vector<std::string>& args) {
     md << "## Added effects (final fit on every window)\n\n| effect | parameter | value ± sigma "
           "(robust; classical; split-sample) | physical range | source |\n|---|---|---|---|---|\n";
     for (const auto& e : result.added_parameters)
-      md << "| " << e.effect << " | " << e.parameter << (e.run.empty() ? "" : " [" + e.run + "]")
-         << " | " << pm(e) << " (" << fmt(e.sigma_robust, 2) << "; " << fmt(e.sigma_classical, 2)
-         << "; " << fmt(e.sigma_split, 2) << ") | [" << fmt(e.plausible_lower) << ", "
-         << fmt(e.plausible_upper) << "] | " << e.prior_source
-         << (e.note.empty() ? "" : " — " + e.note) << " |\n";
+      md << "| " << T(e.effect) << " | "
+         << T(e.parameter + (e.run.empty() ? "" : " [" + e.run + "]")) << " | " << pm(e) << " ("
+         << fmt(e.sigma_robust, 2) << "; " << fmt(e.sigma_classical, 2) << "; "
+         << fmt(e.sigma_split, 2) << ") | [" << fmt(e.plausible_lower) << ", "
+         << fmt(e.plausible_upper) << "] | " << T(e.prior_source)
+         << (e.note.empty() ? "" : " — " + T(e.note)) << " |\n";
     md << "\n";
     for (const auto& e : result.added_parameters)
       if (e.effect == "thermo_mechanical_dtv") {
@@ -978,7 +983,7 @@ int close_loop_command(const std::vector<std::string>& args) {
         const double fe = ls.fe_reference_um * dtv0_2 / ls.fe_reference_dtv0_um * energy /
                           ls.fe_reference_energy_J;
         md << "Beside the FE: the fitted 2nd-order DTV_T amplitude at the end of the stop "
-           << (e.run.empty() ? "" : "of `" + e.run + "` ") << "is " << pm(e)
+           << (e.run.empty() ? "" : "of " + T(e.run) + " ") << "is " << pm(e)
            << "; the FE stage's default T-M stop (" << fmt(ls.fe_reference_um)
            << " um at a 2nd-order DTV0 of " << fmt(ls.fe_reference_dtv0_um) << " um and "
            << fmt(ls.fe_reference_energy_J / 1e3) << " kJ) scaled to this run (DTV0 2nd order "
@@ -990,13 +995,13 @@ int close_loop_command(const std::vector<std::string>& args) {
   if (!result.removed.empty()) {
     md << "Removed after the joint refit (back at neutral): ";
     for (std::size_t i = 0; i < result.removed.size(); ++i)
-      md << (i ? ", " : "") << result.removed[i];
+      md << (i ? ", " : "") << T(result.removed[i]);
     md << ".\n\n";
   }
   if (!result.notes.empty()) {
     md << "Notes:\n\n";
     for (const auto& n : result.notes)
-      md << "- " << n << "\n";
+      md << "- " << T(n) << "\n";
     md << "\n";
   }
 
@@ -1007,8 +1012,8 @@ int close_loop_command(const std::vector<std::string>& args) {
     const auto& d = result.errors_default[r];
     const auto& b = result.errors_calibrated[r];
     const auto& a = result.errors_final[r];
-    md << "### `" << campaign.run(r).name
-       << "`\n\n| channel | NRMSE default | calibrated (fit / "
+    md << "### " << T(campaign.run(r).name)
+       << "\n\n| channel | NRMSE default | calibrated (fit / "
           "held-out) | final (fit / held-out) | noise std |\n|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < b.all.channels.size(); ++i) {
       const std::string name = b.all.channels[i].channel;
@@ -1016,7 +1021,7 @@ int close_loop_command(const std::vector<std::string>& args) {
       for (const auto& c : d.all.channels)
         if (c.channel == name)
           def = c.nrmse;
-      md << "| `" << name << "` | " << fmt(def, 3) << " | " << fmt(b.fit.channels[i].nrmse, 3)
+      md << "| " << T(name) << " | " << fmt(def, 3) << " | " << fmt(b.fit.channels[i].nrmse, 3)
          << " / " << fmt(b.held_out.channels[i].nrmse, 3) << " | "
          << fmt(a.fit.channels[i].nrmse, 3) << " / " << fmt(a.held_out.channels[i].nrmse, 3)
          << " | " << fmt(b.all.channels[i].noise_std, 3) << " |\n";
@@ -1060,7 +1065,7 @@ int close_loop_command(const std::vector<std::string>& args) {
        << "![residuals before and after](residuals.png)\n\n"
        << "![order envelopes of the residual](residual_orders.png)\n\n";
   else
-    md << plot_note << ".\n\n";
+    md << T(plot_note) << ".\n\n";
   md << "Data: `channels_before_after.csv`, `residual_features.csv`"
      << (campaign.n_runs() > 1 ? " (run 1; the others in `runs/`)" : "")
      << ", `summary.json`; `calibrated_baseline.prm`, `fitted_effects.prm`.\n";

@@ -289,14 +289,17 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
                          " characters; expected a run's label of at most ", max_name_length,
                          " (a longer text belongs in \"description\")"));
   // Name and description reach the terminal and report.md: control characters (a terminal
-  // escape) and bytes that are not UTF-8 are shown escaped, \xNN, with a warning.
+  // escape; a Unicode bidirectional control, which reorders what is displayed after it) and
+  // bytes that are not UTF-8 are shown escaped, \xNN (common::printable), with a warning.
   for (auto [key, text] :
        {std::pair<const char*, std::string*>{"name", &c.name}, {"description", &c.description}}) {
     const std::string shown = common::printable(*text);
     if (shown != *text) {
       run.warnings_.push_back(cat(r.where(key),
-                                  ": control characters or bytes that are not "
-                                  "UTF-8, shown escaped: '",
+                                  ": control characters or bytes that are not UTF-8, shown "
+                                  "escaped (raw, a terminal escape or a bidirectional control "
+                                  "such as U+202E would change what the terminal and report.md "
+                                  "display): '",
                                   shown, "'"));
       *text = shown;
     }

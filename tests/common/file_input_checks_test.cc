@@ -103,4 +103,43 @@ TEST(Printable, KeepsWellFormedUtf8AndEscapesEverythingElse) {
   EXPECT_EQ(common::printable("\xc2\xa0"), "\xc2\xa0"); // no-break space: printable
 }
 
+// Fifth probe: a run named "abc" U+202E "dcba" reached stderr and report.md raw, displayed as
+// "abcabcd" (a right-to-left override reorders what follows it). Every Unicode bidirectional
+// control is escaped like a C1 control, byte by byte; the characters next to them are kept.
+TEST(Printable, EscapesTheUnicodeBidirectionalControls) {
+  EXPECT_EQ(common::printable("abc\u202e"
+                              "dcba"),
+            "abc\\xe2\\x80\\xaedcba");
+  for (const char* c : {"\u202a", "\u202b", "\u202c", "\u202d", "\u202e", "\u2066", "\u2067",
+                        "\u2068", "\u2069", "\u200e", "\u200f", "\u061c"}) {
+    const std::string s = common::printable(c);
+    EXPECT_EQ(s.find_first_of("\x80\x81\x8e\x8f\x9c\xa6\xa7\xa8\xa9\xaa\xab\xac\xad\xae"),
+              std::string::npos)
+        << s;
+    EXPECT_EQ(s.size(), 4 * std::string(c).size()) << s; // each byte as \xNN
+  }
+  // Neighbours of the controls in their blocks are text: zero-width joiner U+200D, en dash
+  // U+2013, the narrow no-break space U+202F, the word joiner U+2060, Arabic U+061B.
+  for (const char* c : {"\u200d", "\u2013", "\u202f", "\u2060", "\u061b"})
+    EXPECT_EQ(common::printable(c), c);
+}
+
+// Fifth probe: run.json's name 'a|b`c*d_<script>' gave report.md's run table an extra cell.
+// markdown_text escapes what Markdown gives a meaning, after printable().
+TEST(MarkdownText, EscapesEveryCharacterMarkdownGivesAMeaning) {
+  EXPECT_EQ(common::markdown_text("a|b`c*d_<script>"), "a\\|b\\`c\\*d\\_\\<script\\>");
+  EXPECT_EQ(common::markdown_text("[x](y) ~~s~~ #1 &amp; $x$ \\"),
+            "\\[x\\](y) \\~\\~s\\~\\~ \\#1 \\&amp; \\$x\\$ \\\\");
+  // Plain text and UTF-8 unchanged; controls as printable() shows them, its backslash escaped.
+  EXPECT_EQ(common::markdown_text("stop 45 bar, 1200 rpm (°C)."), "stop 45 bar, 1200 rpm (°C).");
+  EXPECT_EQ(common::markdown_text("a\nb"), "a\\\\x0ab");
+  // A table cell keeps its cell: no '|' left unescaped.
+  const std::string cell = common::markdown_text("x|y||z");
+  for (std::size_t i = 0; i < cell.size(); ++i) {
+    if (cell[i] == '|') {
+      EXPECT_EQ(cell[i - 1], '\\') << cell;
+    }
+  }
+}
+
 } // namespace

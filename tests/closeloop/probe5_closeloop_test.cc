@@ -1,0 +1,156 @@
+// The fifth hostile-input probe's findings on close-loop and the measured-run reader
+// (docs/hardening.md): stop entries of the baseline parameter file and a --set of the rotating
+// inertia that run.json replaced without a word, a declared inertia the brake torque
+// contradicts five times, a pressure channel rising half way through the stop blamed on the
+// speed's unit, and a run's name with Markdown characters or a right-to-left override that
+// reached report.md (and stderr) raw.
+#include "closeloop/measured_run.h"
+#include "closeloop_test_support.h"
+#include "common/errors.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using closeloop::MeasuredRun;
+using closeloop_test::read_error;
+using closeloop_test::replace;
+using closeloop_test::run_exe;
+
+namespace {
+
+// The stop of probe3_input_checks_test.cc with its inertia declared: 600 rpm -> 0 in 2 s at
+// 40 bar and 500 N m. The reader's start speed is the median of the first 0.1 s, 585.6 rpm; to
+// its standstill (5 % of it: 28.8 rpm at t = 1.904 s) the torque's impulse is 952 N m s, the
+// angular speed lost (585.6 - 28.8) 2 pi / 60 = 58.31 rad/s: the inertia the stop implies is
+// 16.327 kg m^2.
+const char* run_json = R"({
+  "format": "brake-dyno-run/1",
+  "name": "probe5",
+  "initial_speed_rpm": 600.0,
+  "line_pressure_bar": 40.0,
+  "initial_disc_temperature_C": 50.0,
+  "inertia_kgm2": 16.3,
+  "sample_rate_Hz": 500.0,
+  "disc_angle_at_t0_deg": 0.0,
+  "thermocouples": [{"channel": "temp_inner_C", "face": "inner", "radius_mm": 95.7,
+                     "angle_deg": 0.0}]
+}
+)";
+
+// The stop, 500 Hz; the pressure (and nothing else) zero before t_pressure.
+std::string channels(double t_pressure = 0.0) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "time_s,speed_rpm,pressure_bar,torque_Nm,temp_inner_C\n";
+  for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
+    const double t = k * 0.002;
+    const double n = std::max(0.0, 600.0 - 300.0 * t);
+    os << t << "," << n << "," << (n > 0 && t >= t_pressure - 1e-12 ? 40.0 : 0.0) << ","
+       << (n > 0 ? 500.0 : 0.0) << "," << 50.0 + 20.0 * std::min(t, 2.0) << "\n";
+  }
+  return os.str();
+}
+
+fs::path tmp(const std::string& name) {
+  return fs::path(BRAKE_TEST_TMP) / "probe5_closeloop" / name;
+}
+
+fs::path make_run(const std::string& name,
+                  const std::string& json = run_json,
+                  const std::string& ch = channels()) {
+  return closeloop_test::write_run_folder(tmp(name), json, ch);
+}
+
+fs::path write_file(const std::string& name, const std::string& text) {
+  const fs::path p = tmp(name);
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string all(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v)
+    s += x + "\n";
+  return s;
+}
+
+#define EXPECT_HAS(msg, fragment)                                                                  \
+  EXPECT_NE(std::string(msg).find(fragment), std::string::npos)                                    \
+      << "message '" << (msg) << "' lacks '" << (fragment) << "'"
+
+} // namespace
+
+// --------------------------------------------------------------------- the name in report.md
+// A right-to-left override U+202E in run.json's name is escaped like a control character, with
+// the reader's warning (before: raw, no warning).
+TEST(Probe5MeasuredRun, ABidirectionalControlInTheNameIsEscapedWithAWarning) {
+  const MeasuredRun r = MeasuredRun::read(
+      make_run("name_bidi", replace(run_json, "\"probe5\"", "\"abc\\u202edcba\"")));
+  EXPECT_EQ(r.conditions().name, "abc\\xe2\\x80\\xaedcba");
+  ASSERT_EQ(r.warnings().size(), 1u) << all(r.warnings());
+  EXPECT_HAS(r.warnings()[0], "key 'name': control characters or bytes that are not UTF-8, shown "
+                              "escaped (raw, a terminal escape or a bidirectional control");
+}
+
+// run.json's name 'a|b`c*d_<script>' gave report.md's run table row a cell more than its header
+// (9 against 8) and opened a code span; the name with U+202E reached report.md raw.
+TEST(Probe5Commands, ANameWithMarkdownOrBidiCharactersKeepsReportMdsTables) {
+  const fs::path dir = tmp("name_md");
+  fs::remove_all(dir);
+  const fs::path run = dir / "run";
+  auto r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --set 'Measured run/Model output "
+                   "rate=4000' --set 'Measured run/Sample rate=1000' --output " +
+                       run.string(),
+                   "probe5-name-synth");
+  ASSERT_EQ(r.status, 0) << r.output;
+  {
+    std::ifstream in(run / "run.json");
+    nlohmann::json j;
+    in >> j;
+    j["name"] = "a|b`c*d_<script>\u202e!";
+    std::ofstream(run / "run.json") << j.dump(2);
+  }
+  const fs::path out = dir / "loop";
+  r = run_exe("close-loop " + run.string() + " --output " + out.string() +
+                  " --fast --quiet --effects a --set 'Close loop/Plots=false'",
+              "probe5-name-loop");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("\u202e"), std::string::npos) << r.output;
+  EXPECT_HAS(r.output, "a|b`c*d_<script>\\xe2\\x80\\xae!");
+  const std::string md = closeloop_test::slurp(out / "report.md");
+  EXPECT_EQ(md.find("\u202e"), std::string::npos);
+  EXPECT_EQ(md.find("<script>"), std::string::npos);
+  // Each table row has as many cells as its header: '|' not preceded by a backslash.
+  std::istringstream lines(md);
+  std::string line;
+  std::size_t header_cells = 0, rows = 0;
+  const auto cells = [](const std::string& l) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < l.size(); ++i)
+      if (l[i] == '|' && (i == 0 || l[i - 1] != '\\'))
+        ++n;
+    return n;
+  };
+  std::string previous;
+  while (std::getline(lines, line)) {
+    if (line.rfind("|---", 0) == 0)
+      header_cells = cells(previous);
+    else if (line.rfind("| ", 0) == 0 && header_cells > 0) {
+      EXPECT_EQ(cells(line), header_cells) << line;
+      ++rows;
+    } else if (line.rfind("|", 0) != 0)
+      header_cells = 0;
+    previous = line;
+  }
+  EXPECT_GT(rows, 5u);
+  EXPECT_HAS(md, "| a\\|b\\`c\\*d\\_\\<script\\>\\\\xe2\\\\x80\\\\xae! | 300 |");
+  EXPECT_HAS(md, "### a\\|b\\`c\\*d\\_\\<script\\>");
+}
