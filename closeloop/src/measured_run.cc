@@ -781,6 +781,37 @@ void MeasuredRun::drop_pre_trigger(const std::string& file, std::vector<std::siz
     return;
   const double t_app = t[k_app];
   const std::vector<double> rpm = common::fill_gaps(t, channels_.values("speed_rpm"));
+  const std::size_t line_app = k_app < line_of_row.size() ? line_of_row[k_app] : k_app;
+  {
+    // In a pre-trigger part the brake is released: the disc turns at its speed (driven, or
+    // coasting on the rig's drag and windage, a few per cent of a brake torque). A disc that
+    // loses more than pre_trigger_max_speed_loss of its speed there with more than
+    // pre_trigger_max_impulse_share of the record's torque impulse is braked: the pressure
+    // channel rises late (delayed, shifted, another test's), not the logger early. Before:
+    // the part was left out and the start speed, read after it, blamed on a unit ("rad/s?").
+    const std::vector<double> torque = common::fill_gaps(t, channels_.values("torque_Nm"));
+    double before = 0, total = 0;
+    for (std::size_t k = 1; k < t.size(); ++k) {
+      const double dI = 0.5 * (torque[k] + torque[k - 1]) * (t[k] - t[k - 1]);
+      total += dI;
+      if (k <= k_app)
+        before += dI;
+    }
+    const double n_first = start_speed_rpm();
+    if (n_first > 0 && rpm[k_app] < (1.0 - pre_trigger_max_speed_loss) * n_first && total > 0 &&
+        before > pre_trigger_max_impulse_share * total)
+      throw InputError(
+          cat(file, ", column 'pressure_bar': it first reaches ",
+              application_pressure_fraction * 100, " % of its 99th percentile (", p99,
+              " bar) at time_s = ", t_app, " s (line ", line_app, "), ", t_app - t.front(),
+              " s after the first sample, but before that the disc already "
+              "slows from ",
+              n_first, " to ", rpm[k_app], " rpm under a brake torque (mean ",
+              before / (t_app - t.front()), " N m, ", 100.0 * before / total,
+              " % of the record's torque impulse): the brake acts before the pressure channel "
+              "shows it (a pre-trigger part has the brake released); check pressure_bar (a channel "
+              "delayed, shifted or from another test?)"));
+  }
   double advance_deg = 0;
   if (conditions_.disc_angle_at_t0_deg) {
     // a(0) was declared at time_s = 0 of the record as read: carried to the application.
@@ -789,7 +820,6 @@ void MeasuredRun::drop_pre_trigger(const std::string& file, std::vector<std::siz
     conditions_.disc_angle_at_t0_deg =
         common::wrap_degrees(*conditions_.disc_angle_at_t0_deg + advance_deg);
   }
-  const std::size_t line_app = k_app < line_of_row.size() ? line_of_row[k_app] : k_app;
   warnings_.push_back(
       cat(file, ": the brake is applied at time_s = ", t_app, " s (line ", line_app,
           ": pressure_bar first reaches ", application_pressure_fraction * 100,
@@ -893,9 +923,23 @@ void MeasuredRun::check_stop_mechanics(const std::string& json_file,
   if (!(impulse > 0 && momentum > 0))
     return;
   const double r = impulse / momentum;
-  if (r >= 1.0 / max_momentum_ratio && r <= max_momentum_ratio)
-    return;
   const double duration = t[k_end] - t.front();
+  if (r >= 1.0 / max_momentum_ratio && r <= max_momentum_ratio) {
+    // A declared inertia is the model's (not calibrated): one the brake torque contradicts by
+    // more than the rig's drag and the transducer explain is fitted as a rig effect (a 5 times
+    // too large inertia_kgm2 ran to "not explained: speed_balance_Nm trend" without a word).
+    if (conditions_.inertia_declared &&
+        !(r >= 1.0 / inertia_warning_ratio && r <= inertia_warning_ratio))
+      warnings_.push_back(cat(
+          json_file, ": inertia_kgm2 = ", I, " kg m^2, but ", file,
+          " shows a brake torque whose impulse from ", n0, " to ", speed[k_end], " rpm (", impulse,
+          " N m s in ", duration, " s) implies a rotating inertia of ", r * I,
+          " kg m^2 (impulse / angular speed lost; ", r,
+          " times the declared value): more than the rig's drag and windage (a few per cent) and "
+          "a torque transducer's tolerance explain; the model uses the declared value (check "
+          "inertia_kgm2 against the rig's flywheels and torque_Nm's calibration)"));
+    return;
+  }
   const double mean_torque = impulse / duration;
   const std::string hint = time_unit_hint(r);
   throw InputError(cat(

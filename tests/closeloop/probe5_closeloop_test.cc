@@ -88,6 +88,72 @@ std::string all(const std::vector<std::string>& v) {
 
 } // namespace
 
+// -------------------------------------------------------- the declared inertia against torque
+// inertia_kgm2 five times the rig's (the torque's impulse 0.2 times the angular momentum lost)
+// passed the factor-10 check without a word and ran to "not explained: speed_balance_Nm trend".
+// Beyond 25 % (drag, windage and the transducer's tolerance: MeasuredRun::inertia_warning_ratio)
+// a warning names the declaration and the inertia the impulse implies.
+TEST(Probe5MeasuredRun, ADeclaredInertiaTheBrakeTorqueContradictsGetsAWarning) {
+  // 16.3 declared, 16.327 implied: no word.
+  const MeasuredRun ok = MeasuredRun::read(make_run("inertia_ok"));
+  EXPECT_TRUE(ok.warnings().empty()) << all(ok.warnings());
+  const auto declaring = [](const std::string& value) {
+    return MeasuredRun::read(
+        make_run("inertia_" + value,
+                 replace(run_json, "\"inertia_kgm2\": 16.3", "\"inertia_kgm2\": " + value)));
+  };
+  // 20 % off either way: inside the rig's losses and the transducer's tolerance.
+  for (const char* near : {"19.6", "13.6"}) {
+    const MeasuredRun r = declaring(near);
+    EXPECT_TRUE(r.warnings().empty()) << near << ": " << all(r.warnings());
+  }
+  // Five times (the probe's run), and 30 % off either way.
+  for (const char* far : {"81.6", "21.2", "12.6"}) {
+    const MeasuredRun r = declaring(far);
+    ASSERT_EQ(r.warnings().size(), 1u) << far << ": " << all(r.warnings());
+    EXPECT_HAS(r.warnings()[0], std::string("run.json: inertia_kgm2 = ") + far + " kg m^2, but ");
+    EXPECT_HAS(r.warnings()[0], "channels.csv shows a brake torque whose impulse from 585.6 to "
+                                "28.8 rpm (952 N m s in 1.904 s) implies a rotating inertia of "
+                                "16.32710192 kg m^2");
+    EXPECT_HAS(r.warnings()[0], "the model uses the declared value");
+  }
+  // Beyond a factor 10 it stays an error.
+  EXPECT_HAS(read_error(make_run("inertia_x20", replace(run_json, "\"inertia_kgm2\": 16.3",
+                                                        "\"inertia_kgm2\": 330"))),
+             "within a factor 10");
+  // An undeclared inertia is calibrated (the paper rig's 34 kg m^2 is its start): no warning.
+  const MeasuredRun u = MeasuredRun::read(
+      make_run("inertia_undeclared", replace(run_json, "  \"inertia_kgm2\": 16.3,\n", "")));
+  EXPECT_TRUE(u.warnings().empty()) << all(u.warnings());
+}
+
+// ------------------------------------------------------- a pressure channel that rises late
+// pressure_bar zero for the first half of the record while the disc decelerates under its
+// torque: the reader took the rise for the brake application, left the first half out as a
+// pre-trigger part and blamed the start speed's unit ("74.5 rpm ... rad/s?").
+TEST(Probe5MeasuredRun, APressureChannelRisingHalfWayThroughTheStopIsBlamedNotTheSpeed) {
+  const std::string e = read_error(make_run("p_late", run_json, channels(1.0)));
+  EXPECT_HAS(e, "channels.csv, column 'pressure_bar': it first reaches 50 % of its 99th "
+                "percentile (40 bar) at time_s = 1 s (line 502)");
+  EXPECT_HAS(e, "before that the disc already slows from 585.6 to 300 rpm under a brake torque "
+                "(mean 500 N m, 50.02501251 % of the record's torque impulse)");
+  EXPECT_HAS(e, "check pressure_bar");
+  EXPECT_EQ(e.find("rad/s"), std::string::npos) << e;
+  // A genuine pre-trigger part (the disc turning freely at its speed, 0.5 s before the
+  // application) is still left out with a warning.
+  std::ostringstream pre;
+  pre.precision(12);
+  pre << "time_s,speed_rpm,pressure_bar,torque_Nm,temp_inner_C\n";
+  for (int k = 0; k * 0.002 <= 2.9 + 1e-12; ++k) {
+    const double t = k * 0.002 - 0.5, n = std::max(0.0, 600.0 - 300.0 * std::max(t, 0.0));
+    pre << t << "," << n << "," << (t >= 0 && n > 0 ? 40.0 : 0.2) << ","
+        << (t >= 0 && n > 0 ? 500.0 : 2.0) << "," << 50.0 + 20.0 * std::clamp(t, 0.0, 2.0) << "\n";
+  }
+  const MeasuredRun r = MeasuredRun::read(make_run("pretrigger", run_json, pre.str()));
+  ASSERT_EQ(r.warnings().size(), 1u) << all(r.warnings());
+  EXPECT_HAS(r.warnings()[0], "(a pre-trigger part) are left out");
+}
+
 // --------------------------------------------------------------------- the name in report.md
 // A right-to-left override U+202E in run.json's name is escaped like a control character, with
 // the reader's warning (before: raw, no warning).

@@ -81,12 +81,26 @@ public:
   /// max_start_time_s before it (a logger's pre-trigger part, at positive or negative times)
   /// is read from the application on, the times taken from there, with a warning.
   static constexpr double application_pressure_fraction = 0.5;
+  /// Not a pre-trigger part but a pressure channel that rises late: before the application the
+  /// disc loses more than this fraction of its start speed ...
+  static constexpr double pre_trigger_max_speed_loss = 0.1;
+  /// ... with more than this share of the record's torque impulse. With the brake released the
+  /// disc is driven or coasts on the rig's drag (a few per cent of a brake torque): over a
+  /// pre-trigger part as long as the stop that is a few per cent of the impulse and of the
+  /// speed; a braked disc loses both in proportion (docs/closeloop.md, "a pre-trigger part").
+  static constexpr double pre_trigger_max_impulse_share = 0.1;
   /// The record's time axis against the stop's mechanics: the brake torque's impulse over the
   /// stop to standstill over the angular momentum lost, inertia_kgm2 (omega_0 - omega_end),
   /// must lie in [1/max_momentum_ratio, max_momentum_ratio] (about 1 on a dynamometer: the
   /// torque is what decelerates the disc; a factor 10 leaves room for an undeclared inertia,
   /// rig drag and a transducer's gain, not for time_s in milliseconds: 1000).
   static constexpr double max_momentum_ratio = 10.0;
+  /// A declared inertia_kgm2 whose momentum ratio (above) lies outside [1/x, x] for this x gets
+  /// a warning naming the inertia the impulse implies: on a dynamometer the brake torque's
+  /// impulse is I (omega_0 - omega_end) less the rig's drag and windage (a few per cent), read
+  /// by a torque transducer within its tolerance (more than 10 % off fails a rig's daily
+  /// check): 25 % is beyond both together (docs/closeloop.md, "the stop's mechanics").
+  static constexpr double inertia_warning_ratio = 1.25;
   /// The angle_deg channel between two valid samples less than half a turn apart (by the speed
   /// integral) may differ from the speed's advance by at most this [deg]: more is a sample
   /// that contradicts the speed (a 50 % speed error over half a turn is 90 deg).
