@@ -32,6 +32,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -461,20 +462,66 @@ int close_loop_command(const std::vector<std::string>& args) {
                       " parameter files given; at most one baseline (.prm or .json)\n\n", usage));
   common::require(cl.has("--output"),
                   std::string("close-loop: --output DIR is required\n\n") + usage);
-  if (!prm_files.empty())
+  // The stop of each fit is the measured run's (ForwardModel::for_run): a --set of it, or the
+  // baseline file's value, would not be used, yet be recorded in the results' parameters as if
+  // it had been. The baseline file may hold an entry's default: close-loop's own parameters.prm
+  // records it (the file is accepted back), and it is what the results record anyway.
+  const std::pair<const char*, const char*> run_governed[] = {
+      {"Line pressure", "line_pressure_bar"},
+      {"Initial speed", "initial_speed_rpm"},
+      {"Initial disc temperature", "initial_disc_temperature_C"}};
+  common::ParameterHandler defaults;
+  declare(defaults);
+  const auto stop_value = [](common::ParameterHandler& h, const char* entry) {
+    h.enter_subsection("Stop");
+    const double v = h.get_double(entry);
+    h.leave_subsection();
+    return v;
+  };
+  // Stop/Rotating inertia as the user set it (else empty): the inertia of runs whose run.json
+  // does not declare inertia_kgm2; against a declared one, an error (below, per run).
+  std::optional<double> user_inertia;
+  std::string user_inertia_source;
+  if (!prm_files.empty()) {
     common::parse_parameter_file(prm, prm_files.front());
+    const std::string file = common::printable(prm_files.front());
+    std::string sets, defaults_text;
+    std::size_t n_set = 0;
+    for (const auto& [entry, key] : run_governed) {
+      const double given = stop_value(prm, entry), def = stop_value(defaults, entry);
+      if (given == def)
+        continue;
+      sets += cat(n_set ? "; and " : "", "Stop/", entry, " = ", given, ": close-loop takes Stop/",
+                  entry, " from each measured run's run.json (", key, ")");
+      defaults_text += cat(n_set ? " and " : "", def);
+      ++n_set;
+    }
+    const bool one = n_set == 1;
+    common::require(n_set == 0,
+                    cat("parameter file '", file, "' sets ", sets, ", so the file's ",
+                        one ? "value" : "values",
+                        " would not be used (yet be recorded in "
+                        "parameters.prm as if ",
+                        one ? "it" : "they", " had been); drop the ", one ? "entry" : "entries",
+                        " from the file (", one ? "its" : "their", " default", one ? "" : "s", ", ",
+                        defaults_text, ", ", one ? "is" : "are", " accepted), or change run.json"));
+    if (stop_value(prm, "Rotating inertia") != stop_value(defaults, "Rotating inertia")) {
+      user_inertia = stop_value(prm, "Rotating inertia");
+      user_inertia_source = "parameter file '" + file + "'";
+    }
+  }
   common::apply_overrides(prm, cl.values("--set"));
-  // The stop of each fit is the measured run's (ForwardModel::for_run): a --set of it was not
-  // used, yet recorded in the results' parameters as if it had been.
-  for (const auto& o : cl.values("--set"))
-    for (const auto& [entry, key] :
-         {std::pair<const char*, const char*>{"Stop/Line pressure", "line_pressure_bar"},
-          {"Stop/Initial speed", "initial_speed_rpm"},
-          {"Stop/Initial disc temperature", "initial_disc_temperature_C"}})
-      common::require(common::override_key(o) != entry,
-                      cat("--set '", common::printable(o), "': close-loop takes ", entry,
+  for (const auto& o : cl.values("--set")) {
+    for (const auto& [entry, key] : run_governed)
+      common::require(common::override_key(o) != std::string("Stop/") + entry,
+                      cat("--set '", common::printable(o), "': close-loop takes Stop/", entry,
                           " from each measured run's run.json (", key,
                           "), so the --set would not be used; drop it, or change run.json"));
+    if (common::override_key(o) == "Stop/Rotating inertia") {
+      user_inertia = stop_value(prm, "Rotating inertia");
+      user_inertia_source = "--set '" + common::printable(o) + "'";
+    }
+  }
   prm.enter_subsection("Output");
   prm.set("Quiet", "true");
   prm.set("Write analysis", "false");
@@ -511,9 +558,42 @@ int close_loop_command(const std::vector<std::string>& args) {
   // Per run: the reader's warnings (and the friction-ring check's), the defaults it filled.
   std::vector<std::vector<std::string>> input_warnings, input_defaults;
   std::set<std::string> names;
+  std::vector<std::shared_ptr<const MeasuredRun>> measured;
   for (const auto& dir : run_dirs) {
-    auto run = std::make_shared<const MeasuredRun>(MeasuredRun::read(dir));
-    require_usable_for_close_loop(*run, dir, ls.max_order);
+    measured.push_back(std::make_shared<const MeasuredRun>(MeasuredRun::read(dir)));
+    require_usable_for_close_loop(*measured.back(), dir, ls.max_order);
+  }
+  if (user_inertia) {
+    // A declared inertia_kgm2 is the model's (and is not calibrated): the user's
+    // Stop/Rotating inertia would not be used for that run, yet be recorded in parameters.prm.
+    std::string declaring, others;
+    for (std::size_t r = 0; r < measured.size(); ++r) {
+      const auto& c = measured[r]->conditions();
+      const std::string who = cat("'", c.name, "' (", common::printable(run_dirs[r].string()), ")");
+      if (c.inertia_declared)
+        declaring += cat(declaring.empty() ? "" : ", ", who, ": ", c.inertia_kgm2, " kg m^2");
+      else
+        others += (others.empty() ? "" : ", ") + who;
+    }
+    const std::string set =
+        cat(user_inertia_source, " sets Stop/Rotating inertia = ", *user_inertia, " kg m^2, but ");
+    common::require(declaring.empty() || !others.empty(),
+                    set +
+                        "every run's run.json declares inertia_kgm2, which close-loop uses "
+                        "instead (" +
+                        declaring +
+                        "): the entry would not be used; drop it, or remove inertia_kgm2 "
+                        "from run.json");
+    common::require(declaring.empty(),
+                    set + "the run.json of " + declaring +
+                        " declares inertia_kgm2, which close-loop uses for it instead: the "
+                        "entry would be used only for the runs that do not declare it (" +
+                        others +
+                        "); drop it, or remove inertia_kgm2 from the declaring runs' run.json");
+  }
+  for (std::size_t ri = 0; ri < run_dirs.size(); ++ri) {
+    const fs::path& dir = run_dirs[ri];
+    auto run = measured[ri];
     // The reader's warnings and the ring check's are findings about the input, not progress:
     // printed with --quiet too, and recorded in report.md and summary.json beside the verdict.
     std::vector<std::string> run_warnings = run->warnings();
@@ -531,6 +611,8 @@ int close_loop_command(const std::vector<std::string>& args) {
     fo.measured_kinematics = ls.measured_kinematics;
     fo.kinematics.knot_spacing_s = ls.knot_spacing_s;
     fo.cache_size = 24;
+    if (user_inertia)
+      fo.undeclared_inertia_kgm2 = *user_inertia;
     auto fm = std::make_shared<ForwardModel>(ForwardModel::for_run(*run, jp, fo));
     CampaignRun cr;
     cr.name = run->conditions().name;
@@ -541,6 +623,11 @@ int close_loop_command(const std::vector<std::string>& args) {
     cr.inertia_declared = run->conditions().inertia_declared;
     input_warnings.push_back(run_warnings);
     input_defaults.push_back(run->filled_defaults());
+    if (user_inertia && !cr.inertia_declared)
+      for (auto& d : input_defaults.back())
+        if (d.rfind("inertia_kgm2 =", 0) == 0)
+          d = cat("inertia_kgm2: not in run.json; Stop/Rotating inertia = ", *user_inertia,
+                  " kg m^2 (", user_inertia_source, "), the start of the inertia calibration");
     for (const auto& m : run->missing_information())
       not_tested.push_back(cr.name + ": " + m);
     if (run->angle_source() == AngleSource::unknown) {

@@ -57,7 +57,9 @@ ForwardModel::for_run(const MeasuredRun& run, judder::JudderRunParameters p, Opt
   p.stop.line_pressure_bar = c.line_pressure_bar;
   p.stop.initial_temperature_C = c.initial_disc_temperature_C;
   p.stop.check(); // the run's conditions in the declared ranges of Stop/...
-  p.given_inertia_kgm2 = c.inertia_kgm2;
+  p.given_inertia_kgm2 = !c.inertia_declared && options.undeclared_inertia_kgm2 > 0
+                             ? options.undeclared_inertia_kgm2
+                             : c.inertia_kgm2;
   // a(0): the run's angle at its first sample, taken back to t = 0 with the first valid speed
   // (1 rpm = 6 deg/s).
   const auto& t = run.channels().time_s();

@@ -88,6 +88,82 @@ std::string all(const std::vector<std::string>& v) {
 
 } // namespace
 
+// ------------------------------------------------ close-loop: settings run.json would replace
+// The baseline file's Stop/Line pressure (Initial speed, Initial disc temperature) was replaced
+// by run.json's and recorded in parameters.prm as given; so was --set "Stop/Rotating inertia"
+// against a declared inertia_kgm2. Each is refused before any fit, naming the file or --set,
+// the entry and the run.json key (the runs) that govern.
+TEST(Probe5Commands, StopEntriesTheRunsGovernAreRefusedFromTheBaselineFileAndSet) {
+  const fs::path run = make_run("cl_run");
+  const fs::path out = tmp("cl_out");
+  fs::remove_all(out);
+  const auto loop = [&](const std::string& args, const std::string& log) {
+    return run_exe("close-loop " + run.string() + " --fast --quiet --output " + out.string() +
+                       " --set 'Close loop/Plots=false' " + args,
+                   "probe5-" + log);
+  };
+  const fs::path p30 =
+      write_file("cl_base_p30.prm", "subsection Stop\n  set Line pressure = 30\nend\n");
+  auto r = loop(p30.string(), "base-p30");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "parameter file '" + p30.string() +
+                           "' sets Stop/Line pressure = 30: close-loop takes Stop/Line pressure "
+                           "from each measured run's run.json (line_pressure_bar), so the "
+                           "file's value would not be used");
+  EXPECT_HAS(r.output, "its default, 45, is accepted");
+
+  // Two entries, in a .json baseline: both named.
+  const fs::path v = write_file("cl_base_v.json", R"({"Stop": {"Initial speed": 900,
+    "Initial disc temperature": 300}})");
+  r = loop(v.string(), "base-v");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "sets Stop/Initial speed = 900: close-loop takes Stop/Initial speed from "
+                       "each measured run's run.json (initial_speed_rpm); and Stop/Initial disc "
+                       "temperature = 300: close-loop takes Stop/Initial disc temperature from "
+                       "each measured run's run.json (initial_disc_temperature_C), so the "
+                       "file's values would not be used");
+  EXPECT_HAS(r.output, "(their defaults, 1200 and 50, are accepted)");
+  // The probe's cl_base_v.prm: Initial speed = 1200 is the default (accepted, as close-loop's
+  // own parameters.prm records it), the temperature is not.
+  const fs::path temp = write_file("cl_base_T.prm", "subsection Stop\n  set Initial speed = 1200\n"
+                                                    "  set Initial disc temperature = 300\nend\n");
+  r = loop(temp.string(), "base-T");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "sets Stop/Initial disc temperature = 300: close-loop takes Stop/Initial "
+                       "disc temperature from each measured run's run.json "
+                       "(initial_disc_temperature_C), so the file's value");
+  EXPECT_EQ(r.output.find("Stop/Initial speed"), std::string::npos) << r.output;
+
+  // The rotating inertia against a declared inertia_kgm2, by --set and by the file.
+  r = loop("--set 'Stop/Rotating inertia=100'", "set-inertia");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "--set 'Stop/Rotating inertia=100' sets Stop/Rotating inertia = 100 "
+                       "kg m^2, but every run's run.json declares inertia_kgm2, which close-loop "
+                       "uses instead ('probe5' (" +
+                           run.string() + "): 16.3 kg m^2)");
+  const fs::path inertia =
+      write_file("cl_base_I.prm", "subsection Stop\n  set Rotating inertia = 100\nend\n");
+  r = loop(inertia.string(), "base-inertia");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "parameter file '" + inertia.string() + "' sets Stop/Rotating inertia");
+
+  // A campaign where one run declares it: the declaring run is named, and the others for which
+  // the entry would be used.
+  const fs::path undeclared =
+      make_run("cl_run_undeclared", replace(replace(run_json, "  \"inertia_kgm2\": 16.3,\n", ""),
+                                            "\"probe5\"", "\"other\""));
+  r = run_exe("close-loop " + run.string() + " " + undeclared.string() +
+                  " --fast --quiet --output " + out.string() + " --set 'Stop/Rotating inertia=16'",
+              "probe5-set-inertia-campaign");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "but the run.json of 'probe5' (" + run.string() +
+                           "): 16.3 kg m^2 declares inertia_kgm2, which close-loop uses for it "
+                           "instead: the entry would be used only for the runs that do not "
+                           "declare it ('other' (" +
+                           undeclared.string() + "))");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // -------------------------------------------------------- the declared inertia against torque
 // inertia_kgm2 five times the rig's (the torque's impulse 0.2 times the angular momentum lost)
 // passed the factor-10 check without a word and ran to "not explained: speed_balance_Nm trend".

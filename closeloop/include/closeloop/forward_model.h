@@ -81,6 +81,10 @@ public:
     /// decay I omega' = -M_b (the synth's stop, and the close-loop before this option).
     bool measured_kinematics = true;
     common::DiscKinematics::Options kinematics;
+    /// for_run: [kg m^2] the rotating inertia of a run whose run.json does not declare
+    /// inertia_kgm2 (the user's Stop/Rotating inertia; the start of close-loop's inertia
+    /// calibration); 0: the reader's paper-rig default. A declared inertia_kgm2 is always used.
+    double undeclared_inertia_kgm2 = 0;
 
     /// The close-loop's screening resolution: model output at 2 kHz (at least the run's sample
     /// rate), integrator tolerance 1e-5 (the judder stage's default, at 10 kHz).
