@@ -32,6 +32,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -461,20 +462,66 @@ int close_loop_command(const std::vector<std::string>& args) {
                       " parameter files given; at most one baseline (.prm or .json)\n\n", usage));
   common::require(cl.has("--output"),
                   std::string("close-loop: --output DIR is required\n\n") + usage);
-  if (!prm_files.empty())
+  // The stop of each fit is the measured run's (ForwardModel::for_run): a --set of it, or the
+  // baseline file's value, would not be used, yet be recorded in the results' parameters as if
+  // it had been. The baseline file may hold an entry's default: close-loop's own parameters.prm
+  // records it (the file is accepted back), and it is what the results record anyway.
+  const std::pair<const char*, const char*> run_governed[] = {
+      {"Line pressure", "line_pressure_bar"},
+      {"Initial speed", "initial_speed_rpm"},
+      {"Initial disc temperature", "initial_disc_temperature_C"}};
+  common::ParameterHandler defaults;
+  declare(defaults);
+  const auto stop_value = [](common::ParameterHandler& h, const char* entry) {
+    h.enter_subsection("Stop");
+    const double v = h.get_double(entry);
+    h.leave_subsection();
+    return v;
+  };
+  // Stop/Rotating inertia as the user set it (else empty): the inertia of runs whose run.json
+  // does not declare inertia_kgm2; against a declared one, an error (below, per run).
+  std::optional<double> user_inertia;
+  std::string user_inertia_source;
+  if (!prm_files.empty()) {
     common::parse_parameter_file(prm, prm_files.front());
+    const std::string file = common::printable(prm_files.front());
+    std::string sets, defaults_text;
+    std::size_t n_set = 0;
+    for (const auto& [entry, key] : run_governed) {
+      const double given = stop_value(prm, entry), def = stop_value(defaults, entry);
+      if (given == def)
+        continue;
+      sets += cat(n_set ? "; and " : "", "Stop/", entry, " = ", given, ": close-loop takes Stop/",
+                  entry, " from each measured run's run.json (", key, ")");
+      defaults_text += cat(n_set ? " and " : "", def);
+      ++n_set;
+    }
+    const bool one = n_set == 1;
+    common::require(n_set == 0,
+                    cat("parameter file '", file, "' sets ", sets, ", so the file's ",
+                        one ? "value" : "values",
+                        " would not be used (yet be recorded in "
+                        "parameters.prm as if ",
+                        one ? "it" : "they", " had been); drop the ", one ? "entry" : "entries",
+                        " from the file (", one ? "its" : "their", " default", one ? "" : "s", ", ",
+                        defaults_text, ", ", one ? "is" : "are", " accepted), or change run.json"));
+    if (stop_value(prm, "Rotating inertia") != stop_value(defaults, "Rotating inertia")) {
+      user_inertia = stop_value(prm, "Rotating inertia");
+      user_inertia_source = "parameter file '" + file + "'";
+    }
+  }
   common::apply_overrides(prm, cl.values("--set"));
-  // The stop of each fit is the measured run's (ForwardModel::for_run): a --set of it was not
-  // used, yet recorded in the results' parameters as if it had been.
-  for (const auto& o : cl.values("--set"))
-    for (const auto& [entry, key] :
-         {std::pair<const char*, const char*>{"Stop/Line pressure", "line_pressure_bar"},
-          {"Stop/Initial speed", "initial_speed_rpm"},
-          {"Stop/Initial disc temperature", "initial_disc_temperature_C"}})
-      common::require(common::override_key(o) != entry,
-                      cat("--set '", common::printable(o), "': close-loop takes ", entry,
+  for (const auto& o : cl.values("--set")) {
+    for (const auto& [entry, key] : run_governed)
+      common::require(common::override_key(o) != std::string("Stop/") + entry,
+                      cat("--set '", common::printable(o), "': close-loop takes Stop/", entry,
                           " from each measured run's run.json (", key,
                           "), so the --set would not be used; drop it, or change run.json"));
+    if (common::override_key(o) == "Stop/Rotating inertia") {
+      user_inertia = stop_value(prm, "Rotating inertia");
+      user_inertia_source = "--set '" + common::printable(o) + "'";
+    }
+  }
   prm.enter_subsection("Output");
   prm.set("Quiet", "true");
   prm.set("Write analysis", "false");
@@ -511,9 +558,42 @@ int close_loop_command(const std::vector<std::string>& args) {
   // Per run: the reader's warnings (and the friction-ring check's), the defaults it filled.
   std::vector<std::vector<std::string>> input_warnings, input_defaults;
   std::set<std::string> names;
+  std::vector<std::shared_ptr<const MeasuredRun>> measured;
   for (const auto& dir : run_dirs) {
-    auto run = std::make_shared<const MeasuredRun>(MeasuredRun::read(dir));
-    require_usable_for_close_loop(*run, dir, ls.max_order);
+    measured.push_back(std::make_shared<const MeasuredRun>(MeasuredRun::read(dir)));
+    require_usable_for_close_loop(*measured.back(), dir, ls.max_order);
+  }
+  if (user_inertia) {
+    // A declared inertia_kgm2 is the model's (and is not calibrated): the user's
+    // Stop/Rotating inertia would not be used for that run, yet be recorded in parameters.prm.
+    std::string declaring, others;
+    for (std::size_t r = 0; r < measured.size(); ++r) {
+      const auto& c = measured[r]->conditions();
+      const std::string who = cat("'", c.name, "' (", common::printable(run_dirs[r].string()), ")");
+      if (c.inertia_declared)
+        declaring += cat(declaring.empty() ? "" : ", ", who, ": ", c.inertia_kgm2, " kg m^2");
+      else
+        others += (others.empty() ? "" : ", ") + who;
+    }
+    const std::string set =
+        cat(user_inertia_source, " sets Stop/Rotating inertia = ", *user_inertia, " kg m^2, but ");
+    common::require(declaring.empty() || !others.empty(),
+                    set +
+                        "every run's run.json declares inertia_kgm2, which close-loop uses "
+                        "instead (" +
+                        declaring +
+                        "): the entry would not be used; drop it, or remove inertia_kgm2 "
+                        "from run.json");
+    common::require(declaring.empty(),
+                    set + "the run.json of " + declaring +
+                        " declares inertia_kgm2, which close-loop uses for it instead: the "
+                        "entry would be used only for the runs that do not declare it (" +
+                        others +
+                        "); drop it, or remove inertia_kgm2 from the declaring runs' run.json");
+  }
+  for (std::size_t ri = 0; ri < run_dirs.size(); ++ri) {
+    const fs::path& dir = run_dirs[ri];
+    auto run = measured[ri];
     // The reader's warnings and the ring check's are findings about the input, not progress:
     // printed with --quiet too, and recorded in report.md and summary.json beside the verdict.
     std::vector<std::string> run_warnings = run->warnings();
@@ -531,6 +611,8 @@ int close_loop_command(const std::vector<std::string>& args) {
     fo.measured_kinematics = ls.measured_kinematics;
     fo.kinematics.knot_spacing_s = ls.knot_spacing_s;
     fo.cache_size = 24;
+    if (user_inertia)
+      fo.undeclared_inertia_kgm2 = *user_inertia;
     auto fm = std::make_shared<ForwardModel>(ForwardModel::for_run(*run, jp, fo));
     CampaignRun cr;
     cr.name = run->conditions().name;
@@ -541,6 +623,11 @@ int close_loop_command(const std::vector<std::string>& args) {
     cr.inertia_declared = run->conditions().inertia_declared;
     input_warnings.push_back(run_warnings);
     input_defaults.push_back(run->filled_defaults());
+    if (user_inertia && !cr.inertia_declared)
+      for (auto& d : input_defaults.back())
+        if (d.rfind("inertia_kgm2 =", 0) == 0)
+          d = cat("inertia_kgm2: not in run.json; Stop/Rotating inertia = ", *user_inertia,
+                  " kg m^2 (", user_inertia_source, "), the start of the inertia calibration");
     for (const auto& m : run->missing_information())
       not_tested.push_back(cr.name + ": " + m);
     if (run->angle_source() == AngleSource::unknown) {
@@ -817,8 +904,12 @@ int close_loop_command(const std::vector<std::string>& args) {
   sj["figures"] = have_plots;
 
   // ---- report.md ---------------------------------------------------------------------------
+  // Every name and free text (a run's name, a channel's, a warning with a file name) through
+  // common::markdown_text: a '|' in a run's name gave its table row an extra cell, a '<' or a
+  // backtick opened HTML or a code span.
+  const auto T = [](const std::string& text) { return common::markdown_text(text); };
   std::ostringstream md;
-  md << "# Close-loop report: " << campaign.run(0).name
+  md << "# Close-loop report: " << T(campaign.run(0).name)
      << (campaign.n_runs() > 1 ? cat(" and ", campaign.n_runs() - 1, " more run(s)") : "")
      << "\n\n";
   md << "| run | speed [rpm] | pressure [bar] | disc [C] | samples | phase from | inertia | "
@@ -826,7 +917,7 @@ int close_loop_command(const std::vector<std::string>& args) {
   for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
     const auto& cr = campaign.run(r);
     const auto& c = cr.run->conditions();
-    md << "| `" << cr.name << "` | " << fmt(c.initial_speed_rpm) << " | "
+    md << "| " << T(cr.name) << " | " << fmt(c.initial_speed_rpm) << " | "
        << fmt(c.line_pressure_bar) << " | " << fmt(c.initial_disc_temperature_C) << " | "
        << cr.run->channels().n_samples() << " | " << to_string(cr.run->angle_source()) << " | "
        << (cr.inertia_declared ? fmt(c.inertia_kgm2) + " kg m^2 (declared)" : "not declared")
@@ -840,7 +931,7 @@ int close_loop_command(const std::vector<std::string>& args) {
      << " resolution, "
      << (ls.measured_kinematics ? "driven by the measured kinematics" : "free speed decay") << "; "
      << campaign.n_judder_runs() << " judder runs, " << fmt(wall, 3) << " s wall.\n\n"
-     << "**Verdict: " << result.verdict << ".**\n\n";
+     << "**Verdict: " << T(result.verdict) << ".**\n\n";
   {
     // The reader's warnings qualify the verdict (an incomplete stop, a contradicted
     // declaration): next to it. The defaults it filled are listed after them.
@@ -854,7 +945,7 @@ int close_loop_command(const std::vector<std::string>& args) {
             "is on the data as read):\n\n";
       for (std::size_t r = 0; r < campaign.n_runs(); ++r)
         for (const auto& w : input_warnings[r])
-          md << "- `" << campaign.run(r).name << "`: " << w << "\n";
+          md << "- " << T(campaign.run(r).name) << ": " << T(w) << "\n";
       md << "\n";
     }
     if (any_default) {
@@ -862,7 +953,7 @@ int close_loop_command(const std::vector<std::string>& args) {
             "the paper's rig:\n\n";
       for (std::size_t r = 0; r < campaign.n_runs(); ++r)
         for (const auto& d : input_defaults[r])
-          md << "- `" << campaign.run(r).name << "`: " << d << "\n";
+          md << "- " << T(campaign.run(r).name) << ": " << T(d) << "\n";
       md << "\n";
     }
   }
@@ -873,30 +964,29 @@ int close_loop_command(const std::vector<std::string>& args) {
         "larger of the classical and the cluster-robust (time windows) standard deviation.\n\n"
      << "| calibration | default | calibrated |\n|---|---|---|\n";
   for (const auto& e : result.calibration)
-    md << "| " << e.effect << "." << e.parameter << (e.run.empty() ? "" : " [" + e.run + "]")
+    md << "| " << T(e.effect + "." + e.parameter + (e.run.empty() ? "" : " [" + e.run + "]"))
        << " | " << fmt(e.neutral) << " | " << pm(e) << " |\n";
   if (friction_cal) {
     const std::string reading = friction_cal->equivalent_velocity_reading(jp);
     md << "\nFriction curve's velocity reading after calibration: x of Eq. (15) scaled by "
        << fmt(std::pow(10.0, friction_cal->log10_speed_scale()), 4) << " relative to the "
        << "baseline's (" << judder::MagicFormulaFriction::to_string(jp.friction.velocity) << ")"
-       << (reading.empty() ? "" : ": that is the reading `" + reading + "`") << ".\n";
+       << (reading.empty() ? "" : ": that is the reading " + T(reading)) << ".\n";
   }
   md << "\nFeature excess (model error in noise units; 0 = noise only): default baseline "
      << fmt(result.excess_default) << ", calibrated " << fmt(result.excess_calibrated)
      << " (held-out windows " << fmt(result.excess_calibrated_held_out) << "), final "
      << fmt(result.excess_final) << " (held-out " << fmt(result.excess_final_held_out) << ").\n\n"
-     << "Signature of the default baseline's residual: " << result.signature_default.text
-     << ".\n\nSignature after calibration: " << result.signature_calibrated.text
-     << ".\n\nSignature of the final model: " << result.signature_final.text << ".\n\n";
+     << "Signature of the default baseline's residual: " << T(result.signature_default.text)
+     << ".\n\nSignature after calibration: " << T(result.signature_calibrated.text)
+     << ".\n\nSignature of the final model: " << T(result.signature_final.text) << ".\n\n";
   md << "Free-running check of the calibration (quasi-static stop I omega' = -2 mu P0 s R_e, "
         "without the measured kinematics): ";
   for (std::size_t r = 0; r < campaign.n_runs(); ++r) {
     const auto& j = jruns[r];
     auto v = [&](const char* k) { return j[k].is_null() ? NAN : j[k].get<double>(); };
-    md << (r ? "; " : "") << "`" << campaign.run(r).name << "` stop "
-       << fmt(v("stop_time_measured_s")) << " s measured, "
-       << fmt(v("stop_time_free_running_default_s")) << " s default, "
+    md << (r ? "; " : "") << T(campaign.run(r).name) << " stop " << fmt(v("stop_time_measured_s"))
+       << " s measured, " << fmt(v("stop_time_free_running_default_s")) << " s default, "
        << fmt(v("stop_time_free_running_calibrated_s")) << " s calibrated";
   }
   md << ".\n\n";
@@ -904,20 +994,21 @@ int close_loop_command(const std::vector<std::string>& args) {
   if (!not_tested.empty()) {
     md << "## What could not be tested\n\n";
     for (const auto& s : not_tested)
-      md << "- " << s << "\n";
+      md << "- " << T(s) << "\n";
     md << "\n";
   }
   if (!result.not_identifiable.empty()) {
     md << "## Not identifiable from these runs\n\n";
     for (const auto& s : result.not_identifiable)
-      md << "- " << s << "\n";
+      md << "- " << T(s) << "\n";
     md << "\n";
   }
 
   md << "## The search\n\n";
   for (std::size_t i = 0; i < result.steps.size(); ++i) {
     const auto& s = result.steps[i];
-    md << "Step " << i + 1 << (s.added.empty() ? " (nothing added)" : " (added: " + s.added + ")")
+    md << "Step " << i + 1
+       << (s.added.empty() ? " (nothing added)" : " (added: " + T(s.added) + ")")
        << "\n\n| rank | effect | fitted (± 1 sigma) | delta BIC | own signature | held-out "
           "RSS | outcome |\n|---|---|---|---|---|---|---|\n";
     for (std::size_t r = 0; r < s.candidates.size(); ++r) {
@@ -928,12 +1019,12 @@ int close_loop_command(const std::vector<std::string>& args) {
         ps += (j ? "; " : "") + a.parameters[j].parameter +
               (a.parameters[j].run.empty() ? "" : "[" + a.parameters[j].run + "]") + " = " +
               pm(a.parameters[j]);
-      md << "| " << r + 1 << " | (" << (entry ? entry->letter : "?") << ") " << a.effect << " | "
-         << ps << " | " << fmt(a.delta_bic) << " | " << fmt(a.own_signature, 2) << " | "
+      md << "| " << r + 1 << " | (" << (entry ? entry->letter : "?") << ") " << T(a.effect) << " | "
+         << T(ps) << " | " << fmt(a.delta_bic) << " | " << fmt(a.own_signature, 2) << " | "
          << (a.held_out_tested
                  ? fmt(a.held_out_rss_before, 6) + " -> " + fmt(a.held_out_rss_after, 6)
                  : "-")
-         << " | " << a.outcome << " |\n";
+         << " | " << T(a.outcome) << " |\n";
     }
     md << "\n";
   }
@@ -950,11 +1041,12 @@ int close_loop_command(const std::vector<std::string>& args) {
     md << "## Added effects (final fit on every window)\n\n| effect | parameter | value ± sigma "
           "(robust; classical; split-sample) | physical range | source |\n|---|---|---|---|---|\n";
     for (const auto& e : result.added_parameters)
-      md << "| " << e.effect << " | " << e.parameter << (e.run.empty() ? "" : " [" + e.run + "]")
-         << " | " << pm(e) << " (" << fmt(e.sigma_robust, 2) << "; " << fmt(e.sigma_classical, 2)
-         << "; " << fmt(e.sigma_split, 2) << ") | [" << fmt(e.plausible_lower) << ", "
-         << fmt(e.plausible_upper) << "] | " << e.prior_source
-         << (e.note.empty() ? "" : " — " + e.note) << " |\n";
+      md << "| " << T(e.effect) << " | "
+         << T(e.parameter + (e.run.empty() ? "" : " [" + e.run + "]")) << " | " << pm(e) << " ("
+         << fmt(e.sigma_robust, 2) << "; " << fmt(e.sigma_classical, 2) << "; "
+         << fmt(e.sigma_split, 2) << ") | [" << fmt(e.plausible_lower) << ", "
+         << fmt(e.plausible_upper) << "] | " << T(e.prior_source)
+         << (e.note.empty() ? "" : " — " + T(e.note)) << " |\n";
     md << "\n";
     for (const auto& e : result.added_parameters)
       if (e.effect == "thermo_mechanical_dtv") {
@@ -978,7 +1070,7 @@ int close_loop_command(const std::vector<std::string>& args) {
         const double fe = ls.fe_reference_um * dtv0_2 / ls.fe_reference_dtv0_um * energy /
                           ls.fe_reference_energy_J;
         md << "Beside the FE: the fitted 2nd-order DTV_T amplitude at the end of the stop "
-           << (e.run.empty() ? "" : "of `" + e.run + "` ") << "is " << pm(e)
+           << (e.run.empty() ? "" : "of " + T(e.run) + " ") << "is " << pm(e)
            << "; the FE stage's default T-M stop (" << fmt(ls.fe_reference_um)
            << " um at a 2nd-order DTV0 of " << fmt(ls.fe_reference_dtv0_um) << " um and "
            << fmt(ls.fe_reference_energy_J / 1e3) << " kJ) scaled to this run (DTV0 2nd order "
@@ -990,13 +1082,13 @@ int close_loop_command(const std::vector<std::string>& args) {
   if (!result.removed.empty()) {
     md << "Removed after the joint refit (back at neutral): ";
     for (std::size_t i = 0; i < result.removed.size(); ++i)
-      md << (i ? ", " : "") << result.removed[i];
+      md << (i ? ", " : "") << T(result.removed[i]);
     md << ".\n\n";
   }
   if (!result.notes.empty()) {
     md << "Notes:\n\n";
     for (const auto& n : result.notes)
-      md << "- " << n << "\n";
+      md << "- " << T(n) << "\n";
     md << "\n";
   }
 
@@ -1007,8 +1099,8 @@ int close_loop_command(const std::vector<std::string>& args) {
     const auto& d = result.errors_default[r];
     const auto& b = result.errors_calibrated[r];
     const auto& a = result.errors_final[r];
-    md << "### `" << campaign.run(r).name
-       << "`\n\n| channel | NRMSE default | calibrated (fit / "
+    md << "### " << T(campaign.run(r).name)
+       << "\n\n| channel | NRMSE default | calibrated (fit / "
           "held-out) | final (fit / held-out) | noise std |\n|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < b.all.channels.size(); ++i) {
       const std::string name = b.all.channels[i].channel;
@@ -1016,7 +1108,7 @@ int close_loop_command(const std::vector<std::string>& args) {
       for (const auto& c : d.all.channels)
         if (c.channel == name)
           def = c.nrmse;
-      md << "| `" << name << "` | " << fmt(def, 3) << " | " << fmt(b.fit.channels[i].nrmse, 3)
+      md << "| " << T(name) << " | " << fmt(def, 3) << " | " << fmt(b.fit.channels[i].nrmse, 3)
          << " / " << fmt(b.held_out.channels[i].nrmse, 3) << " | "
          << fmt(a.fit.channels[i].nrmse, 3) << " / " << fmt(a.held_out.channels[i].nrmse, 3)
          << " | " << fmt(b.all.channels[i].noise_std, 3) << " |\n";
@@ -1060,7 +1152,7 @@ int close_loop_command(const std::vector<std::string>& args) {
        << "![residuals before and after](residuals.png)\n\n"
        << "![order envelopes of the residual](residual_orders.png)\n\n";
   else
-    md << plot_note << ".\n\n";
+    md << T(plot_note) << ".\n\n";
   md << "Data: `channels_before_after.csv`, `residual_features.csv`"
      << (campaign.n_runs() > 1 ? " (run 1; the others in `runs/`)" : "")
      << ", `summary.json`; `calibrated_baseline.prm`, `fitted_effects.prm`.\n";
