@@ -206,6 +206,14 @@ struct ThermalProblem::Impl {
   double clamp_force(double t) const { // mean clamp force P_b s over [t, t + dt] [N]
     return history->mean_pressure_bar(t, t + dt) * 1e5 * piston_area;
   }
+  // One pad's friction torque per unit of mu P_b [N m per bar]: 1e5 s R_c, its clamp force per
+  // bar at its centroid radius. The stop's checks below sum it over the two pads.
+  static double torque_per_bar(const PadContactModel& pad, double piston_area_m2) {
+    return 1e5 * piston_area_m2 * pad.centroid().radial_m;
+  }
+  double torque_per_bar_both_pads() const {
+    return torque_per_bar(*pad_in, piston_area) + torque_per_bar(*pad_out, piston_area);
+  }
 
   // ---- inputs
   ParameterHandler& prm;
@@ -431,10 +439,8 @@ void ThermalProblem::Impl::read_parameters() {
 void ThermalProblem::Impl::check_history_torque() const {
   if (history_file.empty() || !history->has_torque())
     return;
-  double torque_per_factor = 0; // [N m] per unit of mu P_b [bar]: 1e5 s R_c, summed over the pads
-  for (const PadContactModel* pad : {pad_in.get(), pad_out.get()})
-    torque_per_factor += 1e5 * piston_area * pad->centroid().radial_m;
-  const double from_mu = torque_per_factor * history->mean_friction_power_factor(0.0, t_end);
+  const double from_mu =
+      torque_per_bar_both_pads() * history->mean_friction_power_factor(0.0, t_end);
   const double from_torque = history->mean_torque_power_W(0.0, t_end);
   if (!(from_mu > 0) || !(from_torque > 0))
     return; // a history without friction power is named by the reader
@@ -458,7 +464,7 @@ void ThermalProblem::Impl::check_stop_heating() {
   // The hotter face of the two (their pads may differ).
   double flux_factor = 0;
   for (const PadContactModel* pad : {pad_in.get(), pad_out.get()})
-    flux_factor = std::max(flux_factor, eta * 1e5 * piston_area * pad->centroid().radial_m /
+    flux_factor = std::max(flux_factor, eta * torque_per_bar(*pad, piston_area) /
                                             (pad->area() / pad->swept_area_fraction()));
   const SurfaceHeatingEstimate e =
       estimate_surface_heating(*history, t_end, flux_factor, materials->disc.effusivity());
@@ -479,9 +485,8 @@ void ThermalProblem::Impl::check_stop_heating() {
 // the disc's mean temperature with all the stop's heat kept (no cooling) bounds the faces from
 // below, and the larger of the two estimates is checked.
 void ThermalProblem::Impl::check_disc_heating(double disc_volume_m3) {
-  double power_per_factor = 0; // the disc's heat input [W] per unit of mu P_b omega [bar rad/s]
-  for (const PadContactModel* pad : {pad_in.get(), pad_out.get()})
-    power_per_factor += eta * 1e5 * piston_area * pad->centroid().radial_m;
+  // The disc's heat input [W] per unit of mu P_b omega [bar rad/s].
+  const double power_per_factor = eta * torque_per_bar_both_pads();
   const double heat_J = power_per_factor * history->mean_friction_power_factor(0.0, t_end) * t_end;
   const double rise =
       heat_J / (materials->disc.density * materials->disc.specific_heat * disc_volume_m3);
