@@ -7,6 +7,7 @@
 #include "common/errors.h"
 #include "common/file_input_checks.h"
 #include "common/json_file.h"
+#include "common/utf8.h"
 
 #include <nlohmann/json.hpp>
 
@@ -279,11 +280,8 @@ MeasuredRun MeasuredRun::read(const std::filesystem::path& folder) {
   c.description = r.string(root, "description", "description", std::string(), false);
   // The name titles the report and its figures: a label, not a text (100 000 characters made
   // the figure script fail on a raster overflow after the whole fit).
-  // Characters, not bytes: UTF-8 continuation bytes (10xxxxxx) do not start one.
-  const auto characters =
-      static_cast<std::size_t>(std::count_if(c.name.begin(), c.name.end(), [](char ch) {
-        return (static_cast<unsigned char>(ch) & 0xC0) != 0x80;
-      }));
+  // Characters, not bytes (a byte that is not UTF-8 counts one, as its escape shows).
+  const std::size_t characters = common::utf8_length(c.name);
   if (characters > max_name_length)
     throw InputError(cat(r.where("name"), ": ", characters,
                          " characters; expected a run's label of at most ", max_name_length,
@@ -523,7 +521,7 @@ void MeasuredRun::check_declared_conditions(const std::string& json_file, const 
     const double revs_speed =
         common::integrate_speed_deg(t, common::fill_gaps(t, speed)).back() / 360.0;
     const double revs_angle = (disc_angle_deg_.back() - disc_angle_deg_.front()) / 360.0;
-    if (revs_angle >= 1.0 && !(revs_speed >= 0.8 * revs_angle && revs_speed <= 1.25 * revs_angle))
+    if (common::speed_contradicts_angle(revs_speed, revs_angle))
       throw InputError(cat(file, ": column 'speed_rpm' integrates to ", revs_speed,
                            " revolutions over the record, the angle_deg channel to ", revs_angle,
                            ": speed_rpm must be the disc speed in rpm (rad/s reads 9.55 times "
@@ -789,14 +787,9 @@ void MeasuredRun::drop_pre_trigger(const std::string& file, std::vector<std::siz
     // pre_trigger_max_impulse_share of the record's torque impulse is braked: the pressure
     // channel rises late (delayed, shifted, another test's), not the logger early. Before:
     // the part was left out and the start speed, read after it, blamed on a unit ("rad/s?").
-    const std::vector<double> torque = common::fill_gaps(t, channels_.values("torque_Nm"));
-    double before = 0, total = 0;
-    for (std::size_t k = 1; k < t.size(); ++k) {
-      const double dI = 0.5 * (torque[k] + torque[k - 1]) * (t[k] - t[k - 1]);
-      total += dI;
-      if (k <= k_app)
-        before += dI;
-    }
+    const std::vector<double> impulse =
+        common::cumulative_trapezoid(t, common::fill_gaps(t, channels_.values("torque_Nm")));
+    const double before = impulse[k_app], total = impulse.back();
     const double n_first = start_speed_rpm();
     if (n_first > 0 && rpm[k_app] < (1.0 - pre_trigger_max_speed_loss) * n_first && total > 0 &&
         before > pre_trigger_max_impulse_share * total)
@@ -904,10 +897,8 @@ void MeasuredRun::check_stop_mechanics(const std::string& json_file,
     }
   if (k_end == t.size() || k_end < 2)
     return;
-  const std::vector<double> torque = common::fill_gaps(t, channels_.values("torque_Nm"));
-  double impulse = 0;
-  for (std::size_t k = 1; k <= k_end; ++k)
-    impulse += 0.5 * (torque[k] + torque[k - 1]) * (t[k] - t[k - 1]);
+  const double impulse =
+      common::cumulative_trapezoid(t, common::fill_gaps(t, channels_.values("torque_Nm")))[k_end];
   const double I = conditions_.inertia_kgm2;
   const double momentum = I * (n0 - speed[k_end]) * 2.0 * M_PI / 60.0;
   // The disc stops but the torque channel holds no braking impulse (all zeros: a transducer

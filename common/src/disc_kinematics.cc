@@ -41,12 +41,26 @@ std::vector<double> fill_gaps(const std::vector<double>& t, const std::vector<do
   return out;
 }
 
-std::vector<double> integrate_speed_deg(const std::vector<double>& t,
-                                        const std::vector<double>& speed_rpm) {
+std::vector<double> cumulative_trapezoid(const std::vector<double>& t,
+                                         const std::vector<double>& y) {
   std::vector<double> I(t.size(), 0.0);
   for (std::size_t k = 1; k < t.size(); ++k)
-    I[k] = I[k - 1] + 6.0 * 0.5 * (speed_rpm[k] + speed_rpm[k - 1]) * (t[k] - t[k - 1]);
+    I[k] = I[k - 1] + 0.5 * (y[k] + y[k - 1]) * (t[k] - t[k - 1]);
   return I;
+}
+
+std::vector<double> integrate_speed_deg(const std::vector<double>& t,
+                                        const std::vector<double>& speed_rpm) {
+  std::vector<double> I = cumulative_trapezoid(t, speed_rpm);
+  for (double& x : I)
+    x *= 6.0; // 1 rpm = 6 deg/s
+  return I;
+}
+
+bool speed_contradicts_angle(double revolutions_from_speed, double revolutions_from_angle) {
+  return revolutions_from_angle >= 1.0 &&
+         !(revolutions_from_speed >= 0.8 * revolutions_from_angle &&
+           revolutions_from_speed <= 1.25 * revolutions_from_angle);
 }
 
 std::vector<double> unwrap_encoder_angle(const std::vector<double>& t,

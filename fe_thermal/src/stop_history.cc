@@ -1,6 +1,7 @@
 #include "fe_thermal/stop_history.h"
 
 #include "common/csv_table.h"
+#include "common/disc_kinematics.h"
 #include "common/errors.h"
 #include "common/stop_ranges.h"
 
@@ -119,11 +120,9 @@ StopHistory StopHistory::read_csv(const std::filesystem::path& file, double t_en
     // The angle columns against the speed and the time axis: a speed_rpm in rad/s (9.55 times
     // less) or a time_s in ms (1000 times more) heated the disc from the wrong speed without a
     // word, the angle columns intact. The same tolerance as the measured-run reader's.
-    double revs_speed = 0;
-    for (std::size_t i = 1; i < t.size(); ++i)
-      revs_speed += 0.5 * (n[i] + n[i - 1]) * (t[i] - t[i - 1]) / 60.0;
+    const double revs_speed = common::integrate_speed_deg(t, n).back() / 360.0;
     const double revs_angle = (h.angle_.back() - h.angle_.front()) / 360.0;
-    if (revs_angle >= 1.0 && !(revs_speed >= 0.8 * revs_angle && revs_speed <= 1.25 * revs_angle))
+    if (common::speed_contradicts_angle(revs_speed, revs_angle))
       throw common::InputError(common::cat(
           f, ": column 'speed_rpm' integrates over time_s to ", revs_speed,
           " revolutions, the angle columns (angle_deg",

@@ -155,3 +155,33 @@ TEST(DiscKinematics, UnwrapsAnEncoderSampledBelowTwicePerRevolution) {
   for (int k = 0; k < 100; ++k)
     EXPECT_NEAR(u[k], 7200.0 * t[k] + 3.0, 1e-9);
 }
+
+// The trapezoid is exact for a linear integrand on any grid: a t + b t^2 / 2 at every sample.
+TEST(DiscKinematics, CumulativeTrapezoidIsExactForALinearIntegrandOnAnUnevenGrid) {
+  const std::vector<double> t{0.0, 0.013, 0.05, 0.051, 0.3, 1.7};
+  std::vector<double> y;
+  for (const double x : t)
+    y.push_back(40.0 - 7.0 * x);
+  const auto I = common::cumulative_trapezoid(t, y);
+  const auto deg = common::integrate_speed_deg(t, y); // y as a speed in rpm: 6 deg/s per rpm
+  ASSERT_EQ(I.size(), t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(I[k], 40.0 * t[k] - 3.5 * t[k] * t[k], 1e-12);
+    EXPECT_NEAR(deg[k], 6.0 * I[k], 1e-12);
+  }
+  EXPECT_TRUE(common::cumulative_trapezoid({}, {}).empty());
+}
+
+// The speed-against-angle tolerance every reader with both channels shares: [0.8, 1.25] times
+// the angle's revolutions, checked only over at least one revolution of angle.
+TEST(DiscKinematics, SpeedContradictsAngleOutsideItsToleranceOverOneRevolutionOrMore) {
+  EXPECT_FALSE(common::speed_contradicts_angle(10.0, 10.0));
+  EXPECT_FALSE(common::speed_contradicts_angle(8.0, 10.0));
+  EXPECT_FALSE(common::speed_contradicts_angle(12.5, 10.0));
+  EXPECT_TRUE(common::speed_contradicts_angle(7.99, 10.0));
+  EXPECT_TRUE(common::speed_contradicts_angle(12.51, 10.0));
+  EXPECT_TRUE(common::speed_contradicts_angle(10.0 / (30.0 / M_PI), 10.0)); // rad/s read as rpm
+  EXPECT_TRUE(common::speed_contradicts_angle(1000.0 * 10.0, 10.0));        // time_s in ms
+  EXPECT_TRUE(common::speed_contradicts_angle(std::nan(""), 10.0));
+  EXPECT_FALSE(common::speed_contradicts_angle(0.1, 0.99)); // under a revolution: not checked
+}

@@ -2,6 +2,7 @@
 // common::printable (common/errors.h) on the inputs a hostile user gives.
 #include "common/errors.h"
 #include "common/file_input_checks.h"
+#include "common/utf8.h"
 
 #include <gtest/gtest.h>
 
@@ -122,6 +123,24 @@ TEST(Printable, EscapesTheUnicodeBidirectionalControls) {
   // U+2013, the narrow no-break space U+202F, the word joiner U+2060, Arabic U+061B.
   for (const char* c : {"\u200d", "\u2013", "\u202f", "\u2060", "\u061b"})
     EXPECT_EQ(common::printable(c), c);
+}
+
+// Characters, not bytes, with the decoder printable() uses: a byte that is not UTF-8 counts one,
+// as printable() shows it as one escape.
+TEST(Utf8, CountsCharactersWithEachInvalidByteAsOne) {
+  EXPECT_EQ(common::utf8_length(""), 0u);
+  EXPECT_EQ(common::utf8_length("rig 7"), 5u);
+  EXPECT_EQ(common::utf8_length("30°C"), 4u);                    // 5 bytes
+  EXPECT_EQ(common::utf8_length("€ 日本 \xF0\x9F\x98\x80"), 6u); // 2-4 byte sequences
+  EXPECT_EQ(common::utf8_length("M\xfcller"), 6u);               // Latin-1
+  EXPECT_EQ(common::utf8_length("\x80\x80"), 2u);                // lone continuations
+  EXPECT_EQ(common::utf8_length("ab\xe2\x82"), 4u);              // a cut sequence: 2 bytes
+  EXPECT_EQ(common::utf8_length("\xc0\xaf"), 2u);                // overlong
+  EXPECT_EQ(common::utf8_sequence_length("\xe2\x82\xac", 0), 3u);
+  EXPECT_EQ(common::utf8_sequence_length("\xe2\x82", 0), 0u);
+  // Each invalid byte is one \xNN of printable(): the counts agree on such text.
+  const std::string bad = "\xff\xfe\x80";
+  EXPECT_EQ(common::utf8_length(bad), common::printable(bad).size() / 4);
 }
 
 // Fifth probe: run.json's name 'a|b`c*d_<script>' gave report.md's run table an extra cell.

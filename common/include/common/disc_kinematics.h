@@ -24,9 +24,21 @@ std::vector<double> fill_gaps(const std::vector<double>& t, const std::vector<do
 /// fewer than two samples.
 double median_spacing(const std::vector<double>& x);
 
+/// Cumulative trapezoidal integral of y over t, starting at 0 (a torque [N m] gives its impulse
+/// [N m s]). Pre: same lengths.
+std::vector<double> cumulative_trapezoid(const std::vector<double>& t,
+                                         const std::vector<double>& y);
+
 /// Cumulative trapezoidal integral of a speed [rpm] over t [s] in degrees, starting at 0.
 std::vector<double> integrate_speed_deg(const std::vector<double>& t,
                                         const std::vector<double>& speed_rpm);
+
+/// A speed channel's revolutions against an angle channel's over the same record: true when the
+/// angle covers at least one revolution and the speed's lie outside [0.8, 1.25] times them
+/// (more than a speed's calibration and a few revolutions' resolution: a speed in rad/s reads
+/// 9.55 times less, a time in ms 1000 times more). The one tolerance of every reader that has
+/// both (stop histories, measured runs).
+bool speed_contradicts_angle(double revolutions_from_speed, double revolutions_from_angle);
 
 /// Unwraps an encoder angle in [0, 360) (NaN = dropout) with the speed integral as the guide:
 /// between two valid samples i < j the disc turned by the encoder difference plus an unknown
