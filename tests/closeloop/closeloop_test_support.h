@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,6 +60,78 @@ write_run_folder(const fs::path& d, const std::string& json, const std::string& 
   std::ofstream(d / "channels.csv") << channels;
   std::ofstream(d / "dtv0.csv") << uniform_dtv0();
   return d;
+}
+
+/// The small stop of the reader tests, run.json: 600 rpm -> 0 at 40 bar and 50 °C, 500 Hz, one
+/// thermocouple temp_inner_C on the inner face at 95.7 mm; inertia_kgm2 declared when given (its
+/// text, e.g. "16.3"), disc_angle_at_t0_deg 0 unless angle_at_t0 is false. The tests edit the
+/// text with replace(), so its layout is part of the interface.
+inline std::string small_stop_json(const std::string& name,
+                                   const std::string& inertia_kgm2 = "",
+                                   bool angle_at_t0 = true) {
+  std::string s = "{\n  \"format\": \"brake-dyno-run/1\",\n  \"name\": \"" + name +
+                  "\",\n  \"initial_speed_rpm\": 600.0,\n  \"line_pressure_bar\": 40.0,\n"
+                  "  \"initial_disc_temperature_C\": 50.0,\n";
+  if (!inertia_kgm2.empty())
+    s += "  \"inertia_kgm2\": " + inertia_kgm2 + ",\n";
+  s += "  \"sample_rate_Hz\": 500.0,\n";
+  if (angle_at_t0)
+    s += "  \"disc_angle_at_t0_deg\": 0.0,\n";
+  return s + "  \"thermocouples\": [{\"channel\": \"temp_inner_C\", \"face\": \"inner\", "
+             "\"radius_mm\": 95.7,\n                     \"angle_deg\": 0.0}]\n}\n";
+}
+
+/// Its channels.csv: 600 rpm -> 0 in 2 s (300 rpm/s) at 40 bar and 500 N m while the disc turns,
+/// sampled at 500 Hz to 2.4 s; temp_inner_C reads temp_start_C + 20 K/s t to 2 s (a soaked disc
+/// warming up); the pressure, and nothing else, is 0 before t_pressure.
+inline std::string small_stop_channels(double temp_start_C = 50.0, double t_pressure = 0.0) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "time_s,speed_rpm,pressure_bar,torque_Nm,temp_inner_C\n";
+  for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
+    const double t = k * 0.002;
+    const double n = std::max(0.0, 600.0 - 300.0 * t);
+    os << t << "," << n << "," << (n > 0 && t >= t_pressure - 1e-12 ? 40.0 : 0.0) << ","
+       << (n > 0 ? 500.0 : 0.0) << "," << temp_start_C + 20.0 * std::min(t, 2.0) << "\n";
+  }
+  return os.str();
+}
+
+/// The cheap measured run of the command tests: `synth` of a 300 rpm stop at 1 kHz into `run`.
+inline ExeResult synth_small_run(const fs::path& run, const std::string& log_name) {
+  return run_exe("synth --quiet --set 'Stop/Initial speed=300' --set 'Measured run/Model output "
+                 "rate=4000' --set 'Measured run/Sample rate=1000' --output " +
+                     run.string(),
+                 log_name);
+}
+
+/// run.json of the run folder `run`, edited in place by `edit`.
+inline void edit_run_json(const fs::path& run, const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json j;
+  {
+    std::ifstream in(run / "run.json");
+    in >> j;
+  }
+  edit(j);
+  std::ofstream(run / "run.json") << j.dump(2);
+}
+
+/// `close-loop <run> --output <out> --fast --quiet` with effect (a) only, no plots, and `extra`.
+inline ExeResult close_loop_fast(const fs::path& run,
+                                 const fs::path& out,
+                                 const std::string& log_name,
+                                 const std::string& extra = "") {
+  return run_exe("close-loop " + run.string() + " --output " + out.string() +
+                     " --fast --quiet --effects a --set 'Close loop/Plots=false' " + extra,
+                 log_name);
+}
+
+/// The messages, one a line (a failure's context).
+inline std::string all(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v)
+    s += x + "\n";
+  return s;
 }
 
 /// The InputError MeasuredRun::read(d) throws (a test failure if it reads).
@@ -155,3 +229,8 @@ inline nlohmann::json synth_campaign_and_close(const fs::path& folder,
 }
 
 } // namespace closeloop_test
+
+/// A message that must contain a fragment.
+#define EXPECT_HAS(msg, fragment)                                                                  \
+  EXPECT_NE(std::string(msg).find(fragment), std::string::npos)                                    \
+      << "message '" << (msg) << "' lacks '" << (fragment) << "'"

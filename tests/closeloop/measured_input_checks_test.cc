@@ -103,17 +103,6 @@ fs::path make_run(const std::string& name,
                                           json, ch);
 }
 
-std::string all(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v)
-    s += x + "\n";
-  return s;
-}
-
-#define EXPECT_HAS(msg, fragment)                                                                  \
-  EXPECT_NE(std::string(msg).find(fragment), std::string::npos)                                    \
-      << "message '" << (msg) << "' lacks '" << (fragment) << "'"
-
 judder::JudderRunParameters default_judder() {
   common::ParameterHandler prm;
   judder::JudderRunParameters::declare(prm);
@@ -129,7 +118,7 @@ judder::JudderRunParameters default_judder() {
 TEST(MeasuredInputChecks, ARecordStartingAt100SecondsIsReadFromItsFirstSampleWithAWarning) {
   const MeasuredRun plain = MeasuredRun::read(make_run("t0_plain"));
   const MeasuredRun later = MeasuredRun::read(make_run("t0_100", run_json, channels(100.0)));
-  ASSERT_EQ(later.warnings().size(), 1u) << all(later.warnings());
+  ASSERT_EQ(later.warnings().size(), 1u) << closeloop_test::all(later.warnings());
   EXPECT_HAS(later.warnings().front(), "column 'time_s' starts at 100 s");
   EXPECT_HAS(later.warnings().front(), "relative to the first sample");
   ASSERT_EQ(later.channels().n_samples(), plain.channels().n_samples());
@@ -145,7 +134,7 @@ TEST(MeasuredInputChecks, ARecordStartingAt100SecondsIsReadFromItsFirstSampleWit
   EXPECT_NEAR(fm.judder_parameters().stop.initial_speed_rpm, 600.0, 3.0);
   // A first sample just after the brake application stays where it is, without a word.
   const MeasuredRun soon = MeasuredRun::read(make_run("t0_soon", run_json, channels(0.05)));
-  EXPECT_TRUE(soon.warnings().empty()) << all(soon.warnings());
+  EXPECT_TRUE(soon.warnings().empty()) << closeloop_test::all(soon.warnings());
   EXPECT_DOUBLE_EQ(soon.channels().time_s().front(), 0.05);
 }
 
@@ -158,7 +147,7 @@ TEST(MeasuredInputChecks, APreTriggerPartBeforeTheBrakeApplicationIsLeftOutWithA
   const MeasuredRun plain = MeasuredRun::read(make_run("pre_plain"));
   const MeasuredRun pre = MeasuredRun::read(
       make_run("pre_trigger", run_json, channels(0.0, 1.0, Angle::none, false, 0.55)));
-  ASSERT_EQ(pre.warnings().size(), 1u) << all(pre.warnings());
+  ASSERT_EQ(pre.warnings().size(), 1u) << closeloop_test::all(pre.warnings());
   EXPECT_HAS(pre.warnings().front(), "the brake is applied at time_s = 0.55 s (line 277:");
   EXPECT_HAS(pre.warnings().front(), "the 275 samples before it (a pre-trigger part) are left out");
   EXPECT_HAS(pre.warnings().front(),
@@ -186,7 +175,7 @@ TEST(MeasuredInputChecks, APreTriggerPartBeforeTheBrakeApplicationIsLeftOutWithA
   // at the application already.
   const MeasuredRun neg = MeasuredRun::read(
       make_run("pre_negative", run_json, channels(-0.55, 1.0, Angle::none, false, 0.55)));
-  ASSERT_EQ(neg.warnings().size(), 1u) << all(neg.warnings());
+  ASSERT_EQ(neg.warnings().size(), 1u) << closeloop_test::all(neg.warnings());
   EXPECT_HAS(neg.warnings().front(), "(0 deg later: 0 deg)");
   ASSERT_EQ(neg.channels().n_samples(), plain.channels().n_samples());
   EXPECT_NEAR(neg.channels().time_s().front(), 0.0, 1e-9);
@@ -194,7 +183,7 @@ TEST(MeasuredInputChecks, APreTriggerPartBeforeTheBrakeApplicationIsLeftOutWithA
   // A pressure reaching half its level within 0.1 s of the first sample: kept as it is.
   const MeasuredRun soon = MeasuredRun::read(
       make_run("pre_short", run_json, channels(0.0, 1.0, Angle::none, false, 0.06)));
-  EXPECT_TRUE(soon.warnings().empty()) << all(soon.warnings());
+  EXPECT_TRUE(soon.warnings().empty()) << closeloop_test::all(soon.warnings());
   EXPECT_EQ(soon.channels().n_samples(), plain.channels().n_samples() + 30);
 }
 
@@ -224,15 +213,15 @@ TEST(MeasuredInputChecks, ASampleRateTheTimeAxisContradictsByNoUnitWarns) {
   // 400 Hz declared, 500 Hz recorded: not a unit, a declaration to check (warning).
   const MeasuredRun run = MeasuredRun::read(make_run(
       "rate400", replace(run_json, "\"sample_rate_Hz\": 500.0", "\"sample_rate_Hz\": 400")));
-  EXPECT_HAS(all(run.warnings()), "declares sample_rate_Hz = 400 Hz");
-  EXPECT_HAS(all(run.warnings()), "more than sampling jitter explains");
+  EXPECT_HAS(closeloop_test::all(run.warnings()), "declares sample_rate_Hz = 400 Hz");
+  EXPECT_HAS(closeloop_test::all(run.warnings()), "more than sampling jitter explains");
 }
 
 // -------------------------------------------------------------------------- the angle channel
 TEST(MeasuredInputChecks, AConsistentEncoderDitheringAtStandstillReadsWithoutWarnings) {
   const MeasuredRun run =
       MeasuredRun::read(make_run("encoder", run_json, channels(0.0, 1.0, Angle::encoder)));
-  EXPECT_TRUE(run.warnings().empty()) << all(run.warnings());
+  EXPECT_TRUE(run.warnings().empty()) << closeloop_test::all(run.warnings());
   EXPECT_EQ(run.angle_source(), closeloop::AngleSource::encoder);
   EXPECT_NEAR(run.disc_angle_deg()[500], angle_at(1.0), 1e-6);
 }
@@ -261,7 +250,7 @@ TEST(MeasuredInputChecks, ABackwardsAngleChannelIsAnErrorNamingLineValueAndTheDi
 TEST(MeasuredInputChecks, ASpeedWithEveryOtherSampleMissingIsBridgedWithAWarning) {
   const fs::path d = make_run("speed_gap", run_json, channels(0.0, 1.0, Angle::encoder, true));
   const MeasuredRun run = MeasuredRun::read(d);
-  ASSERT_EQ(run.warnings().size(), 1u) << all(run.warnings());
+  ASSERT_EQ(run.warnings().size(), 1u) << closeloop_test::all(run.warnings());
   EXPECT_HAS(run.warnings().front(), "column 'speed_rpm' has 49.9"); // 600 of 1201 rows
   EXPECT_HAS(run.warnings().front(), "bridged linearly");
   EXPECT_NO_THROW(closeloop::require_usable_for_close_loop(run, d, 3));

@@ -52,10 +52,6 @@ fs::path make_run(const std::string& name,
                                           ch);
 }
 
-#define EXPECT_HAS(msg, fragment)                                                                  \
-  EXPECT_NE(std::string(msg).find(fragment), std::string::npos)                                    \
-      << "message '" << (msg) << "' lacks '" << (fragment) << "'"
-
 } // namespace
 
 TEST(HostileRuns, ACompleteStopReadsWithoutWarnings) {

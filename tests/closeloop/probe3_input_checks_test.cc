@@ -23,57 +23,21 @@ using closeloop::MeasuredRun;
 using closeloop_test::read_error;
 using closeloop_test::replace;
 using closeloop_test::run_exe;
+using closeloop_test::small_stop_channels;
 
 namespace {
 
-const char* run_json = R"({
-  "format": "brake-dyno-run/1",
-  "name": "probe3",
-  "initial_speed_rpm": 600.0,
-  "line_pressure_bar": 40.0,
-  "initial_disc_temperature_C": 50.0,
-  "sample_rate_Hz": 500.0,
-  "disc_angle_at_t0_deg": 0.0,
-  "thermocouples": [{"channel": "temp_inner_C", "face": "inner", "radius_mm": 95.7,
-                     "angle_deg": 0.0}]
-}
-)";
-
-// A complete stop: 600 rpm -> 0 in 2 s at 40 bar and 500 N m, 500 Hz, the thermocouple
-// temp_inner_C reading `t0` + 20 K/s * t (a soaked disc at t0 warming up).
-std::string channels(double t0 = 50.0) {
-  std::ostringstream os;
-  os.precision(12);
-  os << "time_s,speed_rpm,pressure_bar,torque_Nm,temp_inner_C\n";
-  for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
-    const double t = k * 0.002;
-    const double n = std::max(0.0, 600.0 - 300.0 * t);
-    os << t << "," << n << "," << (n > 0 ? 40.0 : 0.0) << "," << (n > 0 ? 500.0 : 0.0) << ","
-       << t0 + 20.0 * std::min(t, 2.0) << "\n";
-  }
-  return os.str();
-}
+const std::string run_json = closeloop_test::small_stop_json("probe3");
 
 fs::path make_run(const std::string& name,
                   const std::string& json = run_json,
-                  const std::string& ch = channels(),
+                  const std::string& ch = small_stop_channels(),
                   const std::string& dtv0 = closeloop_test::uniform_dtv0()) {
   const fs::path d = closeloop_test::write_run_folder(
       fs::path(BRAKE_TEST_TMP) / "probe3_input_checks" / name, json, ch);
   std::ofstream(d / "dtv0.csv") << dtv0;
   return d;
 }
-
-std::string all(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v)
-    s += x + "\n";
-  return s;
-}
-
-#define EXPECT_HAS(msg, fragment)                                                                  \
-  EXPECT_NE(std::string(msg).find(fragment), std::string::npos)                                    \
-      << "message '" << (msg) << "' lacks '" << (fragment) << "'"
 
 // dtv0.csv rows at `radii` (in the file's unit), inner = a + b sin(2 phi), outer = a - b sin(phi)
 // [um], scaled by `scale`.
@@ -100,7 +64,7 @@ std::string dtv0(const std::vector<double>& radii, double scale, bool zero = fal
 TEST(Probe3MeasuredRun, AStartTemperatureTheThermocouplesContradictIsAnErrorWithAUnitHint) {
   // Consistent: 50 C declared, 50 C read (the surface warming by 20 K/s): no word.
   const MeasuredRun ok = MeasuredRun::read(make_run("temp_ok"));
-  EXPECT_TRUE(ok.warnings().empty()) << all(ok.warnings());
+  EXPECT_TRUE(ok.warnings().empty()) << closeloop_test::all(ok.warnings());
 
   std::string e =
       read_error(make_run("temp_contra", replace(run_json, "\"initial_disc_temperature_C\": 50.0",
@@ -121,24 +85,26 @@ TEST(Probe3MeasuredRun, AStartTemperatureTheThermocouplesContradictIsAnErrorWith
                                           "\"initial_disc_temperature_C\": 122.0")));
   EXPECT_HAS(e, "initial_disc_temperature_C in degrees Fahrenheit? (122 F = 50 C)");
 
-  e = read_error(make_run("temp_ch_kelvin", run_json, channels(323.15)));
+  e = read_error(make_run("temp_ch_kelvin", run_json, small_stop_channels(323.15)));
   EXPECT_HAS(e, "column 'temp_inner_C' in kelvin?");
 
   // A channel in F, 72 K from the declaration: below the 100 K of an error by distance, an
   // error by the unit it fits.
-  e = read_error(make_run("temp_ch_F", run_json, channels(122.0)));
+  e = read_error(make_run("temp_ch_F", run_json, small_stop_channels(122.0)));
   EXPECT_HAS(e, "column 'temp_inner_C' at 122.08 C");
   EXPECT_HAS(e, "column 'temp_inner_C' in degrees Fahrenheit?");
 
   // Moderately apart (45 K, no unit fits): a warning; the model starts from the declaration.
-  const MeasuredRun warm = MeasuredRun::read(make_run("temp_warm", run_json, channels(95.0)));
-  ASSERT_EQ(warm.warnings().size(), 1u) << all(warm.warnings());
+  const MeasuredRun warm =
+      MeasuredRun::read(make_run("temp_warm", run_json, small_stop_channels(95.0)));
+  ASSERT_EQ(warm.warnings().size(), 1u) << closeloop_test::all(warm.warnings());
   EXPECT_HAS(warm.warnings().front(), "initial_disc_temperature_C = 50 C, but ");
   EXPECT_HAS(warm.warnings().front(), "the thermal model starts from the declared value");
   EXPECT_DOUBLE_EQ(warm.conditions().initial_disc_temperature_C, 50.0);
   // 25 K apart (the surface's heating in the first 0.01 s, a soak's spread): no word.
-  const MeasuredRun near = MeasuredRun::read(make_run("temp_near", run_json, channels(75.0)));
-  EXPECT_TRUE(near.warnings().empty()) << all(near.warnings());
+  const MeasuredRun near =
+      MeasuredRun::read(make_run("temp_near", run_json, small_stop_channels(75.0)));
+  EXPECT_TRUE(near.warnings().empty()) << closeloop_test::all(near.warnings());
 }
 
 // --------------------------------------------------------------------- a sensor's channel name
@@ -195,7 +161,7 @@ TEST(Probe3MeasuredRun, ASensorOffTheFrictionRingIsAnErrorAndOneBesideItAWarning
   EXPECT_HAS(e, "radius_mm in metres? (0.0957 m = 95.7 mm)");
   // 5 mm beyond the pads (the disc's rim): a warning naming the key.
   const auto w = check(make_run("ring_rim", radius("125")));
-  ASSERT_EQ(w.size(), 1u) << all(w);
+  ASSERT_EQ(w.size(), 1u) << closeloop_test::all(w);
   EXPECT_HAS(w.front(), "key 'thermocouples[0].radius_mm' = 125 mm");
   EXPECT_HAS(w.front(), "5 mm outside the friction ring");
   // The ring is the model's: the same sensor inside a larger brake's pads passes.
@@ -211,13 +177,13 @@ TEST(Probe3MeasuredRun, ASensorOffTheFrictionRingIsAnErrorAndOneBesideItAWarning
 // run can still be fitted).
 TEST(Probe3MeasuredRun, AZeroOrMillimetreDtv0AndRingsInMetresGetWarnings) {
   const common::BrakeGeometry brake;
-  const MeasuredRun ok =
-      MeasuredRun::read(make_run("dtv_ok", run_json, channels(), dtv0({80, 95.7, 115}, 1.0)));
-  EXPECT_TRUE(ok.warnings().empty()) << all(ok.warnings());
+  const MeasuredRun ok = MeasuredRun::read(
+      make_run("dtv_ok", run_json, small_stop_channels(), dtv0({80, 95.7, 115}, 1.0)));
+  EXPECT_TRUE(ok.warnings().empty()) << closeloop_test::all(ok.warnings());
 
   const MeasuredRun zero = MeasuredRun::read(
-      make_run("dtv_zero", run_json, channels(), dtv0({80, 95.7, 115}, 1.0, true)));
-  ASSERT_EQ(zero.warnings().size(), 1u) << all(zero.warnings());
+      make_run("dtv_zero", run_json, small_stop_channels(), dtv0({80, 95.7, 115}, 1.0, true)));
+  ASSERT_EQ(zero.warnings().size(), 1u) << closeloop_test::all(zero.warnings());
   EXPECT_HAS(zero.warnings().front(), "dtv0.csv: zero DTV0");
   EXPECT_HAS(zero.warnings().front(), "of its 3 radii (every value 0)");
   EXPECT_HAS(zero.warnings().front(), "nothing excites the judder");
@@ -227,22 +193,24 @@ TEST(Probe3MeasuredRun, AZeroOrMillimetreDtv0AndRingsInMetresGetWarnings) {
   for (int a = 0; a < 360; a += 30)
     wobble += std::to_string(a) + ",95.7," + std::to_string(30 * std::cos(a * M_PI / 180)) + "," +
               std::to_string(-30 * std::cos(a * M_PI / 180)) + "\n";
-  const MeasuredRun axial = MeasuredRun::read(make_run("dtv_axial", run_json, channels(), wobble));
-  ASSERT_EQ(axial.warnings().size(), 1u) << all(axial.warnings());
+  const MeasuredRun axial =
+      MeasuredRun::read(make_run("dtv_axial", run_json, small_stop_channels(), wobble));
+  ASSERT_EQ(axial.warnings().size(), 1u) << closeloop_test::all(axial.warnings());
   EXPECT_HAS(axial.warnings().front(), "zero DTV0");
   EXPECT_HAS(axial.warnings().front(), "(largest run-out 30 um, inner = -outer)");
 
-  const MeasuredRun mm =
-      MeasuredRun::read(make_run("dtv_mm", run_json, channels(), dtv0({80, 95.7, 115}, 1e-3)));
-  ASSERT_EQ(mm.warnings().size(), 1u) << all(mm.warnings());
+  const MeasuredRun mm = MeasuredRun::read(
+      make_run("dtv_mm", run_json, small_stop_channels(), dtv0({80, 95.7, 115}, 1e-3)));
+  ASSERT_EQ(mm.warnings().size(), 1u) << closeloop_test::all(mm.warnings());
   EXPECT_HAS(mm.warnings().front(), "dtv0.csv: the largest run-out is 0.0249");
   EXPECT_HAS(mm.warnings().front(), "millimetres? (x 1000: 24.9");
 
-  const fs::path m = make_run("dtv_metres", run_json, channels(), dtv0({0.08, 0.0957, 0.115}, 1.0));
+  const fs::path m =
+      make_run("dtv_metres", run_json, small_stop_channels(), dtv0({0.08, 0.0957, 0.115}, 1.0));
   const MeasuredRun metres = MeasuredRun::read(m);
-  EXPECT_TRUE(metres.warnings().empty()) << all(metres.warnings());
+  EXPECT_TRUE(metres.warnings().empty()) << closeloop_test::all(metres.warnings());
   const auto w = closeloop::check_radii_against_friction_ring(metres, m, brake);
-  ASSERT_EQ(w.size(), 3u) << all(w);
+  ASSERT_EQ(w.size(), 3u) << closeloop_test::all(w);
   EXPECT_HAS(w[0], "dtv0.csv: the ring at radius_mm = 0.08 is 65.92 mm inside the friction ring");
   EXPECT_HAS(w[0], "radius_mm in metres? (0.08 m = 80 mm)");
 }
@@ -254,23 +222,12 @@ TEST(Probe3Commands, CloseLoopRecordsTheReadersWarningsAndPrintsThemWithQuiet) {
   const fs::path dir = fs::path(BRAKE_TEST_TMP) / "probe3_input_checks" / "quiet";
   fs::remove_all(dir);
   const fs::path run = dir / "run";
-  auto r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --set 'Measured run/Model output "
-                   "rate=4000' --set 'Measured run/Sample rate=1000' --output " +
-                       run.string(),
-                   "probe3-quiet-synth");
+  auto r = closeloop_test::synth_small_run(run, "probe3-quiet-synth");
   ASSERT_EQ(r.status, 0) << r.output;
-  {
-    // An unknown key: a reader warning.
-    std::ifstream in(run / "run.json");
-    nlohmann::json j;
-    in >> j;
-    j["operator"] = "night shift";
-    std::ofstream(run / "run.json") << j.dump(2);
-  }
+  // An unknown key: a reader warning.
+  closeloop_test::edit_run_json(run, [](nlohmann::json& j) { j["operator"] = "night shift"; });
   const fs::path out = dir / "loop";
-  r = run_exe("close-loop " + run.string() + " --output " + out.string() +
-                  " --fast --quiet --effects a --set 'Close loop/Plots=false'",
-              "probe3-quiet-loop");
+  r = closeloop_test::close_loop_fast(run, out, "probe3-quiet-loop");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_HAS(r.output,
              "[close-loop] warning: " + (run / "run.json").string() + ": unknown key 'operator'");
@@ -353,7 +310,7 @@ TEST(Probe3Commands, SynthNamesTheSettingThatMakesAnUnreadableRun) {
 // disc stops ran to a verdict without a word; a 0.5 s hole in time_s likewise; a hexadecimal
 // number was read as decimal; CR-only line ends read as one header line ("duplicate column").
 TEST(Probe4MeasuredRun, ChannelsThatShowNoBrakingOrLostRowsAreNamed) {
-  const std::string ch = channels();
+  const std::string ch = small_stop_channels();
   std::string zero_p, zero_m;
   {
     std::istringstream in(ch);
@@ -386,7 +343,7 @@ TEST(Probe4MeasuredRun, ChannelsThatShowNoBrakingOrLostRowsAreNamed) {
         holed += line + "\n";
   }
   const MeasuredRun h = MeasuredRun::read(make_run("p4_time_gap", run_json, holed));
-  ASSERT_EQ(h.warnings().size(), 1u) << all(h.warnings());
+  ASSERT_EQ(h.warnings().size(), 1u) << closeloop_test::all(h.warnings());
   EXPECT_HAS(h.warnings().front(), "channels.csv, column 'time_s': a gap of 0.5 s between line ");
   EXPECT_HAS(h.warnings().front(), "about 249 samples missing");
 
@@ -422,7 +379,7 @@ TEST(Probe4MeasuredRun, ARunNameTooLongIsRefusedAndControlCharactersAreEscaped) 
   const MeasuredRun r = MeasuredRun::read(
       make_run("p4_name_ctrl", replace(run_json, "\"probe3\"", "\"a\\u0000b\\u001b[31mred\"")));
   EXPECT_EQ(r.conditions().name, "a\\x00b\\x1b[31mred");
-  ASSERT_EQ(r.warnings().size(), 1u) << all(r.warnings());
+  ASSERT_EQ(r.warnings().size(), 1u) << closeloop_test::all(r.warnings());
   EXPECT_HAS(r.warnings().front(), "key 'name': control characters or bytes that are not UTF-8");
 }
 
@@ -438,7 +395,7 @@ TEST(Probe4MeasuredRun, ADtv0BeyondAnyDiscIsAnError) {
       big += std::to_string(a) + "," + std::to_string(r) + "," + std::to_string(v) + "," +
              std::to_string(v) + "\n";
     }
-  const std::string e = read_error(make_run("p4_dtv_huge", run_json, channels(), big));
+  const std::string e = read_error(make_run("p4_dtv_huge", run_json, small_stop_channels(), big));
   EXPECT_HAS(e, "dtv0.csv: DTV0 is 2363.5"); // (4 x 600 sin 80 deg: the 10 deg samples)
   EXPECT_HAS(e, "beyond any brake disc's thickness variation (at most 1000 um");
 }
@@ -487,8 +444,8 @@ TEST(Probe4Commands, SettingsThatWouldNotApplyAndForeignBytesAreNamed) {
   EXPECT_HAS(r.output, "hot.csv:9, column 'temp_inner_C': 5000 deg C, outside [-100, 1500] deg C");
   EXPECT_FALSE(fs::exists(dir / "synth"));
 
-  const fs::path latin =
-      make_run("p4_latin1", run_json, replace(channels(), "torque_Nm,", "torque_N\xb7m,"));
+  const fs::path latin = make_run("p4_latin1", run_json,
+                                  replace(small_stop_channels(), "torque_Nm,", "torque_N\xb7m,"));
   r = run_exe("close-loop " + latin.string() + " --fast --quiet --output " +
                   (dir / "loop-latin").string(),
               "p4-cl-latin1");

@@ -22,6 +22,7 @@ using closeloop::MeasuredRun;
 using closeloop_test::read_error;
 using closeloop_test::replace;
 using closeloop_test::run_exe;
+using closeloop_test::small_stop_channels;
 
 namespace {
 
@@ -30,33 +31,7 @@ namespace {
 // its standstill (5 % of it: 28.8 rpm at t = 1.904 s) the torque's impulse is 952 N m s, the
 // angular speed lost (585.6 - 28.8) 2 pi / 60 = 58.31 rad/s: the inertia the stop implies is
 // 16.327 kg m^2.
-const char* run_json = R"({
-  "format": "brake-dyno-run/1",
-  "name": "probe5",
-  "initial_speed_rpm": 600.0,
-  "line_pressure_bar": 40.0,
-  "initial_disc_temperature_C": 50.0,
-  "inertia_kgm2": 16.3,
-  "sample_rate_Hz": 500.0,
-  "disc_angle_at_t0_deg": 0.0,
-  "thermocouples": [{"channel": "temp_inner_C", "face": "inner", "radius_mm": 95.7,
-                     "angle_deg": 0.0}]
-}
-)";
-
-// The stop, 500 Hz; the pressure (and nothing else) zero before t_pressure.
-std::string channels(double t_pressure = 0.0) {
-  std::ostringstream os;
-  os.precision(12);
-  os << "time_s,speed_rpm,pressure_bar,torque_Nm,temp_inner_C\n";
-  for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
-    const double t = k * 0.002;
-    const double n = std::max(0.0, 600.0 - 300.0 * t);
-    os << t << "," << n << "," << (n > 0 && t >= t_pressure - 1e-12 ? 40.0 : 0.0) << ","
-       << (n > 0 ? 500.0 : 0.0) << "," << 50.0 + 20.0 * std::min(t, 2.0) << "\n";
-  }
-  return os.str();
-}
+const std::string run_json = closeloop_test::small_stop_json("probe5", "16.3");
 
 fs::path tmp(const std::string& name) {
   return fs::path(BRAKE_TEST_TMP) / "probe5_closeloop" / name;
@@ -64,7 +39,7 @@ fs::path tmp(const std::string& name) {
 
 fs::path make_run(const std::string& name,
                   const std::string& json = run_json,
-                  const std::string& ch = channels()) {
+                  const std::string& ch = small_stop_channels()) {
   return closeloop_test::write_run_folder(tmp(name), json, ch);
 }
 
@@ -74,17 +49,6 @@ fs::path write_file(const std::string& name, const std::string& text) {
   std::ofstream(p) << text;
   return p;
 }
-
-std::string all(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v)
-    s += x + "\n";
-  return s;
-}
-
-#define EXPECT_HAS(msg, fragment)                                                                  \
-  EXPECT_NE(std::string(msg).find(fragment), std::string::npos)                                    \
-      << "message '" << (msg) << "' lacks '" << (fragment) << "'"
 
 } // namespace
 
@@ -172,7 +136,7 @@ TEST(Probe5Commands, StopEntriesTheRunsGovernAreRefusedFromTheBaselineFileAndSet
 TEST(Probe5MeasuredRun, ADeclaredInertiaTheBrakeTorqueContradictsGetsAWarning) {
   // 16.3 declared, 16.327 implied: no word.
   const MeasuredRun ok = MeasuredRun::read(make_run("inertia_ok"));
-  EXPECT_TRUE(ok.warnings().empty()) << all(ok.warnings());
+  EXPECT_TRUE(ok.warnings().empty()) << closeloop_test::all(ok.warnings());
   const auto declaring = [](const std::string& value) {
     return MeasuredRun::read(
         make_run("inertia_" + value,
@@ -181,12 +145,12 @@ TEST(Probe5MeasuredRun, ADeclaredInertiaTheBrakeTorqueContradictsGetsAWarning) {
   // 20 % off either way: inside the rig's losses and the transducer's tolerance.
   for (const char* near : {"19.6", "13.6"}) {
     const MeasuredRun r = declaring(near);
-    EXPECT_TRUE(r.warnings().empty()) << near << ": " << all(r.warnings());
+    EXPECT_TRUE(r.warnings().empty()) << near << ": " << closeloop_test::all(r.warnings());
   }
   // Five times (the probe's run), and 30 % off either way.
   for (const char* far : {"81.6", "21.2", "12.6"}) {
     const MeasuredRun r = declaring(far);
-    ASSERT_EQ(r.warnings().size(), 1u) << far << ": " << all(r.warnings());
+    ASSERT_EQ(r.warnings().size(), 1u) << far << ": " << closeloop_test::all(r.warnings());
     EXPECT_HAS(r.warnings()[0], std::string("run.json: inertia_kgm2 = ") + far + " kg m^2, but ");
     EXPECT_HAS(r.warnings()[0], "channels.csv shows a brake torque whose impulse from 585.6 to "
                                 "28.8 rpm (952 N m s in 1.904 s) implies a rotating inertia of "
@@ -200,7 +164,7 @@ TEST(Probe5MeasuredRun, ADeclaredInertiaTheBrakeTorqueContradictsGetsAWarning) {
   // An undeclared inertia is calibrated (the paper rig's 34 kg m^2 is its start): no warning.
   const MeasuredRun u = MeasuredRun::read(
       make_run("inertia_undeclared", replace(run_json, "  \"inertia_kgm2\": 16.3,\n", "")));
-  EXPECT_TRUE(u.warnings().empty()) << all(u.warnings());
+  EXPECT_TRUE(u.warnings().empty()) << closeloop_test::all(u.warnings());
 }
 
 // ------------------------------------------------------- a pressure channel that rises late
@@ -208,7 +172,7 @@ TEST(Probe5MeasuredRun, ADeclaredInertiaTheBrakeTorqueContradictsGetsAWarning) {
 // torque: the reader took the rise for the brake application, left the first half out as a
 // pre-trigger part and blamed the start speed's unit ("74.5 rpm ... rad/s?").
 TEST(Probe5MeasuredRun, APressureChannelRisingHalfWayThroughTheStopIsBlamedNotTheSpeed) {
-  const std::string e = read_error(make_run("p_late", run_json, channels(1.0)));
+  const std::string e = read_error(make_run("p_late", run_json, small_stop_channels(50.0, 1.0)));
   EXPECT_HAS(e, "channels.csv, column 'pressure_bar': it first reaches 50 % of its 99th "
                 "percentile (40 bar) at time_s = 1 s (line 502)");
   EXPECT_HAS(e, "before that the disc already slows from 585.6 to 300 rpm under a brake torque "
@@ -226,7 +190,7 @@ TEST(Probe5MeasuredRun, APressureChannelRisingHalfWayThroughTheStopIsBlamedNotTh
         << (t >= 0 && n > 0 ? 500.0 : 2.0) << "," << 50.0 + 20.0 * std::clamp(t, 0.0, 2.0) << "\n";
   }
   const MeasuredRun r = MeasuredRun::read(make_run("pretrigger", run_json, pre.str()));
-  ASSERT_EQ(r.warnings().size(), 1u) << all(r.warnings());
+  ASSERT_EQ(r.warnings().size(), 1u) << closeloop_test::all(r.warnings());
   EXPECT_HAS(r.warnings()[0], "(a pre-trigger part) are left out");
 }
 
@@ -237,7 +201,7 @@ TEST(Probe5MeasuredRun, ABidirectionalControlInTheNameIsEscapedWithAWarning) {
   const MeasuredRun r = MeasuredRun::read(
       make_run("name_bidi", replace(run_json, "\"probe5\"", "\"abc\\u202edcba\"")));
   EXPECT_EQ(r.conditions().name, "abc\\xe2\\x80\\xaedcba");
-  ASSERT_EQ(r.warnings().size(), 1u) << all(r.warnings());
+  ASSERT_EQ(r.warnings().size(), 1u) << closeloop_test::all(r.warnings());
   EXPECT_HAS(r.warnings()[0], "key 'name': control characters or bytes that are not UTF-8, shown "
                               "escaped (raw, a terminal escape or a bidirectional control");
 }
@@ -248,22 +212,12 @@ TEST(Probe5Commands, ANameWithMarkdownOrBidiCharactersKeepsReportMdsTables) {
   const fs::path dir = tmp("name_md");
   fs::remove_all(dir);
   const fs::path run = dir / "run";
-  auto r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --set 'Measured run/Model output "
-                   "rate=4000' --set 'Measured run/Sample rate=1000' --output " +
-                       run.string(),
-                   "probe5-name-synth");
+  auto r = closeloop_test::synth_small_run(run, "probe5-name-synth");
   ASSERT_EQ(r.status, 0) << r.output;
-  {
-    std::ifstream in(run / "run.json");
-    nlohmann::json j;
-    in >> j;
-    j["name"] = "a|b`c*d_<script>\u202e!";
-    std::ofstream(run / "run.json") << j.dump(2);
-  }
+  closeloop_test::edit_run_json(run,
+                                [](nlohmann::json& j) { j["name"] = "a|b`c*d_<script>\u202e!"; });
   const fs::path out = dir / "loop";
-  r = run_exe("close-loop " + run.string() + " --output " + out.string() +
-                  " --fast --quiet --effects a --set 'Close loop/Plots=false'",
-              "probe5-name-loop");
+  r = closeloop_test::close_loop_fast(run, out, "probe5-name-loop");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("\u202e"), std::string::npos) << r.output;
   EXPECT_HAS(r.output, "a|b`c*d_<script>\\xe2\\x80\\xae!");

@@ -20,35 +20,11 @@ using closeloop_test::replace;
 namespace {
 
 // A complete stop, inertia declared (probe5_closeloop_test.cc's).
-const char* run_json = R"({
-  "format": "brake-dyno-run/1",
-  "name": "probe5",
-  "initial_speed_rpm": 600.0,
-  "line_pressure_bar": 40.0,
-  "initial_disc_temperature_C": 50.0,
-  "inertia_kgm2": 16.3,
-  "sample_rate_Hz": 500.0,
-  "thermocouples": [{"channel": "temp_inner_C", "face": "inner", "radius_mm": 95.7,
-                     "angle_deg": 0.0}]
-}
-)";
-
-std::string channels() {
-  std::ostringstream os;
-  os.precision(12);
-  os << "time_s,speed_rpm,pressure_bar,torque_Nm,temp_inner_C\n";
-  for (int k = 0; k * 0.002 <= 2.4 + 1e-12; ++k) {
-    const double t = k * 0.002;
-    const double n = std::max(0.0, 600.0 - 300.0 * t);
-    os << t << "," << n << "," << (n > 0 ? 40.0 : 0.0) << "," << (n > 0 ? 500.0 : 0.0) << ","
-       << 50.0 + 20.0 * std::min(t, 2.0) << "\n";
-  }
-  return os.str();
-}
+const std::string run_json = closeloop_test::small_stop_json("probe5", "16.3", false);
 
 fs::path make_run(const std::string& name, const std::string& json = run_json) {
   return closeloop_test::write_run_folder(fs::path(BRAKE_TEST_TMP) / "probe5_interfaces" / name,
-                                          json, channels());
+                                          json, closeloop_test::small_stop_channels());
 }
 
 } // namespace
