@@ -599,6 +599,11 @@ int close_loop_command(const std::vector<std::string>& args) {
     std::vector<std::string> run_warnings = run->warnings();
     for (const auto& w : check_radii_against_friction_ring(*run, dir, jp.brake))
       run_warnings.push_back(w);
+    for (const auto& w : check_undeclared_inertia(
+             *run, dir, user_inertia ? *user_inertia : run->conditions().inertia_kgm2,
+             user_inertia ? cat("Stop/Rotating inertia, ", user_inertia_source)
+                          : std::string("the paper rig's default: run.json does not declare it")))
+      run_warnings.push_back(w);
     for (const auto& w : run_warnings)
       std::cerr << "[close-loop] warning: " << w << "\n";
     ForwardModel::Options fo = cl.flag("--fast")

@@ -915,6 +915,7 @@ void MeasuredRun::check_stop_mechanics(const std::string& json_file,
     return;
   const double r = impulse / momentum;
   const double duration = t[k_end] - t.front();
+  implied_inertia_ = ImpliedInertia{r * I, n0, speed[k_end], duration};
   if (r >= 1.0 / max_momentum_ratio && r <= max_momentum_ratio) {
     // A declared inertia is the model's (not calibrated): one the brake torque contradicts by
     // more than the rig's drag and the transducer explain is fitted as a rig effect (a 5 times

@@ -1,5 +1,7 @@
 #include "closeloop/run_requirements.h"
 
+#include "closeloop/rig_calibration.h"
+
 #include "common/disc_kinematics.h"
 #include "common/errors.h"
 
@@ -109,6 +111,29 @@ std::vector<std::string> check_radii_against_friction_ring(const MeasuredRun& ru
           ": the judder model takes DTV0 from the ring nearest R_e = ", brake.effective_radius_mm,
           " mm and a sensor's cold run-out from the ring nearest it", radius_unit_hint(r, lo, hi)));
   return warnings;
+}
+
+std::vector<std::string> check_undeclared_inertia(const MeasuredRun& run,
+                                                  const std::filesystem::path& folder,
+                                                  double start_kgm2,
+                                                  const std::string& start_source) {
+  using common::cat;
+  const auto& implied = run.implied_inertia();
+  if (run.conditions().inertia_declared || !implied || !(start_kgm2 > 0))
+    return {};
+  const EffectParameter box = InertiaCalibration(start_kgm2).parameters().at(0);
+  const double r = implied->inertia_kgm2 / start_kgm2;
+  if (r >= box.lower && r <= box.upper)
+    return {};
+  return {cat(common::printable((folder / "run.json").string()),
+              ": inertia_kgm2 is not declared, and the brake torque of the record implies a "
+              "rotating inertia of ",
+              implied->inertia_kgm2, " kg m^2 (its impulse from ", implied->from_rpm, " to ",
+              implied->to_rpm, " rpm in ", implied->duration_s, " s over the angular speed lost), ",
+              r, " times the ", start_kgm2, " kg m^2 the inertia calibration starts from (",
+              start_source, "): outside the calibration's range [", box.lower, ", ", box.upper,
+              "] times its start, so the fit cannot reach it and puts the difference on the other "
+              "rig parameters; declare inertia_kgm2 in run.json (or set Stop/Rotating inertia)")};
 }
 
 } // namespace closeloop

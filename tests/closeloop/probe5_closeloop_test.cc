@@ -250,3 +250,30 @@ TEST(Probe5Commands, ANameWithMarkdownOrBidiCharactersKeepsReportMdsTables) {
   EXPECT_HAS(md, "| a\\|b\\`c\\*d\\_\\<script\\>\\\\xe2\\\\x80\\\\xae! | 300 |");
   EXPECT_HAS(md, "### a\\|b\\`c\\*d\\_\\<script\\>");
 }
+
+// An undeclared inertia the brake torque puts beyond the inertia calibration's box: the synth's
+// 300 rpm run (the paper rig's 34.1 kg m^2) with inertia_kgm2 removed from run.json and the
+// calibration started at Stop/Rotating inertia = 100 kg m^2: 0.34 times, which [0.5, 2] cannot
+// reach. Before: no word (the fit put the difference on the friction curve). The warning reaches
+// stderr with --quiet and summary.json's input_warnings.
+TEST(Probe5Commands, AnUndeclaredInertiaTheCalibrationCannotReachIsNamed) {
+  const fs::path dir = tmp("inertia_reach");
+  fs::remove_all(dir);
+  const fs::path run = dir / "run";
+  auto r = closeloop_test::synth_small_run(run, "probe5-reach-synth");
+  ASSERT_EQ(r.status, 0) << r.output;
+  closeloop_test::edit_run_json(run, [](nlohmann::json& j) { j.erase("inertia_kgm2"); });
+  const fs::path out = dir / "loop";
+  r = closeloop_test::close_loop_fast(run, out, "probe5-reach-loop",
+                                      "--set 'Stop/Rotating inertia=100'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_HAS(r.output, "[close-loop] warning: " + (run / "run.json").string() +
+                           ": inertia_kgm2 is not declared, and the brake torque of the record "
+                           "implies a rotating inertia of 3");
+  EXPECT_HAS(r.output, "kg m^2 the inertia calibration starts from (Stop/Rotating inertia, "
+                       "--set 'Stop/Rotating inertia=100')");
+  nlohmann::json s;
+  std::ifstream(out / "summary.json") >> s;
+  ASSERT_TRUE(s.contains("input_warnings")) << s.dump();
+  EXPECT_HAS(s["input_warnings"].dump(), "outside the calibration's range [0.5, 2]");
+}

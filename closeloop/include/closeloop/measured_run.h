@@ -157,6 +157,14 @@ public:
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// Optional run.json keys that were absent and got the paper-rig default ("inertia_kgm2 = 34").
   const std::vector<std::string>& filled_defaults() const { return filled_; }
+  /// The stop's mechanics (a record that reaches standstill with a positive brake torque): the
+  /// rotating inertia its brake torque implies, impulse / (omega_0 - omega_end) [kg m^2], with
+  /// what it was measured over; nullopt where the record has no end to measure.
+  struct ImpliedInertia {
+    double inertia_kgm2;
+    double from_rpm, to_rpm, duration_s;
+  };
+  const std::optional<ImpliedInertia>& implied_inertia() const { return implied_inertia_; }
   /// What the run cannot be used for ("no thermocouple channels: temperatures not compared").
   std::vector<std::string> missing_information() const;
 
@@ -197,6 +205,7 @@ private:
   double start_median(const std::string& channel, double window_s) const;
 
   RunConditions conditions_;
+  std::optional<ImpliedInertia> implied_inertia_;
   ChannelTable channels_;
   common::FaceRunout dtv0_;
   std::vector<std::array<double, 4>> dtv0_rows_;

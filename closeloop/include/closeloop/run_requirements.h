@@ -49,4 +49,16 @@ std::vector<std::string> check_radii_against_friction_ring(const MeasuredRun& ru
                                                            const std::filesystem::path& folder,
                                                            const common::BrakeGeometry& brake);
 
+/// A run whose run.json does not declare inertia_kgm2 starts the inertia calibration
+/// (InertiaCalibration) at start_kgm2 (the paper rig's default, or Stop/Rotating inertia: what
+/// start_source names) and searches its box, [0.5, 2] times that. Where the record's brake
+/// torque implies an inertia outside the box (MeasuredRun::implied_inertia), the calibration
+/// cannot reach it and the fit would put the difference on other rig parameters: a warning
+/// naming the implied inertia, the start, its source and the box. None for a declared inertia
+/// (the reader warns of one the torque contradicts) or a record without a standstill.
+std::vector<std::string> check_undeclared_inertia(const MeasuredRun& run,
+                                                  const std::filesystem::path& folder,
+                                                  double start_kgm2,
+                                                  const std::string& start_source);
+
 } // namespace closeloop
