@@ -50,7 +50,7 @@ PadContactModel::PadContactModel(const Options& o, const SolidProperties& lining
   const double dr = (g.outer_radius_m - g.inner_radius_m) / o.n_radial;
   const double dpsi = (g.leading_angle_rad + g.trailing_angle_rad) / o.n_circumferential;
   total_area_ = 0.0;
-  double sx = 0.0, sy = 0.0;
+  double sx = 0.0, sy = 0.0, sr = 0.0;
   for (unsigned i = 0; i < o.n_radial; ++i) {
     const double r1 = g.inner_radius_m + i * dr, r2 = r1 + dr;
     const double rc = 2.0 / 3.0 * (r2 * r2 * r2 - r1 * r1 * r1) / (r2 * r2 - r1 * r1);
@@ -64,9 +64,11 @@ PadContactModel::PadContactModel(const Options& o, const SolidProperties& lining
       total_area_ += a;
       sx += a * station_.back().tangential_m;
       sy += a * station_.back().radial_m;
+      sr += a * rc;
     }
   }
   centroid_ = {sx / total_area_, sy / total_area_};
+  mean_radius_ = sr / total_area_;
   load_point_ = {centroid_.tangential_m + o.load_offset_tangential_m,
                  centroid_.radial_m + o.load_offset_radial_m};
   // Coercivity of the potential needs the load point strictly inside the station region.

@@ -206,10 +206,12 @@ struct ThermalProblem::Impl {
   double clamp_force(double t) const { // mean clamp force P_b s over [t, t + dt] [N]
     return history->mean_pressure_bar(t, t + dt) * 1e5 * piston_area;
   }
-  // One pad's friction torque per unit of mu P_b [N m per bar]: 1e5 s R_c, its clamp force per
-  // bar at its centroid radius. The stop's checks below sum it over the two pads.
+  // One pad's friction torque per unit of mu P_b [N m per bar]: 1e5 s R_m, its clamp force per
+  // bar at the face's area-mean radius (a uniform pressure's torque arm; the centroid's
+  // distance from the axis, used before, is 7.3 % shorter on the paper's pad and made every
+  // estimate below that much too low). The stop's checks below sum it over the two pads.
   static double torque_per_bar(const PadContactModel& pad, double piston_area_m2) {
-    return 1e5 * piston_area_m2 * pad.centroid().radial_m;
+    return 1e5 * piston_area_m2 * pad.mean_radius_m();
   }
   double torque_per_bar_both_pads() const {
     return torque_per_bar(*pad_in, piston_area) + torque_per_bar(*pad_out, piston_area);

@@ -55,6 +55,13 @@ TEST(PadContactModel, DefaultGeometryIsConsistentWithThePapersFrictionRadius) {
   EXPECT_NEAR(pad.area(), 0.5 * theta * (ro * ro - ri * ri), 1e-15);
   const double re = 2.0 / 3.0 * (ro * ro * ro - ri * ri * ri) / (ro * ro - ri * ri);
   EXPECT_NEAR(re, 0.0957, 0.0002);
+  // The torque arm of a uniform pressure is the area-mean radius, exactly the sector's (the
+  // stations sit at their radial cells' area centroids); the centroid's distance from the axis
+  // is shorter by sin(a)/a of the half-angle a (0.927: the up-front heating estimates used it
+  // until the sixth probe's session and were 7.3 % low).
+  EXPECT_NEAR(pad.mean_radius_m(), re, 1e-15);
+  const double a = theta / 2;
+  EXPECT_NEAR(pad.centroid().radial_m, re * std::sin(a) / a, 1e-3 * re);
   EXPECT_NEAR(pad.swept_area_fraction(), theta / (2.0 * pi), 1e-15);
   // NOTES §3: E = 0.5 GPa over 10 mm is a 5e10 N/m^3 foundation.
   EXPECT_DOUBLE_EQ(pad.foundation_modulus(), 5e10);

@@ -2,7 +2,10 @@
 // after the run's end, were accepted without a word (docs/hardening.md, "The third probe").
 #include "thermal_test_support.h"
 
+#include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -120,7 +123,7 @@ TEST(ThirdProbeThermal, AStopTooHotForTheModelIsRefusedBeforeTheFe) {
       tmp("hot/refused.log"));
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("error: the stop's frictional heat alone raises the friction faces to "
-                          "about 2835 °C at t = 3.08 s"),
+                          "about 3054 °C at t = 3.08 s"),
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("check the stop's energy (Stop/Line pressure, Stop/Initial speed"),
@@ -260,4 +263,52 @@ TEST(ThirdProbeThermal, ALongStopThatHeatsTheDiscThroughIsRefusedBeforeTheFe) {
       << r.output;
   EXPECT_FALSE(fs::exists(tmp("probe5_long/out-200")));
   EXPECT_FALSE(fs::exists(tmp("probe5_long/out-200.checkpoint")));
+}
+
+// The disc-mean estimate against a truth built without the code: the friction work of a stop
+// whose speed falls linearly (300 rpm to 0 in 0.3 s, 45 bar, mu 0.4, the trapezoid of the
+// history exact), in closed form over the run's 0.2 s, W = mu P s (2 R_c) omega_0 (0.2 - 0.2^2 /
+// 0.6), with the torque arm of a uniform pressure on the 66-120 mm pad, R_c = 2/3 (R_o^3 - R_i^3)
+// / (R_o^2 - R_i^2) = 95.61 mm, and the disc's share from Table 2's effusivities, eta = e_d /
+// (e_d + e_p) = 0.8364; the mean rise eta W / (rho c V) with V the volume of the mesh as deal.II
+// reads it. The code takes R_c from the pad's faces on the mesh and the work from the history's
+// samples: within 1 % (the coarse disc's 36-gon faces).
+TEST(ThirdProbeThermal, TheDiscMeanEstimateIsTheStopsFrictionWorkOverTheDiscsHeatCapacity) {
+  fs::remove_all(tmp("disc_mean"));
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("disc_mean/disc.msh"));
+  const fs::path history = tmp("disc_mean/linear.csv");
+  {
+    std::ofstream f(history);
+    f << "time_s,speed_rpm,pressure_bar,mu\n";
+    for (int k = 0; k <= 30; ++k)
+      f << 0.01 * k << ',' << 300.0 * (1 - k / 30.0) << ",45,0.4\n";
+  }
+  const auto r =
+      fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " + history.string() +
+                                       " --output " + tmp("disc_mean/out").string() + short_run,
+                                   tmp("disc_mean/run.log"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  nlohmann::json j;
+  std::ifstream(tmp("disc_mean/out/summary.json")) >> j;
+  ASSERT_TRUE(j.contains("face_heating_estimate")) << j.dump();
+
+  dealii::Triangulation<3> tria;
+  dealii::GridIn<3> grid_in;
+  grid_in.attach_triangulation(tria);
+  std::ifstream msh(mesh);
+  grid_in.read_msh(msh);
+  const double V = dealii::GridTools::volume(tria);
+
+  const double Ri = 0.066, Ro = 0.120;
+  const double Rc = 2.0 / 3.0 * (Ro * Ro * Ro - Ri * Ri * Ri) / (Ro * Ro - Ri * Ri);
+  const double e_disc = std::sqrt(52.0 * 7200.0 * 535.0),
+               e_lining = std::sqrt(2.06 * 3600.0 * 1034.0);
+  const double eta = e_disc / (e_disc + e_lining);
+  EXPECT_NEAR(eta, 0.8364, 1e-4);
+  EXPECT_NEAR(j["heat_partition_disc_share"].get<double>(), eta, 1e-4);
+  const double omega0 = 300.0 * M_PI / 30.0;
+  const double W = 0.4 * 45e5 * 1.96e-3 * 2.0 * Rc * omega0 * (0.2 - 0.2 * 0.2 / 0.6);
+  const double rise = eta * W / (7200.0 * 535.0 * V);
+  const double code_rise = j["face_heating_estimate"]["disc_mean_value_C"].get<double>() - 50.0;
+  EXPECT_NEAR(code_rise, rise, 0.01 * rise) << "V = " << V << " m^3, R_c = " << Rc << " m";
 }

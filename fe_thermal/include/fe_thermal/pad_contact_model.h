@@ -115,8 +115,14 @@ public:
   /// Angular extent of the face (theta_lead + theta_trail) / 2 pi: the fraction of a revolution
   /// a disc point spends under the pad, also A_pad / A_swept annulus.
   double swept_area_fraction() const;
-  /// Area centroid of the stations (the default load point).
+  /// Area centroid of the stations (the default load point). Its radial coordinate is the
+  /// centroid's distance from the axis, r cos(psi) averaged: less than the mean radius by about
+  /// sin(a)/a for a pad of half-angle a.
   const PadPoint& centroid() const { return centroid_; }
+  /// The area-mean radius of the stations, sum a_j r_j / A [m]: the arm of the friction torque
+  /// (and the mean sliding speed over omega) of a uniform pressure, 2/3 (r_o^3 - r_i^3) /
+  /// (r_o^2 - r_i^2) for the annular-sector face.
+  double mean_radius_m() const { return mean_radius_; }
   const PadPoint& load_point() const { return load_point_; }
   /// Is the polar point (r, psi) on the pad face (closed set)?
   bool contains(double r_m, double psi_rad) const;
@@ -159,6 +165,7 @@ private:
   std::vector<double> radius_, angle_, area_;
   double total_area_;
   PadPoint centroid_, load_point_;
+  double mean_radius_ = 0.0;
 };
 
 } // namespace fe_thermal
