@@ -7,7 +7,7 @@
 #include "common/errors.h"
 #include "common/file_input_checks.h"
 #include "common/json_file.h"
-#include "common/utf8.h"
+#include "common/text.h"
 
 #include <nlohmann/json.hpp>
 

@@ -4,6 +4,7 @@
 #include "common/errors.h"
 #include "common/file_input_checks.h"
 #include "common/json_file.h"
+#include "common/text.h"
 
 #include <cctype>
 #include <cerrno>
@@ -66,15 +67,6 @@ std::vector<double> CsvTable::column_values(const std::string& name) const {
 namespace {
 bool is_missing(const std::string& f) {
   return f.empty() || f == "nan" || f == "NaN" || f == "NAN";
-}
-// A field as an error message shows it: escaped, and a long one cut (a 1 MB "number" was
-// echoed whole).
-std::string shown_field(const std::string& f) {
-  constexpr std::size_t max_shown = 60;
-  if (f.size() <= max_shown)
-    return "'" + printable(f) + "'";
-  return "'" + printable(f.substr(0, max_shown)) + "...' (" + std::to_string(f.size()) +
-         " characters)";
 }
 
 } // namespace
@@ -139,11 +131,11 @@ parse_csv(const std::string& text, const std::string& name, const CsvReadOptions
       errno = 0;
       const double v = std::strtod(f.c_str(), &end);
       if (hexadecimal || end == f.c_str() || end != f.c_str() + f.size())
-        throw InputError(location(name, line_no, t.header[j]) + ": " + shown_field(f) +
+        throw InputError(location(name, line_no, t.header[j]) + ": " + shown_value(f) +
                          " is not a number");
       // ERANGE is also set for an underflow (1e-400 -> 0 or a subnormal): a legal tiny number.
       if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1.0))
-        throw InputError(location(name, line_no, t.header[j]) + ": " + shown_field(f) +
+        throw InputError(location(name, line_no, t.header[j]) + ": " + shown_value(f) +
                          " is not a finite number (the magnitude limit of a double is 1.8e308)");
       row[j] = v;
     }

@@ -1,6 +1,6 @@
 #include "common/errors.h"
 
-#include "common/utf8.h"
+#include "common/text.h"
 
 #include <string_view>
 

@@ -1,6 +1,7 @@
 #include "common/parameter_handler.h"
 
 #include "common/json_file.h"
+#include "common/text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -590,8 +591,8 @@ void ParameterHandler::set(const std::string& name, const std::string& value) {
   if (it == s.entries.end())
     (void)get(name); // throws the message naming the entry
   if (!it->second.pattern->match(value))
-    throw InputError("parameter '" + full_name(name) + "': the value '" + printable(value) +
-                     "' does not match the pattern " + it->second.pattern->description());
+    throw InputError("parameter '" + full_name(name) + "': the value " + shown_value(value) +
+                     " does not match the pattern " + it->second.pattern->description());
   it->second.value = value;
 }
 
@@ -649,7 +650,7 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
       path_.push_back(name);
     } else if (starts_with(line, "end") || starts_with(line, "END")) {
       if (!trim_blanks(line.substr(3)).empty())
-        throw InputError(here() + "unexpected text after 'end': '" + printable(original) + "'");
+        throw InputError(here() + "unexpected text after 'end': " + shown_value(original));
       if (path_.size() <= saved.size())
         throw InputError(here() + "'end' without a subsection to leave");
       path_.pop_back();
@@ -657,7 +658,7 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
       line.erase(0, 4);
       const auto eq = line.find('=');
       if (eq == std::string::npos)
-        throw InputError(here() + "expected 'set Name = value', got '" + printable(original) + "'");
+        throw InputError(here() + "expected 'set Name = value', got " + shown_value(original));
       const std::string name = trim_blanks(line.substr(0, eq));
       const std::string value = trim_blanks(line.substr(eq + 1));
       const auto& entries = current().entries;
@@ -672,8 +673,8 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
         throw InputError(msg);
       }
       if (!it->second.pattern->match(value))
-        throw InputError(here() + "parameter '" + full_name(name) + "': the value '" +
-                         printable(value) + "' does not match the pattern " +
+        throw InputError(here() + "parameter '" + full_name(name) + "': the value " +
+                         shown_value(value) + " does not match the pattern " +
                          it->second.pattern->description());
       const auto [first, inserted] = set_on_line.emplace(full_name(name), line_no);
       if (!inserted)
@@ -690,8 +691,8 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
       throw InputError(here() + "'include' is not supported; put the entries into this file (runs "
                                 "reproduce from the parameter files they copy)");
     } else {
-      throw InputError(here() + "cannot read '" + printable(original) +
-                       "': expected 'subsection Name', 'set Name = value', 'end' or a '#' "
+      throw InputError(here() + "cannot read " + shown_value(original) +
+                       ": expected 'subsection Name', 'set Name = value', 'end' or a '#' "
                        "comment");
     }
   };

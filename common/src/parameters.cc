@@ -5,6 +5,7 @@
 #include "common/errors.h"
 #include "common/file_input_checks.h"
 #include "common/json_file.h"
+#include "common/text.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -65,14 +66,15 @@ void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& over
   // forgotten earlier --set pass unnoticed.
   std::map<std::string, std::string> seen; // key -> the --set that set it
   for (const auto& o_raw : overrides) {
-    const std::string o = printable(o_raw);
+    // As messages quote it: escaped, and a long one (a 100 kB value) cut.
+    const std::string o = shown_value(o_raw, 120);
     const auto eq = o_raw.find('=');
     if (eq == std::string::npos)
-      throw InputError("--set '" + o + "': expected Subsection/Entry=value");
+      throw InputError("--set " + o + ": expected Subsection/Entry=value");
     if (const auto [it, fresh] = seen.emplace(override_key(o_raw), o); !fresh)
-      throw InputError("--set '" + o + "': entry '" + printable(it->first) +
-                       "' is already set by --set '" + it->second +
-                       "' (each entry may be set once, as in a parameter file)");
+      throw InputError("--set " + o + ": entry '" + printable(it->first) +
+                       "' is already set by --set " + it->second +
+                       " (each entry may be set once, as in a parameter file)");
     const auto path = trim(o_raw.substr(0, eq));
     const auto value = trim(o_raw.substr(eq + 1));
     std::vector<std::string> parts;
@@ -80,7 +82,7 @@ void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& over
     for (std::string p; std::getline(is, p, '/');)
       parts.push_back(trim(p));
     if (parts.empty() || parts.back().empty())
-      throw InputError("--set '" + o + "': no entry name");
+      throw InputError("--set " + o + ": no entry name");
     std::size_t entered = 0;
     const auto leave = [&] {
       for (; entered > 0; --entered)
@@ -90,7 +92,7 @@ void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& over
       if (!prm.has_subsection(parts[i])) {
         const std::string where = prm.current_path();
         leave();
-        throw InputError("--set '" + o + "': no subsection '" + printable(parts[i]) + "'" +
+        throw InputError("--set " + o + ": no subsection '" + printable(parts[i]) + "'" +
                          (where.empty() ? "" : " in '" + where + "'") + " is declared");
       } else {
         prm.enter_subsection(parts[i]);
@@ -99,7 +101,7 @@ void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& over
       prm.set(parts.back(), value);
     } catch (const InputError& e) {
       leave();
-      throw InputError("--set '" + o + "': " + e.what());
+      throw InputError("--set " + o + ": " + e.what());
     }
     leave();
   }

@@ -1,4 +1,6 @@
-#include "common/utf8.h"
+#include "common/text.h"
+
+#include "common/errors.h"
 
 namespace common {
 
@@ -41,6 +43,13 @@ std::size_t utf8_length(const std::string& text) {
     i += n == 0 ? 1 : n;
   }
   return characters;
+}
+
+std::string shown_value(const std::string& text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes)
+    return "'" + printable(text) + "'";
+  return "'" + printable(text.substr(0, max_bytes)) + "...' (" + std::to_string(utf8_length(text)) +
+         " characters)";
 }
 
 } // namespace common

@@ -2,7 +2,7 @@
 // common::printable (common/errors.h) on the inputs a hostile user gives.
 #include "common/errors.h"
 #include "common/file_input_checks.h"
-#include "common/utf8.h"
+#include "common/text.h"
 
 #include <gtest/gtest.h>
 
