@@ -437,9 +437,22 @@ int close_loop_command(const std::vector<std::string>& args) {
     std::error_code ec;
     if (fs::is_directory(a, ec))
       run_dirs.emplace_back(a);
-    else if (fs::is_regular_file(a, ec))
+    else if (fs::is_regular_file(a, ec)) {
+      // A file of a measured run (its run.json, channels.csv) named instead of the run's folder
+      // was taken for the baseline parameter file ("at least one run folder is required").
+      const fs::path parent =
+          fs::path(a).parent_path().empty() ? fs::path(".") : fs::path(a).parent_path();
+      const bool in_run = fs::is_regular_file(parent / "run.json", ec) &&
+                          fs::is_regular_file(parent / "channels.csv", ec);
+      const std::string name = fs::path(a).filename().string();
+      if (in_run && (name == "run.json" || name == "channels.csv" || name == "dtv0.csv"))
+        throw common::InputError("close-loop: '" + common::printable(a) +
+                                 "' is a file of the measured run in '" +
+                                 common::printable(parent.string()) +
+                                 "' (run.json, channels.csv): give the run's folder, '" +
+                                 common::printable(parent.string()) + "'\n\n" + usage);
       prm_files.push_back(a);
-    else
+    } else
       throw common::InputError("close-loop: '" + common::printable(a) +
                                "' is neither a run folder nor a parameter file (it is " +
                                common::describe_file_type(a) + ")\n\n" + usage);

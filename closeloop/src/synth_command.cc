@@ -12,6 +12,7 @@
 #include "common/errors.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
+#include "judder/dtv0_option.h"
 #include "judder/judder_parameters.h"
 #include "judder/physical_validity.h"
 
@@ -161,6 +162,9 @@ int synth_command(const std::vector<std::string>& args) {
                   std::string("synth: --output RUN_DIR is required\n\n") + usage);
   common::ParameterHandler prm;
   common::declare_and_apply(prm, declare, common::parameter_source(cl));
+  if (cl.has("--dtv"))
+    judder::require_dtv_option_agrees(prm, cl.value("--dtv"),
+                                      common::parameter_source(cl).describe());
   prm.enter_subsection("Excitation");
   if (cl.has("--dtv")) {
     prm.set("DTV0 source", "file");

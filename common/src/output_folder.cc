@@ -110,6 +110,16 @@ void require_replaceable(const fs::path& final, const std::string& command) {
                      "): " + (command.empty() ? std::string("a command") : command) +
                      " replaces its output folder as a whole and would delete it; only synth "
                      "may replace a run synth wrote. Choose a new or empty folder for --output");
+  // Another command's complete results are results too, not scratch: `judder --output` a
+  // folder `mesh` wrote deleted disc.msh with exit 0 (a sixth probe). Only the command that
+  // wrote a folder replaces it (a rerun), so a typo in --output loses nothing.
+  const std::string owner = manifest_command(final);
+  if (!owner.empty() && !command.empty() && owner != command)
+    throw InputError("output folder '" + final.string() + "' holds the results of " + owner +
+                     " (its " + OutputFolder::manifest_name + " record): " + command +
+                     " replaces its output folder as a whole and would delete them; only " + owner +
+                     " replaces its own results. Choose a new or empty folder for --output, or "
+                     "remove that folder first");
   const auto listed = read_manifest(final);
   std::vector<std::string> foreign;
   for (const auto& f : present)

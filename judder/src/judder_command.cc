@@ -1,5 +1,7 @@
 #include "judder/judder_command.h"
 
+#include "judder/dtv0_option.h"
+
 #include "common/command_line.h"
 #include "common/parameters.h"
 #include "judder/judder_stage.h"
@@ -44,6 +46,8 @@ int judder_command(const std::vector<std::string>& args) {
     common::declare_and_apply(prm, JudderStage::declare_parameters, in.parameters);
     in.stop = common::StopConditions::parse(prm);
     in.brake = common::BrakeGeometry::parse(prm);
+    if (cl.has("--dtv"))
+      require_dtv_option_agrees(prm, cl.value("--dtv"), in.parameters.describe());
   }
   if (cl.has("--dtv"))
     in.dtv0 = common::Dtv0Input::from_file(cl.value("--dtv"));

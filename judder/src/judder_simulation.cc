@@ -40,6 +40,14 @@ void warn_about_dtv0_file(const common::FaceRunout& runout,
                              "inner_um, outer_um values in mm?\n");
   const auto radii = runout.radii_mm();
   const double ri = p.brake.pad_inner_radius_mm, ro = p.brake.pad_outer_radius_mm;
+  // A radius set on the ring but beyond the measured rings: the nearest ring's DTV0 is held.
+  if (p.dtv0_radius_mm > 0 && !radii.empty() &&
+      (p.dtv0_radius_mm < radii.front() - 0.5 || p.dtv0_radius_mm > radii.back() + 0.5))
+    std::cerr << common::cat("[judder] warning: Excitation/DTV0 radius = ", p.dtv0_radius_mm,
+                             " mm lies outside the measured radii of ", file, " (", radii.front(),
+                             "-", radii.back(), " mm): the DTV0 of the nearest ring (",
+                             p.dtv0_radius_mm < radii.front() ? radii.front() : radii.back(),
+                             " mm) is used there\n");
   if (!radii.empty() && (radii.back() < ri || radii.front() > ro))
     std::cerr << common::cat("[judder] warning: ", file, ": its radii (", radii.front(), "-",
                              radii.back(),
@@ -137,6 +145,18 @@ std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& 
     common::require(!p.dtv0_file.empty(),
                     "Excitation/DTV0 source = file but no file given (Excitation/DTV0 file or "
                     "--dtv)");
+    // The DTV0 the pads see is the file's at one radius on their friction ring: one off the
+    // ring (2000 mm on a 128 mm disc) held the outermost measured ring without a word.
+    const double ri = p.brake.pad_inner_radius_mm, ro = p.brake.pad_outer_radius_mm;
+    common::require(
+        !(p.dtv0_radius_mm > 0) || (p.dtv0_radius_mm >= ri && p.dtv0_radius_mm <= ro),
+        common::cat("Excitation/DTV0 radius = ", p.dtv0_radius_mm,
+                    " mm lies outside the pads' friction ring (Brake/Pad inner radius, Pad "
+                    "outer radius: ",
+                    ri, "-", ro,
+                    " mm): the DTV0 the pads see is taken at that radius; expected a radius on "
+                    "the ring, or 0 for R_e (Brake/Effective radius = ",
+                    p.brake.effective_radius_mm, " mm)"));
     common::require_regular_file(p.dtv0_file, "Excitation/DTV0 file");
     const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
     warn_about_dtv0_file(runout, p, r_mm);

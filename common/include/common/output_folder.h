@@ -16,11 +16,11 @@
 //
 // Replacing a folder deletes what was in it. The constructor therefore refuses (InputError) a
 // final folder that exists and holds anything the manifest does not list (a user's files, a
-// measured run, another command's results): only an empty folder or one written by a
-// brake-judder command is replaced. Two processes never write one folder at a time: the
-// constructor takes a FolderLock (below), and a second command into the same folder is refused
-// at its start, naming the first one's pid. Under MPI all ranks use rank 0's staging name; rank 0
-// creates and commits it (constructor and commit() are collective).
+// measured run): only an empty folder or one written by the same brake-judder command is
+// replaced (another command's results are refused, naming that command). Two processes never write
+// one folder at a time: the constructor takes a FolderLock (below), and a second command into the
+// same folder is refused at its start, naming the first one's pid. Under MPI all ranks use rank 0's
+// staging name; rank 0 creates and commits it (constructor and commit() are collective).
 #include <filesystem>
 #include <memory>
 #include <string>

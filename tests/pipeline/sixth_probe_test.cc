@@ -1,0 +1,184 @@
+// The sixth hostile-input probe (the acceptance rerun on 203a1f1, by someone who had not written
+// the code): each case it found, now a clear error naming the setting and the value, or a
+// warning with its reason (docs/hardening.md, "The sixth probe").
+#include "pipeline_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace pipeline_test;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = folder("sixth_probe") / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+#define EXPECT_HAS(text, fragment)                                                                 \
+  EXPECT_NE(std::string(text).find(fragment), std::string::npos)                                   \
+      << "'" << (text) << "' lacks '" << (fragment) << "'"
+
+// A dtv0.csv of one 2nd-order ring per radius, 23 um amplitude on each face.
+fs::path write_dtv0(const fs::path& file, std::initializer_list<double> radii_mm) {
+  std::ofstream f(file);
+  f << "angle_deg,radius_mm,inner_um,outer_um\n";
+  for (const double r : radii_mm)
+    for (int k = 0; k < 72; ++k) {
+      const double v = 23.0 * std::cos(2 * k * 5 * M_PI / 180);
+      f << k * 5 << ',' << r << ',' << v << ',' << v << '\n';
+    }
+  return file;
+}
+
+const std::string short_stop = " --quiet --set 'Stop/Initial speed=300' --set 'Output/Sample "
+                               "rate=1000' --set 'Output/Write analysis=false'";
+
+} // namespace
+
+// `judder --output` a folder `mesh` wrote (or close-loop, or another command) deleted its
+// results and wrote the judder's, exit 0: the manifest made any brake-judder folder
+// replaceable. Only the command that wrote a folder replaces it now.
+TEST(SixthProbe, AnOutputFolderAnotherCommandWroteIsNotReplaced) {
+  const fs::path d = fresh("owner");
+  Result r =
+      run_command_line("mesh " + q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm") +
+                           " --quiet --output " + q(d / "m"),
+                       "sixth_probe/owner-mesh");
+  ASSERT_EQ(r.status, 0) << r.log;
+  ASSERT_TRUE(fs::exists(d / "m/disc.msh"));
+  r = run_command_line("judder" + short_stop + " --output " + q(d / "m"), "sixth_probe/owner-j");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "output folder '" + (d / "m").string() + "' holds the results of mesh");
+  EXPECT_HAS(r.log, "judder replaces its output folder as a whole and would delete them; only "
+                    "mesh replaces its own results");
+  EXPECT_TRUE(fs::exists(d / "m/disc.msh"));
+  EXPECT_FALSE(fs::exists(d / "m/timeseries.csv"));
+  // The command's own folder is still replaced by a rerun.
+  r = run_command_line("judder" + short_stop + " --output " + q(d / "j"), "sixth_probe/owner-j1");
+  ASSERT_EQ(r.status, 0) << r.log;
+  r = run_command_line("judder" + short_stop + " --set 'Stop/Line pressure=40' --output " +
+                           q(d / "j"),
+                       "sixth_probe/owner-j2");
+  EXPECT_EQ(r.status, 0) << r.log;
+  r = run_command_line("mesh " + q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm") +
+                           " --quiet --output " + q(d / "j"),
+                       "sixth_probe/owner-mesh-j");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "holds the results of judder");
+  EXPECT_TRUE(fs::exists(d / "j/timeseries.csv"));
+}
+
+// `judder --dtv FILE` with Excitation/DTV0 harmonics or source = none set as well: the file
+// replaced them without a word (run refuses the same combination). An error now, for synth too;
+// the same file named twice is one DTV0.
+TEST(SixthProbe, ADtvOptionTheParametersContradictIsAnError) {
+  const fs::path d = fresh("dtv_option");
+  const fs::path dtv = write_dtv0(d / "dtv0.csv", {95.7});
+  for (const auto& [set, named] : std::vector<std::pair<std::string, std::string>>{
+           {"'Excitation/DTV0 harmonics=2:10:0'", "sets Excitation/DTV0 harmonics = '2:10:0'"},
+           {"'Excitation/DTV0 source=none'", "sets Excitation/DTV0 source = none"},
+           {"'Excitation/DTV0 file=" + (d / "other.csv").string() + "'",
+            "sets Excitation/DTV0 file = '" + (d / "other.csv").string() + "'"}}) {
+    const Result r = run_command_line("judder" + short_stop + " --dtv " + q(dtv) + " --set " + set +
+                                          " --output " + q(d / "out"),
+                                      "sixth_probe/dtv_option");
+    EXPECT_EQ(r.status, 2) << r.log;
+    EXPECT_HAS(r.log, "--dtv '" + dtv.string() + "' makes the DTV0 the file's");
+    EXPECT_HAS(r.log, "--set " + named);
+    EXPECT_HAS(r.log, "give the DTV0 once (drop --dtv, or that entry)");
+    EXPECT_FALSE(fs::exists(d / "out"));
+  }
+  Result r =
+      run_command_line("synth --quiet --set 'Stop/Initial speed=300' --dtv " + q(dtv) +
+                           " --set 'Excitation/DTV0 harmonics=2:10:0' --output " + q(d / "run"),
+                       "sixth_probe/dtv_option_synth");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "sets Excitation/DTV0 harmonics = '2:10:0'");
+  EXPECT_FALSE(fs::exists(d / "run"));
+  r = run_command_line("judder" + short_stop + " --dtv " + q(dtv) +
+                           " --set 'Excitation/DTV0 file=" + dtv.string() + "' --output " +
+                           q(d / "same"),
+                       "sixth_probe/dtv_option_same");
+  EXPECT_EQ(r.status, 0) << r.log;
+}
+
+// Excitation/DTV0 radius = 2000 mm (in its declared range, on a 128 mm disc) held the file's
+// outermost ring without a word. Off the pads' ring: an error; on the ring but beyond the
+// measured radii: a warning naming the ring used.
+TEST(SixthProbe, ADtv0RadiusOffThePadsIsAnErrorAndOneBeyondTheMeasuredRingsWarns) {
+  const fs::path d = fresh("dtv_radius");
+  const fs::path dtv = write_dtv0(d / "dtv0.csv", {80, 95.7, 115});
+  Result r = run_command_line("judder" + short_stop + " --dtv " + q(dtv) +
+                                  " --set 'Excitation/DTV0 radius=2000' --output " + q(d / "far"),
+                              "sixth_probe/dtv_radius_far");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Excitation/DTV0 radius = 2000 mm lies outside the pads' friction ring "
+                    "(Brake/Pad inner radius, Pad outer radius: 66-120 mm)");
+  EXPECT_FALSE(fs::exists(d / "far"));
+  r = run_command_line("judder" + short_stop + " --dtv " + q(dtv) +
+                           " --set 'Excitation/DTV0 radius=70' --output " + q(d / "edge"),
+                       "sixth_probe/dtv_radius_edge");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[judder] warning: Excitation/DTV0 radius = 70 mm lies outside the measured "
+                    "radii of Excitation/DTV0 file = '" +
+                        dtv.string() + "' (80-115 mm): the DTV0 of the nearest ring (80 mm)");
+  r = run_command_line("judder" + short_stop + " --dtv " + q(dtv) +
+                           " --set 'Excitation/DTV0 radius=100' --output " + q(d / "in"),
+                       "sixth_probe/dtv_radius_in");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("Excitation/DTV0 radius"), std::string::npos) << r.log;
+}
+
+// A 100 000-character value was echoed whole in the error (100 kB on stderr), from a parameter
+// file and from --set; the CSV reader cut its fields already. Now every reader quotes at most
+// the first bytes and says how long the value is.
+TEST(SixthProbe, AHugeParameterValueIsQuotedCutInTheError) {
+  const fs::path d = fresh("long_value");
+  const std::string value(100000, '7');
+  {
+    std::ofstream f(d / "long.prm");
+    f << "subsection Stop\n  set Line pressure = x" << value << "\nend\n";
+  }
+  Result r = run_command_line("judder " + q(d / "long.prm") + " --output " + q(d / "out"),
+                              "sixth_probe/long_prm");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "(100001 characters)");
+  EXPECT_LT(r.log.size(), 2000u) << r.log.substr(0, 400);
+  r = run_command_line("judder --set 'Stop/Line pressure=x" + value + "' --output " + q(d / "out"),
+                       "sixth_probe/long_set");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "characters)");
+  EXPECT_LT(r.log.size(), 2000u) << r.log.substr(0, 400);
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+// `close-loop run/run.json` (the run's file, not its folder) took the file for the baseline
+// parameter file and said "at least one run folder is required". It names the folder now.
+TEST(SixthProbe, CloseLoopGivenARunsFileNamesItsFolder) {
+  const fs::path d = fresh("run_file");
+  Result r =
+      run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " + q(d / "run"),
+                       "sixth_probe/run_file_synth");
+  ASSERT_EQ(r.status, 0) << r.log;
+  for (const char* file : {"run.json", "channels.csv"}) {
+    r = run_command_line("close-loop " + q(d / "run" / file) + " --fast --output " + q(d / "loop"),
+                         "sixth_probe/run_file_loop");
+    EXPECT_EQ(r.status, 2) << r.log;
+    EXPECT_HAS(r.log, "close-loop: '" + (d / "run" / file).string() +
+                          "' is a file of the measured run in '" + (d / "run").string() +
+                          "' (run.json, channels.csv): give the run's folder");
+    EXPECT_FALSE(fs::exists(d / "loop"));
+  }
+}
