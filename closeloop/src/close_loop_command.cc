@@ -483,6 +483,24 @@ int close_loop_command(const std::vector<std::string>& args) {
       {"Line pressure", "line_pressure_bar"},
       {"Initial speed", "initial_speed_rpm"},
       {"Initial disc temperature", "initial_disc_temperature_C"}};
+  // Likewise the DTV0: each run's dtv0.csv is its DTV0 (ForwardModel::for_run, at the ring
+  // nearest R_e), so these Excitation entries would not be used either (a FIFO as DTV0 file, a
+  // file in radians, 2:5000:0 were recorded in parameters.prm, never read; a sixth probe).
+  const char* run_governed_dtv0[] = {"DTV0 source", "DTV0 harmonics", "DTV0 file", "DTV0 radius"};
+  const auto excitation_text = [](common::ParameterHandler& h, const char* entry) {
+    h.enter_subsection("Excitation");
+    const std::string v = h.get(entry);
+    h.leave_subsection();
+    return v;
+  };
+  const auto refuse_dtv0_entry = [&](const std::string& who, const char* entry,
+                                     const std::string& value) {
+    throw common::InputError(cat(who, " sets Excitation/", entry, " = '", common::printable(value),
+                                 "', but close-loop takes each run's DTV0 from its dtv0.csv (at "
+                                 "the measured ring nearest Brake/Effective radius), so the "
+                                 "entry would not be used (yet be recorded in parameters.prm); "
+                                 "drop it, or change the run's dtv0.csv"));
+  };
   common::ParameterHandler defaults;
   declare(defaults);
   const auto stop_value = [](common::ParameterHandler& h, const char* entry) {
@@ -522,8 +540,16 @@ int close_loop_command(const std::vector<std::string>& args) {
       user_inertia = stop_value(prm, "Rotating inertia");
       user_inertia_source = "parameter file '" + file + "'";
     }
+    for (const char* entry : run_governed_dtv0)
+      if (excitation_text(prm, entry) != excitation_text(defaults, entry))
+        refuse_dtv0_entry("parameter file '" + file + "'", entry, excitation_text(prm, entry));
   }
   common::apply_overrides(prm, cl.values("--set"));
+  for (const auto& o : cl.values("--set"))
+    for (const char* entry : run_governed_dtv0)
+      if (common::override_key(o) == std::string("Excitation/") + entry)
+        refuse_dtv0_entry("--set '" + common::printable(o) + "'", entry,
+                          excitation_text(prm, entry));
   for (const auto& o : cl.values("--set")) {
     for (const auto& [entry, key] : run_governed)
       common::require(common::override_key(o) != std::string("Stop/") + entry,

@@ -348,22 +348,34 @@ JudderRunParameters JudderRunParameters::parse(common::ParameterHandler& prm) {
     // rotating inertia of 1e-12 kg m^2 stopped it in 1e-14 s: the integrator failed naming no
     // parameter). Bound from below: the largest mu the friction law can give.
     const double mu_max = r.max_friction_coefficient();
+    // No friction at all: no brake torque, the disc coasts for Stop/Maximum duration and the
+    // run ended "NOT ended" with exit 0 (Constant coefficient = 0, in its range).
+    common::require(mu_max > 0,
+                    common::cat("Friction/Constant coefficient = ", m.mu_constant,
+                                " with Friction/Disc-pad model = constant: no friction, no brake "
+                                "torque; the disc would never slow (expected a friction "
+                                "coefficient above 0; the paper's pads: about 0.4)"));
     const double torque = r.max_clamped_torque_Nm();
     const double omega0 = r.stop.initial_speed_rpm * 2 * M_PI / 60;
     const double t_stop = r.inertia() * omega0 / torque;
     const double t_rev = 2 * M_PI / omega0;
+    // Under the largest torque the speed falls at most linearly: the disc turns omega0 t_stop / 2
+    // before it stops (the bound compared t_stop with one revolution's time, which let through a
+    // stop of 0.79 revolutions: mu = 2 at 300 rpm, then "no complete revolution" after the run).
+    const double revolutions = omega0 * t_stop / 2 / (2 * M_PI);
     common::require(
-        t_stop >= t_rev,
+        revolutions >= 1.0,
         common::cat(
-            "the disc would stop within ", t_stop, " s, before its first revolution (", t_rev,
-            " s at Stop/Initial speed = ", r.stop.initial_speed_rpm, " rpm): the rotating inertia ",
-            r.inertia(),
+            "the disc would stop within ", t_stop, " s, before its first revolution (at most ",
+            revolutions, " revolutions; one takes ", t_rev, " s at Stop/Initial speed = ",
+            r.stop.initial_speed_rpm, " rpm): the rotating inertia ", r.inertia(),
             " kg m^2 (Stop/Rotating inertia, or Stop/Quarter vehicle mass x Stop/Rolling "
             "radius^2 when it is 0) against a brake torque of up to ",
             torque, " N m (mu up to ", mu_max, " x 2 x Stop/Line pressure = ",
             r.stop.line_pressure_bar, " bar x Brake/Piston area = ", r.brake.piston_area_m2,
             " m^2 x Brake/Effective radius = ", r.brake.effective_radius_mm,
-            " mm); a stop needs I omega0 >= torque x t_rev: raise the inertia or the initial "
+            " mm); a stop of one revolution needs I omega0^2 >= 4 pi x torque: raise the "
+            "inertia or the initial "
             "speed, or lower the line pressure, the piston area or the friction (the paper: 34.1 "
             "kg m^2, 1200 rpm, 45 bar, 1.96e-3 m^2)"));
   }

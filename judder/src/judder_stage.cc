@@ -141,6 +141,40 @@ static void require_analysable_output(const JudderRunParameters& params,
                               t_rev, " s, or Output/Write analysis = false"));
 }
 
+// Findings about the stop as it ran, printed with --quiet too: a stop that did not end within
+// Stop/Maximum duration (before, only the progress line "NOT ended", which --quiet hid), and a
+// thermal table whose time axis does not span the stop (another stop's table, or time_s in ms:
+// its last row held over most of the stop, or only its first microseconds used, without a word).
+static void warn_about_the_stop(const JudderRun& run,
+                                const ThicknessExcitation& excitation,
+                                const JudderRunParameters& params) {
+  if (!run.stopped)
+    std::cerr << common::cat(
+        "[judder] warning: the stop did not end within Stop/Maximum duration = ",
+        params.max_duration_s, " s (the disc still at ", run.final_speed_rpm,
+        " rpm, above Stop/Standstill speed = ", params.standstill_speed_rpm,
+        " rpm): the results are of a partial stop; check the brake torque (Stop/Line pressure, "
+        "the friction coefficient) against the rotating inertia, or raise the duration\n");
+  if (!excitation.has_thermal() || !(run.stop_time_s > 0))
+    return;
+  const std::string table = params.thermal_table ? std::string("the in-memory DTV_T table")
+                                                 : "Excitation/Thermal table = '" +
+                                                       common::printable(params.thermal_file) + "'";
+  const double t_end = excitation.thermal_end_s();
+  if (t_end < 0.9 * run.stop_time_s)
+    std::cerr << common::cat(
+        "[judder] warning: ", table, " ends at t = ", t_end, " s, but the stop lasts ",
+        run.stop_time_s, " s: its last row is held over the remaining ",
+        std::round(100.0 * (1.0 - t_end / run.stop_time_s)),
+        " % of the stop (a table of another stop, or its time_s in another unit?)\n");
+  else if (t_end > 10.0 * run.stop_time_s)
+    std::cerr << common::cat("[judder] warning: ", table,
+                             " spans t = ", excitation.thermal_start_s(), " - ", t_end,
+                             " s, but the stop lasts ", run.stop_time_s,
+                             " s: the stop sees only its first ", 100.0 * run.stop_time_s / t_end,
+                             " % (its time_s in ms, or a table of another, longer stop?)\n");
+}
+
 JudderStage::Outputs JudderStage::run(const Inputs& in) {
   common::ParameterHandler prm;
   resolve_parameters(in, prm);
@@ -168,6 +202,7 @@ JudderStage::Outputs JudderStage::run(const Inputs& in) {
   const JudderRun run = sim.run();
   require_finite(run.series);
   require_physical_results(run.series, params); // never a negative pressure or torque
+  warn_about_the_stop(run, *excitation, params);
 
   // The figures first (they can fail on a too-short run), then the files.
   analysis::RunFigures figures;

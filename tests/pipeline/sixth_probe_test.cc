@@ -1,6 +1,7 @@
 // The sixth hostile-input probe (the acceptance rerun on 203a1f1, by someone who had not written
 // the code): each case it found, now a clear error naming the setting and the value, or a
 // warning with its reason (docs/hardening.md, "The sixth probe").
+#include "common/thermal_dtv_table.h"
 #include "pipeline_test_support.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace pipeline_test;
@@ -181,4 +183,110 @@ TEST(SixthProbe, CloseLoopGivenARunsFileNamesItsFolder) {
                           "' (run.json, channels.csv): give the run's folder");
     EXPECT_FALSE(fs::exists(d / "loop"));
   }
+}
+
+// close-loop --set 'Excitation/DTV0 harmonics=2:5000:0' (or DTV0 source = file with a FIFO, a
+// file in radians) ran to a verdict: each run's dtv0.csv is its DTV0, the entries were recorded
+// in parameters.prm and never read. Refused like the Stop entries run.json governs.
+TEST(SixthProbe, CloseLoopRefusesTheDtv0EntriesEachRunsFileGoverns) {
+  const fs::path d = fresh("cl_dtv0");
+  Result r =
+      run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " + q(d / "run"),
+                       "sixth_probe/cl_dtv0_synth");
+  ASSERT_EQ(r.status, 0) << r.log;
+  r = run_command_line("close-loop " + q(d / "run") +
+                           " --fast --set 'Excitation/DTV0 harmonics=2:5000:0' --output " +
+                           q(d / "loop"),
+                       "sixth_probe/cl_dtv0_set");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "--set 'Excitation/DTV0 harmonics=2:5000:0' sets Excitation/DTV0 harmonics = "
+                    "'2:5000:0', but close-loop takes each run's DTV0 from its dtv0.csv");
+  EXPECT_FALSE(fs::exists(d / "loop"));
+  {
+    std::ofstream f(d / "base.prm");
+    f << "subsection Excitation\n  set DTV0 source = file\nend\n";
+  }
+  r = run_command_line("close-loop " + q(d / "run") + " " + q(d / "base.prm") +
+                           " --fast --output " + q(d / "loop"),
+                       "sixth_probe/cl_dtv0_file");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "parameter file '" + (d / "base.prm").string() +
+                        "' sets Excitation/DTV0 source = 'file', but close-loop takes");
+  EXPECT_FALSE(fs::exists(d / "loop"));
+}
+
+// Friction/Constant coefficient = 0 (in range): no brake torque for 30 s, "stopped: false",
+// exit 0, nothing but a progress line --quiet hid. mu = 2 at 300 rpm stops the disc within 0.79
+// revolutions: the up-front bound compared the stop time with one revolution's, and the
+// analysis failed after the run naming no setting. By hand, mu = 2: torque 2 x 2 x 45e5 Pa x
+// 1.96e-3 m^2 x 0.0957 m = 3376 N m, t = 34.1 kg m^2 x 31.42 rad/s / 3376 N m = 0.317 s, and the
+// disc turns 31.42 x 0.317 / 2 / (2 pi) = 0.79 revolutions. A stop cut by Stop/Maximum duration
+// warns, --quiet or not.
+TEST(SixthProbe, AFrictionThatCannotStopTheDiscWithinTheRunIsNamed) {
+  const fs::path d = fresh("friction");
+  const std::string constant = " --set 'Friction/Disc-pad model=constant' --set "
+                               "'Friction/Constant coefficient=";
+  Result r = run_command_line("judder" + short_stop + constant + "0' --output " + q(d / "zero"),
+                              "sixth_probe/friction_zero");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Friction/Constant coefficient = 0 with Friction/Disc-pad model = constant: no "
+                    "friction, no brake torque");
+  EXPECT_FALSE(fs::exists(d / "zero"));
+  r = run_command_line("judder --quiet --set 'Stop/Initial speed=300'" + constant + "2' --output " +
+                           q(d / "two"),
+                       "sixth_probe/friction_two");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "before its first revolution (at most 0.79");
+  EXPECT_HAS(r.log, "Stop/Rotating inertia");
+  EXPECT_FALSE(fs::exists(d / "two"));
+  r = run_command_line("judder" + short_stop + " --set 'Stop/Maximum duration=0.5' --output " +
+                           q(d / "cut"),
+                       "sixth_probe/friction_cut");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[judder] warning: the stop did not end within Stop/Maximum duration = 0.5 s");
+  r = run_command_line("judder" + short_stop + " --output " + q(d / "full"),
+                       "sixth_probe/friction_full");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("warning"), std::string::npos) << r.log;
+}
+
+// A DTV_T table whose time axis does not span the stop ran without a word: one ending at 1.5 ms
+// (its last row held over the whole stop), one in ms (0-1500 "s" for a 1.5 s stop: only its
+// first microseconds used). Both warn, naming the table, its span and the stop's duration; a
+// table spanning the stop does not.
+TEST(SixthProbe, ADtvTTableWhoseTimesDoNotSpanTheStopWarns) {
+  const fs::path d = fresh("dtvT_time");
+  const auto table = [&](const std::string& name, double t_last) {
+    std::vector<double> angles;
+    for (int k = 0; k <= 36; ++k)
+      angles.push_back(10.0 * k);
+    std::vector<std::vector<double>> values;
+    for (const double f : {0.0, 0.5, 1.0}) {
+      std::vector<double> row;
+      for (const double a : angles)
+        row.push_back(f * 3.0 * std::cos(2 * a * M_PI / 180));
+      values.push_back(row);
+    }
+    const fs::path file = d / (name + ".csv");
+    common::ThermalDtvTable(95.7, {0.0, 0.5 * t_last, t_last}, angles, values).write(file);
+    return file;
+  };
+  // The 300 rpm stop lasts about 1.53 s.
+  Result r = run_command_line("judder" + short_stop + " --dtvT " + q(table("short", 1.5e-3)) +
+                                  " --output " + q(d / "short"),
+                              "sixth_probe/dtvT_short");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "short.csv' ends at t = 0.0015 s, but the stop lasts 1.5");
+  EXPECT_HAS(r.log, "its last row is held over the remaining 100 % of the stop");
+  r = run_command_line("judder" + short_stop + " --dtvT " + q(table("ms", 1500)) + " --output " +
+                           q(d / "ms"),
+                       "sixth_probe/dtvT_ms");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "ms.csv' spans t = 0 - 1500 s, but the stop lasts 1.5");
+  EXPECT_HAS(r.log, "(its time_s in ms, or a table of another, longer stop?)");
+  r = run_command_line("judder" + short_stop + " --dtvT " + q(table("spans", 1.6)) + " --output " +
+                           q(d / "spans"),
+                       "sixth_probe/dtvT_spans");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("warning"), std::string::npos) << r.log;
 }

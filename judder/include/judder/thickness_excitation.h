@@ -48,6 +48,9 @@ public:
   Sample sample(double t, double phi) const;
 
   bool has_thermal() const { return !thermal_times_.empty(); }
+  /// The thermal table's first and last time [s] (0, 0 without one).
+  double thermal_start_s() const { return has_thermal() ? thermal_times_.front() : 0.0; }
+  double thermal_end_s() const { return has_thermal() ? thermal_times_.back() : 0.0; }
   /// Peak-to-peak of DTV0 over one revolution [um] (sampled at 0.1 deg).
   double dtv0_peak_to_peak_um() const;
   /// Amplitude sqrt(a_n^2 + b_n^2) of DTV0's order n [um] (0 if absent).
