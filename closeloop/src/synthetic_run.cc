@@ -245,11 +245,29 @@ SyntheticRun::check_sensor_coverage(double t_first, double t_last, double t_stop
   // run): an error. Held over the tail after standstill (no heat input; the models may ignore
   // it): a warning. One interval of the table's own sampling is no hold to speak of.
   std::vector<std::string> warnings;
+  const std::string& f = sensors_->file;
+  {
+    // A column whose position neither the sidecar nor the comments give is placed where the
+    // paper rig has it, and run.json declares that: right for the thermal stage's own
+    // sensors.csv at its defaults, wrong for a table of sensors set elsewhere whose sidecar
+    // was not copied with it (a sixth probe: 75 mm declared as 95.7 mm without a word).
+    std::string defaulted;
+    for (const auto& h : sensors_->header)
+      if (!sensor_positions_.count(h))
+        if (const auto pos = default_sensor_position(h))
+          defaulted += cat(defaulted.empty() ? "" : ", ", h, " at ", pos->radius_mm, " mm");
+    if (!defaulted.empty())
+      warnings.push_back(cat(
+          "synth --sensors ", f, ": neither its sidecar ", common::csv_sidecar_path(f).string(),
+          " (properties.sensor_positions) nor its comments give the position of ", defaulted,
+          ": run.json declares the paper rig's positions for them; if the table's sensors "
+          "were elsewhere (Sensors/Thermocouple radius, Displacement sensor radii of the thermal "
+          "stage), copy the sidecar with the table"));
+  }
   const std::vector<double> ts = sensors_->column_values("time_s");
   const std::size_t n = ts.size();
   if (n == 0)
     return warnings;
-  const std::string& f = sensors_->file;
   const auto line = [&](std::size_t i) {
     return i < sensors_->line_of_row.size() ? sensors_->line_of_row[i] : i;
   };

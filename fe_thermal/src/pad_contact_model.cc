@@ -76,14 +76,27 @@ PadContactModel::PadContactModel(const Options& o, const SolidProperties& lining
   const double psi_lp = std::atan2(load_point_.tangential_m, load_point_.radial_m);
   const double r_min = radius_.front(), r_max = radius_.back();
   const double psi_min = angle_.front(), psi_max = angle_.back();
-  common::require(r_lp > r_min && r_lp < r_max && psi_lp > psi_min && psi_lp < psi_max,
-                  common::cat("Pad contact: load point offset (", o.load_offset_tangential_m * 1e3,
-                              ", ", o.load_offset_radial_m * 1e3,
-                              ") mm from the centroid puts the clamp force at r = ", r_lp * 1e3,
-                              " mm, psi = ", psi_lp / deg,
-                              "°, outside the pad's station region r in (", r_min * 1e3, ", ",
-                              r_max * 1e3, ") mm, psi in (", psi_min / deg, ", ", psi_max / deg,
-                              ")°: the pad could not be in equilibrium"));
+  const bool inside = r_lp > r_min && r_lp < r_max && psi_lp > psi_min && psi_lp < psi_max;
+  // Without an offset the load point is the centroid: a face so wide that its own centroid lies
+  // off it (a sector of 2 x 179°: the centroid at 48 mm, inside the bore) is the half angles'
+  // doing, not the offset the user never set (a sixth probe).
+  common::require(
+      inside || o.load_offset_tangential_m != 0.0 || o.load_offset_radial_m != 0.0,
+      common::cat("Pad contact/Leading half angle = ", g.leading_angle_rad / deg,
+                  "°, Trailing half angle = ", g.trailing_angle_rad / deg,
+                  "°: a pad face spanning ", (g.leading_angle_rad + g.trailing_angle_rad) / deg,
+                  "° has its area centroid, where the clamp force acts, at r = ", r_lp * 1e3,
+                  " mm, psi = ", psi_lp / deg, "°, off the face itself (r in (", r_min * 1e3, ", ",
+                  r_max * 1e3, ") mm, psi in (", psi_min / deg, ", ", psi_max / deg,
+                  ")°): the pad could not be in equilibrium; expected a pad narrower "
+                  "than about a half disc (the paper's: 2 x 38.3°)"));
+  common::require(
+      inside, common::cat("Pad contact: load point offset (", o.load_offset_tangential_m * 1e3,
+                          ", ", o.load_offset_radial_m * 1e3,
+                          ") mm from the centroid puts the clamp force at r = ", r_lp * 1e3,
+                          " mm, psi = ", psi_lp / deg, "°, outside the pad's station region r in (",
+                          r_min * 1e3, ", ", r_max * 1e3, ") mm, psi in (", psi_min / deg, ", ",
+                          psi_max / deg, ")°: the pad could not be in equilibrium"));
 }
 
 PadPoint PadContactModel::to_pad_point(double r_m, double psi_rad) {

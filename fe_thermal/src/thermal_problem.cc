@@ -453,9 +453,12 @@ void ThermalProblem::Impl::check_history_torque() const {
           "stop history '", history_file.string(),
           "': the friction work of its torque_Nm column over [0, ", t_end, "] s is ", ratio,
           " times the work of its mu x pressure_bar (x 2 pads x Brake/Piston area = ", piston_area,
-          " m^2 x the pads' centroid radius): the columns contradict each "
-          "other; expected within a factor 2 (check the mu and torque_Nm columns, the "
-          "torque's units, N m, and Brake/Piston area)"));
+          " m^2 x the pads' mean radius, ", pad_in->mean_radius_m() * 1e3, " and ",
+          pad_out->mean_radius_m() * 1e3,
+          " mm from Brake/Pad inner radius and Pad outer radius): the columns, or the pads, "
+          "contradict each other; expected within a factor 2 (check the mu and torque_Nm "
+          "columns, the torque's units, N m, Brake/Piston area and the pad radii, whose mean "
+          "radius is the torque arm: the judder's is Brake/Effective radius)"));
 }
 
 // Before the mesh is read: a stop whose heat alone (a semi-infinite face under the swept ring's

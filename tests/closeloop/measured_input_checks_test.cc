@@ -324,6 +324,9 @@ TEST(MeasuredInputCommands, SynthWithASensorTableShorterThanTheStopIsAnError) {
   const auto table = [&](double end) {
     const fs::path f = dir / ("sensors-" + std::to_string(static_cast<int>(end * 100)) + ".csv");
     std::ofstream os(f);
+    // The sensors' positions in the table's comments (without them, a warning that the paper
+    // rig's are declared: SixthProbe.SynthSensorsWithoutTheirPositions...).
+    os << "# thermocouples: radius 95.7 mm, rig angle 0 deg\n";
     os << "time_s,temp_inner_C,temp_outer_C\n";
     for (int k = 0; 0.05 * k <= end + 1e-9; ++k)
       os << 0.05 * k << "," << 50 + k << "," << 50 + k << "\n";
@@ -337,7 +340,7 @@ TEST(MeasuredInputCommands, SynthWithASensorTableShorterThanTheStopIsAnError) {
                    "checks-sensors-short");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_HAS(r.output, "synth --sensors ");
-  EXPECT_HAS(r.output, "the table ends at t = 1 s (line 22), but the stop lasts 1.5");
+  EXPECT_HAS(r.output, "the table ends at t = 1 s (line 23), but the stop lasts 1.5");
   EXPECT_FALSE(fs::exists(out));
   // Past the standstill, short of the tail: a warning.
   r = run_exe("synth --sensors " + table(1.6).string() + " --output " + out.string() + stop,

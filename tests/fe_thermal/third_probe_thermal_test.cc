@@ -47,11 +47,10 @@ TEST(ThirdProbeThermal, AHistoryThatDoesNotBrakeAndMapTimesAfterTheEndWarn) {
        {std::tuple<const char*, double, double>{"no_pressure", 0.0, 300.0},
         {"no_speed", 45.0, 0.0}}) {
     const fs::path h = write_history(tmp(std::string(name) + ".csv"), p, n);
-    const auto r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
-                                                    h.string() + " --output " +
-                                                    tmp(std::string("out-") + name).string() +
-                                                    short_run + " --set 'Output/Map times=3'",
-                                                tmp(std::string(name) + ".log"));
+    const auto r = fe_thermal_test::run_thermal(
+        "--mesh " + mesh.string() + " --history " + h.string() + " --output " +
+            tmp(std::string("out-") + name).string() + short_run + " --set 'Output/Map times=3'",
+        tmp(std::string(name) + ".log"));
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("mu x pressure_bar x speed_rpm is 0 at every row: the history does "
                             "not brake"),
@@ -64,10 +63,10 @@ TEST(ThirdProbeThermal, AHistoryThatDoesNotBrakeAndMapTimesAfterTheEndWarn) {
   // A braking history and the default map times (the paper's 1, 2, 4, 6 s, dropped quietly
   // from a shortened run): no warning.
   const fs::path h = write_history(tmp("braking.csv"), 45.0, 300.0);
-  const auto r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " +
-                                                  h.string() + " --output " +
-                                                  tmp("out-braking").string() + short_run,
-                                              tmp("braking.log"));
+  const auto r =
+      fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " + h.string() +
+                                       " --output " + tmp("out-braking").string() + short_run,
+                                   tmp("braking.log"));
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
 }
@@ -232,8 +231,7 @@ TEST(ThirdProbeThermal, AHistoryWhoseMuContradictsItsTorqueIsAnError) {
                           "s is 0.2"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("the columns contradict each other; expected within a factor 2"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("contradict each other; expected within a factor 2"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(tmp("probe5_mu/out-199")));
   // The same mu in both (the pads' centroid radius is not exactly R_e): accepted.
@@ -311,4 +309,43 @@ TEST(ThirdProbeThermal, TheDiscMeanEstimateIsTheStopsFrictionWorkOverTheDiscsHea
   const double rise = eta * W / (7200.0 * 535.0 * V);
   const double code_rise = j["face_heating_estimate"]["disc_mean_value_C"].get<double>() - 50.0;
   EXPECT_NEAR(code_rise, rise, 0.01 * rise) << "V = " << V << " m^3, R_c = " << Rc << " m";
+}
+
+// ------------------------------------------------------------------ found by the sixth probe
+// Brake/Pad outer radius = 2000 mm with a history whose torque and mu agree: the history check
+// blamed the history's columns and the piston area; it names the pads' mean radius and the
+// entries now. Pad contact/Leading half angle = 179 (in range) blamed the load-point offset the
+// user never set; it names the half angles now.
+TEST(ThirdProbeThermal, PadGeometryThatContradictsTheStopIsNamedNotTheHistoryOrTheOffset) {
+  fs::remove_all(tmp("probe6_pad"));
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("probe6_pad/disc.msh"));
+  const fs::path history = tmp("probe6_pad/h.csv");
+  {
+    std::ofstream f(history);
+    f << "time_s,speed_rpm,pressure_bar,mu,torque_Nm\n";
+    for (int k = 0; k <= 30; ++k)
+      f << 0.01 * k << ',' << 300.0 * (1 - k / 30.0) << ",45,0.4,"
+        << 0.4 * 2 * 45e5 * 1.96e-3 * 0.0957 << '\n';
+  }
+  auto r = fe_thermal_test::run_thermal(
+      "--mesh " + mesh.string() + " --history " + history.string() + " --output " +
+          tmp("probe6_pad/out").string() + short_run + " --set 'Brake/Pad outer radius=2000'",
+      tmp("probe6_pad/outer.log"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("mm from Brake/Pad inner radius and Pad outer radius): the columns, or "
+                          "the pads, contradict each other"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(tmp("probe6_pad/out")));
+  r = fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " + history.string() +
+                                       " --output " + tmp("probe6_pad/out").string() + short_run +
+                                       " --set 'Pad contact/Leading half angle=179'",
+                                   tmp("probe6_pad/angle.log"));
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("Pad contact/Leading half angle = 179°, Trailing half angle = 38.317°: a "
+                          "pad face spanning 217.317° has its area centroid"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("load point offset"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(tmp("probe6_pad/out")));
 }

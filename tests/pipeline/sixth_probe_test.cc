@@ -290,3 +290,32 @@ TEST(SixthProbe, ADtvTTableWhoseTimesDoNotSpanTheStopWarns) {
   EXPECT_EQ(r.status, 0) << r.log;
   EXPECT_EQ(r.log.find("warning"), std::string::npos) << r.log;
 }
+
+// synth --sensors given a sensors table without its sidecar (positions neither there nor in
+// comments) declared the paper rig's sensor radii in run.json without a word; the thermal stage
+// had placed them elsewhere. A warning now names the columns, the positions declared and the
+// sidecar; a table with its positions in comments does not warn of them.
+TEST(SixthProbe, SynthSensorsWithoutTheirPositionsWarnThatTheDefaultsAreDeclared) {
+  const fs::path d = fresh("sensors_pos");
+  const auto table = [&](const std::string& name, const std::string& comment) {
+    const fs::path file = d / (name + ".csv");
+    std::ofstream f(file);
+    f << comment << "time_s,temp_inner_C\n";
+    for (int k = 0; k <= 400; ++k)
+      f << 0.01 * k << ',' << 50.0 + 10.0 * std::min(0.01 * k, 1.5) << '\n';
+    return file;
+  };
+  Result r = run_command_line("synth --quiet --set 'Stop/Initial speed=300' --sensors " +
+                                  q(table("bare", "")) + " --output " + q(d / "run"),
+                              "sixth_probe/sensors_bare");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "bare.csv: neither its sidecar " + (d / "bare.meta.json").string());
+  EXPECT_HAS(r.log, "give the position of temp_inner_C at 95.7 mm: run.json declares the paper "
+                    "rig's positions for them");
+  r = run_command_line("synth --quiet --set 'Stop/Initial speed=300' --sensors " +
+                           q(table("placed", "# thermocouples: radius 75 mm, rig angle 0 deg\n")) +
+                           " --output " + q(d / "run2"),
+                       "sixth_probe/sensors_placed");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("neither its sidecar"), std::string::npos) << r.log;
+}
