@@ -51,8 +51,27 @@ public:
                            "' is expected", in_section()));
   }
 
+  // The tokens of the next line that holds any (blank lines skipped; deal.II's operator>> reads
+  // across lines, Gmsh writes one node's tag or coordinates per line). line() is then that line;
+  // cut_by_end() says whether the file ends on it, without a newline.
+  std::vector<std::string> next_line(const std::string& expected) {
+    std::vector<std::string> v{next(expected)};
+    for (;;) {
+      while (pos_ < text_.size() && text_[pos_] != '\n' &&
+             std::isspace(static_cast<unsigned char>(text_[pos_])))
+        ++pos_;
+      if (pos_ >= text_.size() || text_[pos_] == '\n')
+        return v;
+      v.emplace_back();
+      read(v.back());
+    }
+  }
+  bool cut_by_end() const { return pos_ >= text_.size(); }
+
   long long integer(const std::string& what, long long lo, long long hi) {
-    const std::string t = next(what);
+    return integer(next(what), what, lo, hi);
+  }
+  long long integer(const std::string& t, const std::string& what, long long lo, long long hi) {
     errno = 0;
     char* end = nullptr;
     const long long v = std::strtoll(t.c_str(), &end, 10);
@@ -73,8 +92,8 @@ public:
                            "; the file is incomplete (cut short?) or the count is wrong"));
     return static_cast<std::size_t>(n);
   }
-  double real(const std::string& what) {
-    const std::string t = next(what);
+  double real(const std::string& what) { return real(next(what), what); }
+  double real(const std::string& t, const std::string& what) {
     errno = 0;
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
@@ -136,6 +155,39 @@ private:
   std::string section_;
 };
 
+// One node's line: its tag and its three coordinates (MSH 1 and 2: "tag x y z"), or in MSH 4.1,
+// where a block lists its tags and then its coordinates, one line each, the tag or the
+// coordinates alone; nothing else on the line. deal.II reads the numbers regardless of lines: a
+// line short of a coordinate shifted every later number by one, and the file was refused lines
+// or blocks later ("node block 9 of 12 brings the node count to 2307, more than the 2304
+// declared"), naming neither the line nor the missing coordinate. Returns the tag (0 if none).
+long long node_line(Tokens& in, const std::string& node, bool tag, bool coordinates) {
+  const std::string expected = tag && coordinates ? "a node tag and 3 coordinates (tag x y z)"
+                               : tag              ? "1 node tag"
+                                                  : "3 coordinates (x y z)";
+  const std::vector<std::string> v = in.next_line(cat(expected, " of ", node));
+  const std::size_t n = (tag ? 1 : 0) + (coordinates ? 3 : 0);
+  if (v.size() != n) {
+    std::string found;
+    for (std::size_t i = 0; i < v.size() && i < 6; ++i)
+      found += (i ? " " : "") + Tokens::shorten(v[i]);
+    const std::string values = cat(v.size(), v.size() == 1 ? " value ('" : " values ('", found,
+                                   v.size() > 6 ? " ...')" : "')");
+    if (v.size() < n && in.cut_by_end())
+      throw InputError(cat(in.name(), ":", in.line(), ": the file ends after ", values,
+                           " on the line of ", node, ", where ", expected,
+                           " are expected; the file is incomplete (cut short?)"));
+    throw InputError(cat(in.name(), ":", in.line(), ": the line of ", node, " holds ", values,
+                         "; expected ", expected, in.in_section()));
+  }
+  const long long t =
+      tag ? in.integer(v[0], node + ": tag", tag && coordinates ? 0 : 1, INT_MAX) : 0;
+  if (coordinates)
+    for (std::size_t i = 0; i < 3; ++i)
+      (void)in.real(v[n - 3 + i], cat(node, tag ? cat(" (tag ", t, ")") : "", ": ", "xyz"[i]));
+  return t;
+}
+
 constexpr long long max_id = 254; // deal.II: 255 is the invalid material / internal-face id
 
 MshSummary finish(const MshSummary& s, const std::string& name) {
@@ -154,11 +206,9 @@ void check_legacy(Tokens& in, int version, MshSummary& s) {
   const std::size_t n_nodes = in.count("number of nodes", 4);
   nodes.reserve(n_nodes);
   for (std::size_t k = 0; k < n_nodes; ++k) {
-    const long long tag = in.integer(cat("node ", k + 1, " of ", n_nodes, ": tag"), 0, INT_MAX);
+    const long long tag = node_line(in, cat("node ", k + 1, " of ", n_nodes), true, true);
     if (!nodes.insert(tag).second)
       throw InputError(cat(name, ":", in.line(), ": node tag ", tag, " appears twice"));
-    for (const char* c : {"x", "y", "z"})
-      (void)in.real(cat(c, " of node ", tag));
   }
   in.expect(v1 ? "$ENDNOD" : "$EndNodes");
   s.n_nodes = n_nodes;
@@ -344,13 +394,12 @@ MshSummary check_msh_structure_text(const std::string& text, const std::string& 
                              "$Nodes header"));
       std::vector<long long> tags(m);
       for (std::size_t k = 0; k < m; ++k) {
-        tags[k] = in.integer(what + ": node tag", 1, INT_MAX);
+        tags[k] = node_line(in, cat("node ", k + 1, " of ", m, " (", what, ")"), true, false);
         if (!nodes.insert(tags[k]).second)
           throw InputError(cat(name, ":", in.line(), ": node tag ", tags[k], " appears twice"));
       }
       for (std::size_t k = 0; k < m; ++k)
-        for (const char* c : {"x", "y", "z"})
-          (void)in.real(cat(what, ": ", c, " of node ", tags[k]));
+        (void)node_line(in, cat("node ", tags[k], " (", what, ")"), false, true);
       listed += m;
     }
     if (listed != n_nodes)

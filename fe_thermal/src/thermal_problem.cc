@@ -34,6 +34,7 @@
 #include <boost/serialization/utility.hpp>
 #include <boost/serialization/vector.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -175,6 +176,7 @@ struct ThermalProblem::Impl {
   void read_parameters();
   void check_stop_heating();
   void check_history_torque() const;
+  void check_history_against_stop(const common::StopConditions& stop) const;
   void check_disc_heating(double disc_volume_m3);
   void refuse_or_warn_heating(double T_C, const std::string& what) const;
   void make_grid();
@@ -224,6 +226,7 @@ struct ThermalProblem::Impl {
   std::function<void(Triangulation<3>&)> mesh_builder;
   fs::path mesh_file, history_file, output = "results/thermal", final_output;
   bool quiet = false;
+  std::vector<std::string> stop_entries_given; // set_stop_entries_given
 
   // ---- parameters (read_parameters)
   unsigned degree = 1, n_steps = 0, out_every = 1, vtu_every = 0, n_startup = 2;
@@ -301,6 +304,9 @@ void ThermalProblem::set_final_output_folder(const fs::path& f) {
 }
 void ThermalProblem::set_quiet(bool q) {
   impl_->quiet = q;
+}
+void ThermalProblem::set_stop_entries_given(std::vector<std::string> entries) {
+  impl_->stop_entries_given = std::move(entries);
 }
 ThermalRunSummary ThermalProblem::run() {
   return impl_->run();
@@ -430,7 +436,80 @@ void ThermalProblem::Impl::read_parameters() {
       history_file.empty() ? StopHistory::constant_deceleration(speed0, t_stop, P0, mu0, angle0)
                            : StopHistory::read_csv(history_file, t_end));
   check_history_torque();
+  check_history_against_stop(stop);
   check_stop_heating();
+}
+
+// A history is the stop: Stop/Initial speed and Stop/Line pressure set only the constant-
+// deceleration stop without one. Set (off their defaults, or named by a --set: not the defaults
+// many a history leaves untouched, nor a parameters.prm that echoes them) and contradicted by the
+// history, they were dropped without a word (1200 rpm beside a 300 rpm history gave the 300 rpm
+// stop's results, exit 0). Compared as the measured-run reader compares
+// run.json with its channels (closeloop/src/measured_run.cc): beyond [2/3, 1.5] times the setting
+// an error, beyond +-15 % a warning. The history's speed is its first row's; its pressure the
+// median while braking (above half its 99th percentile, the disc above 5 % of its start speed),
+// time-weighted on a fine uniform grid of the piecewise-linear samples.
+void ThermalProblem::Impl::check_history_against_stop(const common::StopConditions& stop) const {
+  if (history_file.empty())
+    return;
+  const common::StopConditions defaults;
+  const double n_start = history->omega(history->start_time()) * 30.0 / M_PI;
+  double p_braking = std::numeric_limits<double>::quiet_NaN();
+  if (stop.line_pressure_bar != defaults.line_pressure_bar ||
+      std::count(stop_entries_given.begin(), stop_entries_given.end(), "Line pressure")) {
+    constexpr unsigned n = 20001;
+    const double t0 = history->start_time(), span = history->end_time() - t0;
+    std::vector<double> p(n), w(n);
+    for (unsigned i = 0; i < n; ++i) {
+      const double t = t0 + span * i / (n - 1);
+      p[i] = history->pressure_bar(t);
+      w[i] = history->omega(t) * 30.0 / M_PI;
+    }
+    std::vector<double> sorted = p;
+    std::sort(sorted.begin(), sorted.end());
+    const double p99 = sorted[static_cast<std::size_t>(0.99 * (n - 1))];
+    std::vector<double> braked;
+    for (unsigned i = 0; i < n; ++i)
+      if (p[i] >= 0.5 * p99 && w[i] > 0.05 * n_start)
+        braked.push_back(p[i]);
+    if (p99 > 0 && !braked.empty()) { // (a history that does not brake is named by the reader)
+      std::nth_element(braked.begin(),
+                       braked.begin() + static_cast<std::ptrdiff_t>(braked.size() / 2),
+                       braked.end());
+      p_braking = braked[braked.size() / 2];
+    }
+  }
+  std::vector<std::string> errors, warnings;
+  const auto compare = [&](const char* entry, double set, double def, double in_history,
+                           const char* unit, const char* verb, const char* where) {
+    const bool given = std::find(stop_entries_given.begin(), stop_entries_given.end(), entry) !=
+                       stop_entries_given.end();
+    if ((set == def && !given) || !std::isfinite(in_history))
+      return;
+    const double r = in_history / set;
+    const std::string msg = common::cat(
+        "Stop/", entry, " = ", set, " ", unit, " (default ", def, "), but the stop history '",
+        history_file.string(), "' ", verb, " ", in_history, " ", unit, " (", where, "; ", r,
+        " times the setting): the history governs the stop, the setting is not used");
+    if (!(r >= 2.0 / 3.0 && r <= 1.5))
+      errors.push_back(msg);
+    else if (!(r >= 0.85 && r <= 1.0 / 0.85))
+      warnings.push_back(msg);
+  };
+  compare("Initial speed", stop.initial_speed_rpm, defaults.initial_speed_rpm, n_start, "rpm",
+          "starts at", "column speed_rpm, first row");
+  compare("Line pressure", stop.line_pressure_bar, defaults.line_pressure_bar, p_braking, "bar",
+          "brakes at", "column pressure_bar, median while braking");
+  if (root)
+    for (const auto& w : warnings)
+      std::cerr << "[thermal] warning: " << w << "\n";
+  if (!errors.empty()) {
+    std::string all;
+    for (const auto& e : errors)
+      all += (all.empty() ? "" : "; and ") + e;
+    throw common::InputError(all + ". Drop the setting (the history's stop is run), or give the "
+                                   "history of the stop the setting describes");
+  }
 }
 
 // A history's torque_Nm and its mu, pressure_bar describe one friction: the torque shapes the heat

@@ -4,6 +4,7 @@
 #include "common/file_input_checks.h"
 #include "common/mpi_session.h"
 #include "common/output_folder.h"
+#include "common/parameters.h"
 #include "fe_thermal/mpi_backend.h"
 #include "fe_thermal/problem_size.h"
 
@@ -94,6 +95,15 @@ ThermalStage::Outputs ThermalStage::run(const Inputs& in) {
   problem.set_output_folder(out);
   problem.set_final_output_folder(out_folder.final_path()); // the checkpoint's name
   problem.set_quiet(in.quiet);
+  {
+    // A --set of the stop's speed or pressure is the user's, even at the entry's default.
+    std::vector<std::string> given;
+    for (const auto& o : in.parameters.overrides)
+      for (const char* entry : {"Initial speed", "Line pressure"})
+        if (common::override_key(o) == std::string("Stop/") + entry)
+          given.push_back(entry);
+    problem.set_stop_entries_given(given);
+  }
   Outputs o;
   o.summary = problem.run();
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)

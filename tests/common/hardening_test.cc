@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -307,6 +308,87 @@ TEST(MshPrecheck, AHexadecimalCoordinateIsAnErrorAsDealIiCannotReadIt) {
   t.replace(t.find("1 0 0\n1 1 0"), 5, "0x1p0 0 0");
   EXPECT_HAS(input_error_of([&] { common::check_msh_structure_text(t, "h.msh"); }),
              "'0x1p0' is not a finite number (in $Nodes)");
+}
+
+// Sixth probe: a node line with 2 coordinates instead of 3 shifted every later number by one
+// (deal.II reads across lines), and the pre-check refused the file at a later line ("node block
+// 9 of 12 brings the node count to 2307, more than the 2304 declared"), naming neither the short
+// line nor the missing coordinate. Each node's line is now checked: the file, the line, what it
+// holds and the 3 coordinates expected.
+namespace {
+// The line (1-based) of text that holds position `at`.
+std::size_t line_at(const std::string& text, std::size_t at) {
+  return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+} // namespace
+
+TEST(MshPrecheck, ANodeLineShortOfACoordinateIsNamedByItsLine) {
+  // The one-hex mesh with its nodes in two blocks, as a mesher writes one block per entity.
+  std::string t = one_hex_msh();
+  const std::string one_block = "1 8 1 8\n3 1 0 8\n1\n2\n3\n4\n5\n6\n7\n8\n"
+                                "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+  ASSERT_NE(t.find(one_block), std::string::npos);
+  t.replace(t.find(one_block), one_block.size(),
+            "2 8 1 8\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+            "3 1 0 4\n5\n6\n7\n8\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n");
+  EXPECT_EQ(common::check_msh_structure_text(t, "two.msh").n_nodes, 8u);
+  // Node 3 of the first block loses its z.
+  std::string s = t;
+  const std::size_t at = s.find("1 1 0\n0 1 0\n");
+  s.replace(at, 6, "1 1\n");
+  const auto m = input_error_of([&] { common::check_msh_structure_text(s, "short.msh"); });
+  EXPECT_HAS(m, "short.msh:" + std::to_string(line_at(s, at)) + ": ");
+  EXPECT_HAS(m, "node 3 (node block 1 of 2) holds 2 values ('1 1'); expected 3 coordinates "
+                "(x y z) (in $Nodes)");
+  // One value too many, and a tag line with two tags.
+  s = t;
+  s.replace(s.find("1 1 1\n"), 6, "1 1 1 1\n");
+  EXPECT_HAS(input_error_of([&] { common::check_msh_structure_text(s, "long.msh"); }),
+             "holds 4 values ('1 1 1 1'); expected 3 coordinates (x y z)");
+  s = t;
+  s.replace(s.find("5\n6\n"), 4, "5 6\n");
+  EXPECT_HAS(input_error_of([&] { common::check_msh_structure_text(s, "tags.msh"); }),
+             "node 1 of 4 (node block 2 of 2) holds 2 values ('5 6'); expected 1 node tag");
+  // The file cut inside a coordinate line is an incomplete file.
+  const std::string cut = t.substr(0, t.find("1 1 1\n") + 3);
+  EXPECT_HAS(input_error_of([&] { common::check_msh_structure_text(cut, "cut.msh"); }),
+             "cut short");
+  // Line ends other than '\n' alone, and blank lines, are still whitespace.
+  std::string crlf;
+  for (const char c : t)
+    crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  EXPECT_EQ(common::check_msh_structure_text(crlf, "crlf.msh").n_nodes, 8u);
+  s = t;
+  s.replace(s.find("0 0 1\n"), 6, "\n0 0 1\n\n");
+  EXPECT_EQ(common::check_msh_structure_text(s, "blank.msh").n_nodes, 8u);
+}
+
+TEST(MshPrecheck, ANodeLineShortOfACoordinateInDealIisMshOutputIsNamedByItsLine) {
+  dealii::Triangulation<3> tria;
+  dealii::GridGenerator::hyper_cube(tria, 0, 1, /*colorize=*/true);
+  std::ostringstream os;
+  dealii::GridOut out;
+  out.set_flags(dealii::GridOutFlags::Msh(true));
+  out.write_msh(tria, os);
+  std::string t = os.str();
+  // The third node's line ("3 x y z", after "$NOD" and the count) without its z.
+  std::size_t at = t.find('\n', t.find('\n') + 1) + 1;
+  for (int k = 0; k < 2; ++k)
+    at = t.find('\n', at) + 1;
+  const std::size_t eol = t.find('\n', at);
+  const std::string node = t.substr(at, eol - at);
+  ASSERT_EQ(node.rfind("3 ", 0), 0u) << node;
+  t.erase(t.begin() + static_cast<std::ptrdiff_t>(t.rfind(' ', eol)),
+          t.begin() + static_cast<std::ptrdiff_t>(eol));
+  std::istringstream tokens(node);
+  std::string tag, x, y;
+  tokens >> tag >> x >> y;
+  const auto m = input_error_of([&] { common::check_msh_structure_text(t, "deal.msh"); });
+  EXPECT_HAS(m, "deal.msh:" + std::to_string(line_at(t, at)) +
+                    ": the line of node 3 of 8 holds 3 "
+                    "values ('" +
+                    tag + " " + x + " " + y +
+                    "'); expected a node tag and 3 coordinates (tag x y z) (in $NOD)");
 }
 
 TEST(MshPrecheck, InconsistentCountsUnknownNodesAndBadIdsAreErrors) {

@@ -17,7 +17,7 @@
 //    $PartitionedEntities closed by their end markers; $Entities with at most one physical tag
 //    per entity, no entity tag twice in one dimension, physical tags in [0, 254];
 //  - $Nodes: the per-block counts add up to the declared total, node tags in [1, 2^31 - 1] and
-//    unique, no parametric coordinates, every coordinate a finite number;
+//    unique, no parametric coordinates, one line per tag and per node's x y z (finite numbers);
 //  - $Elements: entity dimension 0..3, only linear hexahedra (type 5, on volume entities) and
 //    quadrilaterals (type 3, on surface entities), the counts add up, every node tag exists, no
 //    node twice in one element, at least one hexahedron;

@@ -103,6 +103,9 @@ public:
   /// finds it. Empty: the output folder.
   void set_final_output_folder(const std::filesystem::path& folder);
   void set_quiet(bool quiet);
+  /// Stop entries ("Initial speed", "Line pressure") the user named (a --set), whatever their
+  /// value: with a history, compared with it like a value off the entry's default.
+  void set_stop_entries_given(std::vector<std::string> entries);
 
   /// Runs the stop and writes the outputs. InputError for bad input (before any output is
   /// written), NumericalError if a solver fails.
