@@ -4,6 +4,7 @@
 
 #include "common/atomic_file.h"
 #include "common/csv_table.h"
+#include "common/dtv0_checks.h"
 #include "common/errors.h"
 #include "common/file_input_checks.h"
 #include "common/json_file.h"
@@ -61,8 +62,7 @@ std::optional<SensorPosition> default_sensor_position(const std::string& channel
 
 namespace {
 
-constexpr std::size_t max_name_length = 200;  // run.json "name" [characters]
-constexpr double max_plausible_dtv_um = 1000; // dtv0.csv: DTV0 peak-to-peak [um]
+constexpr std::size_t max_name_length = 200; // run.json "name" [characters]
 
 std::string type_name(const json& v) {
   return v.type_name();
@@ -659,13 +659,8 @@ void MeasuredRun::check_dtv0_magnitude(const std::string& file) {
   // judder studies use up to ~100 um): nm in the *_um columns, or a scaled file. The model
   // would be far outside its validity (pad lift-off; 10 mm gave simulated pressures from -0.3
   // to 200 bar at 45 bar without a word): an error.
-  if (max_pp > max_plausible_dtv_um)
-    throw InputError(cat(file, ": DTV0 is ", max_pp,
-                         " um peak-to-peak (inner_um + outer_um over the angles of a ring), "
-                         "beyond any brake disc's thickness variation (at most ",
-                         max_plausible_dtv_um,
-                         " um; a disc is reworked at ~15-20 um): inner_um and outer_um must be "
-                         "in um (nm? a scaled file?)"));
+  common::require_plausible_dtv0(max_pp, file, " (inner_um + outer_um over the angles of a ring)",
+                                 "inner_um and outer_um must be in um (nm? a scaled file?)");
   if (max_runout < max_implausible_runout_um)
     warnings_.push_back(cat(file, ": the largest run-out is ", max_runout, " um (DTV0 peak ",
                             peak_dtv,

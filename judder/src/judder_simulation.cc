@@ -1,5 +1,6 @@
 #include "judder/judder_simulation.h"
 
+#include "common/dtv0_checks.h"
 #include "common/errors.h"
 #include "common/face_runout.h"
 #include "common/file_input_checks.h"
@@ -33,11 +34,10 @@ void warn_about_dtv0_file(const common::FaceRunout& runout,
     std::cerr << "[judder] warning: " << file << ": the thickness (inner_um + outer_um) is the "
               << "same at every angle at r = " << r_mm
               << " mm: a zero DTV0, nothing excites the judder (run-out alone does not)\n";
-  else if (hi - lo < 0.1)
-    std::cerr << common::cat("[judder] warning: ", file, ": DTV0 is ", hi - lo,
-                             " um peak-to-peak at r = ", r_mm,
-                             " mm, below what a run-out gauge resolves (0.1 um): are the "
-                             "inner_um, outer_um values in mm?\n");
+  else if (const auto w =
+               common::dtv0_resolution_warning(hi - lo, file, common::cat(" at r = ", r_mm, " mm"));
+           !w.empty())
+    std::cerr << "[judder] warning: " << w << "\n";
   const auto radii = runout.radii_mm();
   const double ri = p.brake.pad_inner_radius_mm, ro = p.brake.pad_outer_radius_mm;
   // A radius set on the ring but beyond the measured rings: the nearest ring's DTV0 is held.
@@ -48,13 +48,11 @@ void warn_about_dtv0_file(const common::FaceRunout& runout,
                              "-", radii.back(), " mm): the DTV0 of the nearest ring (",
                              p.dtv0_radius_mm < radii.front() ? radii.front() : radii.back(),
                              " mm) is used there\n");
-  if (!radii.empty() && (radii.back() < ri || radii.front() > ro))
-    std::cerr << common::cat("[judder] warning: ", file, ": its radii (", radii.front(), "-",
-                             radii.back(),
-                             " mm) lie outside the pads' (Brake/Pad inner radius, "
-                             "Pad outer radius: ",
-                             ri, "-", ro, " mm): the DTV0 at r = ", r_mm,
-                             " mm is held from the nearest ring; radius_mm in another unit?\n");
+  if (const auto w = common::dtv0_radii_warning(
+          radii, ri, ro, file,
+          common::cat("the DTV0 at r = ", r_mm, " mm is held from the nearest ring"));
+      !w.empty())
+    std::cerr << "[judder] warning: " << w << "\n";
 }
 // The integration's work limit for a phase (the start-up run, the stop): 1e6 steps (accepted
 // and rejected) and 2e6 per simulated second of the phase (its known or estimated length, or

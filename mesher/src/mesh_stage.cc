@@ -1,8 +1,10 @@
 #include "mesher/mesh_stage.h"
 
 #include "common/csv_table.h"
+#include "common/dtv0_checks.h"
 #include "common/errors.h"
 #include "common/output_folder.h"
+#include "common/text.h"
 #include "mesher/disc_geometry.h"
 #include "mesher/disc_mesh_builder.h"
 #include "mesher/mesh_writers.h"
@@ -66,6 +68,66 @@ common::FaceRunout make_runout(common::ParameterHandler& prm,
   return common::FaceRunout();
 }
 
+// The run-out as messages name it: the setting it came from and its value.
+std::string runout_name(const MeshStage::Inputs& in,
+                        common::ParameterHandler& prm,
+                        const std::filesystem::path& prm_folder) {
+  prm.enter_subsection("Face run-out");
+  const std::string file = common::trim(prm.get("Measured run-out file"));
+  const std::string dtv = common::trim(prm.get("DTV harmonics"));
+  const std::string inner = common::trim(prm.get("Inboard face harmonics"));
+  const std::string outer = common::trim(prm.get("Outboard face harmonics"));
+  prm.leave_subsection();
+  if (!file.empty()) {
+    if (in.dtv0 && !in.dtv0->origin.empty())
+      return common::printable(in.dtv0->origin);
+    std::filesystem::path p(file);
+    if (p.is_relative() && !prm_folder.empty())
+      p = prm_folder / p;
+    return in.dtv0 ? "--dtv '" + common::printable(p.string()) + "'"
+                   : "Face run-out/Measured run-out file = '" + common::printable(p.string()) + "'";
+  }
+  if (!dtv.empty())
+    return "Face run-out/DTV harmonics = " + common::shown_value(dtv);
+  return "Face run-out/Inboard face harmonics = " + common::shown_value(inner) +
+         ", Outboard face harmonics = " + common::shown_value(outer);
+}
+
+// A run-out no brake disc has, or a measured one in another unit (sixth probe: 20 mm of DTV0 on
+// a 22 mm disc meshed without a word). The bounds are judder's and close-loop's
+// (common/dtv0_checks.h): beyond 1000 um peak-to-peak an error, a measured DTV0 below what a
+// gauge resolves or radii off the pads' ring a warning (legal: the faces are meshed as given).
+void check_runout(const common::FaceRunout& runout,
+                  const std::string& name,
+                  const common::BrakeGeometry& brake) {
+  const double pp = common::max_dtv0_peak_to_peak_um(runout);
+  const auto radii = runout.radii_mm();
+  if (runout.is_measured())
+    common::require_plausible_dtv0(
+        pp, name,
+        radii.size() > 1 ? common::cat(" (inner_um + outer_um over the angles of a ring; the "
+                                       "largest of its ",
+                                       radii.size(), " radii)")
+                         : std::string(" (inner_um + outer_um over the angles of its ring)"),
+        "inner_um and outer_um must be in um (nm? a scaled file?)");
+  else
+    common::require_plausible_dtv0(
+        pp, name, "",
+        "the amplitudes are in um and half the peak-to-peak ('2:45:0' is 90 um peak-to-peak)");
+  if (!runout.is_measured())
+    return;
+  // Printed under --quiet too: they are about the input, not progress.
+  if (const auto w = common::dtv0_resolution_warning(
+          pp, name, radii.size() > 1 ? " (the largest over its radii)" : "");
+      !w.empty())
+    std::cerr << "[mesh] warning: " << w << "\n";
+  if (const auto w = common::dtv0_radii_warning(
+          radii, brake.pad_inner_radius_mm, brake.pad_outer_radius_mm, name,
+          "the whole friction face takes the run-out of the nearest ring");
+      !w.empty())
+    std::cerr << "[mesh] warning: " << w << "\n";
+}
+
 } // namespace
 
 void MeshStage::declare_parameters(common::ParameterHandler& prm) {
@@ -118,6 +180,7 @@ MeshStage::Outputs MeshStage::run(const Inputs& in) {
   // Everything is read and checked before the first output file is written.
   const DiscGeometry geometry = DiscGeometry::from_parameters(prm);
   const common::FaceRunout runout = make_runout(prm, in.parameters.file.parent_path());
+  check_runout(runout, runout_name(in, prm, in.parameters.file.parent_path()), in.brake);
   prm.enter_subsection("Output");
   const bool write_vtu_files = prm.get_bool("Write VTU");
   prm.leave_subsection();

@@ -164,7 +164,9 @@ TEST(Hardening, RunWithAHugeDtv0BlamesTheCaseSettingNotAnIntermediateFile) {
                                   short_case_args({{"Stop/Initial speed", "1200"}}) +
                                       " --set 'Inputs/DTV0 harmonics=2:5000:0'");
   EXPECT_EQ(r.status, 2) << r.log;
-  EXPECT_NE(r.log.find("stage 'judder (without T-M)' failed"), std::string::npos) << r.log;
+  // The mesh stage, first to take the DTV0, refuses it (sixth probe: it meshed 10 mm of DTV0;
+  // before, the judder stage was the first to fail, after the mesh).
+  EXPECT_NE(r.log.find("stage 'mesh' failed"), std::string::npos) << r.log;
   EXPECT_NE(r.log.find("Inputs/DTV0 harmonics = '2:5000:0'"), std::string::npos) << r.log;
   EXPECT_EQ(r.log.find("timeseries.csv"), std::string::npos) << r.log;
 }
