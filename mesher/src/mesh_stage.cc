@@ -39,14 +39,23 @@ void declare_runout_parameters(common::ParameterHandler& prm) {
   prm.leave_subsection();
 }
 
+// The Face run-out entries as given (trimmed).
+struct RunoutEntries {
+  std::string file, dtv, inner, outer;
+};
+RunoutEntries runout_entries(common::ParameterHandler& prm) {
+  prm.enter_subsection("Face run-out");
+  RunoutEntries e{common::trim(prm.get("Measured run-out file")),
+                  common::trim(prm.get("DTV harmonics")),
+                  common::trim(prm.get("Inboard face harmonics")),
+                  common::trim(prm.get("Outboard face harmonics"))};
+  prm.leave_subsection();
+  return e;
+}
+
 common::FaceRunout make_runout(common::ParameterHandler& prm,
                                const std::filesystem::path& prm_folder) {
-  prm.enter_subsection("Face run-out");
-  const std::string file = common::trim(prm.get("Measured run-out file"));
-  const std::string dtv = common::trim(prm.get("DTV harmonics"));
-  const std::string inner = common::trim(prm.get("Inboard face harmonics"));
-  const std::string outer = common::trim(prm.get("Outboard face harmonics"));
-  prm.leave_subsection();
+  const auto [file, dtv, inner, outer] = runout_entries(prm);
   const int n_sources = !file.empty() + !dtv.empty() + (!inner.empty() || !outer.empty());
   common::require(n_sources <= 1,
                   "Face run-out: give only one of 'Measured run-out file', 'DTV harmonics' and "
@@ -72,12 +81,7 @@ common::FaceRunout make_runout(common::ParameterHandler& prm,
 std::string runout_name(const MeshStage::Inputs& in,
                         common::ParameterHandler& prm,
                         const std::filesystem::path& prm_folder) {
-  prm.enter_subsection("Face run-out");
-  const std::string file = common::trim(prm.get("Measured run-out file"));
-  const std::string dtv = common::trim(prm.get("DTV harmonics"));
-  const std::string inner = common::trim(prm.get("Inboard face harmonics"));
-  const std::string outer = common::trim(prm.get("Outboard face harmonics"));
-  prm.leave_subsection();
+  const auto [file, dtv, inner, outer] = runout_entries(prm);
   if (!file.empty()) {
     if (in.dtv0 && !in.dtv0->origin.empty())
       return common::printable(in.dtv0->origin);
