@@ -4,6 +4,7 @@
 #include "common/file_input_checks.h"
 #include "common/mpi_session.h"
 #include "common/output_folder.h"
+#include "common/text.h"
 
 #include <cctype>
 #include <iostream>
@@ -49,7 +50,8 @@ CommandLine::CommandLine(const std::vector<std::string>& args,
           known += " " + o;
         for (const auto& o : flags)
           known += " " + o;
-        throw InputError("unknown option '" + a + "' (this command knows:" + known + ")");
+        throw InputError("unknown option " + shown_value(a) + " (this command knows:" + known +
+                         ")");
       }
     } else {
       positional_.push_back(a);

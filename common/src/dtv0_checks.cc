@@ -31,15 +31,16 @@ void require_plausible_dtv0(double pp_um,
                        max_plausible_dtv0_pp_um, " um; a disc is reworked at ~15-20 um): ", hint));
 }
 
-std::string
-dtv0_resolution_warning(double pp_um, const std::string& what, const std::string& where) {
+std::string dtv0_resolution_warning(double pp_um,
+                                    const std::string& what,
+                                    const std::string& where,
+                                    const std::string& hint) {
   // 1e-9 um: the rounding of the circumferential mean, a zero DTV0 (its own warning where it
   // matters), not a measurable thickness.
   if (!(pp_um >= 1e-9 && pp_um < min_resolved_dtv0_pp_um))
     return {};
   return cat(what, ": DTV0 is ", pp_um, " um peak-to-peak", where,
-             ", below what a run-out gauge resolves (", min_resolved_dtv0_pp_um,
-             " um): are the inner_um, outer_um values in mm?");
+             ", below what a run-out gauge resolves (", min_resolved_dtv0_pp_um, " um): ", hint);
 }
 
 std::string dtv0_radii_warning(const std::vector<double>& radii_mm,

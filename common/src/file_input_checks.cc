@@ -89,6 +89,19 @@ void require_regular_file(const std::filesystem::path& path, const std::string& 
   }
 }
 
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  auto resolved = [&ec](const fs::path& p) {
+    fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    return ec ? fs::absolute(p).lexically_normal() : c.lexically_normal();
+  };
+  if (resolved(a) == resolved(b))
+    return true;
+  const bool equivalent = fs::equivalent(a, b, ec);
+  return !ec && equivalent;
+}
+
 void require_directory(const std::filesystem::path& path, const std::string& what) {
   if (path.empty())
     throw InputError(what + ": empty folder name");

@@ -153,6 +153,10 @@ bool exchange(const fs::path& a, const fs::path& b) {
 
 } // namespace
 
+std::string output_folder_command(const fs::path& folder) {
+  return manifest_command(folder);
+}
+
 fs::path output_folder_argument(const std::string& value, const std::string& what) {
   common::require(!value.empty(), what + ": empty folder name");
   fs::path p(value);
@@ -179,8 +183,11 @@ fs::path FolderLock::lock_file_of(const fs::path& folder) {
 FolderLock::FolderLock(const fs::path& folder, const std::string& what, const std::string& command)
     : file_(lock_file_of(folder)) {
   std::error_code ec;
-  if (!file_.parent_path().empty())
-    fs::create_directories(file_.parent_path(), ec);
+  // The folder's parent is created here: a failure is named as such (seventh probe: a parent
+  // the user may not create was reported as the lock file's "No such file or directory").
+  if (!file_.parent_path().empty() && !fs::create_directories(file_.parent_path(), ec) && ec)
+    throw InputError(what + " '" + printable(folder.string()) + "': cannot create its parent '" +
+                     printable(file_.parent_path().string()) + "': " + ec.message());
   // A holder removes the file before it lets go: a file opened just before that is no longer
   // the lock file, so after locking, the open file must still be the one at the path.
   for (int attempt = 0; attempt < 100; ++attempt) {

@@ -544,9 +544,9 @@ std::string ParameterHandler::get(const std::string& name) const {
   const Section& s = current();
   const auto it = s.entries.find(name);
   if (it == s.entries.end()) {
-    std::string msg = "no parameter '" + printable(full_name(name)) + "' is declared";
+    std::string msg = "no parameter " + shown_value(full_name(name)) + " is declared";
     if (s.subsections.count(name))
-      msg += " ('" + printable(full_name(name)) + "' is a subsection, not an entry)";
+      msg += " (" + shown_value(full_name(name)) + " is a subsection, not an entry)";
     else if (const auto c = s.closest(name); !c.empty())
       msg += " (did you mean '" + printable(full_name(c)) + "'?)";
     throw InputError(msg);
@@ -639,9 +639,9 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
     if (starts_with(line, "subsection ") || starts_with(line, "SUBSECTION ")) {
       const std::string name = trim_blanks(line.substr(11));
       if (!has_subsection(name)) {
-        std::string msg = here() + "no subsection '" + printable(full_name(name)) + "' is declared";
+        std::string msg = here() + "no subsection " + shown_value(full_name(name)) + " is declared";
         if (current().entries.count(name))
-          msg += " ('" + printable(full_name(name)) + "' is an entry: 'set " + printable(name) +
+          msg += " (" + shown_value(full_name(name)) + " is an entry: 'set " + printable(name) +
                  " = value' inside subsection '" + printable(current_path()) + "')";
         else if (const auto c = current().closest(name); !c.empty())
           msg += " (did you mean '" + printable(full_name(c)) + "'?)";
@@ -664,9 +664,9 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
       const auto& entries = current().entries;
       const auto it = entries.find(name);
       if (it == entries.end()) {
-        std::string msg = here() + "no parameter '" + printable(full_name(name)) + "' is declared";
+        std::string msg = here() + "no parameter " + shown_value(full_name(name)) + " is declared";
         if (current().subsections.count(name))
-          msg += " ('" + printable(full_name(name)) + "' is a subsection: 'subsection " +
+          msg += " (" + shown_value(full_name(name)) + " is a subsection: 'subsection " +
                  printable(name) + "' ... 'end')";
         else if (const auto c = current().closest(name); !c.empty())
           msg += " (did you mean '" + printable(full_name(c)) + "'?)";
@@ -783,11 +783,12 @@ read_json_object(ParameterHandler& prm, const nlohmann::json& object, const std:
       try {
         (void)prm.get(key);
       } catch (const InputError& e) {
-        throw InputError(here + "no parameter or subsection '" + shown + "' is declared" + [&] {
-          const std::string w = e.what();
-          const auto at = w.find(" (did you mean");
-          return at == std::string::npos ? std::string() : w.substr(at);
-        }());
+        throw InputError(here + "no parameter or subsection " + shown_value(shown) +
+                         " is declared" + [&] {
+                           const std::string w = e.what();
+                           const auto at = w.find(" (did you mean");
+                           return at == std::string::npos ? std::string() : w.substr(at);
+                         }());
       }
     }
   }

@@ -131,13 +131,13 @@ std::vector<double> parse_double_list(const std::string& text, const std::string
     const std::string& f = fields[k];
     // "45,,35" or "45, 35,": a value lost in editing, not a shorter list.
     if (f.empty())
-      throw InputError(cat(what, ": element ", k + 1, " of ", fields.size(), " is empty (in list '",
-                           printable(text), "'); give one number between each two commas"));
+      throw InputError(cat(what, ": element ", k + 1, " of ", fields.size(), " is empty (in list ",
+                           shown_value(text), "); give one number between each two commas"));
     char* end = nullptr;
     const double v = std::strtod(f.c_str(), &end);
     if (end == f.c_str() || end != f.c_str() + f.size() || !std::isfinite(v))
-      throw InputError(what + ": '" + printable(f) + "' is not a number (in list '" +
-                       printable(text) + "')");
+      throw InputError(what + ": " + shown_value(f) + " is not a number (in list " +
+                       shown_value(text) + ")");
     out.push_back(v);
   }
   return out;
@@ -150,6 +150,8 @@ void ParameterSource::apply(ParameterHandler& prm) const {
 }
 
 std::string ParameterSource::describe() const {
+  if (!name.empty())
+    return name;
   if (file.empty())
     return overrides.empty() ? "the defaults" : "--set";
   return "parameter file '" + file.string() + "'" + (overrides.empty() ? "" : " or --set");

@@ -104,10 +104,12 @@ void ThermalProblem::declare_parameters(ParameterHandler& prm) {
   prm.declare_entry("History file", "", Patterns::Anything(),
                     "[-] judder timeseries.csv (time_s, speed_rpm, pressure_bar, mu[, angle_deg]); "
                     "empty: the constant-deceleration stop below; --history overrides it");
-  prm.declare_entry("Stop duration", "6.15", Double(1e-3, 600),
+  prm.declare_entry("Stop duration", common::cat(ThermalProblem::default_stop_duration_s),
+                    Double(1e-3, 600),
                     "[s] Time to standstill of the constant-deceleration stop (paper: 6.15 s)");
   prm.declare_entry(
-      "Friction coefficient", "0.413", Double(0.01, 1.99),
+      "Friction coefficient", common::cat(ThermalProblem::default_friction_coefficient),
+      Double(0.01, 1.99),
       "[-] Pad-disc mu of the constant-deceleration stop. Default: derived, not calibrated: "
       "the mu that stops I = 34.1 kg m^2 from 1200 rpm in 6.15 s at 45 bar, "
       "mu = I omega0 / (t_s 2 P s R_e) with the default Brake/Piston area and Effective radius");
@@ -176,7 +178,9 @@ struct ThermalProblem::Impl {
   void read_parameters();
   void check_stop_heating();
   void check_history_torque() const;
-  void check_history_against_stop(const common::StopConditions& stop) const;
+  void check_history_against_stop(const common::StopConditions& stop,
+                                  double stop_duration_s,
+                                  double friction_coefficient) const;
   void check_disc_heating(double disc_volume_m3);
   void refuse_or_warn_heating(double T_C, const std::string& what) const;
   void make_grid();
@@ -436,47 +440,59 @@ void ThermalProblem::Impl::read_parameters() {
       history_file.empty() ? StopHistory::constant_deceleration(speed0, t_stop, P0, mu0, angle0)
                            : StopHistory::read_csv(history_file, t_end));
   check_history_torque();
-  check_history_against_stop(stop);
+  check_history_against_stop(stop, t_stop, mu0);
   check_stop_heating();
 }
 
-// A history is the stop: Stop/Initial speed and Stop/Line pressure set only the constant-
-// deceleration stop without one. Set (off their defaults, or named by a --set: not the defaults
-// many a history leaves untouched, nor a parameters.prm that echoes them) and contradicted by the
-// history, they were dropped without a word (1200 rpm beside a 300 rpm history gave the 300 rpm
-// stop's results, exit 0). Compared as the measured-run reader compares
-// run.json with its channels (closeloop/src/measured_run.cc): beyond [2/3, 1.5] times the setting
-// an error, beyond +-15 % a warning. The history's speed is its first row's; its pressure the
-// median while braking (above half its 99th percentile, the disc above 5 % of its start speed),
-// time-weighted on a fine uniform grid of the piecewise-linear samples.
-void ThermalProblem::Impl::check_history_against_stop(const common::StopConditions& stop) const {
+// A history is the stop: Stop/Initial speed, Line pressure, Stop duration and Friction
+// coefficient set only the constant-deceleration stop without one. Set (off their defaults, or
+// named by a --set: not the defaults many a history leaves untouched, nor a parameters.prm that
+// echoes them) and contradicted by the history, they were dropped without a word (1200 rpm beside
+// a 300 rpm history gave the 300 rpm stop's results, exit 0). Compared as the measured-run reader
+// compares run.json with its channels (closeloop/src/measured_run.cc): beyond [2/3, 1.5] times
+// the setting an error, beyond +-15 % a warning. The history's speed is its first row's; its
+// pressure and mu the medians while braking (pressure above half its 99th percentile, the disc
+// above 5 % of its start speed), time-weighted on a fine uniform grid of the piecewise-linear
+// samples; its stop duration the time the disc first falls to 1 % of its start speed (none if
+// it does not: a cut or dragging history).
+void ThermalProblem::Impl::check_history_against_stop(const common::StopConditions& stop,
+                                                      double stop_duration_s,
+                                                      double friction_coefficient) const {
   if (history_file.empty())
     return;
   const common::StopConditions defaults;
   const double n_start = history->omega(history->start_time()) * 30.0 / M_PI;
   double p_braking = std::numeric_limits<double>::quiet_NaN();
-  if (stop.line_pressure_bar != defaults.line_pressure_bar ||
-      std::count(stop_entries_given.begin(), stop_entries_given.end(), "Line pressure")) {
+  double mu_braking = std::numeric_limits<double>::quiet_NaN();
+  double t_standstill = std::numeric_limits<double>::quiet_NaN();
+  {
     constexpr unsigned n = 20001;
     const double t0 = history->start_time(), span = history->end_time() - t0;
-    std::vector<double> p(n), w(n);
+    std::vector<double> p(n), w(n), mu(n);
     for (unsigned i = 0; i < n; ++i) {
       const double t = t0 + span * i / (n - 1);
       p[i] = history->pressure_bar(t);
       w[i] = history->omega(t) * 30.0 / M_PI;
+      mu[i] = history->mu(t);
+      if (std::isnan(t_standstill) && w[i] <= 0.01 * n_start)
+        t_standstill = t - t0;
     }
     std::vector<double> sorted = p;
     std::sort(sorted.begin(), sorted.end());
     const double p99 = sorted[static_cast<std::size_t>(0.99 * (n - 1))];
-    std::vector<double> braked;
+    std::vector<double> braked, braked_mu;
     for (unsigned i = 0; i < n; ++i)
-      if (p[i] >= 0.5 * p99 && w[i] > 0.05 * n_start)
+      if (p[i] >= 0.5 * p99 && w[i] > 0.05 * n_start) {
         braked.push_back(p[i]);
+        braked_mu.push_back(mu[i]);
+      }
+    const auto median = [](std::vector<double>& v) {
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
     if (p99 > 0 && !braked.empty()) { // (a history that does not brake is named by the reader)
-      std::nth_element(braked.begin(),
-                       braked.begin() + static_cast<std::ptrdiff_t>(braked.size() / 2),
-                       braked.end());
-      p_braking = braked[braked.size() / 2];
+      p_braking = median(braked);
+      mu_braking = median(braked_mu);
     }
   }
   std::vector<std::string> errors, warnings;
@@ -488,18 +504,22 @@ void ThermalProblem::Impl::check_history_against_stop(const common::StopConditio
       return;
     const double r = in_history / set;
     const std::string msg = common::cat(
-        "Stop/", entry, " = ", set, " ", unit, " (default ", def, "), but the stop history '",
-        history_file.string(), "' ", verb, " ", in_history, " ", unit, " (", where, "; ", r,
+        "Stop/", entry, " = ", set, unit, " (default ", def, "), but the stop history '",
+        history_file.string(), "' ", verb, " ", in_history, unit, " (", where, "; ", r,
         " times the setting): the history governs the stop, the setting is not used");
     if (!(r >= 2.0 / 3.0 && r <= 1.5))
       errors.push_back(msg);
     else if (!(r >= 0.85 && r <= 1.0 / 0.85))
       warnings.push_back(msg);
   };
-  compare("Initial speed", stop.initial_speed_rpm, defaults.initial_speed_rpm, n_start, "rpm",
+  compare("Initial speed", stop.initial_speed_rpm, defaults.initial_speed_rpm, n_start, " rpm",
           "starts at", "column speed_rpm, first row");
-  compare("Line pressure", stop.line_pressure_bar, defaults.line_pressure_bar, p_braking, "bar",
+  compare("Line pressure", stop.line_pressure_bar, defaults.line_pressure_bar, p_braking, " bar",
           "brakes at", "column pressure_bar, median while braking");
+  compare("Stop duration", stop_duration_s, default_stop_duration_s, t_standstill, " s", "stops at",
+          "column speed_rpm, first at 1 % of its start");
+  compare("Friction coefficient", friction_coefficient, default_friction_coefficient, mu_braking,
+          "", "brakes with mu", "column mu, median while braking");
   if (root)
     for (const auto& w : warnings)
       std::cerr << "[thermal] warning: " << w << "\n";

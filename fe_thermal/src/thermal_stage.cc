@@ -10,6 +10,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fe_thermal {
@@ -37,7 +38,16 @@ void ThermalStage::resolve_parameters(const Inputs& in, common::ParameterHandler
     common::require(std::isfinite(*in.stop_time_s) && *in.stop_time_s > 0,
                     common::cat("thermal: the stop time ", *in.stop_time_s,
                                 " s of the history is not positive; nothing for the FE to do"));
-    prm.set("Stop duration", common::cat(*in.stop_time_s));
+    // The history's stop time, for the record, unless the user set the entry: then it stays,
+    // for ThermalProblem to compare with the history (a Thermal/Overrides of Stop/Stop
+    // duration = 3 under `run` was replaced by the judder's 6 s without a word).
+    const bool user_set =
+        prm.get_double("Stop duration") != ThermalProblem::default_stop_duration_s ||
+        std::any_of(
+            in.parameters.overrides.begin(), in.parameters.overrides.end(),
+            [](const std::string& o) { return common::override_key(o) == "Stop/Stop duration"; });
+    if (!user_set)
+      prm.set("Stop duration", common::cat(*in.stop_time_s));
   }
   prm.leave_subsection();
   if (in.stop_time_s) {
@@ -99,7 +109,8 @@ ThermalStage::Outputs ThermalStage::run(const Inputs& in) {
     // A --set of the stop's speed or pressure is the user's, even at the entry's default.
     std::vector<std::string> given;
     for (const auto& o : in.parameters.overrides)
-      for (const char* entry : {"Initial speed", "Line pressure"})
+      for (const char* entry :
+           {"Initial speed", "Line pressure", "Stop duration", "Friction coefficient"})
         if (common::override_key(o) == std::string("Stop/") + entry)
           given.push_back(entry);
     problem.set_stop_entries_given(given);

@@ -3,6 +3,7 @@
 #include "judder/dtv0_option.h"
 
 #include "common/command_line.h"
+#include "common/errors.h"
 #include "common/parameters.h"
 #include "judder/judder_stage.h"
 
@@ -48,6 +49,10 @@ int judder_command(const std::vector<std::string>& args) {
     in.brake = common::BrakeGeometry::parse(prm);
     if (cl.has("--dtv"))
       require_dtv_option_agrees(prm, cl.value("--dtv"), in.parameters.describe());
+    if (cl.has("--dtvT"))
+      require_thermal_table_entry_agrees(prm, cl.value("--dtvT"),
+                                         "--dtvT '" + common::printable(cl.value("--dtvT")) + "'",
+                                         in.parameters.describe(), "drop --dtvT, or");
   }
   if (cl.has("--dtv"))
     in.dtv0 = common::Dtv0Input::from_file(cl.value("--dtv"));

@@ -15,11 +15,6 @@ using common::Patterns::Integer;
 using common::Patterns::Selection;
 
 namespace {
-// The calibrated default excitation: a 2nd-order DTV0 whose amplitude was chosen so that the
-// without-T-M default case reproduces the paper's max BPV of 6.5 bar (per-revolution
-// peak-to-peak); docs/judder.md, "Calibration of DTV0". Fig. 9 (the measured DTV0) is not in
-// the text (NOTES 3), so this is a calibrated input, not a paper value.
-constexpr const char* calibrated_dtv0 = "2:46:0";
 
 std::string list(const std::vector<double>& v) {
   std::string s;
@@ -205,7 +200,7 @@ void JudderRunParameters::declare(common::ParameterHandler& prm) {
   {
     prm.declare_entry("DTV0 source", "harmonics", Selection("harmonics|file|none"),
                       "[-] initial DTV0 from a harmonic spec or a dtv0.csv (--dtv), or none");
-    prm.declare_entry("DTV0 harmonics", calibrated_dtv0, Anything(),
+    prm.declare_entry("DTV0 harmonics", calibrated_dtv0_harmonics, Anything(),
                       "[um] 'order:amplitude_um:phase_deg; ...' of DTV0 = sum A cos(n phi - psi) "
                       "(A = half the peak-to-peak). Default 2:46:0 is CALIBRATED to the paper's "
                       "without-T-M max BPV 6.5 bar (Fig. 9 is not available)");
@@ -214,7 +209,8 @@ void JudderRunParameters::declare(common::ParameterHandler& prm) {
     prm.declare_entry("DTV0 radius", "0", Double(0, 2000),
                       "[mm] radius at which the file's DTV0 is taken (linear across the measured "
                       "radii); 0 = R_e");
-    prm.declare_entry("DTV0 file harmonics", "30", Integer(1, 500),
+    prm.declare_entry("DTV0 file harmonics", std::to_string(default_dtv0_file_harmonics),
+                      Integer(1, 500),
                       "[-] orders of the file's DTV0 kept (Fourier series of its periodic "
                       "linear interpolant)");
     prm.declare_entry("Thermal table", "", Anything(),

@@ -1,14 +1,20 @@
 #include "judder/judder_stage.h"
 
+#include "judder/dtv0_option.h"
+
 #include "common/atomic_file.h"
 #include "common/csv_table.h"
+#include "common/dtv0_checks.h"
 #include "common/errors.h"
+#include "common/face_runout.h"
 #include "common/output_folder.h"
+#include "common/text.h"
 #include "judder/analysis/run_analysis.h"
 #include "judder/judder_parameters.h"
 #include "judder/judder_simulation.h"
 #include "judder/physical_validity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -64,6 +70,16 @@ void JudderStage::resolve_parameters(const Inputs& in, common::ParameterHandler&
   in.parameters.apply(prm);
   common::require_shared_quantities_unchanged(prm, &in.stop, &in.brake,
                                               "judder: " + in.parameters.describe());
+  if (in.dtv0)
+    require_dtv0_entries_agree(prm, *in.dtv0,
+                               in.dtv0->origin.empty() ? std::string("the DTV0 given to judder")
+                                                       : in.dtv0->origin,
+                               "the judder's " + in.parameters.describe(), "drop");
+  if (in.thermal_table)
+    require_thermal_table_entry_agrees(
+        prm, *in.thermal_table,
+        "the DTV_T table '" + common::printable(in.thermal_table->string()) + "' given to judder",
+        "the judder's " + in.parameters.describe(), "drop");
   prm.enter_subsection("Excitation");
   if (in.dtv0) {
     using S = common::Dtv0Input::Source;
@@ -173,6 +189,73 @@ static void warn_about_the_stop(const JudderRun& run,
                              " s, but the stop lasts ", run.stop_time_s,
                              " s: the stop sees only its first ", 100.0 * run.stop_time_s / t_end,
                              " % (its time_s in ms, or a table of another, longer stop?)\n");
+  // The table's first row is held before it as its last after (formats.md): one that starts late
+  // in the stop (seventh probe: 1.0 - 2.5 s for a 1.53 s stop) drives most of it with one row.
+  // The same 10 % of the stop as at its end.
+  const double t_start = excitation.thermal_start_s();
+  if (t_start > 0.1 * run.stop_time_s)
+    std::cerr << common::cat(
+        "[judder] warning: ", table, " starts at t = ", t_start,
+        " s, but the stop starts at 0: ", "its first row is held over the first ",
+        std::round(100.0 * std::min(1.0, t_start / run.stop_time_s)),
+        " % of the stop (a table of another stop, or its times shifted?)\n");
+}
+
+// Seventh probe: entries the DTV0 source does not read were recorded and ignored without a word
+// (DTV0 radius = 2000 mm, DTV0 file harmonics = 1 beside the default harmonics), as a DTV0 file
+// the source does not select is refused (JudderRunParameters::parse); and harmonics in metres
+// (2:4.6e-5:0, 0.0001 um peak-to-peak) ran without the unit warning a file in mm gets.
+static void check_dtv0_entries(const JudderRunParameters& params) {
+  if (params.dtv0_source != "file") {
+    const std::string source = "Excitation/DTV0 source = " + params.dtv0_source;
+    common::require(params.dtv0_radius_mm == 0,
+                    common::cat("Excitation/DTV0 radius = ", params.dtv0_radius_mm,
+                                " mm is set, but ", source,
+                                " would ignore it: the radius selects the ring of a DTV0 file; "
+                                "leave it at 0, or set Excitation/DTV0 source = file (or give the "
+                                "file with --dtv)"));
+    common::require(params.dtv0_file_harmonics == default_dtv0_file_harmonics,
+                    common::cat("Excitation/DTV0 file harmonics = ", params.dtv0_file_harmonics,
+                                " is set, but ", source,
+                                " would ignore it: it counts the orders kept of a DTV0 file; "
+                                "leave it at ",
+                                default_dtv0_file_harmonics,
+                                ", or set Excitation/DTV0 source = file (or give the file with "
+                                "--dtv)"));
+  }
+  if (params.dtv0_source == "harmonics") {
+    const double pp = common::max_dtv0_peak_to_peak_um(common::FaceRunout::from_dtv_harmonics(
+        common::parse_harmonics(params.dtv0_harmonics, "Excitation/DTV0 harmonics")));
+    if (const auto w = common::dtv0_resolution_warning(
+            pp, "Excitation/DTV0 harmonics = " + common::shown_value(params.dtv0_harmonics), "",
+            "are the amplitudes in m or mm? They are in um, each half its order's "
+            "peak-to-peak");
+        !w.empty())
+      std::cerr << "[judder] warning: " << w << "\n";
+  }
+}
+
+// Geometry/Contact spacing (the disc angle between the DTV sampling points P1, P2, P3) and
+// Geometry/L1 (their tangential distance, the lever arms) describe one distance at R_e: 12 deg
+// and 20 mm / 95.7 mm = 11.97 deg by default. Beyond a factor 2 apart they are not one geometry
+// (seventh probe: 0.21, in radians, beside 11.97 deg ran without a word). Within it a caliper of
+// another disc size (R_e of 60-150 mm with the default L1: 19-7.6 deg) keeps its defaults.
+static void warn_if_contact_spacing_contradicts_l1(const JudderRunParameters& params) {
+  const double from_l1_deg =
+      params.model.L1 / (params.brake.effective_radius_mm * 1e-3) * 180.0 / M_PI;
+  const double spacing = params.model.contact_spacing_deg;
+  if (!(spacing > 0) || (spacing >= 0.5 * from_l1_deg && spacing <= 2.0 * from_l1_deg))
+    return;
+  const double as_deg = spacing * 180.0 / M_PI;
+  std::cerr << common::cat("[judder] warning: Geometry/Contact spacing = ", spacing,
+                           " deg, but Geometry/L1 = ", params.model.L1,
+                           " m at Brake/Effective radius = ", params.brake.effective_radius_mm,
+                           " mm puts the disc contacts ", from_l1_deg,
+                           " deg apart (L1 / R_e): the two describe one distance",
+                           std::abs(as_deg / from_l1_deg - 1) < 0.15
+                               ? "; is the spacing in radians? (it is in deg)"
+                               : "; check both",
+                           "\n");
 }
 
 JudderStage::Outputs JudderStage::run(const Inputs& in) {
@@ -186,6 +269,8 @@ JudderStage::Outputs JudderStage::run(const Inputs& in) {
   if (params.write_analysis)
     require_analysable_output(params, aopt);
   warn_if_friction_table_extended(params);
+  check_dtv0_entries(params);
+  warn_if_contact_spacing_contradicts_l1(params);
   // The output folder is replaced as a whole: it must not hold an input (it would be deleted).
   common::require_output_holds_no_input(
       in.output, "judder --output",
@@ -249,13 +334,8 @@ JudderStage::Outputs JudderStage::run(const Inputs& in) {
   // Which inputs are calibrated rather than taken from the paper.
   nlohmann::json cal = nlohmann::json::array();
   {
-    common::ParameterHandler d;
-    JudderRunParameters::declare(d);
-    d.enter_subsection("Excitation");
-    const std::string default_dtv = d.get("DTV0 harmonics");
-    d.leave_subsection();
     const bool uses_default =
-        params.dtv0_source == "harmonics" && params.dtv0_harmonics == default_dtv;
+        params.dtv0_source == "harmonics" && params.dtv0_harmonics == calibrated_dtv0_harmonics;
     cal.push_back({{"parameter", "Excitation/DTV0 harmonics"},
                    {"value", params.dtv0_harmonics},
                    {"used_in_this_run", uses_default},

@@ -71,9 +71,10 @@ void require_physical_results(const JudderSeries& s, const JudderRunParameters& 
         ", Pad-caliper stiffness = ", m.k_pc, ", Piston-caliper stiffness = ", m.k_hc,
         ", Pad-carrier stiffness = ", m.k_pci, ", Caliper-carrier stiffness = ", m.k_cc, " N/m");
     if (!(mean_m > max_mean_torque_ratio * bound)) {
-      // Above the bound itself but within the margin: legal, but more than friction at the clamp
-      // load gives (Pad-caliper 1e11 with Disc-pad 1e9 N/m: 1.16 times, the stop 4.3 s for 6.4).
-      if (mean_m > bound)
+      // Above the bound (beyond the judder's own few per cent) but within the margin: legal, but
+      // more than friction at the clamp load gives (Pad-caliper 1e11 with Disc-pad 1e9 N/m: 1.16
+      // times, the stop 4.3 s for 6.4).
+      if (mean_m > warn_mean_torque_ratio * bound)
         std::cerr << common::cat(
             "[judder] warning: the brake torque averages ", mean_m, " N m while the disc turns, ",
             mean_m / bound,

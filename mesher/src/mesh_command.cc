@@ -4,6 +4,7 @@
 #include "common/csv_table.h"
 #include "common/errors.h"
 #include "common/face_runout.h"
+#include "common/file_input_checks.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
 #include "common/text.h"
@@ -27,54 +28,14 @@ const char* usage =
     "Builds the structured all-hex mesh of the ventilated disc with the face run-out applied and\n"
     "writes DIR (default results/mesh): disc.msh (Gmsh MSH 4.1), disc.vtu and disc_boundary.vtu\n"
     "(ParaView), face_runout.csv (exact face values), mesh_report.md/.json, parameters.prm/.json.\n"
-    "--dtv takes a measured dtv0.csv (../shared/spec/measured-run-format.md) and replaces any\n"
-    "run-out given in the parameters.\n\n"
+    "--dtv takes a measured dtv0.csv (../shared/spec/measured-run-format.md) as the faces'\n"
+    "run-out: the parameters then leave the Face run-out entries empty (or name the same file).\n\n"
     "examples:\n"
     "  brake-judder mesh --output out/mesh                       # the paper's disc, no run-out\n"
     "  brake-judder mesh meshes/paper-disc.prm --dtv meshes/dtv0-example.csv --output out/mesh\n"
     "  brake-judder mesh meshes/paper-disc-coarse.prm --set \"Face run-out/DTV harmonics=2:46:0\"\n"
-    "  brake-judder mesh --print-parameters > disc.prm          # documented defaults, units, ranges\n";
-
-// `--dtv file` replaces the Face run-out section (MeshStage::resolve_parameters): an entry of
-// it the parameters (`prm`, as the parameter file and --set gave them; `parameters` names those)
-// set to another run-out would be dropped without a word (sixth probe: --dtv with --set 'Face
-// run-out/DTV harmonics=2:46:0' meshed the file's and recorded the harmonics empty). As judder's
-// require_dtv_option_agrees: an InputError naming the entries, their values and the file.
-void require_dtv_option_agrees(common::ParameterHandler& prm,
-                               const std::string& file,
-                               const common::ParameterSource& parameters) {
-  prm.enter_subsection("Face run-out");
-  const std::string given_file = common::trim(prm.get("Measured run-out file"));
-  std::vector<std::string> conflicts;
-  for (const char* entry : {"DTV harmonics", "Inboard face harmonics", "Outboard face harmonics"})
-    if (const std::string v = common::trim(prm.get(entry)); !v.empty())
-      conflicts.push_back(common::cat("Face run-out/", entry, " = ", common::shown_value(v)));
-  prm.leave_subsection();
-  if (!given_file.empty()) {
-    // The same file named twice is no conflict (a relative entry is relative to the parameter
-    // file's folder, --dtv to the working directory).
-    std::filesystem::path p(given_file);
-    if (p.is_relative() && !parameters.file.empty())
-      p = parameters.file.parent_path() / p;
-    std::error_code ec;
-    const auto a = std::filesystem::weakly_canonical(std::filesystem::absolute(p), ec);
-    const auto b = std::filesystem::weakly_canonical(std::filesystem::absolute(file), ec);
-    if (a != b)
-      conflicts.push_back("Face run-out/Measured run-out file = '" + common::printable(given_file) +
-                          "'");
-  }
-  if (conflicts.empty())
-    return;
-  std::string sets;
-  for (std::size_t i = 0; i < conflicts.size(); ++i)
-    sets += (i == 0 ? "" : i + 1 == conflicts.size() ? " and " : ", ") + conflicts[i];
-  // Paths whole (printable, not shown_value's 60 bytes): the file name is at their end.
-  throw common::InputError("--dtv '" + common::printable(file) + "'" +
-                           " makes the faces' run-out the file's, but " + parameters.describe() +
-                           " sets " + sets +
-                           ", which it would drop: give the run-out once (drop --dtv, or " +
-                           (conflicts.size() > 1 ? "those entries" : "that entry") + ")");
-}
+    "  brake-judder mesh --print-parameters > disc.prm          # documented defaults, units, "
+    "ranges\n";
 
 } // namespace
 
@@ -99,7 +60,9 @@ int mesh_command(const std::vector<std::string>& args) {
     common::declare_and_apply(prm, MeshStage::declare_parameters, in.parameters);
     in.brake = common::BrakeGeometry::parse(prm);
     if (cl.has("--dtv"))
-      require_dtv_option_agrees(prm, cl.value("--dtv"), in.parameters);
+      require_runout_entries_agree(
+          prm, common::Dtv0Input::from_file(std::filesystem::absolute(cl.value("--dtv"))),
+          in.parameters, "--dtv '" + common::printable(cl.value("--dtv")) + "'", "drop --dtv, or");
   }
   if (cl.has("--dtv"))
     in.dtv0 = common::Dtv0Input::from_file(std::filesystem::absolute(cl.value("--dtv")));

@@ -3,6 +3,7 @@
 #include "common/csv_table.h"
 #include "common/dtv0_checks.h"
 #include "common/errors.h"
+#include "common/file_input_checks.h"
 #include "common/output_folder.h"
 #include "common/text.h"
 #include "mesher/disc_geometry.h"
@@ -118,9 +119,41 @@ void check_runout(const common::FaceRunout& runout,
     common::require_plausible_dtv0(
         pp, name, "",
         "the amplitudes are in um and half the peak-to-peak ('2:45:0' is 90 um peak-to-peak)");
-  if (!runout.is_measured())
-    return;
+  // Each face's own run-out too: +-5 mm in phase on both faces (10 mm of lateral run-out, no DTV)
+  // bent the friction ring (scaled Jacobian 0.62 for a flat disc's 0.998) without a word
+  // (seventh probe). The same bound as DTV0's: no brake disc runs out by a millimetre.
+  {
+    double face_pp = 0;
+    const char* face = "inboard";
+    for (const double r : radii.empty() ? std::vector<double>{brake.effective_radius_mm} : radii)
+      for (const bool inboard : {true, false}) {
+        double lo = 0, hi = 0;
+        for (int k = 0; k < 3600; ++k) {
+          const double v = inboard ? runout.inner_um(0.1 * k, r) : runout.outer_um(0.1 * k, r);
+          lo = k == 0 ? v : std::min(lo, v);
+          hi = k == 0 ? v : std::max(hi, v);
+        }
+        if (hi - lo > face_pp) {
+          face_pp = hi - lo;
+          face = inboard ? "inboard" : "outboard";
+        }
+      }
+    common::require(face_pp <= common::max_plausible_dtv0_pp_um,
+                    common::cat(name, ": the ", face, " face runs out by ", face_pp,
+                                " um peak-to-peak, beyond any brake disc's run-out (at most ",
+                                common::max_plausible_dtv0_pp_um,
+                                " um): the faces' values are in um (a scaled input, or mm?)"));
+  }
   // Printed under --quiet too: they are about the input, not progress.
+  if (!runout.is_measured()) {
+    // Harmonics in metres (2:4.6e-5:0) meshed flat faces without a word (seventh probe).
+    if (const auto w = common::dtv0_resolution_warning(
+            pp, name, "",
+            "are the amplitudes in m or mm? They are in um, each half its order's peak-to-peak");
+        !w.empty())
+      std::cerr << "[mesh] warning: " << w << "\n";
+    return;
+  }
   if (const auto w = common::dtv0_resolution_warning(
           pp, name, radii.size() > 1 ? " (the largest over its radii)" : "");
       !w.empty())
@@ -132,7 +165,89 @@ void check_runout(const common::FaceRunout& runout,
     std::cerr << "[mesh] warning: " << w << "\n";
 }
 
+// The faces are the run-out's linear interpolant between the node angles of each ring: an order
+// of the harmonics with fewer than 2 nodes per period in the widest angular division is aliased
+// onto a lower one (seventh probe: order 200 on the coarse disc's 72 angles meshed orders 16 and
+// 20 of 16 and 6.5 um, its report claiming the run-out exact at the nodes), an error; below 6
+// nodes per period the interpolant's amplitude falls short by more than 9 % (sinc^2(pi/6) = 0.91
+// for the harmonic's linear interpolant), a warning.
+void check_runout_orders(common::ParameterHandler& prm, const DiscGeometry& geometry) {
+  const auto [file, dtv, inner, outer] = runout_entries(prm);
+  const double widest_deg = geometry.widest_angular_division() * 180.0 / M_PI;
+  const double aliased_above = 180.0 / widest_deg, coarse_above = 60.0 / widest_deg;
+  const std::string resolution = common::cat(
+      "the mesh's widest angular division is ", widest_deg,
+      " deg (Mesh resolution/Circumferential divisions per vane, per channel, Refinement factor = ",
+      geometry.refinement, ")");
+  for (const auto& [entry, text] :
+       {std::pair<const char*, const std::string&>{"DTV harmonics", dtv},
+        {"Inboard face harmonics", inner},
+        {"Outboard face harmonics", outer}}) {
+    if (text.empty())
+      continue;
+    const std::string name = std::string("Face run-out/") + entry;
+    for (const auto& h : common::parse_harmonics(text, name)) {
+      if (h.amplitude_um == 0)
+        continue;
+      common::require(
+          h.order <= aliased_above,
+          common::cat(name, " = ", common::shown_value(text), ": order ", h.order,
+                      " has fewer than 2 nodes per period, ", resolution,
+                      ": the faces would carry it aliased onto a lower order; expected orders up "
+                      "to ",
+                      std::floor(aliased_above), ", or a finer circumferential division"));
+      if (h.order > coarse_above)
+        std::cerr << common::cat("[mesh] warning: ", name, " = ", common::shown_value(text),
+                                 ": order ", h.order, " has ", 360.0 / (h.order * widest_deg),
+                                 " nodes per period in the widest division (", resolution,
+                                 "): the faces' linear interpolant carries it more than 9 % short; "
+                                 "6 nodes per period or more keep it within 9 %\n");
+    }
+  }
+}
+
 } // namespace
+
+// Sixth probe: `mesh --dtv` with --set 'Face run-out/DTV harmonics=2:46:0' meshed the file's
+// run-out and recorded the harmonics empty; seventh: a case whose Mesh/Parameter file set DTV
+// harmonics = 2:10:0 meshed the case's 2:46:0 without a word.
+void require_runout_entries_agree(common::ParameterHandler& prm,
+                                  const common::Dtv0Input& d,
+                                  const common::ParameterSource& parameters,
+                                  const std::string& given_by,
+                                  const std::string& remedy_prefix) {
+  using S = common::Dtv0Input::Source;
+  const auto [file, dtv, inner, outer] = runout_entries(prm);
+  std::vector<std::string> conflicts;
+  if (!file.empty()) {
+    // A relative entry is relative to the parameter file's folder (as make_runout reads it).
+    std::filesystem::path p(file);
+    if (p.is_relative() && !parameters.file.empty())
+      p = parameters.file.parent_path() / p;
+    if (d.source != S::file || !common::same_file(p, d.file))
+      // Paths whole (printable, not shown_value's 60 bytes): the file name is at their end.
+      conflicts.push_back("Face run-out/Measured run-out file = '" + common::printable(file) + "'");
+  }
+  if (!dtv.empty() && !(d.source == S::harmonics && dtv == common::trim(d.harmonics)))
+    conflicts.push_back("Face run-out/DTV harmonics = " + common::shown_value(dtv));
+  if (!inner.empty())
+    conflicts.push_back("Face run-out/Inboard face harmonics = " + common::shown_value(inner));
+  if (!outer.empty())
+    conflicts.push_back("Face run-out/Outboard face harmonics = " + common::shown_value(outer));
+  if (conflicts.empty())
+    return;
+  std::string sets;
+  for (std::size_t i = 0; i < conflicts.size(); ++i)
+    sets += (i == 0 ? "" : i + 1 == conflicts.size() ? " and " : ", ") + conflicts[i];
+  const std::string what = d.source == S::file ? "the file's"
+                           : d.source == S::harmonics
+                               ? common::shown_value(d.harmonics) + " (DTV harmonics)"
+                               : "flat (no DTV0)";
+  throw common::InputError(given_by + " makes the faces' run-out " + what + ", but " +
+                           parameters.describe() + " sets " + sets +
+                           ", which it would drop: give the run-out once (" + remedy_prefix + " " +
+                           (conflicts.size() > 1 ? "those entries" : "that entry") + ")");
+}
 
 void MeshStage::declare_parameters(common::ParameterHandler& prm) {
   DiscGeometry::declare_parameters(prm); // also the shared Brake entries
@@ -147,6 +262,9 @@ void MeshStage::resolve_parameters(const Inputs& in, common::ParameterHandler& p
                                               "mesh: " + in.parameters.describe());
   if (in.dtv0) {
     const common::Dtv0Input& d = *in.dtv0;
+    require_runout_entries_agree(
+        prm, d, in.parameters,
+        d.origin.empty() ? std::string("the run-out given to the mesh stage") : d.origin, "drop");
     prm.enter_subsection("Face run-out");
     prm.set("Measured run-out file", d.source == common::Dtv0Input::Source::file
                                          ? std::filesystem::absolute(d.file).string()
@@ -184,6 +302,7 @@ MeshStage::Outputs MeshStage::run(const Inputs& in) {
   // Everything is read and checked before the first output file is written.
   const DiscGeometry geometry = DiscGeometry::from_parameters(prm);
   const common::FaceRunout runout = make_runout(prm, in.parameters.file.parent_path());
+  check_runout_orders(prm, geometry);
   check_runout(runout, runout_name(in, prm, in.parameters.file.parent_path()), in.brake);
   prm.enter_subsection("Output");
   const bool write_vtu_files = prm.get_bool("Write VTU");

@@ -20,17 +20,10 @@ using common::Patterns::Bool;
 using common::Patterns::Double;
 using common::Patterns::Selection;
 
-// The judder stage owns the calibrated DTV0 (calibrated against the paper's without-T-M max BPV,
-// docs/judder.md); the case file takes it over as its default so that mesh and judder share it,
-// without a second copy of the number here.
-std::string judder_default_dtv0() {
-  common::ParameterHandler j;
-  judder::JudderRunParameters::declare(j);
-  j.enter_subsection("Excitation");
-  const std::string v = j.get("DTV0 harmonics");
-  j.leave_subsection();
-  return v;
-}
+// The judder stage owns the calibrated DTV0 (judder::calibrated_dtv0_harmonics, calibrated
+// against the paper's without-T-M max BPV, docs/judder.md); the case file takes it over as its
+// default so that mesh and judder share it, without a second copy of the number here.
+constexpr const char* judder_default_dtv0 = judder::calibrated_dtv0_harmonics;
 
 void declare_stage(common::ParameterHandler& prm,
                    const std::string& section,
@@ -62,6 +55,12 @@ StageInputs parse_stage(common::ParameterHandler& prm,
     common::require_regular_file(s.file, section + "/Parameter file");
   }
   s.overrides = split_override_list(overrides, section + "/Overrides");
+  // The stage reads a copy of the file (CaseRun::prepare_inputs): messages name the user's.
+  if (!s.file.empty())
+    s.name = section + "/Parameter file '" + common::printable(s.file.string()) + "'" +
+             (s.overrides.empty() ? "" : " or " + section + "/Overrides");
+  else if (!s.overrides.empty())
+    s.name = section + "/Overrides";
   return s;
 }
 
@@ -98,7 +97,7 @@ void CaseParameters::declare(common::ParameterHandler& prm) {
       "[-] Measured face run-out dtv0.csv (measured-run format), relative to the case "
       "file's folder; used by the mesher (disc geometry) AND the judder model "
       "(excitation). Empty: 'DTV0 harmonics'");
-  prm.declare_entry("DTV0 harmonics", judder_default_dtv0(), Anything(),
+  prm.declare_entry("DTV0 harmonics", judder_default_dtv0, Anything(),
                     "[um] DTV0 as 'order:amplitude_um:phase_deg; ...' = A cos(n phi - psi), split "
                     "evenly between the faces (Eq. 13); shared by mesher and judder model. "
                     "Default: the judder stage's DTV0, CALIBRATED against the paper's without-T-M "
@@ -218,7 +217,7 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
     // The file replaces the harmonics. Harmonics other than the declared default were given on
     // purpose: ignoring them would run a DTV0 the user did not ask for. (The default itself
     // cannot be told from an explicit setting of the same text; it is ignored, as documented.)
-    common::require(c.dtv0_harmonics.empty() || c.dtv0_harmonics == judder_default_dtv0(),
+    common::require(c.dtv0_harmonics.empty() || c.dtv0_harmonics == judder_default_dtv0,
                     "Inputs/DTV0 file ('" + common::printable(file) +
                         "') and Inputs/DTV0 harmonics ('" + common::printable(c.dtv0_harmonics) +
                         "') are both given: the case has one DTV0, either measured (the file) or "

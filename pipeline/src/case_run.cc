@@ -145,8 +145,15 @@ void CaseRun::prepare_inputs() {
       os << (i ? "; " : "") << h[i].order << ":" << h[i].amplitude_um * p_.dtv0_scale << ":"
          << h[i].phase_deg;
     dtv0_ = common::Dtv0Input::from_harmonics(os.str());
+    // How a stage names it when its own parameters contradict it (mesh, judder).
+    dtv0_.origin =
+        p_.dtv0_scale == 1.0
+            ? common::cat("Inputs/DTV0 harmonics = '", common::printable(p_.dtv0_harmonics), "'")
+            : common::cat("Inputs/DTV0 harmonics = '", common::printable(p_.dtv0_harmonics),
+                          "' x Inputs/DTV0 scale = ", p_.dtv0_scale);
   } else {
     dtv0_ = common::Dtv0Input::none();
+    dtv0_.origin = "Inputs/DTV0 file and Inputs/DTV0 harmonics (both empty)";
   }
 }
 
@@ -423,6 +430,14 @@ void require_folder_of(const fs::path& folder,
   const auto foreign = foreign_entries(folder, own);
   if (foreign.empty())
     return;
+  // Another command's results (its manifest says which): named as such, as the other commands
+  // name them (seventh probe: "files that brake-judder did not write" for a judder folder).
+  if (const std::string owner = common::output_folder_command(folder); !owner.empty())
+    throw common::InputError(what + " '" + folder.string() + "' holds the results of " + owner +
+                             " (its " + common::OutputFolder::manifest_name + " record), not " +
+                             kind +
+                             ": the results would be mixed with them; choose a new or "
+                             "empty folder for --output, or remove that folder first");
   std::string names;
   for (std::size_t i = 0; i < foreign.size() && i < 3; ++i)
     names += (i ? ", '" : "'") + foreign[i] + "'";

@@ -161,4 +161,29 @@ TEST(MarkdownText, EscapesEveryCharacterMarkdownGivesAMeaning) {
   }
 }
 
+// common::same_file: a file given by an option and by a parameter entry is one file whatever
+// its spelling (relative or absolute, "./", "..", a symbolic link, a hard link); two different
+// files, or a missing one beside an existing one, are not.
+TEST(SameFile, OneFileUnderEverySpellingAndTwoFilesAreTwo) {
+  const fs::path d = scratch("same");
+  std::ofstream(d / "a.csv") << "a\n1\n";
+  std::ofstream(d / "b.csv") << "a\n1\n";
+  fs::create_directories(d / "sub");
+  fs::create_symlink(d / "a.csv", d / "sub/link.csv");
+  fs::create_hard_link(d / "a.csv", d / "hard.csv");
+  EXPECT_TRUE(common::same_file(d / "a.csv", d / "a.csv"));
+  EXPECT_TRUE(common::same_file(d / "a.csv", d / "sub/../a.csv"));
+  EXPECT_TRUE(common::same_file(d / "a.csv", d / "./sub/link.csv"));
+  EXPECT_TRUE(common::same_file(d / "hard.csv", d / "a.csv"));
+  const fs::path here = fs::current_path();
+  fs::current_path(d);
+  EXPECT_TRUE(common::same_file("a.csv", d / "a.csv"));
+  EXPECT_TRUE(common::same_file("sub/link.csv", "./a.csv"));
+  fs::current_path(here);
+  // Same content, other file; a missing name (nothing to compare but its path).
+  EXPECT_FALSE(common::same_file(d / "a.csv", d / "b.csv"));
+  EXPECT_FALSE(common::same_file(d / "a.csv", d / "missing.csv"));
+  EXPECT_TRUE(common::same_file(d / "missing.csv", d / "sub/../missing.csv"));
+}
+
 } // namespace

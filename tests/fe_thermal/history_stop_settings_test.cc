@@ -116,3 +116,45 @@ TEST(HistoryStopSettings, ASettingBeyondFifteenPercentWarnsAndOneTheHistoryAgree
     EXPECT_TRUE(fs::exists(tmp("agrees/out-" + name) / "dtvT.csv"));
   }
 }
+
+// Left by the sixth probe: Stop/Stop duration and Stop/Friction coefficient (the constant-
+// deceleration stop's) are not used beside a history either, and were not compared with it. A
+// 1 s stop from 300 rpm to standstill (linear) with mu = 0.4: its stop duration is where the
+// speed first falls to 1 % of its start (0.99 s), its mu the median while braking (0.4).
+TEST(HistoryStopSettings, AStopDurationOrFrictionTheHistoryContradictsIsNamed) {
+  fs::remove_all(tmp("duration"));
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp("duration/disc.msh"));
+  const fs::path h = tmp("duration/stop.csv");
+  {
+    std::ofstream f(h);
+    f << "time_s,speed_rpm,pressure_bar,mu\n";
+    for (int k = 0; k <= 100; ++k)
+      f << 0.01 * k << ',' << 300.0 * (1 - 0.01 * k) << ",45,0.4\n";
+  }
+  const auto run = [&](const std::string& name, const std::string& sets) {
+    return fe_thermal_test::run_thermal("--mesh " + mesh.string() + " --history " + h.string() +
+                                            " --output " + tmp("duration/out-" + name).string() +
+                                            short_run + sets,
+                                        tmp("duration/" + name + ".log"));
+  };
+  auto r = run("duration", " --set 'Stop/Stop duration=3'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "Stop/Stop duration = 3 s (default 6.15), but the stop history '" +
+                           h.string() + "' stops at 0.99");
+  EXPECT_HAS(r.output, "s (column speed_rpm, first at 1 % of its start; 0.33");
+  EXPECT_HAS(r.output, "the history governs the stop, the setting is not used");
+  EXPECT_FALSE(fs::exists(tmp("duration/out-duration")));
+  r = run("friction", " --set 'Stop/Friction coefficient=0.2'");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "Stop/Friction coefficient = 0.2 (default 0.413), but the stop history '" +
+                           h.string() +
+                           "' brakes with mu 0.4 (column mu, median while braking; 2 times the "
+                           "setting)");
+  // Within [2/3, 1.5] but beyond 15 %: a warning; the history's own values: no word.
+  r = run("warns", " --set 'Stop/Friction coefficient=0.48'");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_HAS(r.output, "[thermal] warning: Stop/Friction coefficient = 0.48 (default 0.413)");
+  r = run("agrees", " --set 'Stop/Stop duration=1' --set 'Stop/Friction coefficient=0.4'");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+}

@@ -114,6 +114,14 @@ TEST(SixthProbe, ADtvOptionTheParametersContradictIsAnError) {
                            q(d / "same"),
                        "sixth_probe/dtv_option_same");
   EXPECT_EQ(r.status, 0) << r.log;
+  // The same file by a symbolic link is one DTV0 too (the comparison was lexical, the mesher's
+  // resolved: common::same_file for both now).
+  fs::create_symlink(dtv, d / "link.csv");
+  r = run_command_line("judder" + short_stop + " --dtv " + q(d / "link.csv") +
+                           " --set 'Excitation/DTV0 file=" + dtv.string() + "' --output " +
+                           q(d / "linked"),
+                       "sixth_probe/dtv_option_link");
+  EXPECT_EQ(r.status, 0) << r.log;
 }
 
 // Excitation/DTV0 radius = 2000 mm (in its declared range, on a 128 mm disc) held the file's
@@ -318,4 +326,89 @@ TEST(SixthProbe, SynthSensorsWithoutTheirPositionsWarnThatTheDefaultsAreDeclared
                        "sixth_probe/sensors_placed");
   EXPECT_EQ(r.status, 0) << r.log;
   EXPECT_EQ(r.log.find("neither its sidecar"), std::string::npos) << r.log;
+}
+
+// Left by the sixth probe: under `run` the mesh and judder stages take the case's DTV0 (Inputs/
+// DTV0 ...) and replaced their own parameter files' run-out and Excitation entries without a
+// word: a Mesh/Overrides of Face run-out/DTV harmonics = 2:10:0 or a Judder/Overrides of
+// Excitation/DTV0 harmonics = 2:10:0 ran the case's 2:46:0 (max BPV 6.5 bar), exit 0. Each stage
+// now refuses an entry that contradicts the DTV0 it is given, naming both; the same DTV0 given
+// twice is no conflict.
+TEST(SixthProbe, ARunWhoseStageParametersSetAnotherDtv0IsAnError) {
+  const fs::path d = fresh("run_stage_dtv0");
+  const fs::path dtv = write_dtv0(d / "dtv0.csv", {95.7});
+  const auto write_case = [&](const std::string& name, const std::string& inputs,
+                              const std::string& mesh, const std::string& judder) {
+    std::ofstream(d / name) << "subsection Chain\n  set Coupling = none\n  set Figures = false\n"
+                            << "end\nsubsection Stop\n  set Initial speed = 300\nend\n"
+                            << "subsection Inputs\n"
+                            << inputs << "end\n"
+                            << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
+                            << "/meshes/paper-disc-coarse.prm\n  set Overrides = " << mesh
+                            << "\nend\nsubsection Judder\n  set Overrides = " << judder
+                            << "\nend\n";
+    return d / name;
+  };
+  Result r = run_command_line(
+      "run " + q(write_case("judder.prm", "", "", "Excitation/DTV0 harmonics=2:10:0")) +
+          " --quiet --output " + q(d / "judder"),
+      "sixth_probe/run_stage_dtv0_judder");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Inputs/DTV0 harmonics = '2:46:0' makes the DTV0 '2:46:0' (Excitation/DTV0 "
+                    "source = harmonics), but the judder's Judder/Overrides sets");
+  EXPECT_HAS(r.log, "sets Excitation/DTV0 harmonics = '2:10:0', which it would drop: give the "
+                    "DTV0 once (drop that entry)");
+  EXPECT_FALSE(fs::exists(d / "judder/report"));
+
+  r = run_command_line("run " +
+                           q(write_case("mesh.prm", "", "Face run-out/DTV harmonics=2:10:0", "")) +
+                           " --quiet --output " + q(d / "mesh"),
+                       "sixth_probe/run_stage_dtv0_mesh");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Inputs/DTV0 harmonics = '2:46:0' makes the faces' run-out '2:46:0' (DTV "
+                    "harmonics), but Mesh/Parameter file '" +
+                        std::string(BRAKE_SOURCE_DIR) +
+                        "/meshes/paper-disc-coarse.prm' or Mesh/Overrides sets");
+  EXPECT_HAS(r.log, "sets Face run-out/DTV harmonics = '2:10:0', which it would drop");
+  EXPECT_FALSE(fs::exists(d / "mesh/mesh/disc.msh"));
+
+  // A measured DTV0 for the case, and the judder told DTV0 source = none.
+  r = run_command_line("run " +
+                           q(write_case("file.prm", "  set DTV0 file = " + dtv.string() + "\n", "",
+                                        "Excitation/DTV0 source=none")) +
+                           " --quiet --output " + q(d / "file"),
+                       "sixth_probe/run_stage_dtv0_file");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Inputs/DTV0 file = '" + dtv.string() + "' makes the DTV0 the file's");
+  EXPECT_HAS(r.log, "sets Excitation/DTV0 source = none");
+
+  // The case's own DTV0 named again in a stage's entries is one DTV0: the run goes on.
+  r = run_command_line("run " +
+                           q(write_case("same.prm", "", "Face run-out/DTV harmonics=2:46:0",
+                                        "Excitation/DTV0 harmonics=2:46:0")) +
+                           " --quiet --output " + q(d / "same"),
+                       "sixth_probe/run_stage_dtv0_same");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_TRUE(fs::exists(d / "same/report/report.md"));
+}
+
+// Left by the sixth probe: under `run` the thermal stage's Stop/Stop duration was set to the
+// judder's stop time over the user's own Thermal/Overrides (Stop/Stop duration = 10: the 1.5 s
+// stop's results, exit 0). The user's entry now stays, and the thermal stage compares it with
+// the history it is given, as it compares Initial speed and Line pressure.
+TEST(SixthProbe, ARunWhoseThermalStopDurationContradictsTheJudderStopIsAnError) {
+  const fs::path d = fresh("run_stop_duration");
+  std::ofstream(d / "case.prm") << "subsection Chain\n  set Figures = false\nend\n"
+                                << "subsection Stop\n  set Initial speed = 300\nend\n"
+                                << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
+                                << "/meshes/paper-disc-coarse.prm\nend\n"
+                                << "subsection Thermal\n  set Overrides = Stop/Stop duration=10\n"
+                                << "end\n";
+  const Result r =
+      run_command_line("run " + q(d / "case.prm") + " --quiet --output " + q(d / "out"),
+                       "sixth_probe/run_stop_duration");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Stop/Stop duration = 10 s (default 6.15), but the stop history '");
+  EXPECT_HAS(r.log, "the history governs the stop, the setting is not used");
+  EXPECT_FALSE(fs::exists(d / "out/report/report.md"));
 }

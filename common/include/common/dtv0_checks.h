@@ -33,9 +33,12 @@ void require_plausible_dtv0(double pp_um,
 
 /// A warning (without prefix or newline) if 0 < pp_um < min_resolved_dtv0_pp_um:
 /// "<what>: DTV0 is <pp> um peak-to-peak<where>, below what a run-out gauge resolves (0.1 um):
-/// are the inner_um, outer_um values in mm?"; empty otherwise.
+/// <hint>"; empty otherwise. The hint's default is a measured file's.
 std::string
-dtv0_resolution_warning(double pp_um, const std::string& what, const std::string& where);
+dtv0_resolution_warning(double pp_um,
+                        const std::string& what,
+                        const std::string& where,
+                        const std::string& hint = "are the inner_um, outer_um values in mm?");
 
 /// A warning (without prefix or newline) if every radius of a measured run-out (ascending, mm)
 /// lies outside the pads' friction ring [pad_inner_mm, pad_outer_mm]: "<what>: its radii (a-b mm)

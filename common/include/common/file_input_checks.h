@@ -22,6 +22,12 @@ std::string describe_file_type(const std::filesystem::path& path);
 /// pipe), not a regular file", with the path escaped by common::printable.
 void require_regular_file(const std::filesystem::path& path, const std::string& what);
 
+/// Whether `a` and `b` name the same file: the same path once made absolute (relative to the
+/// working directory) and symbolic links resolved, or, both existing, the same file (a hard
+/// link). Used where a file may be given twice (an option and a parameter entry) and only a
+/// different file is a conflict.
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
+
 /// InputError unless `path` is a directory after resolving symbolic links (the same wording).
 void require_directory(const std::filesystem::path& path, const std::string& what);
 

@@ -64,6 +64,10 @@ private:
   int slot_ = -1; // interrupt registry
 };
 
+/// The command named in folder's manifest (OutputFolder::manifest_name: the folder holds that
+/// command's complete results); empty if it has none.
+std::string output_folder_command(const std::filesystem::path& folder);
+
 class OutputFolder {
 public:
   static constexpr const char* manifest_name = ".brake-judder-output";

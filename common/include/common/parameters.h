@@ -43,10 +43,14 @@ std::string override_key(const std::string& override_text);
 struct ParameterSource {
   std::filesystem::path file;
   std::vector<std::string> overrides;
+  /// How messages name it when not "parameter file 'x' or --set" (under `run`: the case's
+  /// "Judder/Parameter file 'x.prm' or Judder/Overrides", whose file the stage reads as a copy).
+  std::string name;
 
   /// Parses the file (if any) and applies the overrides.
   void apply(ParameterHandler& prm) const;
-  /// How messages name it: "parameter file 'x.prm' / --set", "--set", "the defaults".
+  /// How messages name it: `name` if set, else "parameter file 'x.prm' or --set", "--set",
+  /// "the defaults".
   std::string describe() const;
 };
 

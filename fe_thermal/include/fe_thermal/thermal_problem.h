@@ -103,9 +103,16 @@ public:
   /// finds it. Empty: the output folder.
   void set_final_output_folder(const std::filesystem::path& folder);
   void set_quiet(bool quiet);
-  /// Stop entries ("Initial speed", "Line pressure") the user named (a --set), whatever their
-  /// value: with a history, compared with it like a value off the entry's default.
+  /// Stop entries ("Initial speed", "Line pressure", "Stop duration", "Friction coefficient")
+  /// the user named (a --set), whatever their value: with a history, compared with it like a
+  /// value off the entry's default.
   void set_stop_entries_given(std::vector<std::string> entries);
+
+  /// Defaults of the constant-deceleration stop's own entries (Stop/Stop duration [s], Stop/
+  /// Friction coefficient [-]): the paper's 6.15 s, and the mu derived from it
+  /// (declare_parameters).
+  static constexpr double default_stop_duration_s = 6.15;
+  static constexpr double default_friction_coefficient = 0.413;
 
   /// Runs the stop and writes the outputs. InputError for bad input (before any output is
   /// written), NumericalError if a solver fails.

@@ -19,6 +19,14 @@
 
 namespace judder {
 
+/// The calibrated default excitation, Excitation/DTV0 harmonics' default: a 2nd-order DTV0 whose
+/// amplitude was chosen so that the without-T-M default case reproduces the paper's max BPV of
+/// 6.5 bar (per-revolution peak-to-peak); docs/judder.md, "Calibration of DTV0". Fig. 9 (the
+/// measured DTV0) is not in the text (NOTES 3), so this is a calibrated input, not a paper value.
+inline constexpr const char* calibrated_dtv0_harmonics = "2:46:0";
+/// Excitation/DTV0 file harmonics' default: the orders of a DTV0 file kept.
+inline constexpr int default_dtv0_file_harmonics = 30;
+
 struct JudderRunParameters {
   /// The caliper/pad model's own parameters. Its stop- and geometry-derived members (P0, R_e, s,
   /// inertia) are NOT kept here: they are NaN in this copy and filled from `stop`, `brake` and
@@ -50,7 +58,7 @@ struct JudderRunParameters {
   /// which passes a scaled copy of the case's file); empty: Excitation/DTV0 file.
   std::string dtv0_file_origin;
   double dtv0_radius_mm = 0; ///< 0: R_e
-  int dtv0_file_harmonics = 30;
+  int dtv0_file_harmonics = default_dtv0_file_harmonics;
   std::string thermal_file;
   bool thermal_include_mean = false;
   int thermal_harmonics = 30;

@@ -34,14 +34,21 @@ constexpr double max_mean_pressure_ratio_high = 2.0;
 /// dynamic contact forces by lift-off and the auxiliary friction's lever arms (the paper's stop:
 /// docs/judder.md, "Physical validity").
 constexpr double max_mean_torque_ratio = 1.5;
+/// Above this multiple of the bound (and within max_mean_torque_ratio) a warning: the pads'
+/// mean normal load exceeds the clamp load by a few per cent through the judder's own
+/// rectification of the contact forces even with a constant mu, where the torque is mu times
+/// the normal load by construction (seventh probe: 1.0055 times at 152 rpm, 1.000017 at
+/// mu = 0.01, each warned of as a self-energising caliper); a self-energising caliper is far
+/// beyond (pad-caliper 1e11 with disc-pad 1e9 N/m: 1.16 times).
+constexpr double warn_mean_torque_ratio = 1.05;
 
 /// InputError if min pressure_bar < 0 or min torque_Nm < 0 in s, or if the mean pressure_bar
 /// while the disc turns (> 1 rpm) is outside the bounds above (see above); the message names
 /// the excitation settings of p (Excitation/DTV0 harmonics or file, thermal table), the line
 /// pressure and, for the mean, the disc-pad stiffness and damping. Then InputError if the mean
 /// torque_Nm while the disc turns exceeds max_mean_torque_ratio x the clamp's torque bound,
-/// naming the caliper's stiffnesses; a mean above the bound itself (but within the margin) is a
-/// warning on stderr.
+/// naming the caliper's stiffnesses; a mean above warn_mean_torque_ratio x the bound (but within
+/// the margin) is a warning on stderr.
 void require_physical_results(const JudderSeries& s, const JudderRunParameters& p);
 
 } // namespace judder

@@ -108,13 +108,17 @@ struct DiscGeometry {
   }
   /// A division count n after the refinement factor: max(1, round(n * refinement)).
   int divisions(int n) const { return std::max(1, static_cast<int>(std::lround(n * refinement))); }
+  /// The widest angle between neighbouring node angles of a ring [rad] (a vane's or a
+  /// channel's division).
+  double widest_angular_division() const {
+    return std::max(vane_angle / divisions(n_circ_vane),
+                    (pitch_angle() - vane_angle) / divisions(n_circ_channel));
+  }
   /// The mesh's cells are straight between its node angles: the rim is a polygon, whose edges
   /// come closest to the axis at their midpoints, outer_radius x cos(half the widest angular
   /// division) [m]. A pad grid point beyond it is off the friction face.
   double rim_inscribed_radius() const {
-    const double widest = std::max(vane_angle / divisions(n_circ_vane),
-                                   (pitch_angle() - vane_angle) / divisions(n_circ_channel));
-    return outer_radius * std::cos(0.5 * widest);
+    return outer_radius * std::cos(0.5 * widest_angular_division());
   }
   int n_circumferential() const {
     return n_vanes * (divisions(n_circ_vane) + divisions(n_circ_channel));

@@ -49,4 +49,15 @@ struct MeshStage {
   static Outputs run(const Inputs& in);
 };
 
+/// When the run-out comes from outside the parameters (`d`: `mesh --dtv`, the case's DTV0 under
+/// `run`), the Face run-out entries of prm (as `parameters` set them) must not give another one,
+/// which it would replace without a word: each entry empty, or the same file / harmonics as d.
+/// InputError naming the entries, their values, `given_by` (how d is named: "--dtv 'x.csv'",
+/// "Inputs/DTV0 harmonics = '2:46:0'") and the remedy ("drop --dtv, or" + " that entry").
+void require_runout_entries_agree(common::ParameterHandler& prm,
+                                  const common::Dtv0Input& d,
+                                  const common::ParameterSource& parameters,
+                                  const std::string& given_by,
+                                  const std::string& remedy_prefix);
+
 } // namespace mesher

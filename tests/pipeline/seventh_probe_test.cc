@@ -1,0 +1,257 @@
+// The seventh hostile-input probe (the acceptance rerun on 25bf123, by someone who had not
+// written the code): each case it found in the judder, mesh and run commands, now a clear error
+// naming the setting and the value, or a warning with its reason (docs/hardening.md, "The
+// seventh probe"). Its close-loop and synth cases are in tests/closeloop/.
+#include "common/thermal_dtv_table.h"
+#include "pipeline_test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace pipeline_test;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = folder("seventh_probe") / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+#define EXPECT_HAS(text, fragment)                                                                 \
+  EXPECT_NE(std::string(text).find(fragment), std::string::npos)                                   \
+      << "'" << (text) << "' lacks '" << (fragment) << "'"
+
+const std::string short_stop = " --quiet --set 'Stop/Initial speed=300' --set 'Output/Sample "
+                               "rate=1000' --set 'Output/Write analysis=false'";
+
+// A DTV_T table of three rows at times `times` (a 2nd order growing to 3 um), 10 deg apart.
+fs::path write_table(const fs::path& file, const std::vector<double>& times) {
+  std::vector<double> angles;
+  for (int k = 0; k <= 36; ++k)
+    angles.push_back(10.0 * k);
+  std::vector<std::vector<double>> values;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    std::vector<double> row;
+    for (const double a : angles)
+      row.push_back(3.0 * i / (times.size() - 1) * std::cos(2 * a * M_PI / 180));
+    values.push_back(row);
+  }
+  common::ThermalDtvTable(95.7, times, angles, values).write(file);
+  return file;
+}
+
+} // namespace
+
+// `judder --dtvT A` with Excitation/Thermal table = B ran A without a word (the sixth probe's
+// --dtv check did not cover --dtvT); under `run` the thermal stage's table replaced a Judder/
+// Overrides one the same way. An error naming both; the same file twice is one table.
+TEST(SeventhProbe, ADtvTOptionBesideAnotherThermalTableEntryIsAnError) {
+  const fs::path d = fresh("dtvT_option");
+  const fs::path a = write_table(d / "a.csv", {0, 0.8, 1.6});
+  const fs::path b = write_table(d / "b.csv", {0, 0.8, 1.6});
+  Result r = run_command_line("judder" + short_stop + " --dtvT " + q(a) +
+                                  " --set 'Excitation/Thermal table=" + b.string() + "' --output " +
+                                  q(d / "both"),
+                              "seventh_probe/dtvT_option");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "--dtvT '" + a.string() +
+                        "' gives the thermal table (DTV_T), but --set sets Excitation/Thermal "
+                        "table = '" +
+                        b.string() +
+                        "', which it would drop: give the table once (drop --dtvT, or that "
+                        "entry)");
+  EXPECT_FALSE(fs::exists(d / "both"));
+  r = run_command_line("judder" + short_stop + " --dtvT " + q(a) +
+                           " --set 'Excitation/Thermal table=" + a.string() + "' --output " +
+                           q(d / "same"),
+                       "seventh_probe/dtvT_option_same");
+  EXPECT_EQ(r.status, 0) << r.log;
+}
+
+// A DTV_T table that starts late in the stop (1.0 - 2.5 s for the 1.53 s stop) held its first
+// row over two thirds of it without a word; only a table ending early or spanning ten times the
+// stop warned. A late start warns now; one from t = 0 (every thermal stage's) does not.
+TEST(SeventhProbe, ADtvTTableStartingLateInTheStopWarns) {
+  const fs::path d = fresh("dtvT_late");
+  Result r = run_command_line("judder" + short_stop + " --dtvT " +
+                                  q(write_table(d / "late.csv", {1.0, 1.75, 2.5})) + " --output " +
+                                  q(d / "late"),
+                              "seventh_probe/dtvT_late");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "late.csv' starts at t = 1 s, but the stop starts at 0: its first row is "
+                    "held over the first 6");
+  EXPECT_HAS(r.log, "% of the stop (a table of another stop, or its times shifted?)");
+  r = run_command_line("judder" + short_stop + " --dtvT " +
+                           q(write_table(d / "from0.csv", {0.0, 0.8, 1.6})) + " --output " +
+                           q(d / "from0"),
+                       "seventh_probe/dtvT_from0");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("warning"), std::string::npos) << r.log;
+}
+
+// With the constant friction model the torque is mu times the normal load by construction; the
+// judder's own rectification of the contact forces puts the mean a few per cent above the clamp
+// load, and the "caliper self-energises" warning fired at 1.0055 times the bound (152 rpm),
+// blaming the default stiffnesses. It warns from 1.05 times the bound now (physical_validity.h);
+// a self-energising caliper (1.24 times: ThirdProbe.ABrakeTorqueBeyond...) still warns.
+TEST(SeventhProbe, AConstantFrictionStopIsNotCalledSelfEnergising) {
+  const fs::path d = fresh("constant_mu");
+  const Result r = run_command_line(
+      "judder --quiet --set 'Stop/Initial speed=152' --set 'Output/Sample rate=1000' --set "
+      "'Friction/Disc-pad model=constant' --set 'Output/Write analysis=false' --output " +
+          q(d / "out"),
+      "seventh_probe/constant_mu");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("self-energises"), std::string::npos) << r.log;
+}
+
+// Entries only a DTV0 file reads, set beside the default harmonics (DTV0 radius = 2000 mm, DTV0
+// file harmonics = 1), were recorded and ignored without a word; a DTV0 file the source does not
+// select was already refused. And harmonics in metres (2:4.6e-5:0: 0.0001 um peak-to-peak) ran
+// without the unit warning a file in mm gets; the mesher warns the same.
+TEST(SeventhProbe, Dtv0EntriesTheSourceIgnoresAreRefusedAndHarmonicsInMetresWarn) {
+  const fs::path d = fresh("dtv0_entries");
+  for (const auto& [set, named] : std::vector<std::pair<std::string, std::string>>{
+           {"Excitation/DTV0 radius=2000", "Excitation/DTV0 radius = 2000 mm is set, but "
+                                           "Excitation/DTV0 source = harmonics would ignore it"},
+           {"Excitation/DTV0 file harmonics=1",
+            "Excitation/DTV0 file harmonics = 1 is set, but Excitation/DTV0 source = harmonics "
+            "would ignore it: it counts the orders kept of a DTV0 file; leave it at 30"}}) {
+    const Result r =
+        run_command_line("judder" + short_stop + " --set '" + set + "' --output " + q(d / "out"),
+                         "seventh_probe/dtv0_entries");
+    EXPECT_EQ(r.status, 2) << r.log;
+    EXPECT_HAS(r.log, named);
+    EXPECT_FALSE(fs::exists(d / "out"));
+  }
+  Result r = run_command_line("judder" + short_stop +
+                                  " --set 'Excitation/DTV0 harmonics=2:4.6e-5:0' --output " +
+                                  q(d / "metres"),
+                              "seventh_probe/dtv0_metres");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[judder] warning: Excitation/DTV0 harmonics = '2:4.6e-5:0': DTV0 is 9.");
+  EXPECT_HAS(r.log, "e-05 um peak-to-peak, below what a run-out gauge resolves (0.1 um): are the "
+                    "amplitudes in m or mm?");
+  r = run_command_line("mesh " + q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm") +
+                           " --quiet --set 'Face run-out/DTV harmonics=2:4.6e-5:0' --output " +
+                           q(d / "mesh"),
+                       "seventh_probe/dtv0_metres_mesh");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[mesh] warning: Face run-out/DTV harmonics = '2:4.6e-5:0': DTV0 is 9.");
+}
+
+// A run-out order the mesh's node angles cannot carry: order 200 on the coarse disc (72 node
+// angles, the widest division 7 deg) meshed orders 16 and 20 of 16 and 6.5 um, exit 0. Fewer
+// than 2 nodes per period in the widest division is an error; fewer than 6 a warning (the linear
+// interpolant more than 9 % short); the default 2nd order neither.
+TEST(SeventhProbe, ARunoutOrderTheMeshCannotCarryIsNamed) {
+  const fs::path d = fresh("runout_order");
+  const std::string coarse = q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm");
+  Result r = run_command_line("mesh " + coarse +
+                                  " --quiet --set 'Face run-out/DTV harmonics=2:46:0; 200:20:0' "
+                                  "--output " +
+                                  q(d / "aliased"),
+                              "seventh_probe/runout_order_aliased");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Face run-out/DTV harmonics = '2:46:0; 200:20:0': order 200 has fewer than 2 "
+                    "nodes per period, the mesh's widest angular division is 7 deg");
+  EXPECT_HAS(r.log, "expected orders up to 25, or a finer circumferential division");
+  EXPECT_FALSE(fs::exists(d / "aliased"));
+  r = run_command_line(
+      "mesh " + coarse + " --quiet --set 'Face run-out/Inboard face harmonics=12:10:0' --output " +
+          q(d / "coarse"),
+      "seventh_probe/runout_order_coarse");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[mesh] warning: Face run-out/Inboard face harmonics = '12:10:0': order 12 "
+                    "has 4.28");
+  EXPECT_HAS(r.log, "nodes per period in the widest division");
+  r = run_command_line("mesh " + coarse +
+                           " --quiet --set 'Face run-out/DTV harmonics=2:46:0' --output " +
+                           q(d / "default"),
+                       "seventh_probe/runout_order_default");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("warning"), std::string::npos) << r.log;
+}
+
+// Geometry/Contact spacing in radians (0.21) beside Geometry/L1 = 20 mm at R_e = 95.7 mm (11.97
+// deg) ran without a word: the two describe one distance. Beyond a factor 2 apart a warning,
+// with the radian hint when the spacing read as radians agrees; the defaults (12 deg) none.
+TEST(SeventhProbe, AContactSpacingTheL1ContradictsWarns) {
+  const fs::path d = fresh("contact_spacing");
+  Result r = run_command_line("judder" + short_stop + " --set 'Geometry/Contact spacing=0.21' " +
+                                  "--output " + q(d / "rad"),
+                              "seventh_probe/contact_spacing");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[judder] warning: Geometry/Contact spacing = 0.21 deg, but Geometry/L1 = "
+                    "0.02 m at Brake/Effective radius = 95.7 mm puts the disc contacts 11.97");
+  EXPECT_HAS(r.log, "the two describe one distance; is the spacing in radians? (it is in deg)");
+  r = run_command_line("judder" + short_stop + " --output " + q(d / "default"),
+                       "seventh_probe/contact_spacing_default");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("warning"), std::string::npos) << r.log;
+}
+
+// +-5 mm of run-out in phase on both faces (10 mm of lateral run-out, no DTV) was meshed without a
+// word (scaled Jacobian 0.62), the sixth probe's bound applying to DTV0 only. Each face's run-out
+// has the same bound now.
+TEST(SeventhProbe, AFaceRunoutNoDiscHasIsRefused) {
+  const fs::path d = fresh("lateral");
+  const Result r = run_command_line(
+      "mesh " + q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm") +
+          " --quiet --set 'Face run-out/Inboard face harmonics=1:5000:0' --set 'Face "
+          "run-out/Outboard face harmonics=1:-5000:0' --output " +
+          q(d / "m"),
+      "seventh_probe/lateral");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Face run-out/Inboard face harmonics = '1:5000:0', Outboard face harmonics = "
+                    "'1:-5000:0': the inboard face runs out by 10000 um peak-to-peak, beyond any "
+                    "brake disc's run-out (at most 1000 um)");
+  EXPECT_FALSE(fs::exists(d / "m"));
+}
+
+// Messages that name the real cause. An --output whose parent cannot be created was reported as
+// the lock file's "No such file or directory"; `run --output` a folder judder wrote said it held
+// "files that brake-judder did not write"; a 100 000-character entry name, option or list was
+// echoed whole.
+TEST(SeventhProbe, MessagesNameTheParentTheOwnerAndCutLongNames) {
+  const fs::path d = fresh("messages");
+  std::ofstream(d / "file") << "x\n";
+  Result r = run_command_line("judder" + short_stop + " --output " + q(d / "file/sub/out"),
+                              "seventh_probe/parent");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "': cannot create its parent '" + (d / "file/sub").string() + "'");
+  EXPECT_EQ(r.log.find("lock file"), std::string::npos) << r.log;
+
+  ASSERT_EQ(
+      run_command_line("judder" + short_stop + " --output " + q(d / "j"), "seventh_probe/owner_j")
+          .status,
+      0);
+  for (const std::string command : {"run --quiet", "sweep --values 45"}) {
+    r = run_command_line(command + " --output " + q(d / "j"), "seventh_probe/owner");
+    EXPECT_EQ(r.status, 2) << r.log;
+    EXPECT_HAS(r.log, "holds the results of judder (its .brake-judder-output record)");
+    EXPECT_EQ(r.log.find("did not write"), std::string::npos) << r.log;
+  }
+
+  const std::string long_name(100000, 'A');
+  for (const std::string& args :
+       {"judder --set 'Stop/" + long_name + "=3' --output " + q(d / "x"), "judder --" + long_name,
+        "sweep --values " + std::string(100000, '9') + "x --output " + q(d / "s")}) {
+    r = run_command_line(args, "seventh_probe/long_name");
+    EXPECT_EQ(r.status, 2) << r.log.substr(0, 2000);
+    EXPECT_LT(r.log.size(), 2000u) << r.log.substr(0, 2000);
+    EXPECT_HAS(r.log, "characters)");
+  }
+}
