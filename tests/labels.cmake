@@ -18,7 +18,8 @@ set(_integration_suites
   AnalysisCompareCommand AnalysisRunFigures Checkpoint CheckpointResume Monotonicity Interruption
   Children CommandLine CliInputChecks TeiCommand TeiExecutable StageApiRun ThermalParaView
   PipelineTwoWay PadExpansionStop MeasuredInputCommands Probe3Commands
-  ThirdProbe ThirdProbeThermal Probe4Commands Probe5Commands SixthProbe HistoryStopSettings)
+  ThirdProbe ThirdProbeThermal Probe4Commands Probe5Commands SixthProbe HistoryStopSettings
+  Probe7Commands)
 set(_verification_suites HeatConduction Thermoelasticity Rodas3)
 set(_verification_words
   "Exact|Analytic|ClosedForm|Closed|Converges|ObservedOrder|Nafems|SemiInfinite|Matches|Reproduces|Conserv|FiniteDifferences|SecondOrderAccurate|HandValues|Formula")

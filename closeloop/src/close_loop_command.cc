@@ -479,10 +479,23 @@ int close_loop_command(const std::vector<std::string>& args) {
   // baseline file's value, would not be used, yet be recorded in the results' parameters as if
   // it had been. The baseline file may hold an entry's default: close-loop's own parameters.prm
   // records it (the file is accepted back), and it is what the results record anyway.
-  const std::pair<const char*, const char*> run_governed[] = {
-      {"Line pressure", "line_pressure_bar"},
-      {"Initial speed", "initial_speed_rpm"},
-      {"Initial disc temperature", "initial_disc_temperature_C"}};
+  // Each entry with where the run gives it, and what to change instead.
+  struct RunGoverned {
+    const char* entry;
+    const char* source;
+    const char* change;
+  };
+  const RunGoverned run_governed[] = {
+      {"Line pressure", "each measured run's run.json (line_pressure_bar)", "run.json"},
+      {"Initial speed", "each measured run's run.json (initial_speed_rpm)", "run.json"},
+      {"Initial disc temperature", "each measured run's run.json (initial_disc_temperature_C)",
+       "run.json"},
+      // The model's a(0) is the run's angle taken back to t = 0 (ForwardModel::for_run), or
+      // the phase the pressure's 2nd order gives: the entry was recorded, never used.
+      {"Initial disc angle",
+       "each measured run's disc angle (channels.csv's angle_deg, or run.json's "
+       "disc_angle_at_t0_deg; without either, the phase of the pressure's 2nd order)",
+       "the run"}};
   // Likewise the DTV0: each run's dtv0.csv is its DTV0 (ForwardModel::for_run, at the ring
   // nearest R_e), so these Excitation entries would not be used either (a FIFO as DTV0 file, a
   // file in radians, 2:5000:0 were recorded in parameters.prm, never read; a sixth probe).
@@ -516,26 +529,28 @@ int close_loop_command(const std::vector<std::string>& args) {
   if (!prm_files.empty()) {
     common::parse_parameter_file(prm, prm_files.front());
     const std::string file = common::printable(prm_files.front());
-    std::string sets, defaults_text;
+    std::string sets, defaults_text, to_change = "run.json";
     std::size_t n_set = 0;
-    for (const auto& [entry, key] : run_governed) {
+    for (const auto& [entry, source, change] : run_governed) {
       const double given = stop_value(prm, entry), def = stop_value(defaults, entry);
       if (given == def)
         continue;
       sets += cat(n_set ? "; and " : "", "Stop/", entry, " = ", given, ": close-loop takes Stop/",
-                  entry, " from each measured run's run.json (", key, ")");
+                  entry, " from ", source);
       defaults_text += cat(n_set ? " and " : "", def);
+      if (std::string(change) != "run.json")
+        to_change = "the run";
       ++n_set;
     }
     const bool one = n_set == 1;
-    common::require(n_set == 0,
-                    cat("parameter file '", file, "' sets ", sets, ", so the file's ",
-                        one ? "value" : "values",
-                        " would not be used (yet be recorded in "
-                        "parameters.prm as if ",
-                        one ? "it" : "they", " had been); drop the ", one ? "entry" : "entries",
-                        " from the file (", one ? "its" : "their", " default", one ? "" : "s", ", ",
-                        defaults_text, ", ", one ? "is" : "are", " accepted), or change run.json"));
+    common::require(
+        n_set == 0,
+        cat("parameter file '", file, "' sets ", sets, ", so the file's ", one ? "value" : "values",
+            " would not be used (yet be recorded in "
+            "parameters.prm as if ",
+            one ? "it" : "they", " had been); drop the ", one ? "entry" : "entries",
+            " from the file (", one ? "its" : "their", " default", one ? "" : "s", ", ",
+            defaults_text, ", ", one ? "is" : "are", " accepted), or change ", to_change));
     if (stop_value(prm, "Rotating inertia") != stop_value(defaults, "Rotating inertia")) {
       user_inertia = stop_value(prm, "Rotating inertia");
       user_inertia_source = "parameter file '" + file + "'";
@@ -551,11 +566,11 @@ int close_loop_command(const std::vector<std::string>& args) {
         refuse_dtv0_entry("--set '" + common::printable(o) + "'", entry,
                           excitation_text(prm, entry));
   for (const auto& o : cl.values("--set")) {
-    for (const auto& [entry, key] : run_governed)
+    for (const auto& [entry, source, change] : run_governed)
       common::require(common::override_key(o) != std::string("Stop/") + entry,
                       cat("--set '", common::printable(o), "': close-loop takes Stop/", entry,
-                          " from each measured run's run.json (", key,
-                          "), so the --set would not be used; drop it, or change run.json"));
+                          " from ", source, ", so the --set would not be used; drop it, or change ",
+                          change));
     if (common::override_key(o) == "Stop/Rotating inertia") {
       user_inertia = stop_value(prm, "Rotating inertia");
       user_inertia_source = "--set '" + common::printable(o) + "'";
@@ -601,6 +616,9 @@ int close_loop_command(const std::vector<std::string>& args) {
   for (const auto& dir : run_dirs) {
     measured.push_back(std::make_shared<const MeasuredRun>(MeasuredRun::read(dir)));
     require_usable_for_close_loop(*measured.back(), dir, ls.max_order);
+    // Stop/Standstill speed ends the model's stop (and the measured kinematics' fit): one far
+    // above standstill cut the stop short of the measured one, a false "missing effect".
+    require_standstill_speed_fits_run(*measured.back(), dir, jp.standstill_speed_rpm);
   }
   if (user_inertia) {
     // A declared inertia_kgm2 is the model's (and is not calibrated): the user's
@@ -658,6 +676,11 @@ int close_loop_command(const std::vector<std::string>& args) {
     if (user_inertia)
       fo.undeclared_inertia_kgm2 = *user_inertia;
     auto fm = std::make_shared<ForwardModel>(ForwardModel::for_run(*run, jp, fo));
+    // The model's stop: the measured kinematics' (the judder integrates to the lesser of it and
+    // Stop/Maximum duration), else the free-running stop the speed channel measures.
+    const double kinematics_stop_s = fm->kinematics() ? fm->kinematics()->stop_time_s() : NAN;
+    require_duration_covers_stop(*run, dir, jp.max_duration_s, jp.standstill_speed_rpm,
+                                 kinematics_stop_s);
     CampaignRun cr;
     cr.name = run->conditions().name;
     while (names.count(cr.name))

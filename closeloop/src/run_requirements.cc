@@ -136,4 +136,71 @@ std::vector<std::string> check_undeclared_inertia(const MeasuredRun& run,
               "rig parameters; declare inertia_kgm2 in run.json (or set Stop/Rotating inertia)")};
 }
 
+double max_standstill_speed_rpm(double initial_speed_rpm) {
+  return std::max(1.0, standstill_speed_fraction * initial_speed_rpm);
+}
+
+double measured_stop_time_s(const MeasuredRun& run, double standstill_rpm) {
+  const auto& t = run.channels().time_s();
+  const auto& n = run.channels().values("speed_rpm");
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (std::isfinite(n[k]) && n[k] <= standstill_rpm)
+      return t[k];
+  return t.empty() ? 0.0 : t.back();
+}
+
+namespace {
+std::string run_named(const MeasuredRun& run, const std::filesystem::path& folder) {
+  return common::cat("the measured run '", common::printable(run.conditions().name), "' (",
+                     common::printable(folder.string()), ")");
+}
+} // namespace
+
+void require_standstill_speed_fits_run(const MeasuredRun& run,
+                                       const std::filesystem::path& folder,
+                                       double standstill_speed_rpm) {
+  using common::cat;
+  const double n0 = run.conditions().initial_speed_rpm;
+  const double limit = max_standstill_speed_rpm(n0);
+  if (standstill_speed_rpm <= limit)
+    return;
+  const double t_cut = measured_stop_time_s(run, standstill_speed_rpm);
+  const double t_stop = measured_stop_time_s(run, 1.0); // the default standstill speed
+  throw common::InputError(
+      cat("Stop/Standstill speed = ", standstill_speed_rpm, " rpm ends the model's stop of ",
+          run_named(run, folder), " while its disc still turns: the run starts at ", n0,
+          " rpm (initial_speed_rpm) and its speed falls to ", standstill_speed_rpm,
+          " rpm at t = ", t_cut, " s, but to standstill only at t = ", t_stop,
+          " s; close-loop compares the whole measured stop, so a verdict on the rest would come "
+          "from a truncated simulation. Expected at most ",
+          limit, " rpm (", 100.0 * standstill_speed_fraction,
+          " % of the run's initial speed, at least the default 1 rpm)"));
+}
+
+void require_duration_covers_stop(const MeasuredRun& run,
+                                  const std::filesystem::path& folder,
+                                  double max_duration_s,
+                                  double standstill_speed_rpm,
+                                  double kinematics_stop_time_s) {
+  using common::cat;
+  const bool kinematics = std::isfinite(kinematics_stop_time_s);
+  const double t_stop =
+      kinematics ? kinematics_stop_time_s : measured_stop_time_s(run, standstill_speed_rpm);
+  const double needed = kinematics ? t_stop : free_running_duration_factor * t_stop;
+  if (max_duration_s >= needed)
+    return;
+  throw common::InputError(cat(
+      "Stop/Maximum duration = ", max_duration_s, " s ends the model's stop of ",
+      run_named(run, folder), " before its standstill at t = ", t_stop, " s (",
+      kinematics ? "the measured kinematics' stop" : "the speed channel at Stop/Standstill speed",
+      "): close-loop compares the whole measured stop, so a verdict on the rest would come from "
+      "a truncated simulation. Expected at least ",
+      needed, " s",
+      kinematics ? std::string(" (the measured stop)")
+                 : cat(" (", free_running_duration_factor,
+                       " times the measured stop: the free-running model's stop follows the "
+                       "friction and inertia the search varies)"),
+      "; the default is 30 s"));
+}
+
 } // namespace closeloop

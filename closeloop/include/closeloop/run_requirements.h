@@ -30,6 +30,45 @@ inline constexpr double min_revolutions_for_close_loop = 2.0;
 /// that; a radius further out is off the disc's friction face.
 inline constexpr double friction_ring_margin_mm = 20.0;
 
+/// The largest Stop/Standstill speed a measured run's model may stop at: 2 % of the run's
+/// initial speed, at least the default 1 rpm [rpm]. The model's stop ends at the standstill
+/// speed (with the measured kinematics, their fitted stop does), so a higher one cuts the last
+/// part of the measured stop out of the simulation while the residuals still compare it: at a
+/// constant deceleration 2 % of n0 ends the stop 2 % of its duration early (0.03 s of a 1.5 s
+/// stop; the residuals leave out 0.05 s around standstill anyway) and loses 0.02^2 = 0.04 % of
+/// its revolutions. The probe's 200 rpm of a 300 rpm stop ended it after 0.48 of 1.53 s.
+double max_standstill_speed_rpm(double initial_speed_rpm);
+inline constexpr double standstill_speed_fraction = 0.02;
+
+/// How much longer than the measured stop Stop/Maximum duration must be for a free-running
+/// model (Close loop/Measured kinematics = false): its stop follows the calibrated friction
+/// and inertia, which the search varies (friction level down to 0.4, inertia up to 2 times):
+/// a cap just above the measured stop would cut the stops of the search's trial models.
+inline constexpr double free_running_duration_factor = 2.0;
+
+/// The measured stop's end: the first sample of `run` whose speed is at or below
+/// `standstill_rpm`; the record's end if the speed never gets there [s].
+double measured_stop_time_s(const MeasuredRun& run, double standstill_rpm);
+
+/// Throws common::InputError naming the entry, its value, the run (`folder`) and the limit if
+/// Stop/Standstill speed (`p.standstill_speed_rpm`) exceeds max_standstill_speed_rpm of the
+/// run's initial speed: the model's stop would end before the measured one (a verdict of a
+/// missing effect from a truncated simulation).
+void require_standstill_speed_fits_run(const MeasuredRun& run,
+                                       const std::filesystem::path& folder,
+                                       double standstill_speed_rpm);
+
+/// Throws common::InputError naming Stop/Maximum duration, its value, the run and the stop it
+/// would cut if `max_duration_s` ends the model's stop before the measured run's: with the
+/// measured kinematics (`kinematics_stop_time_s` finite), their stop (the judder integrates to
+/// the lesser of the two); free-running, free_running_duration_factor times the measured stop
+/// (measured_stop_time_s at `standstill_speed_rpm`).
+void require_duration_covers_stop(const MeasuredRun& run,
+                                  const std::filesystem::path& folder,
+                                  double max_duration_s,
+                                  double standstill_speed_rpm,
+                                  double kinematics_stop_time_s);
+
 /// Throws common::InputError if `run` (read from `folder`) is too short or too coarsely sampled
 /// for a residual decomposition up to `max_order`.
 void require_usable_for_close_loop(const MeasuredRun& run,
