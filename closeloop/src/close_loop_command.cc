@@ -18,6 +18,7 @@
 #include "common/output_folder.h"
 #include "common/parameters.h"
 #include "common/script_path.h"
+#include "common/thermal_dtv_table.h"
 #include "judder/judder_parameters.h"
 
 #include "common/parameter_handler.h"
@@ -620,6 +621,11 @@ int close_loop_command(const std::vector<std::string>& args) {
     // above standstill cut the stop short of the measured one, a false "missing effect".
     require_standstill_speed_fits_run(*measured.back(), dir, jp.standstill_speed_rpm);
   }
+  // The thermal table's time axis, read once: checked against each run's stop below (the
+  // judder stage's span warning; the forward model runs the judder without it).
+  std::vector<double> thermal_times_s;
+  if (!jp.thermal_file.empty())
+    thermal_times_s = common::ThermalDtvTable::read(jp.thermal_file).times_s();
   if (user_inertia) {
     // A declared inertia_kgm2 is the model's (and is not calibrated): the user's
     // Stop/Rotating inertia would not be used for that run, yet be recorded in parameters.prm.
@@ -681,6 +687,15 @@ int close_loop_command(const std::vector<std::string>& args) {
     const double kinematics_stop_s = fm->kinematics() ? fm->kinematics()->stop_time_s() : NAN;
     require_duration_covers_stop(*run, dir, jp.max_duration_s, jp.standstill_speed_rpm,
                                  kinematics_stop_s);
+    for (const auto& w : check_thermal_table_span(
+             thermal_times_s,
+             "Excitation/Thermal table = '" + common::printable(jp.thermal_file) + "'",
+             run->conditions().name,
+             fm->kinematics() ? kinematics_stop_s
+                              : measured_stop_time_s(*run, jp.standstill_speed_rpm))) {
+      std::cerr << "[close-loop] warning: " << w << "\n";
+      run_warnings.push_back(w);
+    }
     CampaignRun cr;
     cr.name = run->conditions().name;
     while (names.count(cr.name))

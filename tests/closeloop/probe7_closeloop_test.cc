@@ -1,11 +1,12 @@
 // The seventh hostile-input probe's findings on close-loop (docs/hardening.md):
 // Stop/Maximum duration or Stop/Standstill speed cut the simulated stop short of the measured
-// one (a false "missing effect", exit 0), and Stop/Initial disc angle was recorded but never
-// used.
+// one (a false "missing effect", exit 0); Stop/Initial disc angle recorded but never used; and
+// a thermal table spanning many times the stop without a word in close-loop.
 #include "closeloop/measured_run.h"
 #include "closeloop/run_requirements.h"
 #include "closeloop_test_support.h"
 #include "common/errors.h"
+#include "common/thermal_dtv_table.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -39,6 +40,24 @@ const fs::path& small_run() {
   return run;
 }
 
+// A DTV_T table at R_e: 2nd order growing linearly to 0.5 um at its last time, rows every
+// (t1 - t0) / 20 s from t0.
+fs::path write_dtvT(const std::string& name, double t0, double t1) {
+  std::vector<double> times, angles = {0, 45, 90, 135, 180, 225, 270, 315, 360};
+  std::vector<std::vector<double>> values;
+  for (int i = 0; i <= 20; ++i) {
+    times.push_back(t0 + (t1 - t0) * i / 20.0);
+    std::vector<double> row;
+    for (const double a : angles)
+      row.push_back(0.5 * i / 20.0 * std::cos(2.0 * a * M_PI / 180.0));
+    values.push_back(row);
+  }
+  const fs::path file = tmp(name + ".csv");
+  fs::create_directories(file.parent_path());
+  common::ThermalDtvTable(95.7, times, angles, values).write(file);
+  return file;
+}
+
 template <class F>
 std::string input_error(F&& f) {
   try {
@@ -48,6 +67,13 @@ std::string input_error(F&& f) {
   }
   ADD_FAILURE() << "no InputError";
   return "";
+}
+
+std::size_t count(const std::string& text, const std::string& fragment) {
+  std::size_t n = 0;
+  for (auto at = text.find(fragment); at != std::string::npos; at = text.find(fragment, at + 1))
+    ++n;
+  return n;
 }
 
 } // namespace
@@ -131,4 +157,53 @@ TEST(Probe7Commands, CloseLoopRefusesTheInitialDiscAngleTheRunsGovern) {
   EXPECT_HAS(r.output, "parameter file '" + prm.string() + "' sets Stop/Initial disc angle = 90");
   EXPECT_HAS(r.output, "(its default, 0, is accepted), or change the run");
   EXPECT_FALSE(fs::exists(out));
+}
+
+// ---------------------------------------------------- close-loop: the thermal table's span
+// A table spanning 1000 times the stop (time_s in ms) got no word in close-loop, while judder
+// warns of it. Now once per run (not per search evaluation), on stderr and in input_warnings.
+TEST(Probe7Commands, CloseLoopWarnsOnceOfAThermalTableThatDoesNotSpanTheStop) {
+  const fs::path run = small_run();
+  const fs::path table = write_dtvT("dtvT_ms", 0.0, 1530.0);
+  const fs::path out = tmp("span_out");
+  fs::remove_all(out);
+  const auto r = closeloop_test::close_loop_fast(
+      run, out, "probe7-span", "--set 'Excitation/Thermal table=" + table.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string warning = "[close-loop] warning: Excitation/Thermal table = '" +
+                              table.string() +
+                              "' spans t = 0 - 1530 s, but the stop of 'synthetic-stop' lasts 1.5";
+  EXPECT_HAS(r.output, warning);
+  EXPECT_EQ(count(r.output, "spans t = 0 - 1530 s"), 1u) << r.output;
+  std::ifstream in(out / "summary.json");
+  nlohmann::json j;
+  in >> j;
+  ASSERT_EQ(j["runs"].size(), 1u);
+  const std::string w = j["runs"][0]["input_warnings"].dump();
+  EXPECT_HAS(w, "spans t = 0 - 1530 s");
+  EXPECT_HAS(w, "the stop sees only its first 0.09"); // 1.53 s of 1530
+}
+
+// The span check: the judder stage's thresholds (ends before 90 % of the stop, spans more than
+// 10 times it), and a table starting after 10 % of the stop, which the judder stage misses.
+TEST(Probe7RunRequirements, ThermalTableSpanWarningsNameTheTableTheRunAndTheStop) {
+  using closeloop::check_thermal_table_span;
+  const std::string T = "Excitation/Thermal table = 'T.csv'";
+  EXPECT_TRUE(check_thermal_table_span({0.0, 0.8, 1.5}, T, "r", 1.53).empty());
+  EXPECT_TRUE(check_thermal_table_span({0.1, 1.0, 15.0}, T, "r", 1.53).empty());
+  auto w = check_thermal_table_span({0.0, 8.0, 16.85}, T, "r", 1.53);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_HAS(w[0], T + " spans t = 0 - 16.85 s, but the stop of 'r' lasts 1.53 s: the stop sees "
+                       "only its first 9.08");
+  w = check_thermal_table_span({0.0, 0.5}, T, "r", 1.53);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_HAS(w[0], T + " ends at t = 0.5 s, but the stop of 'r' lasts 1.53 s: its last row is "
+                       "held over the remaining 67 % of the stop");
+  w = check_thermal_table_span({1.0, 1.2, 1.53}, T, "r", 1.53);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_HAS(w[0], T + " starts at t = 1 s, but the stop of 'r' lasts 1.53 s: its first row is "
+                       "held over the first 65 % of the stop");
+  w = check_thermal_table_span({2.0, 3.0}, T, "r", 1.53);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_HAS(w[0], "its first row is held over the whole stop");
 }

@@ -69,6 +69,17 @@ void require_duration_covers_stop(const MeasuredRun& run,
                                   double standstill_speed_rpm,
                                   double kinematics_stop_time_s);
 
+/// A thermal table DTV_T(t) (its rows' times `table_times_s`, named by `table`) against the
+/// model's stop of `stop_time_s` (the run `run_name`): the judder holds the first row before
+/// the table starts and the last after it ends, so a table of another stop, or with time_s in
+/// ms, is applied without a word. Warnings (the judder stage's thresholds, judder_stage.cc
+/// warn_about_the_stop): a table ending before 90 % of the stop, or spanning more than 10 times
+/// it; and one starting after 10 % of the stop (its first row held back to t = 0).
+std::vector<std::string> check_thermal_table_span(const std::vector<double>& table_times_s,
+                                                  const std::string& table,
+                                                  const std::string& run_name,
+                                                  double stop_time_s);
+
 /// Throws common::InputError if `run` (read from `folder`) is too short or too coarsely sampled
 /// for a residual decomposition up to `max_order`.
 void require_usable_for_close_loop(const MeasuredRun& run,
