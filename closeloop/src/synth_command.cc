@@ -71,6 +71,18 @@ void require_readable_settings(const MeasurementChain::Options& chain,
                         "] mm (Brake/Pad inner radius, Brake/Pad outer radius): off the disc's "
                         "friction face, where the run-out is measured"));
   const double n0 = jp.stop.initial_speed_rpm;
+  // The model's stop ends at Stop/Standstill speed and the data tail after it reads 0 rpm: a
+  // standstill speed far above 0 made a disc that drops from it to 0 in one sample, a run
+  // close-loop refuses to model (require_standstill_speed_fits_run, the same limit).
+  common::require(jp.standstill_speed_rpm <= max_standstill_speed_rpm(n0),
+                  cat("Stop/Standstill speed = ", jp.standstill_speed_rpm,
+                      " rpm would end the synthetic stop while the disc turns (from Stop/Initial "
+                      "speed = ",
+                      n0,
+                      " rpm), and its record would drop from there to 0 rpm in one sample; "
+                      "expected at most ",
+                      max_standstill_speed_rpm(n0), " rpm (", 100.0 * standstill_speed_fraction,
+                      " % of the initial speed, at least the default 1 rpm)"));
   // The reader compares the median of the first 0.1 s (at least 5 samples) with
   // initial_speed_rpm; close-loop decomposes per revolution up to its Close loop/Maximum order
   // (at least 1: 2 (2 + 1) = 6 samples per revolution at the initial speed).

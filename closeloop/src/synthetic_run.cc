@@ -117,6 +117,37 @@ SyntheticRun::SyntheticRun(judder::JudderRunParameters judder_params,
 }
 
 void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
+  // Another table given as --sensors (the FE's dtvT.csv: time_s and 109 phi_* columns) was
+  // taken for a table without sensors: a run without thermocouples or displacement sensors,
+  // its columns ignored without a word. The sidecar's format, where it has one, names what
+  // the table is; a table of the older layout (comments, no sidecar) must still have sensors.
+  if (!sensors.meta.is_null() && sensors.meta.contains("table_format")) {
+    const auto& f = sensors.meta["table_format"];
+    const std::string format = f.is_string() ? f.get<std::string>() : f.dump();
+    common::require(format == virtual_sensors_format,
+                    cat("synth --sensors ", sensors.file, ": its sidecar ",
+                        common::csv_sidecar_path(sensors.file).string(), " declares table_format '",
+                        common::printable(format), "', not a virtual-sensor table; expected '",
+                        virtual_sensors_format,
+                        "' (the thermal stage's sensors.csv: time_s, temp_*_C, disp_*_um)",
+                        format == "brake-judder-dtvT/1"
+                            ? ": a DTV_T table is given with --dtvT, not --sensors"
+                            : ""));
+  }
+  {
+    std::size_t n_sensors = 0;
+    for (const auto& c : sensors.header)
+      n_sensors += is_temperature_channel(c) || is_displacement_channel(c);
+    std::string first;
+    for (std::size_t j = 0; j < sensors.header.size() && j < 4; ++j)
+      first += (j ? ", " : "") + common::printable(sensors.header[j]);
+    common::require(n_sensors > 0,
+                    cat("synth --sensors ", sensors.file, ": no temp_*_C or disp_*_um column (its ",
+                        sensors.header.size(), " columns: ", first,
+                        sensors.header.size() > 4 ? ", ..." : "",
+                        "): not a virtual-sensor table; expected the thermal stage's "
+                        "sensors.csv (time_s, temp_<name>_C in deg C, disp_<name>_um in um)"));
+  }
   (void)sensors.column("time_s");
   for (std::size_t i = 1; i < sensors.n_rows(); ++i)
     common::require(sensors.rows[i][sensors.column("time_s")] >
@@ -395,6 +426,25 @@ SyntheticRun::Result SyntheticRun::generate() const {
   const ChannelTable truth = forward.true_signals(effects_, &details);
   Result r;
   r.model = *details.model;
+  // A stop cut by Stop/Maximum duration was written as a measured run whose disc fell from
+  // the speed reached to 0 in one sample (the data tail at standstill), full pressure held:
+  // no rig records that, and close-loop would compare it as an ordinary stop.
+  if (!r.model.stopped) {
+    const double n0 = judder_.stop.initial_speed_rpm, n_end = r.model.final_speed_rpm;
+    const double t_max = judder_.max_duration_s;
+    // At the mean deceleration so far, the stop would need about t_max n0 / (n0 - n_end).
+    const double t_needed = n_end < n0 ? t_max * n0 / (n0 - n_end) : INFINITY;
+    throw common::InputError(cat(
+        "synth: the stop did not end within Stop/Maximum duration = ", t_max,
+        " s: the disc is still at ", n_end, " rpm (from Stop/Initial speed = ", n0,
+        " rpm), above Stop/Standstill speed = ", judder_.standstill_speed_rpm,
+        " rpm; a measured run is a stop to standstill (its disc would drop from ", n_end,
+        " rpm to 0 in one sample); nothing was written. Expected Stop/Maximum duration above the "
+        "stop's length",
+        std::isfinite(t_needed) ? cat(" (about ", t_needed, " s at its mean deceleration so far)")
+                                : std::string(" (the disc does not slow down: check the brake "
+                                              "torque against the rotating inertia)")));
+  }
   if (sensors_)
     r.warnings =
         check_sensor_coverage(truth.time_s().front(), truth.time_s().back(), r.model.stop_time_s);

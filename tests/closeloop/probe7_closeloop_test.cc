@@ -1,7 +1,9 @@
-// The seventh hostile-input probe's findings on close-loop (docs/hardening.md):
+// The seventh hostile-input probe's findings on close-loop and synth (docs/hardening.md):
 // Stop/Maximum duration or Stop/Standstill speed cut the simulated stop short of the measured
-// one (a false "missing effect", exit 0); Stop/Initial disc angle recorded but never used; and
-// a thermal table spanning many times the stop without a word in close-loop.
+// one (a false "missing effect", exit 0); Stop/Initial disc angle recorded but never used; a
+// synth stop cut by Stop/Maximum duration written as a run whose disc drops to 0 in one
+// sample; a thermal table spanning many times the stop without a word in close-loop; and
+// synth --sensors given a DTV_T table written as a run without sensors.
 #include "closeloop/measured_run.h"
 #include "closeloop/run_requirements.h"
 #include "closeloop_test_support.h"
@@ -206,4 +208,68 @@ TEST(Probe7RunRequirements, ThermalTableSpanWarningsNameTheTableTheRunAndTheStop
   w = check_thermal_table_span({2.0, 3.0}, T, "r", 1.53);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_HAS(w[0], "its first row is held over the whole stop");
+}
+
+// ------------------------------------------------------------------------------------ synth
+// A stop cut by Stop/Maximum duration was written as a measured run whose disc dropped from
+// 177 rpm to 0 in one sample, with full pressure held: refused now, writing nothing; so is a
+// Stop/Standstill speed that would end the stop while the disc turns.
+TEST(Probe7Commands, SynthRefusesAStopThatDidNotEndAndWritesNothing) {
+  const fs::path out = tmp("synth_cut");
+  fs::remove_all(out);
+  fs::remove_all(out.string() + ".synth");
+  auto r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --set 'Stop/Maximum "
+                   "duration=0.5' --output " +
+                       out.string(),
+                   "probe7-synth-cut");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "the stop did not end within Stop/Maximum duration = 0.5 s: the disc is "
+                       "still at 1");
+  EXPECT_HAS(r.output, "rpm (from Stop/Initial speed = 300 rpm), above Stop/Standstill speed = 1 "
+                       "rpm");
+  EXPECT_HAS(r.output, "nothing was written");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".synth"));
+
+  r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --set 'Stop/Standstill speed=50' "
+              "--output " +
+                  out.string(),
+              "probe7-synth-standstill");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "Stop/Standstill speed = 50 rpm would end the synthetic stop while the "
+                       "disc turns");
+  EXPECT_HAS(r.output, "expected at most 6 rpm");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// synth --sensors given the FE's dtvT.csv wrote a run with no thermocouples or displacement
+// sensors, its 109 phi_* columns ignored. Its sidecar's format names it; a table without a
+// sidecar must still hold a temp_* or disp_* column.
+TEST(Probe7Commands, SynthSensorsRefusesATableThatIsNotAVirtualSensorTable) {
+  const fs::path dtvT = write_dtvT("dtvT_as_sensors", 0.0, 1.6);
+  const fs::path out = tmp("synth_sensors");
+  fs::remove_all(out);
+  auto r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --sensors " + dtvT.string() +
+                       " --output " + out.string(),
+                   "probe7-synth-dtvT");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "synth --sensors " + dtvT.string() + ": its sidecar " +
+                           tmp("dtvT_as_sensors.meta.json").string() +
+                           " declares table_format 'brake-judder-dtvT/1', not a virtual-sensor "
+                           "table; expected 'brake-judder-virtual-sensors/1'");
+  EXPECT_HAS(r.output, "a DTV_T table is given with --dtvT");
+  EXPECT_FALSE(fs::exists(out));
+
+  const fs::path bare = tmp("bare_phi.csv");
+  std::ofstream(bare) << "time_s,phi_000p000deg,phi_180p000deg,phi_360p000deg\n0,0,0,0\n"
+                         "2,1,-1,1\n";
+  r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --sensors " + bare.string() +
+                  " --output " + out.string(),
+              "probe7-synth-bare");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_HAS(r.output, "synth --sensors " + bare.string() +
+                           ": no temp_*_C or disp_*_um column (its 4 columns: time_s, "
+                           "phi_000p000deg, phi_180p000deg, phi_360p000deg): not a "
+                           "virtual-sensor table");
+  EXPECT_FALSE(fs::exists(out));
 }

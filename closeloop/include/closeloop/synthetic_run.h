@@ -80,14 +80,21 @@ public:
   /// file of the older layout ("thermocouples: radius R mm, rig angle A deg", "displacement
   /// sensors: rig angle A deg", "disp_*_k_um: radius R mm"), else from the paper rig's layout; a
   /// sensor column with none of these is an InputError naming it.
+  ///
+  /// A table whose sidecar declares another table_format than virtual_sensors_format (a
+  /// DTV_T table's brake-judder-dtvT/1), or without any temp_*_C or disp_*_um column, is an
+  /// InputError naming the file and what was expected.
   void set_virtual_sensors(common::CsvTable sensors);
+  /// The table_format of the thermal stage's sensors.csv sidecar.
+  static constexpr const char* virtual_sensors_format = "brake-judder-virtual-sensors/1";
   /// Position of a sensor channel: from the virtual-sensor file's sidecar (or comments), else the
   /// rig's.
   std::optional<SensorPosition> sensor_position(const std::string& channel) const;
 
-  /// InputError naming the --sensors file if its table starts after the record (t_first) or
-  /// ends before the standstill (t_stop) by more than one of its own intervals; it ending
-  /// before the record's end (t_last, the tail after standstill) is a warning (returned).
+  /// InputError if the stop did not end within Stop/Maximum duration (a measured run is a stop
+  /// to standstill); InputError naming the --sensors file if its table starts after the record
+  /// (t_first) or ends before the standstill (t_stop) by more than one of its own intervals; it
+  /// ending before the record's end (t_last, the tail after standstill) is a warning (returned).
   Result generate() const;
 
   /// The cold face run-out the run's dtv0.csv holds (DTV0 of the judder parameters plus the
