@@ -136,4 +136,104 @@ std::vector<std::string> check_undeclared_inertia(const MeasuredRun& run,
               "rig parameters; declare inertia_kgm2 in run.json (or set Stop/Rotating inertia)")};
 }
 
+double max_standstill_speed_rpm(double initial_speed_rpm) {
+  return std::max(1.0, standstill_speed_fraction * initial_speed_rpm);
+}
+
+double measured_stop_time_s(const MeasuredRun& run, double standstill_rpm) {
+  const auto& t = run.channels().time_s();
+  const auto& n = run.channels().values("speed_rpm");
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (std::isfinite(n[k]) && n[k] <= standstill_rpm)
+      return t[k];
+  return t.empty() ? 0.0 : t.back();
+}
+
+namespace {
+std::string run_named(const MeasuredRun& run, const std::filesystem::path& folder) {
+  return common::cat("the measured run '", common::printable(run.conditions().name), "' (",
+                     common::printable(folder.string()), ")");
+}
+} // namespace
+
+void require_standstill_speed_fits_run(const MeasuredRun& run,
+                                       const std::filesystem::path& folder,
+                                       double standstill_speed_rpm) {
+  using common::cat;
+  const double n0 = run.conditions().initial_speed_rpm;
+  const double limit = max_standstill_speed_rpm(n0);
+  if (standstill_speed_rpm <= limit)
+    return;
+  const double t_cut = measured_stop_time_s(run, standstill_speed_rpm);
+  const double t_stop = measured_stop_time_s(run, 1.0); // the default standstill speed
+  throw common::InputError(
+      cat("Stop/Standstill speed = ", standstill_speed_rpm, " rpm ends the model's stop of ",
+          run_named(run, folder), " while its disc still turns: the run starts at ", n0,
+          " rpm (initial_speed_rpm) and its speed falls to ", standstill_speed_rpm,
+          " rpm at t = ", t_cut, " s, but to standstill only at t = ", t_stop,
+          " s; close-loop compares the whole measured stop, so a verdict on the rest would come "
+          "from a truncated simulation. Expected at most ",
+          limit, " rpm (", 100.0 * standstill_speed_fraction,
+          " % of the run's initial speed, at least the default 1 rpm)"));
+}
+
+void require_duration_covers_stop(const MeasuredRun& run,
+                                  const std::filesystem::path& folder,
+                                  double max_duration_s,
+                                  double standstill_speed_rpm,
+                                  double kinematics_stop_time_s) {
+  using common::cat;
+  const bool kinematics = std::isfinite(kinematics_stop_time_s);
+  const double t_stop =
+      kinematics ? kinematics_stop_time_s : measured_stop_time_s(run, standstill_speed_rpm);
+  const double needed = kinematics ? t_stop : free_running_duration_factor * t_stop;
+  if (max_duration_s >= needed)
+    return;
+  throw common::InputError(cat(
+      "Stop/Maximum duration = ", max_duration_s, " s ends the model's stop of ",
+      run_named(run, folder), " before its standstill at t = ", t_stop, " s (",
+      kinematics ? "the measured kinematics' stop" : "the speed channel at Stop/Standstill speed",
+      "): close-loop compares the whole measured stop, so a verdict on the rest would come from "
+      "a truncated simulation. Expected at least ",
+      needed, " s",
+      kinematics ? std::string(" (the measured stop)")
+                 : cat(" (", free_running_duration_factor,
+                       " times the measured stop: the free-running model's stop follows the "
+                       "friction and inertia the search varies)"),
+      "; the default is 30 s"));
+}
+
+std::vector<std::string> check_thermal_table_span(const std::vector<double>& table_times_s,
+                                                  const std::string& table,
+                                                  const std::string& run_name,
+                                                  double stop_time_s) {
+  using common::cat;
+  if (table_times_s.empty() || !(stop_time_s > 0))
+    return {};
+  const double t0 = table_times_s.front(), t1 = table_times_s.back();
+  const std::string stop =
+      cat("the stop of '", common::printable(run_name), "' lasts ", stop_time_s, " s");
+  std::vector<std::string> w;
+  // The judder stage's thresholds (judder_stage.cc, warn_about_the_stop).
+  if (t1 < 0.9 * stop_time_s)
+    w.push_back(cat(table, " ends at t = ", t1, " s, but ", stop,
+                    ": its last row is held over the remaining ",
+                    std::round(100.0 * (1.0 - t1 / stop_time_s)),
+                    " % of the stop (a table of another stop, or its time_s in another unit?)"));
+  else if (t1 > 10.0 * stop_time_s)
+    w.push_back(cat(table, " spans t = ", t0, " - ", t1, " s, but ", stop,
+                    ": the stop sees only its first ", 100.0 * stop_time_s / t1,
+                    " % (its time_s in ms, or a table of another, longer stop?)"));
+  // A table that starts late: its first row is held from t = 0 (the FE's table starts there,
+  // with the disc at its initial temperature and no thermal DTV yet).
+  if (t0 > 0.1 * stop_time_s)
+    w.push_back(cat(table, " starts at t = ", t0, " s, but ", stop, ": its first row is held over ",
+                    t0 < stop_time_s
+                        ? cat("the first ", std::round(100.0 * t0 / stop_time_s), " % of the stop")
+                        : std::string("the whole stop"),
+                    " (the thermal stage's table starts at t = 0; a table of another stop, or "
+                    "shifted in time?)"));
+  return w;
+}
+
 } // namespace closeloop
