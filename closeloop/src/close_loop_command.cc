@@ -18,6 +18,7 @@
 #include "common/output_folder.h"
 #include "common/parameters.h"
 #include "common/script_path.h"
+#include "common/text.h"
 #include "common/thermal_dtv_table.h"
 #include "judder/judder_parameters.h"
 
@@ -594,7 +595,8 @@ int close_loop_command(const std::vector<std::string>& args) {
   const std::vector<std::string> selection =
       cl.has("--effects") ? split_list(cl.value("--effects")) : std::vector<std::string>{};
   common::require(!cl.has("--effects") || !selection.empty(),
-                  "close-loop: --effects '" + cl.value("--effects") + "' names no effect");
+                  "close-loop: --effects " + common::shown_value(cl.value("--effects")) +
+                      " names no effect");
   const std::vector<std::shared_ptr<Effect>> candidates = make_effects(eprm, jp, selection);
   for (const auto& dir : run_dirs)
     common::require_output_outside(dir, cl.value("--output"), "close-loop --output", "the run");

@@ -13,6 +13,7 @@
 #include "closeloop/torque_transducer_lag.h"
 #include "closeloop/transducer_gain_offset.h"
 #include "common/errors.h"
+#include "common/text.h"
 
 #include <cstdio>
 
@@ -154,7 +155,8 @@ std::vector<std::shared_ptr<Effect>> make_effects(common::ParameterHandler& prm,
       std::string known;
       for (const auto& x : effect_library())
         known += (known.empty() ? "" : ", ") + x.letter + " (" + x.name + ")";
-      throw common::InputError("unknown effect '" + key + "'; known effects: " + known);
+      throw common::InputError("unknown effect " + common::shown_value(key) +
+                               "; known effects: " + known);
     }
     if (!e->candidate && !include_test_effects)
       throw common::InputError("effect '" + key + "' (" + e->name +

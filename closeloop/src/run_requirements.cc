@@ -1,5 +1,7 @@
 #include "closeloop/run_requirements.h"
 
+#include "judder/physical_validity.h"
+
 #include "closeloop/rig_calibration.h"
 
 #include "common/disc_kinematics.h"
@@ -207,33 +209,11 @@ std::vector<std::string> check_thermal_table_span(const std::vector<double>& tab
                                                   const std::string& table,
                                                   const std::string& run_name,
                                                   double stop_time_s) {
-  using common::cat;
-  if (table_times_s.empty() || !(stop_time_s > 0))
+  if (table_times_s.empty())
     return {};
-  const double t0 = table_times_s.front(), t1 = table_times_s.back();
-  const std::string stop =
-      cat("the stop of '", common::printable(run_name), "' lasts ", stop_time_s, " s");
-  std::vector<std::string> w;
-  // The judder stage's thresholds (judder_stage.cc, warn_about_the_stop).
-  if (t1 < 0.9 * stop_time_s)
-    w.push_back(cat(table, " ends at t = ", t1, " s, but ", stop,
-                    ": its last row is held over the remaining ",
-                    std::round(100.0 * (1.0 - t1 / stop_time_s)),
-                    " % of the stop (a table of another stop, or its time_s in another unit?)"));
-  else if (t1 > 10.0 * stop_time_s)
-    w.push_back(cat(table, " spans t = ", t0, " - ", t1, " s, but ", stop,
-                    ": the stop sees only its first ", 100.0 * stop_time_s / t1,
-                    " % (its time_s in ms, or a table of another, longer stop?)"));
-  // A table that starts late: its first row is held from t = 0 (the FE's table starts there,
-  // with the disc at its initial temperature and no thermal DTV yet).
-  if (t0 > 0.1 * stop_time_s)
-    w.push_back(cat(table, " starts at t = ", t0, " s, but ", stop, ": its first row is held over ",
-                    t0 < stop_time_s
-                        ? cat("the first ", std::round(100.0 * t0 / stop_time_s), " % of the stop")
-                        : std::string("the whole stop"),
-                    " (the thermal stage's table starts at t = 0; a table of another stop, or "
-                    "shifted in time?)"));
-  return w;
+  return judder::thermal_table_span_warnings(
+      table_times_s.front(), table_times_s.back(), stop_time_s, table,
+      common::cat("the stop of '", common::printable(run_name), "' lasts ", stop_time_s, " s"));
 }
 
 } // namespace closeloop

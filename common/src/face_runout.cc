@@ -157,7 +157,7 @@ FaceRunout FaceRunout::read_csv(const std::filesystem::path& file) {
   }
   for (auto& ring : out.measured_) {
     if (ring.angle_deg.size() < 8)
-      throw InputError(t.file + ": radius " + cat(ring.radius_mm) + " mm has " +
+      throw InputError(printable(t.file) + ": radius " + cat(ring.radius_mm) + " mm has " +
                        std::to_string(ring.angle_deg.size()) + " angles, at least 8 are required");
     std::vector<std::size_t> idx(ring.angle_deg.size());
     for (std::size_t i = 0; i < idx.size(); ++i)
@@ -183,7 +183,7 @@ FaceRunout FaceRunout::read_csv(const std::filesystem::path& file) {
         widest = a[i] - a[i - 1], widest_from = a[i - 1];
     if (widest > max_angle_gap_deg) {
       const bool radians = a.back() <= 2.0 * M_PI + 1e-9;
-      throw InputError(t.file + ": radius " + cat(ring.radius_mm) + " mm: the " +
+      throw InputError(printable(t.file) + ": radius " + cat(ring.radius_mm) + " mm: the " +
                        std::to_string(a.size()) + " angles span " + cat(a.front()) + " ... " +
                        cat(a.back()) + " deg, leaving a gap of " + cat(widest) + " deg after " +
                        cat(widest_from) + " deg; at most " + cat(max_angle_gap_deg) +

@@ -176,29 +176,10 @@ static void warn_about_the_stop(const JudderRun& run,
   const std::string table = params.thermal_table ? std::string("the in-memory DTV_T table")
                                                  : "Excitation/Thermal table = '" +
                                                        common::printable(params.thermal_file) + "'";
-  const double t_end = excitation.thermal_end_s();
-  if (t_end < 0.9 * run.stop_time_s)
-    std::cerr << common::cat(
-        "[judder] warning: ", table, " ends at t = ", t_end, " s, but the stop lasts ",
-        run.stop_time_s, " s: its last row is held over the remaining ",
-        std::round(100.0 * (1.0 - t_end / run.stop_time_s)),
-        " % of the stop (a table of another stop, or its time_s in another unit?)\n");
-  else if (t_end > 10.0 * run.stop_time_s)
-    std::cerr << common::cat("[judder] warning: ", table,
-                             " spans t = ", excitation.thermal_start_s(), " - ", t_end,
-                             " s, but the stop lasts ", run.stop_time_s,
-                             " s: the stop sees only its first ", 100.0 * run.stop_time_s / t_end,
-                             " % (its time_s in ms, or a table of another, longer stop?)\n");
-  // The table's first row is held before it as its last after (formats.md): one that starts late
-  // in the stop (seventh probe: 1.0 - 2.5 s for a 1.53 s stop) drives most of it with one row.
-  // The same 10 % of the stop as at its end.
-  const double t_start = excitation.thermal_start_s();
-  if (t_start > 0.1 * run.stop_time_s)
-    std::cerr << common::cat(
-        "[judder] warning: ", table, " starts at t = ", t_start,
-        " s, but the stop starts at 0: ", "its first row is held over the first ",
-        std::round(100.0 * std::min(1.0, t_start / run.stop_time_s)),
-        " % of the stop (a table of another stop, or its times shifted?)\n");
+  for (const auto& w : thermal_table_span_warnings(
+           excitation.thermal_start_s(), excitation.thermal_end_s(), run.stop_time_s, table,
+           common::cat("the stop lasts ", run.stop_time_s, " s")))
+    std::cerr << "[judder] warning: " << w << "\n";
 }
 
 // Seventh probe: entries the DTV0 source does not read were recorded and ignored without a word

@@ -106,4 +106,36 @@ void require_physical_results(const JudderSeries& s, const JudderRunParameters& 
       " N s/m) against the excitation (", dtv, ")"));
 }
 
+std::vector<std::string> thermal_table_span_warnings(double t0_s,
+                                                     double t1_s,
+                                                     double stop_time_s,
+                                                     const std::string& table,
+                                                     const std::string& stop) {
+  using common::cat;
+  if (!(stop_time_s > 0))
+    return {};
+  std::vector<std::string> w;
+  if (t1_s < 0.9 * stop_time_s)
+    w.push_back(cat(table, " ends at t = ", t1_s, " s, but ", stop,
+                    ": its last row is held over the remaining ",
+                    std::round(100.0 * (1.0 - t1_s / stop_time_s)),
+                    " % of the stop (a table of another stop, or its time_s in another unit?)"));
+  else if (t1_s > 10.0 * stop_time_s)
+    w.push_back(cat(table, " spans t = ", t0_s, " - ", t1_s, " s, but ", stop,
+                    ": the stop sees only its first ", 100.0 * stop_time_s / t1_s,
+                    " % (its time_s in ms, or a table of another, longer stop?)"));
+  // A table that starts late (seventh probe: 1.0 - 2.5 s for a 1.53 s stop): its first row is
+  // held from t = 0 (the thermal stage's table starts there, the disc at its initial
+  // temperature and no thermal DTV yet). The same 10 % of the stop as at its end.
+  if (t0_s > 0.1 * stop_time_s)
+    w.push_back(
+        cat(table, " starts at t = ", t0_s, " s, but ", stop, ": its first row is held over ",
+            t0_s < stop_time_s
+                ? cat("the first ", std::round(100.0 * t0_s / stop_time_s), " % of the stop")
+                : std::string("the whole stop"),
+            " (the thermal stage's table starts at t = 0; a table of another stop, or "
+            "shifted in time?)"));
+  return w;
+}
+
 } // namespace judder

@@ -29,10 +29,12 @@ fs::path tmp(const std::string& name) {
   return fs::path(BRAKE_TEST_TMP) / "probe7_closeloop" / name;
 }
 
-// The synthetic 300 rpm stop of the command tests (1.53 s to standstill), made once.
+// The synthetic 300 rpm stop of the command tests (1.53 s to standstill), made once per test:
+// CTest runs each test as its own process, two at a time, so the folder is the test's own.
 const fs::path& small_run() {
   static const fs::path run = [] {
-    const fs::path r = tmp("run");
+    const fs::path r =
+        tmp(std::string("run-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(r);
     fs::remove_all(r.string() + ".synth");
     const auto s = closeloop_test::synth_small_run(r, "probe7-synth-run");
@@ -272,4 +274,30 @@ TEST(Probe7Commands, SynthSensorsRefusesATableThatIsNotAVirtualSensorTable) {
                            "phi_000p000deg, phi_180p000deg, phi_360p000deg): not a "
                            "virtual-sensor table");
   EXPECT_FALSE(fs::exists(out));
+}
+
+// `synth --set 'Discrepant truth/Declare inertia=false'` at Seed 0 (the baseline rig) declared
+// the inertia in run.json anyway: the option was honoured only with a drawn truth. A run of the
+// baseline rig whose inertia the close-loop must calibrate is a run like any other.
+TEST(Probe7Commands, SynthHonoursDeclareInertiaFalseAtSeedZero) {
+  const fs::path out = tmp("synth_undeclared");
+  fs::remove_all(out);
+  fs::remove_all(out.string() + ".synth");
+  const auto r = run_exe("synth --quiet --set 'Stop/Initial speed=300' --set 'Discrepant "
+                         "truth/Declare inertia=false' --output " +
+                             out.string(),
+                         "probe7-synth-undeclared");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(closeloop_test::slurp(out / "run.json"));
+  EXPECT_FALSE(j.contains("inertia_kgm2")) << j.dump();
+}
+
+// A 100 000-character --effects was echoed whole (100 kB of stderr): quoted cut now, as values.
+TEST(Probe7Commands, ALongEffectNameIsQuotedCut) {
+  const auto r = run_exe("close-loop " + small_run().string() + " --fast --effects " +
+                             std::string(100000, 'x') + " --output " + tmp("long_effect").string(),
+                         "probe7-long-effect");
+  EXPECT_NE(r.output.find("(100000 characters)"), std::string::npos) << r.output.substr(0, 2000);
+  EXPECT_EQ(r.status, 2) << r.output.substr(0, 2000);
+  EXPECT_LT(r.output.size(), 2000u) << r.output.substr(0, 2000);
 }

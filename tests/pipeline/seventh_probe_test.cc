@@ -90,9 +90,10 @@ TEST(SeventhProbe, ADtvTTableStartingLateInTheStopWarns) {
                                   q(d / "late"),
                               "seventh_probe/dtvT_late");
   EXPECT_EQ(r.status, 0) << r.log;
-  EXPECT_HAS(r.log, "late.csv' starts at t = 1 s, but the stop starts at 0: its first row is "
-                    "held over the first 6");
-  EXPECT_HAS(r.log, "% of the stop (a table of another stop, or its times shifted?)");
+  EXPECT_HAS(r.log, "late.csv' starts at t = 1 s, but the stop lasts 1.5");
+  EXPECT_HAS(r.log, "s: its first row is held over the first 6");
+  EXPECT_HAS(r.log, "% of the stop (the thermal stage's table starts at t = 0; a table of another "
+                    "stop, or shifted in time?)");
   r = run_command_line("judder" + short_stop + " --dtvT " +
                            q(write_table(d / "from0.csv", {0.0, 0.8, 1.6})) + " --output " +
                            q(d / "from0"),
@@ -254,4 +255,23 @@ TEST(SeventhProbe, MessagesNameTheParentTheOwnerAndCutLongNames) {
     EXPECT_LT(r.log.size(), 2000u) << r.log.substr(0, 2000);
     EXPECT_HAS(r.log, "characters)");
   }
+}
+
+// A dtv0.csv whose name holds a newline: the coverage message printed it raw (the other readers'
+// messages escape it as \x0a).
+TEST(SeventhProbe, ADtv0FileNameWithANewlineIsEscapedInTheCoverageMessage) {
+  const fs::path d = fresh("newline_name");
+  const fs::path file = d / "rad\nx.csv";
+  {
+    std::ofstream f(file);
+    f << "angle_deg,radius_mm,inner_um,outer_um\n";
+    for (int k = 0; k < 8; ++k)
+      f << k << ",95.7,10,10\n";
+  }
+  const Result r =
+      run_command_line("judder" + short_stop + " --dtv " + q(file) + " --output " + q(d / "out"),
+                       "seventh_probe/newline_name");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "rad\\x0ax.csv: radius 95.7 mm");
+  EXPECT_EQ(r.log.find("rad\nx.csv"), std::string::npos) << r.log;
 }

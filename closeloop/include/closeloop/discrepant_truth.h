@@ -35,7 +35,9 @@ public:
       : options_(std::move(options)) {}
 
   bool active() const { return options_.seed != 0; }
-  bool declare_inertia() const { return options_.declare_inertia || !active(); }
+  /// Whether run.json declares the inertia: Declare inertia, at Seed 0 too (a run of the
+  /// baseline rig whose inertia the close-loop must calibrate; seventh probe: it was dropped).
+  bool declare_inertia() const { return options_.declare_inertia; }
   /// Draws the perturbations (the same seed, the same truth) and applies them to p; returns the
   /// record of what was changed (truth.json's "discrepant_truth"). Identity when not active.
   nlohmann::json apply(judder::JudderRunParameters& p) const;

@@ -72,9 +72,8 @@ void require_duration_covers_stop(const MeasuredRun& run,
 /// A thermal table DTV_T(t) (its rows' times `table_times_s`, named by `table`) against the
 /// model's stop of `stop_time_s` (the run `run_name`): the judder holds the first row before
 /// the table starts and the last after it ends, so a table of another stop, or with time_s in
-/// ms, is applied without a word. Warnings (the judder stage's thresholds, judder_stage.cc
-/// warn_about_the_stop): a table ending before 90 % of the stop, or spanning more than 10 times
-/// it; and one starting after 10 % of the stop (its first row held back to t = 0).
+/// ms, is applied without a word: judder::thermal_table_span_warnings, the judder stage's
+/// warnings, for the run's stop.
 std::vector<std::string> check_thermal_table_span(const std::vector<double>& table_times_s,
                                                   const std::string& table,
                                                   const std::string& run_name,

@@ -22,6 +22,9 @@
 #include "judder/judder_parameters.h"
 #include "judder/judder_series.h"
 
+#include <string>
+#include <vector>
+
 namespace judder {
 
 /// Bounds of the mean brake pressure while the disc turns, as fractions of the line pressure.
@@ -50,5 +53,18 @@ constexpr double warn_mean_torque_ratio = 1.05;
 /// naming the caliper's stiffnesses; a mean above warn_mean_torque_ratio x the bound (but within
 /// the margin) is a warning on stderr.
 void require_physical_results(const JudderSeries& s, const JudderRunParameters& p);
+
+/// A thermal table DTV_T(t) whose rows span [t0_s, t1_s] (named by `table`) against a stop of
+/// stop_time_s (`stop`: how messages name it, "the stop lasts 1.53 s"): the judder holds the
+/// first row before the table starts and the last after it ends (formats.md), so a table of
+/// another stop, or with time_s in ms, is applied without a word. Warnings, without prefix or
+/// newline: a table ending before 90 % of the stop, or spanning more than 10 times it; one
+/// starting after 10 % of the stop (its first row held back to t = 0). The judder stage and
+/// close-loop (once per run) print them.
+std::vector<std::string> thermal_table_span_warnings(double t0_s,
+                                                     double t1_s,
+                                                     double stop_time_s,
+                                                     const std::string& table,
+                                                     const std::string& stop);
 
 } // namespace judder
