@@ -430,19 +430,19 @@ void require_folder_of(const fs::path& folder,
   const auto foreign = foreign_entries(folder, own);
   if (foreign.empty())
     return;
-  // Another command's results (its manifest says which): named as such, as the other commands
-  // name them (seventh probe: "files that brake-judder did not write" for a judder folder).
-  if (const std::string owner = common::output_folder_command(folder); !owner.empty())
-    throw common::InputError(what + " '" + folder.string() + "' holds the results of " + owner +
-                             " (its " + common::OutputFolder::manifest_name + " record), not " +
-                             kind +
-                             ": the results would be mixed with them; choose a new or "
-                             "empty folder for --output, or remove that folder first");
   std::string names;
   for (std::size_t i = 0; i < foreign.size() && i < 3; ++i)
     names += (i ? ", '" : "'") + foreign[i] + "'";
   if (foreign.size() > 3)
     names += common::cat(" and ", foreign.size() - 3, " more");
+  // Another command's results (its manifest says which): named as such, as the other commands
+  // name them (seventh probe: "files that brake-judder did not write" for a judder folder).
+  if (const std::string owner = common::output_folder_command(folder); !owner.empty())
+    throw common::InputError(what + " '" + folder.string() + "' holds the results of " + owner +
+                             " (its " + common::OutputFolder::manifest_name + " record; " + names +
+                             "), not " + kind +
+                             ": the results would be mixed with them; choose a new or empty "
+                             "folder for --output, or remove that folder first");
   throw common::InputError(what + " '" + folder.string() + "' is not empty and not " + kind +
                            ": it holds files that brake-judder did not write there (" + names +
                            "); the results would be mixed with them and a rerun replaces its "

@@ -30,17 +30,8 @@ using namespace pipeline_test;
 namespace {
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = folder("cli-checks") / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return fresh_folder("cli-checks", name);
 }
-
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
-
-#define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
 
 // The special files a hostile user can give instead of a file: a FIFO, a directory, a device, a
 // symbolic-link loop.

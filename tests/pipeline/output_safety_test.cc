@@ -21,18 +21,11 @@ using namespace pipeline_test;
 namespace {
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = folder("safety") / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return fresh_folder("safety", name);
 }
 
 void write_text(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
-}
-
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
 }
 
 // The coarse disc (mesh stage) into `out`.
@@ -51,7 +44,9 @@ Result short_judder(const fs::path& out, const std::string& extra, const std::st
 }
 
 // A short thermal stage (0.2 s) on `mesh` into `out`.
-Result short_thermal(const fs::path& mesh, const fs::path& out, const std::string& extra,
+Result short_thermal(const fs::path& mesh,
+                     const fs::path& out,
+                     const std::string& extra,
                      const std::string& log) {
   return run_command_line("thermal --quiet --mesh " + q(mesh) +
                               " --set 'Time stepping/Time step=0.05' --set 'Time stepping/End "
@@ -61,7 +56,7 @@ Result short_thermal(const fs::path& mesh, const fs::path& out, const std::strin
 }
 
 #define EXPECT_LOG_HAS(r, fragment)                                                                \
-  EXPECT_NE((r).log.find(fragment), std::string::npos) << "missing \"" << (fragment) << "\" in\n" \
+  EXPECT_NE((r).log.find(fragment), std::string::npos) << "missing \"" << (fragment) << "\" in\n"  \
                                                        << (r).log
 
 } // namespace
@@ -91,9 +86,8 @@ TEST(Hardening, AnOutputFolderHoldingTheCommandsOwnInputIsRefusedAndTheInputKept
   ASSERT_EQ(short_judder(d / "j02", "", "safety/own_input/j02").status, 0);
   ASSERT_EQ(short_judder(d / "j06", "", "safety/own_input/j06").status, 0);
   const std::string series = slurp(d / "j06" / "timeseries.csv");
-  r = run_command_line("compare --quiet --without " + q(d / "j06" / "timeseries.csv") +
-                           " --with " + q(d / "j02" / "timeseries.csv") + " --output " +
-                           q(d / "j06"),
+  r = run_command_line("compare --quiet --without " + q(d / "j06" / "timeseries.csv") + " --with " +
+                           q(d / "j02" / "timeseries.csv") + " --output " + q(d / "j06"),
                        "safety/own_input/compare");
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_LOG_HAS(r, "compare --output '" + (d / "j06").string() + "' contains --without");
@@ -121,9 +115,9 @@ TEST(Hardening, AnOutputFolderHoldingTheCommandsOwnInputIsRefusedAndTheInputKept
 // ---------------------------------------------------------------- 2. measured runs
 TEST(Hardening, AMeasuredRunIsNeverReplacedByAnotherCommandEvenWithItsManifest) {
   const fs::path d = fresh("measured_run");
-  Result r = run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " +
-                                  q(d / "r5"),
-                              "safety/measured_run/synth");
+  Result r =
+      run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " + q(d / "r5"),
+                       "safety/measured_run/synth");
   ASSERT_EQ(r.status, 0) << r.log;
   const std::string channels = slurp(d / "r5" / "channels.csv");
   r = short_judder(d / "r5", "", "safety/measured_run/judder");
@@ -195,8 +189,8 @@ TEST(Hardening, CaseNameMustBeOnePlainFolderName) {
   for (const std::string& name : {std::string(".."), std::string("."), std::string("a/b"),
                                   std::string("a\nb"), std::string("a\\b")}) {
     const fs::path log = folder("safety/case_name.log");
-    const int rc = std::system(("cd " + q(d) + " && " + BRAKE_JUDDER_EXE + " run --set 'Case/Name=" +
-                                name + "' > " + q(log) + " 2>&1")
+    const int rc = std::system(("cd " + q(d) + " && " + BRAKE_JUDDER_EXE +
+                                " run --set 'Case/Name=" + name + "' > " + q(log) + " 2>&1")
                                    .c_str());
     const Result r{WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(log)};
     EXPECT_EQ(r.status, 2) << name << ": " << r.log;
@@ -211,9 +205,9 @@ TEST(Hardening, RunAndSweepRefuseAFolderThatIsNotTheirOwn) {
   const fs::path d = fresh("run_folder");
   fs::create_directories(d / "usr");
   write_text(d / "usr" / "notes.txt", "x");
-  Result r = run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " +
-                                  q(d / "measured"),
-                              "safety/run_folder/synth");
+  Result r =
+      run_command_line("synth --quiet --set 'Stop/Initial speed=300' --output " + q(d / "measured"),
+                       "safety/run_folder/synth");
   ASSERT_EQ(r.status, 0) << r.log;
   for (const char* command : {"run", "sweep"})
     for (const fs::path& out : {d / "usr", d / "measured"}) {
@@ -254,12 +248,12 @@ TEST(Hardening, RunAndSweepAcceptTheirOwnEarlierFolders) {
     return std::string();
   };
   const fs::path run = d / "sweep" / "default_stop-initial-speed_300";
-  for (const char* f : {"original.prm", "parameters.prm", "parameters.json", "summary.json",
-                        "run.log", "report-figures.log", "summary.tmp-123.json", "inputs/mesh.prm",
-                        "mesh/disc.msh", "judder/without_tm/timeseries.csv", "thermal/dtvT.csv",
-                        "thermal.checkpoint/state.bin", "thermal_pass2/dtvT.csv",
-                        "thermal_pass2.checkpoint/state.bin", "compare/comparison.json",
-                        "report/report.md", "thermal.tmp-77/x"})
+  for (const char* f :
+       {"original.prm", "parameters.prm", "parameters.json", "summary.json", "run.log",
+        "report-figures.log", "summary.tmp-123.json", "inputs/mesh.prm", "mesh/disc.msh",
+        "judder/without_tm/timeseries.csv", "thermal/dtvT.csv", "thermal.checkpoint/state.bin",
+        "thermal_pass2/dtvT.csv", "thermal_pass2.checkpoint/state.bin", "compare/comparison.json",
+        "report/report.md", "thermal.tmp-77/x"})
     touch(run / f);
   for (const char* f : {"sweep.csv", "sweep.meta.json", "sweep.json", "sweep.png"})
     touch(d / "sweep" / f);
@@ -270,10 +264,12 @@ TEST(Hardening, RunAndSweepAcceptTheirOwnEarlierFolders) {
   touch(run / "notes.txt");
   EXPECT_NE(error_of([&] { pipeline::require_run_folder(run, "run --output"); }).find("notes.txt"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { pipeline::require_sweep_folder(d / "sweep", "sweep --output"); })
-                .find("default_stop-initial-speed_300/"),
+  EXPECT_NE(error_of([&] {
+              pipeline::require_sweep_folder(d / "sweep", "sweep --output");
+            }).find("default_stop-initial-speed_300/"),
             std::string::npos);
   touch(d / "thermal_passx" / "a");
-  EXPECT_NE(error_of([&] { pipeline::require_run_folder(d, "run --output"); }).find("thermal_passx"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { pipeline::require_run_folder(d, "run --output"); }).find("thermal_passx"),
+      std::string::npos);
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Shared by the pipeline tests (run_test.cc, sweep_test.cc): the short case both use, running a
-// `brake-judder` subcommand into the scratch folder, and small file helpers.
+// Shared by the pipeline tests (run_test.cc, sweep_test.cc, the probes' tests): the short case
+// they use, running a `brake-judder` subcommand into the scratch folder, small file helpers and
+// EXPECT_HAS.
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>
@@ -36,6 +37,24 @@ inline nlohmann::json json_of(const fs::path& p) {
 inline fs::path folder(const std::string& name) {
   return fs::path(BRAKE_TEST_TMP) / name;
 }
+
+/// The scratch folder group/name, emptied (removed and made again).
+inline fs::path fresh_folder(const std::string& group, const std::string& name) {
+  const fs::path d = folder(group) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// A path single-quoted for the shell command line run_command_line runs.
+inline std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+/// A GoogleTest expectation that `text` holds `fragment`, printing both otherwise.
+#define EXPECT_HAS(text, fragment)                                                                 \
+  EXPECT_NE(std::string(text).find(fragment), std::string::npos)                                   \
+      << "'" << (text) << "' lacks '" << (fragment) << "'"
 
 // The coarse disc and a 300 rpm stop (about 1.5 s, 7 revolutions) with a 50 ms FE step: the
 // whole chain in well under a minute. Everything else is the default case. `replace` gives

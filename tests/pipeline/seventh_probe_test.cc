@@ -19,19 +19,8 @@ using namespace pipeline_test;
 namespace {
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = folder("seventh_probe") / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return fresh_folder("seventh_probe", name);
 }
-
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
-
-#define EXPECT_HAS(text, fragment)                                                                 \
-  EXPECT_NE(std::string(text).find(fragment), std::string::npos)                                   \
-      << "'" << (text) << "' lacks '" << (fragment) << "'"
 
 const std::string short_stop = " --quiet --set 'Stop/Initial speed=300' --set 'Output/Sample "
                                "rate=1000' --set 'Output/Write analysis=false'";
@@ -242,7 +231,7 @@ TEST(SeventhProbe, MessagesNameTheParentTheOwnerAndCutLongNames) {
   for (const std::string command : {"run --quiet", "sweep --values 45"}) {
     r = run_command_line(command + " --output " + q(d / "j"), "seventh_probe/owner");
     EXPECT_EQ(r.status, 2) << r.log;
-    EXPECT_HAS(r.log, "holds the results of judder (its .brake-judder-output record)");
+    EXPECT_HAS(r.log, "holds the results of judder (its .brake-judder-output record; '");
     EXPECT_EQ(r.log.find("did not write"), std::string::npos) << r.log;
   }
 

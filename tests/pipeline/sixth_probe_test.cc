@@ -18,19 +18,8 @@ using namespace pipeline_test;
 namespace {
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = folder("sixth_probe") / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return fresh_folder("sixth_probe", name);
 }
-
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
-
-#define EXPECT_HAS(text, fragment)                                                                 \
-  EXPECT_NE(std::string(text).find(fragment), std::string::npos)                                   \
-      << "'" << (text) << "' lacks '" << (fragment) << "'"
 
 // A dtv0.csv of one 2nd-order ring per radius, 23 um amplitude on each face.
 fs::path write_dtv0(const fs::path& file, std::initializer_list<double> radii_mm) {

@@ -132,16 +132,21 @@ TEST(StageApi, ThePipelineAndTheCloseLoopSetNoStageEntryByName) {
   // A stage input written as "Section/Entry=value" text in the pipeline or the close-loop would
   // be a second way into the stage, unchecked by the compiler: they fill the Inputs structs.
   // A string literal opens with an unescaped quote; an escaped one (\") is inside a literal's
-  // text, e.g. a usage example `--set \"Stop/Line pressure=35\"`, which is documentation.
+  // text, e.g. a usage example `--set \"Stop/Line pressure=35\"`, which is documentation. A
+  // message quoting an entry's value writes "Stop/Line pressure = 45" (spaces round '='): an
+  // override is written without them.
   const std::regex entry_string(
-      "(^|[^\\\\])\"(Stop|Brake|Excitation|Mesh|Time stepping|Coupling|Face run-out|Output|Integrator|"
+      "(^|[^\\\\])\"(Stop|Brake|Excitation|Mesh|Time stepping|Coupling|Face "
+      "run-out|Output|Integrator|"
       "Caliper|Geometry|Friction|Analysis|Pad contact|Materials|Disc geometry|Mesh resolution)/"
-      "[^\"=]*=");
+      "[^\"=]*[^\" =]=");
   // The pattern itself: a literal that sets an entry is found, an example inside a text is not.
   EXPECT_TRUE(std::regex_search(std::string(R"(o.push_back("Stop/Line pressure=" + v);)"),
                                 entry_string));
   EXPECT_FALSE(std::regex_search(std::string(R"("  run --set \"Stop/Line pressure=35\"\n")"),
                                  entry_string));
+  EXPECT_FALSE(
+      std::regex_search(std::string(R"(cat("Stop/Maximum duration = ", t, " s"))"), entry_string));
   for (const auto& f : sources({"pipeline", "closeloop"})) {
     const std::string text = slurp(f);
     std::smatch m;

@@ -22,19 +22,8 @@ using namespace pipeline_test;
 namespace {
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = folder("third_probe") / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return fresh_folder("third_probe", name);
 }
-
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
-
-#define EXPECT_HAS(text, fragment)                                                                 \
-  EXPECT_NE(std::string(text).find(fragment), std::string::npos)                                   \
-      << "'" << (text) << "' lacks '" << (fragment) << "'"
 
 // `judder` on the short 300 rpm stop with `extra`; expects exit 2, the message, no output.
 void expect_judder_error(const std::string& name,
@@ -70,8 +59,7 @@ TEST(ThirdProbe, AnStftFrameLongerThanTheAnalysedWindowIsRefusedNamingIt) {
                       "Analysis/STFT frame = 1e+308 s is longer than the analysed window");
   expect_judder_error("stft_1e9", "--set 'Analysis/STFT frame=1e9'", "expected at most 6 s");
   expect_judder_error("stft_hop", "--set 'Analysis/STFT hop=1e300'", "Analysis/STFT hop = ");
-  expect_judder_error("stft_data",
-                      "--set 'Analysis/STFT frame=5' --set 'Analysis/End time=100'",
+  expect_judder_error("stft_data", "--set 'Analysis/STFT frame=5' --set 'Analysis/End time=100'",
                       "STFT frame of 5 s is longer than the analysed window [0, 1.53");
 }
 
@@ -145,8 +133,7 @@ TEST(ThirdProbe, OutputOptionsAndSameFileComparisonsAreRefusedBeforeAnyWork) {
   EXPECT_HAS(r.log, "--output '" + (d / "dangling").string() + "' is a symbolic link (to '" +
                         (d / "nowhere").string() + "', which does not exist)");
 
-  ASSERT_EQ(run_command_line("judder --quiet --set 'Stop/Initial speed=300' --output " +
-                                 q(d / "j"),
+  ASSERT_EQ(run_command_line("judder --quiet --set 'Stop/Initial speed=300' --output " + q(d / "j"),
                              "third_probe/j")
                 .status,
             0);
@@ -218,7 +205,8 @@ TEST(ThirdProbe, ParameterMessagesEscapeBadBytesAndTellEntriesFromSubsections) {
     }
     return std::string("accepted");
   };
-  const std::string latin1 = error_of("latin1.prm", "subsection Stop\n  set Initial sp\xe9" "ed = 300\nend\n");
+  const std::string latin1 = error_of("latin1.prm", "subsection Stop\n  set Initial sp\xe9"
+                                                    "ed = 300\nend\n");
   EXPECT_HAS(latin1, "no parameter 'Stop/Initial sp\\xe9ed' is declared");
   EXPECT_EQ(latin1.find('\xe9'), std::string::npos) << latin1;
   EXPECT_HAS(error_of("entry.prm", "subsection Stop\n  subsection Initial speed\n  end\nend\n"),
@@ -233,8 +221,8 @@ TEST(ThirdProbe, ParameterMessagesEscapeBadBytesAndTellEntriesFromSubsections) {
 // error says how a case sets a stage's own entry.
 TEST(ThirdProbe, AStagesOwnEntryGivenToRunSaysHowACaseSetsIt) {
   const fs::path d = fresh("run_stage_entry");
-  const Result r = run_command_line(
-      "run --set 'Analysis/Judder order=2' --output " + q(d / "out"), "third_probe/run_entry");
+  const Result r = run_command_line("run --set 'Analysis/Judder order=2' --output " + q(d / "out"),
+                                    "third_probe/run_entry");
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_HAS(r.log, "in a case the Analysis stage's own entries go through Analysis/Overrides "
                     "(\"Analysis/Overrides=Analysis/Judder order=value\"");
