@@ -2,6 +2,7 @@
 
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,7 +40,7 @@ std::vector<Harmonic> parse_harmonics(const std::string& text, const std::string
     std::istringstream ps(item);
     for (std::string p; std::getline(ps, p, ':');)
       parts.push_back(trim(p));
-    const std::string shown = what + ": harmonic '" + printable(item) + "'";
+    const std::string shown = what + ": harmonic " + shown_value(item);
     if (parts.size() != 3)
       throw InputError(shown + " is not of the form order:amplitude_um:phase_deg");
     // Each field on its own, so that the message says which one is wrong and how.
@@ -67,6 +68,12 @@ std::vector<Harmonic> parse_harmonics(const std::string& text, const std::string
     if (!std::isfinite(h.phase_deg) || std::abs(h.phase_deg) > 1e6)
       throw InputError(shown + ": phase " + printable(parts[2]) +
                        " deg outside [-1e6, 1e6] deg (an angle: give it in [0, 360))");
+    // One order given twice was summed without a word (eighth probe: '2:20:0; 2:20:180' ran a
+    // zero DTV0, BPV 0 bar, the 40 um the user wrote recorded).
+    for (const Harmonic& g : out)
+      if (g.order == h.order)
+        throw InputError(cat(what, ": order ", h.order, " is given twice ('", printable(text),
+                             "'); give each order once, with its amplitude and phase"));
     out.push_back(h);
   }
   return out;

@@ -72,8 +72,8 @@ void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& over
     if (eq == std::string::npos)
       throw InputError("--set " + o + ": expected Subsection/Entry=value");
     if (const auto [it, fresh] = seen.emplace(override_key(o_raw), o); !fresh)
-      throw InputError("--set " + o + ": entry '" + printable(it->first) +
-                       "' is already set by --set " + it->second +
+      throw InputError("--set " + o + ": entry " + shown_value(it->first) +
+                       " is already set by --set " + it->second +
                        " (each entry may be set once, as in a parameter file)");
     const auto path = trim(o_raw.substr(0, eq));
     const auto value = trim(o_raw.substr(eq + 1));
@@ -92,7 +92,7 @@ void apply_overrides(ParameterHandler& prm, const std::vector<std::string>& over
       if (!prm.has_subsection(parts[i])) {
         const std::string where = prm.current_path();
         leave();
-        throw InputError("--set " + o + ": no subsection '" + printable(parts[i]) + "'" +
+        throw InputError("--set " + o + ": no subsection " + shown_value(parts[i]) +
                          (where.empty() ? "" : " in '" + where + "'") + " is declared");
       } else {
         prm.enter_subsection(parts[i]);

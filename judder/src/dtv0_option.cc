@@ -52,11 +52,14 @@ void require_thermal_table_entry_agrees(common::ParameterHandler& prm,
   prm.enter_subsection("Excitation");
   const std::string given = common::trim(prm.get("Thermal table"));
   prm.leave_subsection();
-  common::require(given.empty() || common::same_file(given, table),
-                  given_by + " gives the thermal table (DTV_T), but " + parameters +
-                      " sets Excitation/Thermal table = '" + common::printable(given) +
-                      "', which it would drop: give the table once (" + remedy_prefix +
-                      " that entry)");
+  common::require(
+      given.empty() || (!table.empty() && common::same_file(given, table)),
+      given_by +
+          (table.empty() ? " takes no thermal table (DTV_T)" : " gives the thermal table (DTV_T)") +
+          ", but " + parameters + " sets Excitation/Thermal table = '" + common::printable(given) +
+          "', which it would drop: " +
+          (table.empty() ? remedy_prefix + " that entry"
+                         : "give the table once (" + remedy_prefix + " that entry)"));
 }
 
 void require_dtv_option_agrees(common::ParameterHandler& prm,

@@ -78,7 +78,11 @@ void JudderStage::resolve_parameters(const Inputs& in, common::ParameterHandler&
   if (in.thermal_table)
     require_thermal_table_entry_agrees(
         prm, *in.thermal_table,
-        "the DTV_T table '" + common::printable(in.thermal_table->string()) + "' given to judder",
+        in.thermal_table->empty()
+            ? std::string("the judder stage without T-M (run gives the judder stages their "
+                          "tables: none without T-M, the thermal stage's with T-M)")
+            : "the DTV_T table '" + common::printable(in.thermal_table->string()) +
+                  "' given to judder",
         "the judder's " + in.parameters.describe(), "drop");
   prm.enter_subsection("Excitation");
   if (in.dtv0) {

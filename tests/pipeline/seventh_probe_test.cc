@@ -264,3 +264,47 @@ TEST(SeventhProbe, ADtv0FileNameWithANewlineIsEscapedInTheCoverageMessage) {
   EXPECT_HAS(r.log, "rad\\x0ax.csv: radius 95.7 mm");
   EXPECT_EQ(r.log.find("rad\nx.csv"), std::string::npos) << r.log;
 }
+
+// The eighth probe's first findings on 58d89cc. One order given twice in DTV0 harmonics was
+// summed without a word ('2:20:0; 2:20:180': a zero DTV0, BPV 0 bar); a run whose Judder/
+// Overrides set a thermal table was refused naming "the DTV_T table ''"; a --set with a
+// 100 000-character subsection name echoed it whole.
+TEST(SeventhProbe, EighthProbeOrderTwiceRunThermalTableAndLongSubsection) {
+  const fs::path d = fresh("eighth");
+  Result r = run_command_line("judder" + short_stop +
+                                  " --set 'Excitation/DTV0 harmonics=2:20:0; 2:20:180' --output " +
+                                  q(d / "twice"),
+                              "seventh_probe/eighth_twice");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Excitation/DTV0 harmonics: order 2 is given twice ('2:20:0; 2:20:180'); "
+                    "give each order once");
+  r = run_command_line("mesh " + q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm") +
+                           " --quiet --set 'Face run-out/DTV harmonics=2:20:0; 2:26:0' --output " +
+                           q(d / "mesh"),
+                       "seventh_probe/eighth_twice_mesh");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "order 2 is given twice");
+
+  const fs::path table = write_table(d / "t.csv", {0, 0.8, 1.6});
+  std::ofstream(d / "case.prm")
+      << "subsection Chain\n  set Coupling = none\n  set Figures = false\n"
+      << "end\nsubsection Stop\n  set Initial speed = 300\nend\n"
+      << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
+      << "/meshes/paper-disc-coarse.prm\nend\n"
+      << "subsection Judder\n  set Overrides = Excitation/Thermal table=" << table.string()
+      << "\nend\n";
+  r = run_command_line("run " + q(d / "case.prm") + " --quiet --output " + q(d / "run"),
+                       "seventh_probe/eighth_run_table");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log,
+             "the judder stage without T-M (run gives the judder stages their tables: none "
+             "without T-M, the thermal stage's with T-M) takes no thermal table (DTV_T), but "
+             "the judder's Judder/Overrides sets Excitation/Thermal table = '");
+  EXPECT_EQ(r.log.find("table ''"), std::string::npos) << r.log;
+
+  r = run_command_line("judder" + short_stop + " --set '" + std::string(100000, 'A') +
+                           "/x=3' --output " + q(d / "long"),
+                       "seventh_probe/eighth_long_sub");
+  EXPECT_EQ(r.status, 2) << r.log.substr(0, 2000);
+  EXPECT_LT(r.log.size(), 2000u) << r.log.substr(0, 2000);
+}
