@@ -211,6 +211,13 @@ static void check_dtv0_entries(const JudderRunParameters& params) {
   if (params.dtv0_source == "harmonics") {
     const double pp = common::max_dtv0_peak_to_peak_um(common::FaceRunout::from_dtv_harmonics(
         common::parse_harmonics(params.dtv0_harmonics, "Excitation/DTV0 harmonics")));
+    // Harmonics that sum to no DTV0 at all (one order of 0 um: eighth probe) excite nothing,
+    // as a DTV0 file of zero DTV warns and a case's Inputs/DTV0 scale = 0 is refused.
+    if (pp < 1e-9)
+      std::cerr << "[judder] warning: Excitation/DTV0 harmonics = "
+                << common::shown_value(params.dtv0_harmonics)
+                << " give a zero DTV0: nothing excites the judder (Excitation/DTV0 source = none "
+                   "says so)\n";
     if (const auto w = common::dtv0_resolution_warning(
             pp, "Excitation/DTV0 harmonics = " + common::shown_value(params.dtv0_harmonics), "",
             "are the amplitudes in m or mm? They are in um, each half its order's "
@@ -229,7 +236,9 @@ static void warn_if_contact_spacing_contradicts_l1(const JudderRunParameters& pa
   const double from_l1_deg =
       params.model.L1 / (params.brake.effective_radius_mm * 1e-3) * 180.0 / M_PI;
   const double spacing = params.model.contact_spacing_deg;
-  if (!(spacing > 0) || (spacing >= 0.5 * from_l1_deg && spacing <= 2.0 * from_l1_deg))
+  // 0 (its declared minimum: the three contacts at one angle) is the widest contradiction of all
+  // (eighth probe: it was let through).
+  if (spacing >= 0.5 * from_l1_deg && spacing <= 2.0 * from_l1_deg)
     return;
   const double as_deg = spacing * 180.0 / M_PI;
   std::cerr << common::cat("[judder] warning: Geometry/Contact spacing = ", spacing,

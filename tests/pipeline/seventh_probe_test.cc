@@ -308,3 +308,21 @@ TEST(SeventhProbe, EighthProbeOrderTwiceRunThermalTableAndLongSubsection) {
   EXPECT_EQ(r.status, 2) << r.log.substr(0, 2000);
   EXPECT_LT(r.log.size(), 2000u) << r.log.substr(0, 2000);
 }
+
+// Eighth probe: Geometry/Contact spacing = 0 (its declared minimum, the three contacts at one
+// angle) passed the spacing check that 5.9 deg failed; DTV0 harmonics of 0 um ran a judder with
+// nothing to excite it, without the warning a zero DTV0 file gets.
+TEST(SeventhProbe, EighthProbeZeroContactSpacingAndZeroHarmonicsWarn) {
+  const fs::path d = fresh("eighth_zero");
+  Result r = run_command_line("judder" + short_stop + " --set 'Geometry/Contact spacing=0' " +
+                                  "--output " + q(d / "spacing"),
+                              "seventh_probe/eighth_spacing0");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[judder] warning: Geometry/Contact spacing = 0 deg, but Geometry/L1");
+  r = run_command_line("judder" + short_stop + " --set 'Excitation/DTV0 harmonics=2:0:0' " +
+                           "--output " + q(d / "zero"),
+                       "seventh_probe/eighth_zero_dtv0");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[judder] warning: Excitation/DTV0 harmonics = '2:0:0' give a zero DTV0: "
+                    "nothing excites the judder");
+}
