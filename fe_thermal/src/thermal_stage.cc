@@ -12,8 +12,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace fe_thermal {
+
+namespace {
+// The Stop entries a history governs that a --set names: the user's, even at the entry's
+// default (ThermalProblem::set_stop_entries_given compares them with the history).
+std::vector<std::string> stop_entries_given(const common::ParameterSource& parameters) {
+  std::vector<std::string> given;
+  for (const auto& o : parameters.overrides)
+    for (const char* entry :
+         {"Initial speed", "Line pressure", "Stop duration", "Friction coefficient"})
+      if (common::override_key(o) == std::string("Stop/") + entry)
+        given.push_back(entry);
+  return given;
+}
+} // namespace
 
 void ThermalStage::declare_parameters(common::ParameterHandler& prm) {
   ThermalProblem::declare_parameters(prm); // also the shared Stop and Brake entries
@@ -41,11 +57,10 @@ void ThermalStage::resolve_parameters(const Inputs& in, common::ParameterHandler
     // The history's stop time, for the record, unless the user set the entry: then it stays,
     // for ThermalProblem to compare with the history (a Thermal/Overrides of Stop/Stop
     // duration = 3 under `run` was replaced by the judder's 6 s without a word).
+    const auto given = stop_entries_given(in.parameters);
     const bool user_set =
         prm.get_double("Stop duration") != ThermalProblem::default_stop_duration_s ||
-        std::any_of(
-            in.parameters.overrides.begin(), in.parameters.overrides.end(),
-            [](const std::string& o) { return common::override_key(o) == "Stop/Stop duration"; });
+        std::find(given.begin(), given.end(), "Stop duration") != given.end();
     if (!user_set)
       prm.set("Stop duration", common::cat(*in.stop_time_s));
   }
@@ -105,16 +120,7 @@ ThermalStage::Outputs ThermalStage::run(const Inputs& in) {
   problem.set_output_folder(out);
   problem.set_final_output_folder(out_folder.final_path()); // the checkpoint's name
   problem.set_quiet(in.quiet);
-  {
-    // A --set of the stop's speed or pressure is the user's, even at the entry's default.
-    std::vector<std::string> given;
-    for (const auto& o : in.parameters.overrides)
-      for (const char* entry :
-           {"Initial speed", "Line pressure", "Stop duration", "Friction coefficient"})
-        if (common::override_key(o) == std::string("Stop/") + entry)
-          given.push_back(entry);
-    problem.set_stop_entries_given(given);
-  }
+  problem.set_stop_entries_given(stop_entries_given(in.parameters));
   Outputs o;
   o.summary = problem.run();
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
