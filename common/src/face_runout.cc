@@ -289,6 +289,49 @@ double FaceRunout::dtv_um(double phi_deg, double r_mm) const {
   return thickness_um(phi_deg, r_mm) - mean_thickness_um(r_mm);
 }
 
+FaceRunout::OrderContent FaceRunout::strongest_order_above(int above, int highest) const {
+  OrderContent best;
+  for (const Ring& g : measured_) {
+    const std::size_t m = g.angle_deg.size();
+    const int top = highest > 0 ? highest : static_cast<int>(2 * m);
+    if (m < 2 || top <= above)
+      continue;
+    std::vector<double> phi(m);
+    for (std::size_t k = 0; k < m; ++k)
+      phi[k] = g.angle_deg[k] * deg;
+    for (const bool inboard : {true, false}) {
+      const std::vector<double>& v = inboard ? g.inner_um : g.outer_um;
+      // Slope jump at each kink: s_{k-1} - s_k, periodically (the last interval closes the turn).
+      std::vector<double> jump(m);
+      const auto slope = [&](std::size_t k) { // on [phi_k, phi_{k+1}]
+        const std::size_t j = (k + 1) % m;
+        const double dphi = (j == 0 ? phi[0] + 2 * M_PI : phi[j]) - phi[k];
+        return (v[j] - v[k]) / dphi;
+      };
+      for (std::size_t k = 0; k < m; ++k)
+        jump[k] = slope((k + m - 1) % m) - slope(k);
+      // e^{-i n phi_k}, advanced one order at a time.
+      std::vector<double> re(m), im(m), c1(m), s1(m);
+      for (std::size_t k = 0; k < m; ++k) {
+        re[k] = std::cos((above + 1) * phi[k]), im[k] = -std::sin((above + 1) * phi[k]);
+        c1[k] = std::cos(phi[k]), s1[k] = -std::sin(phi[k]);
+      }
+      for (int n = above + 1; n <= top; ++n) {
+        double sr = 0, si = 0;
+        for (std::size_t k = 0; k < m; ++k) {
+          sr += jump[k] * re[k], si += jump[k] * im[k];
+          const double r2 = re[k] * c1[k] - im[k] * s1[k];
+          im[k] = re[k] * s1[k] + im[k] * c1[k], re[k] = r2;
+        }
+        const double a = 2.0 * std::hypot(sr, si) / (2 * M_PI * double(n) * n);
+        if (a > best.amplitude_um)
+          best = {n, a, g.radius_mm, inboard};
+      }
+    }
+  }
+  return best;
+}
+
 std::vector<double> FaceRunout::radii_mm() const {
   std::vector<double> r;
   for (const auto& g : measured_)

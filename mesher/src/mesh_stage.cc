@@ -122,8 +122,8 @@ void check_runout(const common::FaceRunout& runout,
   // Each face's own run-out too: +-5 mm in phase on both faces (10 mm of lateral run-out, no DTV)
   // bent the friction ring (scaled Jacobian 0.62 for a flat disc's 0.998) without a word
   // (seventh probe). The same bound as DTV0's: no brake disc runs out by a millimetre.
+  double face_pp = 0;
   {
-    double face_pp = 0;
     const char* face = "inboard";
     for (const double r : radii.empty() ? std::vector<double>{brake.effective_radius_mm} : radii)
       for (const bool inboard : {true, false}) {
@@ -144,7 +144,20 @@ void check_runout(const common::FaceRunout& runout,
                                 common::max_plausible_dtv0_pp_um,
                                 " um): the faces' values are in um (a scaled input, or mm?)"));
   }
+  // A run-out given that makes no DTV0 ('2:0:0', or a file whose thickness does not vary)
+  // meshed without a word (eighth probe), where judder and run warn that nothing excites the
+  // judder. Legal (a lateral run-out alone, a flat-face reference mesh): a warning.
   // Printed under --quiet too: they are about the input, not progress.
+  if (!runout.is_flat() && pp < 1e-9)
+    std::cerr << common::cat(
+        "[mesh] warning: ", name, " gives a zero DTV0 (the thickness is the same at every angle",
+        face_pp < 1e-9 ? common::cat(", and both faces are flat: the mesh is that of no run-out)")
+                       : common::cat("; the faces run out together by ", face_pp,
+                                     " um peak-to-peak: lateral run-out only)"),
+        ": nothing excites the judder from this disc",
+        runout.is_measured() ? " (inner_um + outer_um is the same at every angle of each ring)"
+                             : " (leave the Face run-out entries empty for flat faces)",
+        "\n");
   if (!runout.is_measured()) {
     // Harmonics in metres (2:4.6e-5:0) meshed flat faces without a word (seventh probe).
     if (const auto w = common::dtv0_resolution_warning(
@@ -171,7 +184,10 @@ void check_runout(const common::FaceRunout& runout,
 // 20 of 16 and 6.5 um, its report claiming the run-out exact at the nodes), an error; below 6
 // nodes per period the interpolant's amplitude falls short by more than 9 % (sinc^2(pi/6) = 0.91
 // for the harmonic's linear interpolant), a warning.
-void check_runout_orders(common::ParameterHandler& prm, const DiscGeometry& geometry) {
+void check_runout_orders(common::ParameterHandler& prm,
+                         const DiscGeometry& geometry,
+                         const common::FaceRunout& runout,
+                         const std::string& runout_name) {
   const auto [file, dtv, inner, outer] = runout_entries(prm);
   const double widest_deg = geometry.widest_angular_division() * 180.0 / M_PI;
   const double aliased_above = 180.0 / widest_deg, coarse_above = 60.0 / widest_deg;
@@ -179,6 +195,38 @@ void check_runout_orders(common::ParameterHandler& prm, const DiscGeometry& geom
       "the mesh's widest angular division is ", widest_deg,
       " deg (Mesh resolution/Circumferential divisions per vane, per channel, Refinement factor = ",
       geometry.refinement, ")");
+  // A measured file declares no orders, but its rings have a spectrum: order 40 of a 1-deg gauge
+  // file on the coarse disc was meshed as a spurious order 4 of 6.5 um without a word (eighth
+  // probe). A warning, not the harmonics' error: a gauge file carries noise at every order. Its
+  // threshold is an amplitude of min_resolved_dtv0_pp_um (0.1 um, a peak-to-peak twice what a
+  // gauge resolves): gauge noise of 0.2 um rms on 360 angles stays below it (about 0.05 um at
+  // its strongest order), a real order above the mesh's reach does not.
+  if (runout.is_measured()) {
+    const auto c = runout.strongest_order_above(static_cast<int>(std::floor(aliased_above)));
+    if (c.amplitude_um >= common::min_resolved_dtv0_pp_um)
+      std::cerr << common::cat(
+          "[mesh] warning: ", runout_name, ": the measured run-out has order ", c.order, " of ",
+          c.amplitude_um, " um (half its peak-to-peak; the ", c.inboard ? "inboard" : "outboard",
+          " face at radius ", c.radius_mm,
+          " mm), which has fewer than 2 nodes per period: ", resolution,
+          ", enough for orders up to ", std::floor(aliased_above),
+          ": the faces carry it aliased onto a lower order; refine the circumferential division "
+          "or low-pass the file to orders up to ",
+          std::floor(aliased_above), "\n");
+    // Within the reach but with fewer than 6 nodes per period: as for harmonics, the
+    // interpolant carries it more than 9 % short.
+    else if (const auto s =
+                 runout.strongest_order_above(static_cast<int>(std::floor(coarse_above)),
+                                              static_cast<int>(std::floor(aliased_above)));
+             s.amplitude_um >= common::min_resolved_dtv0_pp_um)
+      std::cerr << common::cat(
+          "[mesh] warning: ", runout_name, ": the measured run-out has order ", s.order, " of ",
+          s.amplitude_um, " um (the ", s.inboard ? "inboard" : "outboard", " face at radius ",
+          s.radius_mm, " mm), which has ", 360.0 / (s.order * widest_deg),
+          " nodes per period in the widest division (", resolution,
+          "): the faces' linear interpolant carries it more than 9 % short; 6 nodes per period "
+          "or more keep it within 9 %\n");
+  }
   for (const auto& [entry, text] :
        {std::pair<const char*, const std::string&>{"DTV harmonics", dtv},
         {"Inboard face harmonics", inner},
@@ -302,8 +350,9 @@ MeshStage::Outputs MeshStage::run(const Inputs& in) {
   // Everything is read and checked before the first output file is written.
   const DiscGeometry geometry = DiscGeometry::from_parameters(prm);
   const common::FaceRunout runout = make_runout(prm, in.parameters.file.parent_path());
-  check_runout_orders(prm, geometry);
-  check_runout(runout, runout_name(in, prm, in.parameters.file.parent_path()), in.brake);
+  const std::string shown_runout = runout_name(in, prm, in.parameters.file.parent_path());
+  check_runout_orders(prm, geometry, runout, shown_runout);
+  check_runout(runout, shown_runout, in.brake);
   prm.enter_subsection("Output");
   const bool write_vtu_files = prm.get_bool("Write VTU");
   prm.leave_subsection();

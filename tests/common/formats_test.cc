@@ -224,6 +224,67 @@ TEST(FaceRunout, ReadsMeasuredRingsAndInterpolatesPeriodicallyAndInRadius) {
   EXPECT_NEAR(f.inner_um(-355, 80), expect, 1e-9);
 }
 
+// The spectrum of a measured ring, against the closed form of a linear interpolant of M uniform
+// samples of A cos(n phi): its order n has A sinc^2(pi n / M) (the triangle kernel's transform),
+// its image M - n has A sinc^2(pi (M - n) / M); a non-uniform grid (a kink's own formula) is
+// checked against a brute-force quadrature of the interpolant.
+TEST(FaceRunout, StrongestOrderAboveAGivenOneIsTheInterpolantsExactFourierAmplitude) {
+  const auto d = tmp_dir("runout_spectrum");
+  const auto sinc2 = [](double x) { return std::pow(std::sin(x) / x, 2); };
+  {
+    std::string text = "angle_deg,radius_mm,inner_um,outer_um\n";
+    for (int k = 0; k < 360; ++k) {
+      const double phi = k * M_PI / 180;
+      text += std::to_string(k) + ",95.7," + std::to_string(11.25 * std::cos(2 * phi)) + "," +
+              std::to_string(11.25 * std::cos(2 * phi) + 5.0 * std::cos(40 * phi)) + "\n";
+    }
+    write_text(d / "o40.csv", text);
+    const auto f = common::FaceRunout::read_csv(d / "o40.csv");
+    const auto c = f.strongest_order_above(25);
+    EXPECT_EQ(c.order, 40);
+    EXPECT_FALSE(c.inboard);
+    EXPECT_NEAR(c.radius_mm, 95.7, 1e-12);
+    // 6 printed digits of the values: about 1e-6 um of rounding.
+    EXPECT_NEAR(c.amplitude_um, 5.0 * sinc2(M_PI * 40 / 360), 1e-5);
+    // Above 40: its image at 320 is the strongest.
+    const auto image = f.strongest_order_above(40);
+    EXPECT_EQ(image.order, 320);
+    EXPECT_NEAR(image.amplitude_um, 5.0 * sinc2(M_PI * 320 / 360), 1e-5);
+    // Nothing above 2 * 360 is looked at by default; an explicit bound is kept.
+    EXPECT_EQ(f.strongest_order_above(720).order, 0);
+    // Orders 26-39: none in a uniform grid's interpolant (its lines are 2, 40 and their images
+    // 360 k +- 2, 360 k +- 40), only the values' printed rounding.
+    EXPECT_LT(f.strongest_order_above(25, 39).amplitude_um, 1e-5);
+  }
+  {
+    // A non-uniform grid: 13 angles, one gap of 60 deg; order 3 of 4 um.
+    const std::vector<double> angles = {0, 20, 45, 60, 90, 100, 130, 170, 200, 230, 250, 280, 300};
+    std::string text = "angle_deg,radius_mm,inner_um,outer_um\n";
+    for (const double a : angles)
+      text +=
+          std::to_string(a) + ",80," + std::to_string(4.0 * std::cos(3 * a * M_PI / 180)) + ",0\n";
+    write_text(d / "uneven.csv", text);
+    const auto f = common::FaceRunout::read_csv(d / "uneven.csv");
+    for (const int n : {3, 7, 11}) {
+      double re = 0, im = 0;
+      const int steps = 360000;
+      for (int k = 0; k < steps; ++k) {
+        const double a = (k + 0.5) * 360.0 / steps;
+        re += f.inner_um(a, 80) * std::cos(n * a * M_PI / 180);
+        im -= f.inner_um(a, 80) * std::sin(n * a * M_PI / 180);
+      }
+      const double brute = 2 * std::hypot(re, im) / steps;
+      const auto c = f.strongest_order_above(n - 1, n);
+      EXPECT_EQ(c.order, n);
+      EXPECT_TRUE(c.inboard);
+      EXPECT_NEAR(c.amplitude_um, brute, 1e-6 * 4.0) << "order " << n;
+    }
+  }
+  EXPECT_EQ(common::FaceRunout::from_dtv_harmonics({{40, 5.0, 0.0}}).strongest_order_above(2).order,
+            0)
+      << "harmonics are checked by their declared orders, not here";
+}
+
 TEST(FaceRunout, BadFilesAreRejectedWithFileLineAndColumn) {
   const auto d = tmp_dir("runout_bad");
   write_text(d / "few.csv", ring_csv(95.7, 7, 1, 1));

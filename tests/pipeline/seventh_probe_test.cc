@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -325,4 +326,88 @@ TEST(SeventhProbe, EighthProbeZeroContactSpacingAndZeroHarmonicsWarn) {
   EXPECT_EQ(r.status, 0) << r.log;
   EXPECT_HAS(r.log, "[judder] warning: Excitation/DTV0 harmonics = '2:0:0' give a zero DTV0: "
                     "nothing excites the judder");
+}
+
+// A measured dtv0.csv holding an order above the mesh's reach (order 40 of a 1-deg gauge file on
+// the coarse disc, whose 7 deg division carries orders up to 25) was meshed aliased onto a
+// spurious order 4 of 6.5 um without a word, where the same order as harmonics is an error
+// (eighth probe, F2). A warning naming the order, its amplitude (5 um per face written, its 1-deg
+// linear interpolant 5 sinc^2(pi 40 / 360) = 4.80 um), the face, the ring and the reach; the same
+// file without order 40, or with gauge noise of 0.2 um rms, warns of nothing.
+TEST(SeventhProbe, EighthProbeAMeasuredRunoutBeyondTheMeshsReachWarns) {
+  const fs::path d = fresh("eighth_measured_orders");
+  const std::string coarse = q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm");
+  // 11.25 cos 2 phi on each face (22.5 um of DTV0), plus `amplitude_um` of `order`, plus noise.
+  const auto write = [&](const std::string& name, int order, double amplitude_um, double noise_um) {
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, noise_um);
+    std::ofstream os(d / name);
+    os << "angle_deg,radius_mm,inner_um,outer_um\n";
+    for (const double r : {80.0, 95.7, 115.0})
+      for (int k = 0; k < 360; ++k) {
+        const double phi = k * M_PI / 180;
+        const double face = 11.25 * std::cos(2 * phi) + amplitude_um * std::cos(order * phi);
+        os << k << "," << r << "," << face + noise(rng) << "," << face + noise(rng) << "\n";
+      }
+    return d / name;
+  };
+  const fs::path o40 = write("o40.csv", 40, 5.0, 0.0);
+  Result r =
+      run_command_line("mesh " + coarse + " --quiet --dtv " + q(o40) + " --output " + q(d / "o40"),
+                       "seventh_probe/eighth_measured_o40");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[mesh] warning: --dtv '" + o40.string() +
+                        "': the measured run-out has order 40 of 4.80");
+  EXPECT_HAS(r.log, "face at radius 80 mm), which has fewer than 2 nodes per period: the mesh's "
+                    "widest angular division is 7 deg");
+  EXPECT_HAS(r.log, "enough for orders up to 25: the faces carry it aliased onto a lower order");
+  // Order 12 is within the reach but has 360 / (12 x 7) = 4.29 nodes per period: 9 % short.
+  const fs::path o12 = write("o12.csv", 12, 5.0, 0.0);
+  r = run_command_line("mesh " + coarse + " --quiet --dtv " + q(o12) + " --output " + q(d / "o12"),
+                       "seventh_probe/eighth_measured_o12");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "': the measured run-out has order 12 of 4.9");
+  EXPECT_HAS(r.log, "mm), which has 4.28");
+  EXPECT_HAS(r.log, "nodes per period in the widest division");
+  EXPECT_EQ(r.log.find("aliased"), std::string::npos) << r.log;
+  for (const auto& [name, noise] :
+       {std::pair<const char*, double>{"o2.csv", 0.0}, {"noisy.csv", 0.2}}) {
+    const fs::path f = write(name, 2, 0.0, noise);
+    r = run_command_line("mesh " + coarse + " --quiet --dtv " + q(f) + " --output " +
+                             q(d / fs::path(name).stem()),
+                         std::string("seventh_probe/eighth_measured_") + name);
+    EXPECT_EQ(r.status, 0) << r.log;
+    EXPECT_EQ(r.log.find("warning"), std::string::npos) << name << ": " << r.log;
+  }
+}
+
+// Harmonics that make no DTV0 ('2:0:0', or two orders that cancel across the faces) meshed flat
+// faces without a word while judder warns that nothing excites it (eighth probe, F4): the mesh
+// warns too, and says whether the faces are flat or run out together.
+TEST(SeventhProbe, EighthProbeARunoutOfZeroDtv0WarnsInTheMesh) {
+  const fs::path d = fresh("eighth_mesh_zero");
+  const std::string coarse = q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm");
+  Result r = run_command_line("mesh " + coarse +
+                                  " --quiet --set 'Face run-out/DTV harmonics=2:0:0' --output " +
+                                  q(d / "zero"),
+                              "seventh_probe/eighth_mesh_zero");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[mesh] warning: Face run-out/DTV harmonics = '2:0:0' gives a zero DTV0 (the "
+                    "thickness is the same at every angle, and both faces are flat");
+  EXPECT_HAS(r.log, "nothing excites the judder from this disc");
+  // A lateral run-out alone: inboard +10 um, outboard -10 um of order 1 (the disc wobbles).
+  r = run_command_line("mesh " + coarse +
+                           " --quiet --set 'Face run-out/Inboard face harmonics=1:10:0' --set "
+                           "'Face run-out/Outboard face harmonics=1:10:180' --output " +
+                           q(d / "lateral"),
+                       "seventh_probe/eighth_mesh_lateral");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "gives a zero DTV0 (the thickness is the same at every angle; the faces run "
+                    "out together by 20 um peak-to-peak: lateral run-out only)");
+  r = run_command_line("mesh " + coarse +
+                           " --quiet --set 'Face run-out/DTV harmonics=2:0.5:0' --output " +
+                           q(d / "small"),
+                       "seventh_probe/eighth_mesh_small");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("warning"), std::string::npos) << r.log;
 }

@@ -92,6 +92,18 @@ public:
   bool is_measured() const { return !measured_.empty(); }
   /// Radii of a measured profile [mm], ascending (empty for harmonic or flat).
   std::vector<double> radii_mm() const;
+  /// The strongest circumferential order above `above` in a measured profile's faces.
+  struct OrderContent {
+    int order = 0;             ///< 0: none (harmonic or flat faces, or no order above)
+    double amplitude_um = 0.0; ///< half its peak-to-peak [um]
+    double radius_mm = 0.0;    ///< the ring it is strongest on
+    bool inboard = true;       ///< on the inboard (inner_um) face, else the outboard
+  };
+  /// Over every ring and both faces, the order n in (above, highest] with the largest amplitude
+  /// 2 |c_n| of the face's periodic linear interpolant (what a mesh samples at its node
+  /// angles); c_n is exact: (1 / (2 pi n^2)) sum_k (s_{k-1} - s_k) e^{-i n phi_k} over the
+  /// kinks phi_k, s_k the slope after phi_k. highest <= 0: twice the ring's number of angles.
+  OrderContent strongest_order_above(int above, int highest = 0) const;
   /// Where it came from, for reports ("file.csv (3 radii, 36 angles)" / "harmonics ...").
   const std::string& description() const { return description_; }
 
