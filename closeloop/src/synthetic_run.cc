@@ -1,6 +1,7 @@
 #include "closeloop/synthetic_run.h"
 
 #include "closeloop/forward_model.h"
+#include "closeloop/run_requirements.h"
 #include "closeloop/thermal_surrogate.h"
 
 #include "common/errors.h"
@@ -125,7 +126,7 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
     const auto& f = sensors.meta["table_format"];
     const std::string format = f.is_string() ? f.get<std::string>() : f.dump();
     common::require(format == virtual_sensors_format,
-                    cat("synth --sensors ", sensors.file, ": its sidecar ",
+                    cat("synth --sensors '", common::printable(sensors.file), "': its sidecar ",
                         common::csv_sidecar_path(sensors.file).string(), " declares table_format '",
                         common::printable(format), "', not a virtual-sensor table; expected '",
                         virtual_sensors_format,
@@ -142,9 +143,9 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
     for (std::size_t j = 0; j < sensors.header.size() && j < 4; ++j)
       first += (j ? ", " : "") + common::printable(sensors.header[j]);
     common::require(n_sensors > 0,
-                    cat("synth --sensors ", sensors.file, ": no temp_*_C or disp_*_um column (its ",
-                        sensors.header.size(), " columns: ", first,
-                        sensors.header.size() > 4 ? ", ..." : "",
+                    cat("synth --sensors '", common::printable(sensors.file),
+                        "': no temp_*_C or disp_*_um column (its ", sensors.header.size(),
+                        " columns: ", first, sensors.header.size() > 4 ? ", ..." : "",
                         "): not a virtual-sensor table; expected the thermal stage's "
                         "sensors.csv (time_s, temp_<name>_C in deg C, disp_<name>_um in um)"));
   }
@@ -232,6 +233,8 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
       disp_radius[std::stoi(m[1])] = number(m[2], c);
     }
   }
+  // Where each position came from, for the friction-ring check below.
+  std::map<std::string, std::string> position_source;
   for (const auto& h : sensors.header) {
     const bool inner = h.find("_inner") != std::string::npos;
     const bool outer = h.find("_outer") != std::string::npos;
@@ -241,11 +244,15 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
     if (const auto it = side_positions.find(h); it != side_positions.end()) {
       pos.radius_mm = it->second.first, pos.angle_deg = it->second.second;
       sensor_positions_[h] = pos;
+      position_source[h] =
+          cat("its sidecar ", common::csv_sidecar_path(sensors.file).string(),
+              " (properties.sensor_positions.", common::printable(h), ".radius_mm)");
       continue;
     }
     if (h.rfind("temp_", 0) == 0 && tc_radius) {
       pos.radius_mm = *tc_radius, pos.angle_deg = *tc_angle;
       sensor_positions_[h] = pos;
+      position_source[h] = "its comment 'thermocouples: radius ... mm'";
     }
     std::smatch m;
     static const std::regex dk(R"(disp_(inner|outer)_([0-9]+)_um)");
@@ -253,6 +260,27 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
         disp_radius.count(std::stoi(m[2]))) {
       pos.radius_mm = disp_radius[std::stoi(m[2])], pos.angle_deg = *disp_angle;
       sensor_positions_[h] = pos;
+      position_source[h] = cat("its comment 'disp_*_", m[2].str(), "_um: radius ... mm'");
+    }
+  }
+  // run.json declares these positions, and close-loop refuses a sensor more than
+  // friction_ring_margin_mm off the friction ring (check_radii_against_friction_ring): synth
+  // wrote such a run without a word (eighth probe: 400 mm from a sidecar, on a 66-120 mm ring).
+  // The same ring and margin as Measured run/Run-out radii (synth_command.cc).
+  {
+    const double ri = judder_.brake.pad_inner_radius_mm, ro = judder_.brake.pad_outer_radius_mm;
+    for (const auto& [h, pos] : sensor_positions_) {
+      const double r = pos.radius_mm;
+      common::require(
+          r >= ri - friction_ring_margin_mm && r <= ro + friction_ring_margin_mm,
+          cat("synth --sensors '", common::printable(sensors.file), "': ", position_source[h],
+              " places ", common::printable(h), " at radius ", r, " mm, more than ",
+              friction_ring_margin_mm, " mm ", r < ri ? "inside" : "outside",
+              " the friction ring [", ri, ", ", ro,
+              "] mm (Brake/Pad inner radius, Brake/Pad outer radius): a sensor off the friction "
+              "face, which the run's reader and close-loop refuse; expected the radius the "
+              "thermal stage placed it at (its Sensors/Thermocouple radius, Displacement sensor "
+              "radii), in mm"));
     }
   }
   for (const auto& h : sensors.header) {
@@ -289,7 +317,8 @@ SyntheticRun::check_sensor_coverage(double t_first, double t_last, double t_stop
           defaulted += cat(defaulted.empty() ? "" : ", ", h, " at ", pos->radius_mm, " mm");
     if (!defaulted.empty())
       warnings.push_back(cat(
-          "synth --sensors ", f, ": neither its sidecar ", common::csv_sidecar_path(f).string(),
+          "synth --sensors '", common::printable(f), "': neither its sidecar ",
+          common::csv_sidecar_path(f).string(),
           " (properties.sensor_positions) nor its comments give the position of ", defaulted,
           ": run.json declares the paper rig's positions for them; if the table's sensors "
           "were elsewhere (Sensors/Thermocouple radius, Displacement sensor radii of the thermal "
@@ -306,15 +335,15 @@ SyntheticRun::check_sensor_coverage(double t_first, double t_last, double t_stop
   const double last_step = n >= 2 ? ts[n - 1] - ts[n - 2] : 0.0;
   common::require(
       ts.front() <= t_first + first_step,
-      cat("synth --sensors ", f, ": the table starts at t = ", ts.front(), " s (line ", line(0),
-          "), after the stop's start at t = ", t_first,
+      cat("synth --sensors '", common::printable(f), "': the table starts at t = ", ts.front(),
+          " s (line ", line(0), "), after the stop's start at t = ", t_first,
           " s: its first temperatures and displacements would be held back to the start; "
           "expected a table from t = ",
           t_first, " s (the thermal stage writes its first row at t = 0)"));
   common::require(
       ts.back() + last_step >= t_stop,
-      cat("synth --sensors ", f, ": the table ends at t = ", ts.back(), " s (line ", line(n - 1),
-          "), but the stop lasts ", t_stop,
+      cat("synth --sensors '", common::printable(f), "': the table ends at t = ", ts.back(),
+          " s (line ", line(n - 1), "), but the stop lasts ", t_stop,
           " s (to standstill): its last temperatures and displacements would be held over the "
           "remaining ",
           t_stop - ts.back(),
@@ -323,7 +352,8 @@ SyntheticRun::check_sensor_coverage(double t_first, double t_last, double t_stop
           t_stop, " s)"));
   if (ts.back() + last_step < t_last)
     warnings.push_back(
-        cat("synth --sensors ", f, ": the table ends at t = ", ts.back(), " s (line ", line(n - 1),
+        cat("synth --sensors '", common::printable(f), "': the table ends at t = ", ts.back(),
+            " s (line ", line(n - 1),
             ts.back() < t_stop
                 ? cat("), within one of its intervals (", last_step, " s) of the standstill at ")
                 : std::string("), after the standstill at "),

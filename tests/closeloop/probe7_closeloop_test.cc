@@ -255,7 +255,7 @@ TEST(Probe7Commands, SynthSensorsRefusesATableThatIsNotAVirtualSensorTable) {
                        " --output " + out.string(),
                    "probe7-synth-dtvT");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_HAS(r.output, "synth --sensors " + dtvT.string() + ": its sidecar " +
+  EXPECT_HAS(r.output, "synth --sensors '" + dtvT.string() + "': its sidecar " +
                            tmp("dtvT_as_sensors.meta.json").string() +
                            " declares table_format 'brake-judder-dtvT/1', not a virtual-sensor "
                            "table; expected 'brake-judder-virtual-sensors/1'");
@@ -269,8 +269,8 @@ TEST(Probe7Commands, SynthSensorsRefusesATableThatIsNotAVirtualSensorTable) {
                   " --output " + out.string(),
               "probe7-synth-bare");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_HAS(r.output, "synth --sensors " + bare.string() +
-                           ": no temp_*_C or disp_*_um column (its 4 columns: time_s, "
+  EXPECT_HAS(r.output, "synth --sensors '" + bare.string() +
+                           "': no temp_*_C or disp_*_um column (its 4 columns: time_s, "
                            "phi_000p000deg, phi_180p000deg, phi_360p000deg): not a "
                            "virtual-sensor table");
   EXPECT_FALSE(fs::exists(out));

@@ -7,6 +7,7 @@
 #include "closeloop/synthetic_run.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/text.h"
 #include "judder/judder_parameters.h"
 
 #include "../support/python_csv_check.h"
@@ -340,6 +341,51 @@ TEST(SyntheticRunSensors, PositionsOfTheFeSensorsAreTakenFromTheSidecar) {
     const std::string m = e.what();
     EXPECT_NE(m.find("sensors.meta.json"), std::string::npos) << m;
     EXPECT_NE(m.find("disp_inner_2_um.radius_mm"), std::string::npos) << m;
+  }
+  // A position off the friction ring (66-120 mm at the defaults) by more than close-loop's 20 mm
+  // margin went into run.json without a word, for close-loop to refuse (eighth probe: 400 mm).
+  // The ring's edges are the defaults' pad radii, written here independently of the code.
+  const auto refused = [&](const std::string& text) {
+    try {
+      synth.set_virtual_sensors(common::read_csv(d / "sensors.csv"));
+    } catch (const common::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no InputError for ") + text;
+  };
+  for (const double r : {400.0, 141.0, 45.0}) {
+    meta.properties["sensor_positions"]["disp_inner_2_um"]["radius_mm"] = r;
+    common::write_csv(d / "sensors.csv", {"time_s", "temp_inner_C", "disp_inner_2_um"},
+                      {{0, 50, 0}, {1, 60, 1}}, meta);
+    const std::string m = refused(std::to_string(r));
+    EXPECT_NE(m.find("synth --sensors '" + (d / "sensors.csv").string() + "': its sidecar " +
+                     (d / "sensors.meta.json").string() +
+                     " (properties.sensor_positions.disp_inner_2_um.radius_mm) places "
+                     "disp_inner_2_um at radius " +
+                     common::cat(r) + " mm, more than 20 mm " + (r < 66 ? "inside" : "outside") +
+                     " the friction ring [66, 120] mm"),
+              std::string::npos)
+        << m;
+  }
+  // 20 mm outside is close-loop's limit, kept (a warning there, not an error).
+  for (const double r : {140.0, 46.0}) {
+    meta.properties["sensor_positions"]["disp_inner_2_um"]["radius_mm"] = r;
+    common::write_csv(d / "sensors.csv", {"time_s", "temp_inner_C", "disp_inner_2_um"},
+                      {{0, 50, 0}, {1, 60, 1}}, meta);
+    EXPECT_NO_THROW(synth.set_virtual_sensors(common::read_csv(d / "sensors.csv"))) << r;
+  }
+  // The older layout's comments are checked the same way.
+  std::ofstream(d / "old.csv") << "# thermocouples: radius 0.0957 mm, rig angle 0 deg\n"
+                                  "time_s,temp_inner_C\n0,50\n1,60\n";
+  try {
+    synth.set_virtual_sensors(common::read_csv(d / "old.csv"));
+    ADD_FAILURE() << "no InputError for a thermocouple at 0.0957 mm";
+  } catch (const common::InputError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("its comment 'thermocouples: radius ... mm' places "
+                                   "temp_inner_C at radius 0.0957 mm, more than 20 mm inside"),
+        std::string::npos)
+        << e.what();
   }
 }
 

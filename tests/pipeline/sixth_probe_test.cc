@@ -306,7 +306,7 @@ TEST(SixthProbe, SynthSensorsWithoutTheirPositionsWarnThatTheDefaultsAreDeclared
                                   q(table("bare", "")) + " --output " + q(d / "run"),
                               "sixth_probe/sensors_bare");
   EXPECT_EQ(r.status, 0) << r.log;
-  EXPECT_HAS(r.log, "bare.csv: neither its sidecar " + (d / "bare.meta.json").string());
+  EXPECT_HAS(r.log, "bare.csv': neither its sidecar " + (d / "bare.meta.json").string());
   EXPECT_HAS(r.log, "give the position of temp_inner_C at 95.7 mm: run.json declares the paper "
                     "rig's positions for them");
   r = run_command_line("synth --quiet --set 'Stop/Initial speed=300' --sensors " +
