@@ -231,6 +231,7 @@ struct ThermalProblem::Impl {
   fs::path mesh_file, history_file, output = "results/thermal", final_output;
   bool quiet = false;
   std::vector<std::string> stop_entries_given; // set_stop_entries_given
+  std::string history_origin;                  // set_history_origin
 
   // ---- parameters (read_parameters)
   unsigned degree = 1, n_steps = 0, out_every = 1, vtu_every = 0, n_startup = 2;
@@ -311,6 +312,9 @@ void ThermalProblem::set_quiet(bool q) {
 }
 void ThermalProblem::set_stop_entries_given(std::vector<std::string> entries) {
   impl_->stop_entries_given = std::move(entries);
+}
+void ThermalProblem::set_history_origin(std::string origin) {
+  impl_->history_origin = std::move(origin);
 }
 ThermalRunSummary ThermalProblem::run() {
   return impl_->run();
@@ -505,7 +509,8 @@ void ThermalProblem::Impl::check_history_against_stop(const common::StopConditio
     const double r = in_history / set;
     const std::string msg = common::cat(
         "Stop/", entry, " = ", set, unit, " (default ", def, "), but the stop history '",
-        history_file.string(), "' ", verb, " ", in_history, unit, " (", where, "; ", r,
+        history_file.string(), "'", history_origin.empty() ? "" : " (" + history_origin + ")", " ",
+        verb, " ", in_history, unit, " (", where, "; ", r,
         " times the setting): the history governs the stop, the setting is not used");
     if (!(r >= 2.0 / 3.0 && r <= 1.5))
       errors.push_back(msg);

@@ -121,6 +121,7 @@ ThermalStage::Outputs ThermalStage::run(const Inputs& in) {
   problem.set_final_output_folder(out_folder.final_path()); // the checkpoint's name
   problem.set_quiet(in.quiet);
   problem.set_stop_entries_given(stop_entries_given(in.parameters));
+  problem.set_history_origin(in.history_origin);
   Outputs o;
   o.summary = problem.run();
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)

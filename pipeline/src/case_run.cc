@@ -264,6 +264,14 @@ nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
       th_in.brake = p_.brake;
       th_in.mesh = mesh_in.output / "disc.msh";
       th_in.history = history_dir / "timeseries.csv";
+      // A Thermal/Overrides Stop entry the stop contradicts is named against that history (the
+      // eighth probe read the bare intermediate file as the project's own fault).
+      th_in.history_origin =
+          pass == 1 ? "the stop of this run's judder stage without T-M, which run gives the "
+                      "thermal stage: the case's Stop entries set it"
+                    : common::cat("the stop of this run's judder stage with T-M of pass ", pass - 1,
+                                  ", which run gives the thermal stage: the case's Stop entries "
+                                  "set it");
       th_in.stop_time_s = js.at("run").at("stop_time_s").get<double>();
       th_in.thermo_mechanical = true;
       if (pass >= 2)

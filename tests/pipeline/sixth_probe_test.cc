@@ -398,6 +398,10 @@ TEST(SixthProbe, ARunWhoseThermalStopDurationContradictsTheJudderStopIsAnError) 
                        "sixth_probe/run_stop_duration");
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_HAS(r.log, "Stop/Stop duration = 10 s (default 6.15), but the stop history '");
+  // The history named as what it is (eighth probe: the bare judder/without_tm/timeseries.csv
+  // read as the project's own intermediate file at fault).
+  EXPECT_HAS(r.log, "timeseries.csv' (the stop of this run's judder stage without T-M, which run "
+                    "gives the thermal stage: the case's Stop entries set it) stops at 1.4");
   EXPECT_HAS(r.log, "the history governs the stop, the setting is not used");
   EXPECT_FALSE(fs::exists(d / "out/report/report.md"));
 }

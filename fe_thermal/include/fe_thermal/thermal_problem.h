@@ -107,6 +107,9 @@ public:
   /// the user named (a --set), whatever their value: with a history, compared with it like a
   /// value off the entry's default.
   void set_stop_entries_given(std::vector<std::string> entries);
+  /// What the stop history is, for messages that name it beside its file (under `run`: the
+  /// judder stage whose timeseries.csv it is); empty: the file alone.
+  void set_history_origin(std::string origin);
 
   /// Defaults of the constant-deceleration stop's own entries (Stop/Stop duration [s], Stop/
   /// Friction coefficient [-]): the paper's 6.15 s, and the mu derived from it

@@ -28,6 +28,9 @@ struct ThermalStage {
     /// The judder stage's timeseries.csv driving the FE; nullopt: the parameters' Stop/History
     /// file.
     std::optional<std::filesystem::path> history;
+    /// What that history is, for the messages that name it (under `run`: which judder stage
+    /// made it); empty: the file alone.
+    std::string history_origin;
     /// The stop time of that history [s]: Stop/Stop duration, and the FE ends at the last whole
     /// time step before it (what is lost, < one step at nearly zero speed, carries a negligible
     /// share of the heat: the friction power vanishes with the speed). nullopt: the parameters'
