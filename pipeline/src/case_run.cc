@@ -161,20 +161,67 @@ StageOutcome CaseRun::run_dtv0_stage(const StageSpec& spec) {
   // The mesh and judder stages' messages name their own entries (Face run-out/..., Excitation/
   // DTV0 ...) or the copy inputs/dtv0.csv, all set from the case's Inputs: say which case setting
   // that is, so that the user knows what to change.
-  const bool from_file = dtv0_.source == common::Dtv0Input::Source::file;
   try {
     return runner_.run(spec);
   } catch (const common::InputError& e) {
-    std::string m = e.what();
-    if (m.find("Excitation/DTV0") != std::string::npos ||
-        m.find("Face run-out") != std::string::npos ||
-        (from_file && m.find(dtv0_.file.string()) != std::string::npos))
-      m += from_file ? common::cat(" [the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
-                                   "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]")
-                     : common::cat(" [the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
-                                   "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]");
-    throw common::InputError(m);
+    throw common::InputError(with_dtv0_setting(e.what()));
   }
+}
+
+std::string CaseRun::with_dtv0_setting(std::string m) const {
+  const bool from_file = dtv0_.source == common::Dtv0Input::Source::file;
+  if (m.find("Excitation/DTV0") != std::string::npos ||
+      m.find("Face run-out") != std::string::npos ||
+      (from_file && m.find(dtv0_.file.string()) != std::string::npos))
+    m += from_file ? common::cat(" [the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
+                                 "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]")
+                   : common::cat(" [the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
+                                 "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]");
+  return m;
+}
+
+// Each later stage's parameters resolved before the first stage runs: an unknown entry or a bad
+// value in Judder/, Thermal/ or Analysis/Overrides failed only when that stage started, after
+// the mesh (and the judder, and the FE) had run. The paths the stages will be given are named,
+// not read; the stages resolve their parameters again when they run, with the real ones.
+void CaseRun::precheck_later_stages() const {
+  const auto check = [](const std::string& name, auto resolve) {
+    try {
+      resolve();
+    } catch (const common::InputError& e) {
+      throw common::InputError("stage '" + name +
+                               "' (its parameters, checked before any stage runs): " + e.what());
+    }
+  };
+  judder::JudderStage::Inputs j;
+  j.parameters = judder_;
+  j.stop = p_.stop;
+  j.brake = p_.brake;
+  j.dtv0 = dtv0_;
+  j.thermal_table = fs::path(); // the judder without T-M
+  j.output = out_ / "judder" / "without_tm";
+  try {
+    check("judder (without T-M)", [&] { (void)fingerprinted_parameters<judder::JudderStage>(j); });
+  } catch (const common::InputError& e) {
+    throw common::InputError(with_dtv0_setting(e.what()));
+  }
+  if (!p_.thermo_mechanical)
+    return;
+  fe_thermal::ThermalStage::Inputs th;
+  th.parameters = thermal_;
+  th.stop = p_.stop;
+  th.brake = p_.brake;
+  th.mesh = out_ / "mesh" / "disc.msh";
+  th.history = j.output / "timeseries.csv";
+  th.thermo_mechanical = true;
+  th.output = out_ / "thermal";
+  check("thermal", [&] { (void)fingerprinted_parameters<fe_thermal::ThermalStage>(th); });
+  judder::analysis::CompareStage::Inputs cmp;
+  cmp.parameters = analysis_;
+  cmp.without = j.output / "timeseries.csv";
+  cmp.with = out_ / "judder" / "with_tm" / "timeseries.csv";
+  cmp.output = out_ / "compare";
+  check("compare", [&] { (void)fingerprinted_parameters<judder::analysis::CompareStage>(cmp); });
 }
 
 nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
@@ -195,6 +242,7 @@ nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
   std::vector<fs::path> dtv_files;
   if (dtv0_.source == common::Dtv0Input::Source::file)
     dtv_files.push_back(dtv0_.file);
+  precheck_later_stages();
 
   // 1. Mesh: the paper's disc with DTV0 on its faces (the FE stage sees the run-out).
   mesher::MeshStage::Inputs mesh_in;

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -410,4 +411,40 @@ TEST(SeventhProbe, EighthProbeARunoutOfZeroDtv0WarnsInTheMesh) {
                        "seventh_probe/eighth_mesh_small");
   EXPECT_EQ(r.status, 0) << r.log;
   EXPECT_EQ(r.log.find("warning"), std::string::npos) << r.log;
+}
+
+// An unknown entry (or a bad value) in a later stage's Overrides failed only when that stage
+// started: a Thermal/Overrides typo after the mesh and the judder had run (a minute on the
+// default disc). Every stage's parameters are now resolved before the first stage runs, and
+// nothing of the chain is computed.
+TEST(SeventhProbe, ARunRefusesABadStageOverrideBeforeAnyStageRuns) {
+  const fs::path d = fresh("run_precheck");
+  const auto case_with = [&](const std::string& name, const std::string& subsection,
+                             const std::string& overrides) {
+    std::ofstream(d / (name + ".prm"))
+        << "subsection Chain\n  set Figures = false\nend\n"
+        << "subsection Stop\n  set Initial speed = 300\nend\n"
+        << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
+        << "/meshes/paper-disc-coarse.prm\nend\n"
+        << "subsection " << subsection << "\n  set Overrides = " << overrides << "\nend\n";
+    return d / (name + ".prm");
+  };
+  for (const auto& [name, subsection, overrides, expected] :
+       std::vector<std::tuple<std::string, std::string, std::string, std::string>>{
+           {"thermal", "Thermal", "Time stepping/Tme step=0.05",
+            "stage 'thermal' (its parameters, checked before any stage runs): "},
+           {"judder", "Judder", "Output/Sample rte=1000",
+            "stage 'judder (without T-M)' (its parameters, checked before any stage runs): "},
+           {"compare", "Analysis", "Analysis/Judder ordr=2",
+            "stage 'compare' (its parameters, checked before any stage runs): "}}) {
+    const Result r = run_command_line("run " + q(case_with(name, subsection, overrides)) +
+                                          " --quiet --output " + q(d / name),
+                                      "seventh_probe/run_precheck_" + name);
+    EXPECT_EQ(r.status, 2) << r.log;
+    EXPECT_HAS(r.log, expected);
+    EXPECT_HAS(r.log, overrides.substr(overrides.find('/') + 1,
+                                       overrides.find('=') - overrides.find('/') - 1));
+    EXPECT_FALSE(fs::exists(d / name / "mesh")) << name << ": the mesh stage ran";
+    EXPECT_FALSE(fs::exists(d / name / "judder")) << name << ": a judder stage ran";
+  }
 }

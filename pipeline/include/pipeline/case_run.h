@@ -51,6 +51,11 @@ private:
   void prepare_inputs();
   /// runner_.run(spec), a DTV0 error annotated with the case setting it came from.
   StageOutcome run_dtv0_stage(const StageSpec& spec);
+  /// A stage's message about its DTV0 entries, with the case setting they come from appended.
+  std::string with_dtv0_setting(std::string message) const;
+  /// Resolves the parameters of the stages after the mesh before any stage runs (InputError
+  /// naming the stage and the entry).
+  void precheck_later_stages() const;
 
   CaseParameters p_;
   std::string case_text_;
