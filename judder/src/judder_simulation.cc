@@ -30,6 +30,18 @@ void warn_about_dtv0_file(const common::FaceRunout& runout,
   const std::string file = p.dtv0_file_origin.empty()
                                ? "Excitation/DTV0 file = '" + common::printable(p.dtv0_file) + "'"
                                : common::printable(p.dtv0_file_origin);
+  // The bound the mesher and the measured-run reader apply (common/dtv0_checks.h): a DTV0 of
+  // 1200 um ran to exit 0 with the contacts lifting off every turn (ninth probe).
+  {
+    const auto all_radii = runout.radii_mm();
+    common::require_plausible_dtv0(
+        common::max_dtv0_peak_to_peak_um(runout), file,
+        all_radii.size() > 1
+            ? common::cat(" (inner_um + outer_um over the angles of a ring; the largest of its ",
+                          all_radii.size(), " radii)")
+            : std::string(" (inner_um + outer_um over the angles of its ring)"),
+        "inner_um and outer_um must be in um (nm? a scaled file?)");
+  }
   if (hi - lo < 1e-9)
     std::cerr << "[judder] warning: " << file << ": the thickness (inner_um + outer_um) is the "
               << "same at every angle at r = " << r_mm

@@ -211,6 +211,11 @@ static void check_dtv0_entries(const JudderRunParameters& params) {
   if (params.dtv0_source == "harmonics") {
     const double pp = common::max_dtv0_peak_to_peak_um(common::FaceRunout::from_dtv_harmonics(
         common::parse_harmonics(params.dtv0_harmonics, "Excitation/DTV0 harmonics")));
+    // Beyond any disc's DTV0: the mesher's and the measured-run reader's bound (ninth probe:
+    // 2:900:0, 1800 um, ran to exit 0 with the contacts lifting off every turn).
+    common::require_plausible_dtv0(
+        pp, "Excitation/DTV0 harmonics = " + common::shown_value(params.dtv0_harmonics), "",
+        "the amplitudes are in um and half the peak-to-peak ('2:45:0' is 90 um peak-to-peak)");
     // Harmonics that sum to no DTV0 at all (one order of 0 um: eighth probe) excite nothing,
     // as a DTV0 file of zero DTV warns and a case's Inputs/DTV0 scale = 0 is refused.
     if (pp < 1e-9)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -153,8 +154,37 @@ TEST(Hardening, HugeDtv0IsAnErrorNamingTheSettingNeverANegativePressure) {
                                   " --quiet --set 'Excitation/DTV0 harmonics=2:5000:0'");
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_NE(r.log.find("Excitation/DTV0 harmonics = '2:5000:0'"), std::string::npos) << r.log;
-  EXPECT_NE(r.log.find("outside its validity"), std::string::npos) << r.log;
+  // Refused before the stop is simulated, by the bound the mesher and the measured-run reader
+  // apply (the ninth probe: 2:600:0 and 2:900:0 ran to exit 0, the pads lifting off every turn);
+  // the model's own validity check (judder/physical_validity.cc) is tested in pad_lift_off_test.
+  EXPECT_NE(r.log.find("DTV0 is 10000 um peak-to-peak, beyond any brake disc's thickness "
+                       "variation (at most 1000 um"),
+            std::string::npos)
+      << r.log;
   EXPECT_FALSE(fs::exists(d / "out"));
+  const Result r600 = run_subcommand("judder", "hardening/huge_dtv/out600",
+                                     " --quiet --set 'Excitation/DTV0 harmonics=2:600:0'");
+  EXPECT_EQ(r600.status, 2) << r600.log;
+  EXPECT_NE(r600.log.find("Excitation/DTV0 harmonics = '2:600:0': DTV0 is 1200 um peak-to-peak"),
+            std::string::npos)
+      << r600.log;
+  // A measured file of 1200 um peak-to-peak (600 um on each face, 2nd order, 36 angles).
+  {
+    std::ofstream f(d / "dtv1200.csv");
+    f << "angle_deg,radius_mm,inner_um,outer_um\n";
+    for (int k = 0; k < 36; ++k)
+      f << 10 * k << ",95.7," << 300 * std::cos(2 * 10 * k * M_PI / 180) << ","
+        << 300 * std::cos(2 * 10 * k * M_PI / 180) << "\n";
+  }
+  const Result rf = run_subcommand("judder", "hardening/huge_dtv/outfile",
+                                   " --quiet --dtv '" + (d / "dtv1200.csv").string() + "'");
+  EXPECT_EQ(rf.status, 2) << rf.log;
+  EXPECT_NE(rf.log.find("dtv1200.csv': DTV0 is 1200 um peak-to-peak (inner_um + outer_um over the "
+                        "angles of its ring)"),
+            std::string::npos)
+      << rf.log;
+  EXPECT_FALSE(fs::exists(d / "out600"));
+  EXPECT_FALSE(fs::exists(d / "outfile"));
 }
 
 TEST(Hardening, RunWithAHugeDtv0BlamesTheCaseSettingNotAnIntermediateFile) {
