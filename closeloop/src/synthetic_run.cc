@@ -197,7 +197,10 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
         const auto& v = it.value()[key];
         common::require(v.is_number() && std::isfinite(v.get<double>()) &&
                             std::abs(v.get<double>()) < 1e6,
-                        what + " must be a finite number (mm or deg), found " + v.dump());
+                        what +
+                            " must be a finite number of magnitude below 1e6 (mm or deg), "
+                            "found " +
+                            v.dump());
         return v.get<double>();
       };
       side_positions[it.key()] = {field("radius_mm"), field("rig_angle_deg")};
@@ -218,7 +221,7 @@ void SyntheticRun::set_virtual_sensors(common::CsvTable sensors) {
     const double v = std::strtod(text.c_str(), &end);
     common::require(end != text.c_str() && *end == '\0' && std::isfinite(v) && std::abs(v) < 1e6,
                     sensors.file + ": comment '" + comment + "': '" + text +
-                        "' is not a finite number (mm or deg)");
+                        "' is not a finite number of magnitude below 1e6 (mm or deg)");
     return v;
   };
   for (const auto& c : sensors.comments) {

@@ -367,6 +367,15 @@ TEST(SyntheticRunSensors, PositionsOfTheFeSensorsAreTakenFromTheSidecar) {
               std::string::npos)
         << m;
   }
+  // 1e308 is finite: the message gives the bound it breaks (ninth probe).
+  meta.properties["sensor_positions"]["disp_inner_2_um"]["radius_mm"] = 100.0;
+  meta.properties["sensor_positions"]["disp_inner_2_um"]["rig_angle_deg"] = 1e308;
+  common::write_csv(d / "sensors.csv", {"time_s", "temp_inner_C", "disp_inner_2_um"},
+                    {{0, 50, 0}, {1, 60, 1}}, meta);
+  EXPECT_NE(refused("1e308").find("disp_inner_2_um.rig_angle_deg must be a finite number of "
+                                  "magnitude below 1e6 (mm or deg), found 1e+308"),
+            std::string::npos);
+  meta.properties["sensor_positions"]["disp_inner_2_um"]["rig_angle_deg"] = 45.0;
   // 20 mm outside is close-loop's limit, kept (a warning there, not an error).
   for (const double r : {140.0, 46.0}) {
     meta.properties["sensor_positions"]["disp_inner_2_um"]["radius_mm"] = r;
