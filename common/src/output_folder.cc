@@ -264,9 +264,18 @@ OutputFolder::OutputFolder(fs::path final_path, std::string command)
     std::error_code ec;
     if (fs::is_symlink(fs::symlink_status(final_, ec))) {
       const fs::path target = fs::read_symlink(final_, ec);
+      // A loop (a -> b -> a) is neither a link to an existing folder nor to a missing one
+      // (ninth probe: "to 'loop2', which does not exist" of an existing loop2).
+      struct stat st {};
+      const bool resolves = ::stat(final_.c_str(), &st) == 0;
+      const int err = resolves ? 0 : errno;
       throw InputError("--output '" + printable(final_.string()) + "' is a symbolic link (to '" +
                        printable(target.string()) + "'" +
-                       (fs::exists(final_, ec) ? std::string() : ", which does not exist") +
+                       (resolves       ? std::string()
+                        : err == ELOOP ? std::string(", a symbolic-link loop")
+                        : err == ENOENT
+                            ? std::string(", which does not exist")
+                            : ", which cannot be followed: " + std::string(std::strerror(err))) +
                        "): the output folder is replaced as a whole, so name the folder itself "
                        "(or remove the link)");
     }

@@ -1,9 +1,11 @@
 #include "pipeline/case_parameters.h"
 
 #include "common/csv_table.h"
+#include "common/dtv0_checks.h"
 #include "common/errors.h"
 #include "common/face_runout.h"
 #include "common/file_input_checks.h"
+#include "common/text.h"
 #include "judder/judder_parameters.h"
 
 #include <algorithm>
@@ -249,13 +251,23 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
       zero = "Inputs/DTV0 scale = 0 multiplies every DTV0 amplitude by zero";
     else if (c.dtv0_file.empty()) {
       double sum = 0;
-      for (const auto& h : common::parse_harmonics(c.dtv0_harmonics, "Inputs/DTV0 harmonics"))
+      const auto harmonics = common::parse_harmonics(c.dtv0_harmonics, "Inputs/DTV0 harmonics");
+      for (const auto& h : harmonics)
         sum += std::abs(h.amplitude_um);
+      // What the stages call zero (below 1e-9 um peak-to-peak, mesh and judder), after the
+      // scale: Inputs/DTV0 scale = 1e-300 ran the whole chain to fail in the comparison, naming
+      // no setting (ninth probe).
+      const double pp = c.dtv0_scale * common::max_dtv0_peak_to_peak_um(
+                                           common::FaceRunout::from_dtv_harmonics(harmonics));
       if (sum == 0)
         zero = c.dtv0_harmonics.empty()
                    ? "no DTV0 is given (Inputs/DTV0 file and Inputs/DTV0 harmonics are empty)"
                    : "every amplitude of Inputs/DTV0 harmonics = '" +
                          common::printable(c.dtv0_harmonics) + "' is zero";
+      else if (pp < 1e-9)
+        zero = common::cat("Inputs/DTV0 harmonics = ", common::shown_value(c.dtv0_harmonics),
+                           " x Inputs/DTV0 scale = ", c.dtv0_scale, " give a DTV0 of ", pp,
+                           " um peak-to-peak, below the 1e-9 um the stages take for zero");
     } else {
       // A measured file: the judder model is excited by the thickness variation alone
       // (common::FaceRunout::dtv_um, what judder's excitation samples at 0.05 deg), so a file
@@ -269,7 +281,12 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
         peak_um = std::max({peak_um, -lo, hi});
       }
       // 1e-9 um: the rounding of the circumferential mean, not a measurable thickness.
-      if (peak_um < 1e-9)
+      if (peak_um * c.dtv0_scale < 1e-9 && peak_um >= 1e-9)
+        zero =
+            common::cat("Inputs/DTV0 file = '", common::printable(c.dtv0_file.string()),
+                        "' x Inputs/DTV0 scale = ", c.dtv0_scale, " gives a DTV0 of at most ",
+                        peak_um * c.dtv0_scale, " um, below the 1e-9 um the stages take for zero");
+      else if (peak_um < 1e-9)
         zero = "Inputs/DTV0 file = '" + common::printable(c.dtv0_file.string()) +
                "' has the same thickness (inner_um + outer_um) at every angle of each of its " +
                std::to_string(runout.radii_mm().size()) +

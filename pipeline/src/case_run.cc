@@ -224,9 +224,37 @@ void CaseRun::precheck_later_stages() const {
   check("compare", [&] { (void)fingerprinted_parameters<judder::analysis::CompareStage>(cmp); });
 }
 
+// A rerun into the folder of an earlier run with other settings (an edited case, another --set):
+// the record written next describes the new settings, while the earlier summary.json and
+// report/ describe the old ones until this run's replace them. A rerun that failed or was
+// interrupted left the two side by side (ninth probe: parameters.prm said Judder order = 3 beside
+// the order-2 report). They go first, when the settings differ; the stage folders stay (each
+// holds its own parameters and is reused where its inputs match).
+void CaseRun::retire_results_of_other_settings(const common::ParameterHandler& used) const {
+  const bool has_results = fs::exists(out_ / "summary.json") || fs::exists(out_ / "report");
+  if (!has_results)
+    return;
+  std::ostringstream now;
+  used.print_parameters(now, common::ParameterHandler::ShortPRM);
+  const bool same = fs::exists(out_ / "original.prm") && fs::exists(out_ / "parameters.prm") &&
+                    read_text(out_ / "original.prm") == case_text_ &&
+                    read_text(out_ / "parameters.prm") == now.str();
+  if (same)
+    return;
+  // Said under --quiet too: results are removed.
+  std::cerr
+      << "[run] the settings differ from those of the earlier run in " << out_.string()
+      << ": its summary.json and report/ are removed before the new settings are recorded (its "
+         "finished stages are kept, and reused where their inputs match)\n";
+  fs::remove(out_ / "summary.json");
+  fs::remove_all(out_ / "report");
+  fs::remove(out_ / "report-figures.log");
+}
+
 nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(out_);
+  retire_results_of_other_settings(used);
   common::write_file_atomically(out_ / "original.prm", [&](std::ostream& os) { os << case_text_; });
   common::write_used_parameters(used, out_, "parameters");
   prepare_inputs();

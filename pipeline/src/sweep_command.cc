@@ -10,6 +10,7 @@
 #include "common/file_input_checks.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
+#include "common/text.h"
 #include "fe_thermal/thermal_stage.h"
 #include "judder/analysis/compare_command.h"
 #include "judder/judder_stage.h"
@@ -146,13 +147,16 @@ int sweep_command(const std::vector<std::string>& args) {
       common::parse_double_list(cl.value("--values", "15, 25, 35, 45"), "sweep --values");
   common::require(!values.empty(), "sweep --values: no value given");
   const std::string jobs_text = cl.value("--jobs", "2");
+  // The whole text a whole number: std::stoi read a prefix, so '1e3' ran 1 process, '2x' 2
+  // and '1.9' 1 without a word (ninth probe).
   int jobs = 0;
-  try {
-    jobs = std::stoi(jobs_text);
-  } catch (const std::exception&) {
+  {
+    const std::string t = common::trim(jobs_text);
+    if (!t.empty() && t.size() <= 2 && t.find_first_not_of("0123456789") == std::string::npos)
+      jobs = std::stoi(t);
   }
-  common::require(jobs >= 1 && jobs <= 64,
-                  "sweep --jobs: '" + jobs_text + "' is not a number of processes in [1, 64]");
+  common::require(jobs >= 1 && jobs <= 64, "sweep --jobs: " + common::shown_value(jobs_text) +
+                                               " is not a whole number of processes in [1, 64]");
 
   // Check the case file, the overrides and every value before the first process starts.
   common::ParameterHandler prm;

@@ -255,13 +255,14 @@ TEST(PipelineRun, AnalysisParameterChangeRerunsOnlyTheComparison) {
 
 TEST(PipelineRun, FailingStageIsNamedAndLeavesEarlierStagesIntactAndReusable) {
   fs::remove_all(folder("fail"));
-  const std::string bad =
-      short_case_args({{"Thermal/Overrides",
-                        "Time stepping/Time step=0.05 | Materials/No such material/Density=1"}});
+  // A thermal stage that fails when it starts, after the mesh and the judder (an unknown entry
+  // fails before any stage now: SeventhProbe.ARunRefusesABadStageOverrideBeforeAnyStageRuns): a
+  // Stop duration the judder's stop contradicts.
+  const std::string bad = short_case_args({{"Thermal/Overrides", "Stop/Stop duration=30"}});
   const Result r = run("fail", bad);
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.log.find("stage 'thermal' failed"), std::string::npos) << r.log;
-  EXPECT_NE(r.log.find("No such material"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("Stop/Stop duration = 30 s"), std::string::npos) << r.log;
   EXPECT_TRUE(fs::exists(folder("fail") / "mesh" / "stage.json"));
   EXPECT_TRUE(fs::exists(folder("fail") / "judder" / "without_tm" / "stage.json"));
   EXPECT_FALSE(fs::exists(folder("fail") / "thermal" / "stage.json"));

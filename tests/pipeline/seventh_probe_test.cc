@@ -448,3 +448,92 @@ TEST(SeventhProbe, ARunRefusesABadStageOverrideBeforeAnyStageRuns) {
     EXPECT_FALSE(fs::exists(d / name / "judder")) << name << ": a judder stage ran";
   }
 }
+
+// ---------------------------------------------------------------------------- the ninth probe
+// A rerun into a finished run's folder with other settings rewrote parameters.prm, parameters.json
+// and original.prm at its start; when it failed or was interrupted, they described settings the
+// earlier summary.json and report/ had not come from. Those go first when the settings differ;
+// a rerun with the same settings keeps them (and resumes).
+TEST(SeventhProbe, NinthProbeARerunWithOtherSettingsLeavesNoReportOfTheOldOnes) {
+  const fs::path d = fresh("ninth_rerun");
+  std::ofstream(d / "case.prm") << "subsection Chain\n  set Figures = false\n"
+                                << "  set Coupling = none\nend\n"
+                                << "subsection Stop\n  set Initial speed = 300\nend\n"
+                                << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
+                                << "/meshes/paper-disc-coarse.prm\nend\n";
+  const std::string run = "run " + q(d / "case.prm") + " --quiet --output " + q(d / "out");
+  Result r = run_command_line(run, "seventh_probe/ninth_rerun_first");
+  ASSERT_EQ(r.status, 0) << r.log;
+  ASSERT_TRUE(fs::exists(d / "out/summary.json"));
+  ASSERT_TRUE(fs::exists(d / "out/report"));
+  // The same settings: kept, nothing said.
+  r = run_command_line(run, "seventh_probe/ninth_rerun_same");
+  ASSERT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("the settings differ"), std::string::npos) << r.log;
+  // Other settings that then fail (a typo in an override): the old report is not left beside
+  // the new record.
+  r = run_command_line(run + " --set 'Judder/Overrides=Output/Sample rte=1000'",
+                       "seventh_probe/ninth_rerun_fails");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "the settings differ from those of the earlier run in " + (d / "out").string() +
+                        ": its summary.json and report/ are removed");
+  EXPECT_FALSE(fs::exists(d / "out/summary.json"));
+  EXPECT_FALSE(fs::exists(d / "out/report"));
+  EXPECT_TRUE(fs::exists(d / "out/mesh/disc.msh")) << "a finished stage was removed";
+  EXPECT_NE(slurp(d / "out/parameters.prm").find("Sample rte=1000"), std::string::npos);
+  // Back to the first settings: the run completes again, its stages reused.
+  r = run_command_line(run, "seventh_probe/ninth_rerun_back");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_TRUE(fs::exists(d / "out/summary.json"));
+}
+
+// sweep --jobs '1e3', '2x' and '1.9' were read by std::stoi's prefix (1, 2, 1) without a word.
+TEST(SeventhProbe, NinthProbeSweepJobsIsAWholeNumber) {
+  const fs::path d = fresh("ninth_jobs");
+  for (const std::string jobs : {"1e3", "2x", "1.9", " ", "-1", "65"}) {
+    const Result r =
+        run_command_line("sweep --values 30 --jobs '" + jobs + "' --quiet --output " + q(d / "out"),
+                         "seventh_probe/ninth_jobs");
+    EXPECT_EQ(r.status, 2) << jobs << ": " << r.log;
+    EXPECT_HAS(r.log, "is not a whole number of processes in [1, 64]");
+    EXPECT_FALSE(fs::exists(d / "out")) << jobs;
+  }
+}
+
+// --output a symbolic-link loop (loop1 -> loop2 -> loop1) was "a symbolic link (to 'loop2',
+// which does not exist)", of an existing loop2.
+TEST(SeventhProbe, NinthProbeAnOutputLinkLoopIsNamedALoop) {
+  const fs::path d = fresh("ninth_loop");
+  fs::create_symlink("loop2", d / "loop1");
+  fs::create_symlink("loop1", d / "loop2");
+  const Result r = run_command_line("judder" + short_stop + " --output " + q(d / "loop1"),
+                                    "seventh_probe/ninth_loop");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "is a symbolic link (to 'loop2', a symbolic-link loop)");
+}
+
+// run --set 'Inputs/DTV0 scale=1e-300' ran mesh, judder and the FE (both stages warning of a
+// zero DTV0) to fail in the comparison naming no setting; scale 0 was refused up front. What the
+// stages call zero (below 1e-9 um peak-to-peak) is refused up front too.
+TEST(SeventhProbe, NinthProbeADtv0ScaledToNothingIsRefusedBeforeAnyStage) {
+  const fs::path d = fresh("ninth_scale");
+  std::ofstream(d / "case.prm") << "subsection Chain\n  set Figures = false\nend\n"
+                                << "subsection Stop\n  set Initial speed = 300\nend\n"
+                                << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
+                                << "/meshes/paper-disc-coarse.prm\nend\n";
+  Result r =
+      run_command_line("run " + q(d / "case.prm") +
+                           " --quiet --set 'Inputs/DTV0 scale=1e-300' --output " + q(d / "out"),
+                       "seventh_probe/ninth_scale");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "x Inputs/DTV0 scale = 1e-300 give a DTV0 of ");
+  EXPECT_HAS(r.log, "um peak-to-peak, below the 1e-9 um the stages take for zero");
+  EXPECT_FALSE(fs::exists(d / "out/mesh"));
+  r = run_command_line("run " + q(d / "case.prm") +
+                           " --quiet --set 'Inputs/DTV0 harmonics=2:1e-12:0' --output " +
+                           q(d / "out2"),
+                       "seventh_probe/ninth_tiny");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "Inputs/DTV0 harmonics = '2:1e-12:0' x Inputs/DTV0 scale = 1 give a DTV0 of "
+                    "2e-12 um peak-to-peak");
+}

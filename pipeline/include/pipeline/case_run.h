@@ -56,6 +56,9 @@ private:
   /// Resolves the parameters of the stages after the mesh before any stage runs (InputError
   /// naming the stage and the entry).
   void precheck_later_stages() const;
+  /// Removes an earlier run's summary.json and report/ from the folder when `used` or the case
+  /// text differ from the record it left (parameters.prm, original.prm).
+  void retire_results_of_other_settings(const common::ParameterHandler& used) const;
 
   CaseParameters p_;
   std::string case_text_;
