@@ -2,6 +2,7 @@
 
 #include "common/errors.h"
 #include "common/file_input_checks.h"
+#include "common/material_plausibility.h"
 #include "common/mesh_ids.h"
 #include "common/msh_precheck.h"
 #include "common/parameters.h"
@@ -426,6 +427,11 @@ void ThermalProblem::Impl::read_parameters() {
   vtu_every = vtu_dt > 0 ? std::max(1u, static_cast<unsigned>(std::lround(vtu_dt / dt))) : 0;
 
   materials = std::make_unique<MaterialProperties>(MaterialProperties::from_parameters(prm));
+  // Legal but no brake's material (a unit slip: 7.2 kg/m^3 for 7.2 g/cm^3, 1.2e-5 x 1e-6/K for
+  // 12e-6 1/K): a warning naming the entry (common/material_plausibility.h).
+  if (root)
+    for (const auto& w : common::material_plausibility_warnings(prm))
+      std::cerr << "[thermal] warning: " << w << "\n";
   pad_in = std::make_unique<PadContactModel>(
       PadContactModel::from_parameters(prm, materials->lining, PadSide::inner));
   pad_out = std::make_unique<PadContactModel>(
