@@ -277,10 +277,15 @@ bool DiscPadTei::critical_speed(
         mode == DiscMode::symmetric ? "symmetric" : "antisymmetric", " mode) lies in [", lo, ", ",
         hi,
         "] m/s, but neither Newton on F(i omega) = 0 nor on F(b) = 0 converged there; "
-        "with the disc's conductivity ",
+        "with the disc's thermal expansion ",
+        config_.disc.thermal_expansion, " 1/K (Materials/Disc/Thermal expansion = ",
+        config_.disc.thermal_expansion * 1e6, " x 1e-6/K), conductivity ",
         config_.disc.conductivity, " W/(m K), diffusivity ", config_.disc.diffusivity,
-        " m^2/s and the pad's ", config_.pad.conductivity, " W/(m K), ", config_.pad.diffusivity,
-        " m^2/s (a cast-iron disc: ~50 W/(m K), 1.3e-5 m^2/s; a lining: ~1-5 W/(m K)): "
+        " m^2/s and the pad's thermal expansion ", config_.pad.thermal_expansion,
+        " 1/K (Materials/Lining/Thermal expansion = ", config_.pad.thermal_expansion * 1e6,
+        " x 1e-6/K), ", config_.pad.conductivity, " W/(m K), ", config_.pad.diffusivity,
+        " m^2/s (a cast-iron disc: ~12e-6 1/K, i.e. 12 x 1e-6/K, the expansion that drives the "
+        "instability; ~50 W/(m K), 1.3e-5 m^2/s; a lining: ~10-40 x 1e-6/K, ~1-5 W/(m K)): "
         "properties far from a brake's put the roots beyond the search; check Materials/Disc, "
         "Materials/Lining"));
   onset = point;

@@ -5,6 +5,7 @@
 #include "common/command_line.h"
 #include "common/csv_table.h"
 #include "common/errors.h"
+#include "common/material_plausibility.h"
 #include "common/output_folder.h"
 #include "common/parameters.h"
 #include "common/script_path.h"
@@ -69,6 +70,10 @@ int tei_command(const std::vector<std::string>& args) {
   common::ParameterHandler prm;
   common::declare_and_apply(prm, TeiParameters::declare, common::parameter_source(cl));
   const TeiParameters params = TeiParameters::parse(prm);
+  // Up front: a unit slip (Thermal expansion = 1.2e-5 in 1/K where the entry is in 1e-6/K) moves
+  // the onsets beyond any brake's and may stop the root search (common/material_plausibility.h).
+  for (const auto& w : common::material_plausibility_warnings(prm))
+    std::cerr << "[tei] warning: " << w << "\n";
   // The output folder is replaced as a whole: it must not hold the parameter file.
   common::require_output_holds_no_input(cl.value("--output", "results/tei"), "tei --output",
                                         {{"the parameter file", common::parameter_source(cl).file}});

@@ -118,3 +118,52 @@ TEST(TeiCommand, BadInputIsAnInputErrorNamingTheEntry) {
   EXPECT_NE(input_error({"--bogus"}).find("--bogus"), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "tei.csv"));
 }
+
+// U4 of the hostile-input probe: Thermal expansion = 1.2e-5 (SI, where the entry is in 1e-6/K)
+// ended in "neither Newton ... converged; with the disc's conductivity 52 W/(m K), diffusivity
+// ...", quoting the properties that were right. Now the plausibility warning the thermal stage
+// gives names the slip up front, and the failure names the expansion coefficient, the quantity
+// that drives the instability.
+TEST(TeiCommand, AnExpansionCoefficientInPerKelvinIsWarnedAboutAndNamedByTheFailure) {
+  const fs::path out = scratch("tei-alpha-si");
+  std::ostringstream err;
+  auto* old = std::cerr.rdbuf(err.rdbuf());
+  std::string failure = "no NumericalError";
+  try {
+    capture_stdout({"--quiet", "--output", out.string(), "--set", "Output/Figures=false", "--set",
+                    "Materials/Disc/Thermal expansion=1.2e-5"});
+  } catch (const common::NumericalError& e) {
+    failure = e.what();
+  } catch (...) {
+    std::cerr.rdbuf(old);
+    throw;
+  }
+  std::cerr.rdbuf(old);
+  const std::string warnings = err.str();
+  EXPECT_EQ(warnings.rfind("[tei] warning: Materials/Disc/Thermal expansion = 1.2e-05 x 1e-6/K", 0),
+            0u)
+      << warnings;
+  EXPECT_NE(warnings.find("is it in 1/K? (1.2e-05 1/K = 12 x 1e-6/K)"), std::string::npos)
+      << warnings;
+  EXPECT_NE(failure.find("the disc's thermal expansion 1.2e-11 1/K (Materials/Disc/Thermal "
+                         "expansion = 1.2e-05 x 1e-6/K)"),
+            std::string::npos)
+      << failure;
+  EXPECT_FALSE(fs::exists(out / "tei.csv"));
+}
+
+TEST(TeiCommand, ThePapersMaterialsGiveNoWarning) {
+  const fs::path out = scratch("tei-paper-silent");
+  std::ostringstream err;
+  auto* old = std::cerr.rdbuf(err.rdbuf());
+  int status = -1;
+  try {
+    capture_stdout({"--quiet", "--output", out.string(), "--set", "Output/Figures=false"}, &status);
+  } catch (...) {
+    std::cerr.rdbuf(old);
+    throw;
+  }
+  std::cerr.rdbuf(old);
+  EXPECT_EQ(status, 0);
+  EXPECT_EQ(err.str(), "");
+}
