@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -214,19 +215,22 @@ void ThermalCheckpoint::write(unsigned next_step,
                               const std::vector<std::string>& files) const {
   if (Utilities::MPI::this_mpi_process(comm_) == 0) {
     std::error_code ec;
+    const bool folder_existed = fs::is_directory(settings_.folder, ec);
     fs::create_directories(settings_.folder, ec);
     if (ec || !fs::is_directory(settings_.folder))
       throw common::InputError("Checkpoint/Folder '" + settings_.folder.string() +
                                "': cannot create the checkpoint folder (" +
                                (ec ? ec.message() : std::string("not a folder")) + ")");
-    common::AtomicPath bin(settings_.folder / "state.bin");
-    {
-      std::ofstream out(bin.temporary(), std::ios::binary);
-      out.write(state.data(), static_cast<std::streamsize>(state.size()));
-      common::require(out.good(),
-                      common::cat("checkpoint: cannot write '", bin.temporary().string(), "'"));
+    try {
+      write_state(state);
+    } catch (...) {
+      // A folder this write made and could not fill (a full disk at the first checkpoint) is
+      // not left behind empty. One that existed keeps what it held: the earlier state.bin and
+      // checkpoint.json (a failed state.bin never replaces it) still resume.
+      if (!folder_existed)
+        fs::remove(settings_.folder, ec); // (only if empty)
+      throw;
     }
-    bin.commit();
     for (const auto& f : files)
       if (fs::exists(output / f))
         link_or_copy(output / f, settings_.folder / f);
@@ -243,6 +247,37 @@ void ThermalCheckpoint::write(unsigned next_step,
     });
   }
   MPI_Barrier(comm_);
+}
+
+void ThermalCheckpoint::write_state(const std::string& state) const {
+  // Written to a temporary and renamed (common/atomic_file.h); the message names the final file
+  // and the reason, in the words of the project's other writers (common/atomic_file.cc).
+  const fs::path final_path = settings_.folder / "state.bin";
+  common::AtomicPath bin(final_path);
+  const auto failed = [&](int error) {
+    return common::InputError(
+        "writing the checkpoint '" + final_path.string() + "' failed (" +
+        (error ? std::string(std::strerror(error)) : std::string("disk full?")) +
+        "); the earlier checkpoint, if any, is left as it was. Free space there or set "
+        "Checkpoint/Folder to a folder with room (Checkpoint/Interval = 0: no checkpoints)");
+  };
+  {
+    errno = 0;
+    std::ofstream out(bin.temporary(), std::ios::binary | std::ios::trunc);
+    if (!out)
+      throw failed(errno);
+    out.write(state.data(), static_cast<std::streamsize>(state.size()));
+    // Every byte must reach the file: flush and close report a full disk (ENOSPC) or a file-size
+    // limit (EFBIG) that the buffered write did not.
+    if (out.good())
+      out.flush();
+    const int write_error = out.good() ? 0 : errno;
+    errno = 0;
+    out.close();
+    if (write_error || out.fail())
+      throw failed(write_error ? write_error : errno);
+  }
+  bin.commit();
 }
 
 std::optional<ThermalCheckpoint::Loaded> ThermalCheckpoint::load(const fs::path& output,

@@ -10,9 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -195,4 +197,32 @@ TEST(Checkpoint, ACheckpointOfOtherInputsIsIgnored) {
   EXPECT_EQ(r.output.find("resuming from the checkpoint"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("not resuming"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("inputs differ"), std::string::npos) << r.output;
+}
+
+// U2 of the hostile-input probe: on a full disk the first checkpoint failed with "checkpoint:
+// cannot write '.../th.checkpoint/state.tmp-29288.bin'": no reason, an internal temporary named,
+// and the empty checkpoint folder left behind. The file-size limit (ulimit -f: every write beyond
+// 20 kB fails with EFBIG, as a full disk fails with ENOSPC; SIGXFSZ ignored) stops the state.bin
+// of the first checkpoint (50-100 kB here) and nothing before it.
+TEST(Checkpoint, ACheckpointThatCannotBeWrittenNamesTheFileAndTheReasonAndLeavesNoFolder) {
+  const fs::path mesh = fe_thermal_test::write_disc_mesh(tmp / "disc_full.msh");
+  const fs::path out = tmp / "full";
+  fs::remove_all(out);
+  fs::remove_all(tmp / "full.checkpoint");
+  const auto r = fe_thermal_test::run_thermal(
+      "--mesh " + mesh.string() + " --output " + out.string() +
+          " --quiet --set \"Time stepping/End time=0.04\" --set \"Time stepping/Time step=0.02\""
+          " --set \"Time stepping/Output interval=0.02\" --set \"Stop/Stop duration=0.4\""
+          " --set \"Coupling/Pressure grid angles=36\" --set \"Output/Angles=36\""
+          " --set \"Output/ParaView interval=0\" --set \"Checkpoint/Interval=0.02\"",
+      tmp / "full.log", "ulimit -f 40; trap '' XFSZ; PMIX_MCA_gds=hash ");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("writing the checkpoint '" +
+                          (tmp / "full.checkpoint" / "state.bin").string() + "' failed (" +
+                          std::strerror(EFBIG) + ")"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find(".tmp-"), std::string::npos) << r.output; // not the temporary
+  EXPECT_FALSE(fs::exists(tmp / "full.checkpoint")) << "an empty checkpoint folder was left";
+  EXPECT_FALSE(fs::exists(out));
 }

@@ -77,6 +77,10 @@ public:
   static std::string file_hash(const std::filesystem::path& file);
 
 private:
+  /// state.bin, atomically; an InputError naming it and the reason (errno) if it cannot be
+  /// written (rank 0).
+  void write_state(const std::string& state) const;
+
   Settings settings_;
   MPI_Comm comm_;
   std::string key_;
