@@ -347,8 +347,20 @@ nlohmann::json ReportWriter::write(const std::vector<StageOutcome>& stages,
     common::parse_parameter_file(thermal_prm, out_ / "thermal" / "parameters.prm");
     const double stop_time =
         num(jwo.value("run", nlohmann::json::object()), "stop_time_s");
-    const TeiMargin margin = tei_margin(p_.stop, p_.brake, stop_time, thermal_prm);
-    outlook = growth_outlook(margin, trace, s.value("coupling_passes", nlohmann::json()));
+    // The TEI margin is the report's reading of the run, not a stage: where its root search
+    // fails (a probe: a disc expansion of 0.5 x 1e-6/K puts the onset near 518 m/s), the run's
+    // results stand and the section says why it is missing; the run failed after every stage.
+    try {
+      const TeiMargin margin = tei_margin(p_.stop, p_.brake, stop_time, thermal_prm);
+      outlook = growth_outlook(margin, trace, s.value("coupling_passes", nlohmann::json()));
+    } catch (const common::NumericalError& e) {
+      std::cerr << "[run] warning: report: the TEI margin could not be computed: " << e.what()
+                << "\n";
+      outlook.json = {{"status", "not computed"}, {"reason", e.what()}};
+      outlook.markdown = std::string("The TEI margin could not be computed for this run's "
+                                     "materials and stop: ") +
+                         e.what() + "\n";
+    }
     s["growth_outlook"] = outlook.json;
   }
   nlohmann::json table = nlohmann::json::array();

@@ -271,6 +271,23 @@ bool DiscPadTei::critical_speed(
       }
     }
   }
+  // Expansions within the plausible bands of brake materials (common/material_plausibility.cc:
+  // 0.5-50 x 1e-6/K): the search, not the input, is at its limit (a probe: a C/C-like disc of
+  // 0.5-2 x 1e-6/K, onset near 518 m/s); the bracket is then the answer to give.
+  const auto plausible = [](double alpha) { return alpha >= 0.5e-6 && alpha <= 50e-6; };
+  if (!converged && plausible(config_.disc.thermal_expansion) &&
+      plausible(config_.pad.thermal_expansion))
+    throw common::NumericalError(common::cat(
+        "TEI: the onset at m = ", m, " 1/m (",
+        mode == DiscMode::symmetric ? "symmetric" : "antisymmetric", " mode) lies in [", lo, ", ",
+        hi,
+        "] m/s (bracketed by counting the unstable roots), but its frequency was not found: "
+        "neither Newton on F(i omega) = 0 nor on F(b) = 0 converged there. The materials are "
+        "within the plausible bands (the disc's thermal expansion ",
+        config_.disc.thermal_expansion * 1e6, " x 1e-6/K, the lining's ",
+        config_.pad.thermal_expansion * 1e6,
+        " x 1e-6/K): a limit of the root search at such a speed, not an input error; the "
+        "onset speed is the bracket above"));
   if (!converged)
     throw common::NumericalError(common::cat(
         "TEI: the onset at m = ", m, " 1/m (",

@@ -152,6 +152,31 @@ TEST(TeiCommand, AnExpansionCoefficientInPerKelvinIsWarnedAboutAndNamedByTheFail
   EXPECT_FALSE(fs::exists(out / "tei.csv"));
 }
 
+// A disc expansion inside the plausible band (0.5 x 1e-6/K, a carbon disc's) puts the onset near
+// 518 m/s, where the frequency's root search does not converge (tenth probe): the failure said
+// "properties far from a brake's" of plausible ones. It now gives the bracketed onset speed and
+// says the search, not the input, is at its limit.
+TEST(TeiCommand, ARootSearchLimitWithPlausibleMaterialsIsNotBlamedOnThem) {
+  const fs::path out = scratch("tei-alpha-low");
+  std::string failure = "no NumericalError";
+  try {
+    capture_stdout({"--quiet", "--output", out.string(), "--set", "Output/Figures=false", "--set",
+                    "Materials/Disc/Thermal expansion=0.5"});
+  } catch (const common::NumericalError& e) {
+    failure = e.what();
+  }
+  if (failure == "no NumericalError")
+    GTEST_SKIP() << "the root search converged for this disc: nothing to check";
+  EXPECT_NE(failure.find("m/s (bracketed by counting the unstable roots), but its frequency was "
+                         "not found"),
+            std::string::npos)
+      << failure;
+  EXPECT_NE(failure.find("a limit of the root search at such a speed, not an input error"),
+            std::string::npos)
+      << failure;
+  EXPECT_EQ(failure.find("far from a brake's"), std::string::npos) << failure;
+}
+
 TEST(TeiCommand, ThePapersMaterialsGiveNoWarning) {
   const fs::path out = scratch("tei-paper-silent");
   std::ostringstream err;
