@@ -259,6 +259,14 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
       // no setting (ninth probe).
       const double pp = c.dtv0_scale * common::max_dtv0_peak_to_peak_um(
                                            common::FaceRunout::from_dtv_harmonics(harmonics));
+      // Beyond any disc's DTV0: refused here, before a stage or the folder is touched (the mesh
+      // stage refused it after an earlier run's report was gone; tenth probe).
+      common::require_plausible_dtv0(
+          pp,
+          common::cat("Inputs/DTV0 harmonics = ", common::shown_value(c.dtv0_harmonics),
+                      c.dtv0_scale != 1.0 ? common::cat(" x Inputs/DTV0 scale = ", c.dtv0_scale)
+                                          : std::string()),
+          "", "the amplitudes are in um and half the peak-to-peak ('2:45:0' is 90 um)");
       if (sum == 0)
         zero = c.dtv0_harmonics.empty()
                    ? "no DTV0 is given (Inputs/DTV0 file and Inputs/DTV0 harmonics are empty)"
@@ -281,6 +289,13 @@ CaseParameters CaseParameters::parse(common::ParameterHandler& prm,
         peak_um = std::max({peak_um, -lo, hi});
       }
       // 1e-9 um: the rounding of the circumferential mean, not a measurable thickness.
+      common::require_plausible_dtv0(
+          c.dtv0_scale * common::max_dtv0_peak_to_peak_um(runout),
+          common::cat("Inputs/DTV0 file = '", common::printable(c.dtv0_file.string()), "'",
+                      c.dtv0_scale != 1.0 ? common::cat(" x Inputs/DTV0 scale = ", c.dtv0_scale)
+                                          : std::string()),
+          " (inner_um + outer_um over the angles of a ring, the largest of its radii)",
+          "inner_um and outer_um must be in um (nm? a scaled file?)");
       if (peak_um * c.dtv0_scale < 1e-9 && peak_um >= 1e-9)
         zero =
             common::cat("Inputs/DTV0 file = '", common::printable(c.dtv0_file.string()),

@@ -254,10 +254,15 @@ void CaseRun::retire_results_of_other_settings(const common::ParameterHandler& u
 nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(out_);
+  // The stages' inputs are copied and every stage's parameters checked before anything of an
+  // earlier run is touched: a command refused for its parameters leaves that run as it was
+  // (tenth probe: a typo in Judder/Overrides removed a finished run's report). Then the earlier
+  // results of other settings go, and the new settings are recorded.
+  prepare_inputs();
+  precheck_later_stages();
   retire_results_of_other_settings(used);
   common::write_file_atomically(out_ / "original.prm", [&](std::ostream& os) { os << case_text_; });
   common::write_used_parameters(used, out_, "parameters");
-  prepare_inputs();
 
   std::vector<StageOutcome> outcomes;
   // The files a stage reads: its parameter file and the given ones (their contents enter its
@@ -270,7 +275,6 @@ nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
   std::vector<fs::path> dtv_files;
   if (dtv0_.source == common::Dtv0Input::Source::file)
     dtv_files.push_back(dtv0_.file);
-  precheck_later_stages();
 
   // 1. Mesh: the paper's disc with DTV0 on its faces (the FE stage sees the run-out).
   mesher::MeshStage::Inputs mesh_in;

@@ -194,10 +194,14 @@ TEST(Hardening, RunWithAHugeDtv0BlamesTheCaseSettingNotAnIntermediateFile) {
                                   short_case_args({{"Stop/Initial speed", "1200"}}) +
                                       " --set 'Inputs/DTV0 harmonics=2:5000:0'");
   EXPECT_EQ(r.status, 2) << r.log;
-  // The mesh stage, first to take the DTV0, refuses it (sixth probe: it meshed 10 mm of DTV0;
-  // before, the judder stage was the first to fail, after the mesh).
-  EXPECT_NE(r.log.find("stage 'mesh' failed"), std::string::npos) << r.log;
-  EXPECT_NE(r.log.find("Inputs/DTV0 harmonics = '2:5000:0'"), std::string::npos) << r.log;
+  // Refused with the case's setting before any stage (sixth probe: the mesh meshed 10 mm of
+  // DTV0; then the mesh stage refused it; tenth probe: after an earlier run's report was gone).
+  EXPECT_EQ(r.log.find("stage '"), std::string::npos) << r.log;
+  EXPECT_NE(r.log.find("Inputs/DTV0 harmonics = '2:5000:0': DTV0 is 10000 um peak-to-peak, "
+                       "beyond any brake disc's"),
+            std::string::npos)
+      << r.log;
+  EXPECT_FALSE(fs::exists(folder("hardening/huge_dtv_run") / "mesh"));
   EXPECT_EQ(r.log.find("timeseries.csv"), std::string::npos) << r.log;
 }
 

@@ -456,11 +456,12 @@ TEST(SeventhProbe, ARunRefusesABadStageOverrideBeforeAnyStageRuns) {
 // a rerun with the same settings keeps them (and resumes).
 TEST(SeventhProbe, NinthProbeARerunWithOtherSettingsLeavesNoReportOfTheOldOnes) {
   const fs::path d = fresh("ninth_rerun");
-  std::ofstream(d / "case.prm") << "subsection Chain\n  set Figures = false\n"
-                                << "  set Coupling = none\nend\n"
+  std::ofstream(d / "case.prm") << "subsection Chain\n  set Figures = false\nend\n"
                                 << "subsection Stop\n  set Initial speed = 300\nend\n"
                                 << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
-                                << "/meshes/paper-disc-coarse.prm\nend\n";
+                                << "/meshes/paper-disc-coarse.prm\nend\n"
+                                << "subsection Analysis\n  set Overrides = Analysis/Judder "
+                                   "order=2\nend\n";
   const std::string run = "run " + q(d / "case.prm") + " --quiet --output " + q(d / "out");
   Result r = run_command_line(run, "seventh_probe/ninth_rerun_first");
   ASSERT_EQ(r.status, 0) << r.log;
@@ -470,17 +471,29 @@ TEST(SeventhProbe, NinthProbeARerunWithOtherSettingsLeavesNoReportOfTheOldOnes) 
   r = run_command_line(run, "seventh_probe/ninth_rerun_same");
   ASSERT_EQ(r.status, 0) << r.log;
   EXPECT_EQ(r.log.find("the settings differ"), std::string::npos) << r.log;
-  // Other settings that then fail (a typo in an override): the old report is not left beside
-  // the new record.
+  // Other settings refused for their parameters (a typo in an override): refused before the
+  // folder is touched, the earlier run left as it was (tenth probe: its report was removed).
+  const std::string record = slurp(d / "out/parameters.prm");
   r = run_command_line(run + " --set 'Judder/Overrides=Output/Sample rte=1000'",
+                       "seventh_probe/ninth_rerun_refused");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "(its parameters, checked before any stage runs)");
+  EXPECT_EQ(r.log.find("the settings differ"), std::string::npos) << r.log;
+  EXPECT_TRUE(fs::exists(d / "out/summary.json"));
+  EXPECT_TRUE(fs::exists(d / "out/report"));
+  EXPECT_EQ(slurp(d / "out/parameters.prm"), record);
+  // Other settings that fail in a stage (a Stop duration the judder's stop contradicts, seen
+  // when the thermal stage starts): the old report is not left beside the new record.
+  r = run_command_line(run + " --set 'Thermal/Overrides=Stop/Stop duration=30'",
                        "seventh_probe/ninth_rerun_fails");
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_HAS(r.log, "the settings differ from those of the earlier run in " + (d / "out").string() +
                         ": its summary.json and report/ are removed");
+  EXPECT_HAS(r.log, "stage 'thermal' failed");
   EXPECT_FALSE(fs::exists(d / "out/summary.json"));
   EXPECT_FALSE(fs::exists(d / "out/report"));
   EXPECT_TRUE(fs::exists(d / "out/mesh/disc.msh")) << "a finished stage was removed";
-  EXPECT_NE(slurp(d / "out/parameters.prm").find("Sample rte=1000"), std::string::npos);
+  EXPECT_NE(slurp(d / "out/parameters.prm").find("Stop duration=30"), std::string::npos);
   // Back to the first settings: the run completes again, its stages reused.
   r = run_command_line(run, "seventh_probe/ninth_rerun_back");
   EXPECT_EQ(r.status, 0) << r.log;
@@ -536,4 +549,30 @@ TEST(SeventhProbe, NinthProbeADtv0ScaledToNothingIsRefusedBeforeAnyStage) {
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_HAS(r.log, "Inputs/DTV0 harmonics = '2:1e-12:0' x Inputs/DTV0 scale = 1 give a DTV0 of "
                     "2e-12 um peak-to-peak");
+}
+
+// ---------------------------------------------------------------------------- the tenth probe
+// A run whose disc expansion is plausible but low (1 x 1e-6/K, a carbon disc's) ran every stage
+// and then failed in the report's TEI margin ("numerical failure", exit 1, no report). The TEI
+// margin is the report's reading of the run: the report is written, saying why it is missing.
+TEST(SeventhProbe, TenthProbeATeiMarginThatCannotBeComputedLeavesTheReport) {
+  const fs::path d = fresh("tenth_tei");
+  std::ofstream(d / "case.prm")
+      << "subsection Chain\n  set Figures = false\nend\n"
+      << "subsection Stop\n  set Initial speed = 300\nend\n"
+      << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
+      << "/meshes/paper-disc-coarse.prm\nend\n"
+      << "subsection Thermal\n  set Overrides = Time stepping/Time "
+         "step=0.05 | Time stepping/Output interval=0.05 | "
+         "Output/ParaView interval=0.5 | Materials/Disc/Thermal "
+         "expansion=1\nend\n"
+      << "subsection Analysis\n  set Overrides = Analysis/Judder order=2\nend\n";
+  const Result r = run_command_line(
+      "run " + q(d / "case.prm") + " --quiet --output " + q(d / "out"), "seventh_probe/tenth_tei");
+  if (r.log.find("TEI margin could not be computed") == std::string::npos && r.status == 0)
+    GTEST_SKIP() << "the TEI margin was computed for this disc: nothing to check";
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[run] warning: report: the TEI margin could not be computed: TEI: the onset");
+  EXPECT_TRUE(fs::exists(d / "out/summary.json"));
+  EXPECT_HAS(slurp(d / "out/report/report.md"), "The TEI margin could not be computed");
 }
