@@ -241,6 +241,31 @@ FolderLock::~FolderLock() {
   interrupt::release_temporary(slot_);
 }
 
+// The folder is replaced as a whole by renames, which act on a link itself: through a link the
+// results would replace the link (or, when it dangles, fail after the whole run). run and sweep,
+// which write into their folder in place, refuse a link too (tenth probe: a loop or a dangling
+// link was an internal error of create_directories).
+void require_output_not_a_link(const fs::path& folder, const std::string& option) {
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(folder, ec)))
+    return;
+  const fs::path target = fs::read_symlink(folder, ec);
+  // A loop (a -> b -> a) is neither a link to an existing folder nor to a missing one
+  // (ninth probe: "to 'loop2', which does not exist" of an existing loop2).
+  struct stat st {};
+  const bool resolves = ::stat(folder.c_str(), &st) == 0;
+  const int err = resolves ? 0 : errno;
+  throw InputError(option + " '" + printable(folder.string()) + "' is a symbolic link (to '" +
+                   printable(target.string()) + "'" +
+                   (resolves       ? std::string()
+                    : err == ELOOP ? std::string(", a symbolic-link loop")
+                    : err == ENOENT
+                        ? std::string(", which does not exist")
+                        : ", which cannot be followed: " + std::string(std::strerror(err))) +
+                   "): the output folder is replaced as a whole, so name the folder itself "
+                   "(or remove the link)");
+}
+
 OutputFolder::OutputFolder(fs::path final_path, std::string command)
     : final_(output_folder_argument(final_path.string(), "--output"))
     , command_(std::move(command)) {
@@ -259,26 +284,10 @@ OutputFolder::OutputFolder(fs::path final_path, std::string command)
                         "output folder as a whole: give a new folder, e.g. --output results/x");
   }
   {
-    // The folder is replaced as a whole by renames, which act on a link itself: through a link
-    // the results would replace the link (or, when it dangles, fail after the whole run).
-    std::error_code ec;
-    if (fs::is_symlink(fs::symlink_status(final_, ec))) {
-      const fs::path target = fs::read_symlink(final_, ec);
-      // A loop (a -> b -> a) is neither a link to an existing folder nor to a missing one
-      // (ninth probe: "to 'loop2', which does not exist" of an existing loop2).
-      struct stat st {};
-      const bool resolves = ::stat(final_.c_str(), &st) == 0;
-      const int err = resolves ? 0 : errno;
-      throw InputError("--output '" + printable(final_.string()) + "' is a symbolic link (to '" +
-                       printable(target.string()) + "'" +
-                       (resolves       ? std::string()
-                        : err == ELOOP ? std::string(", a symbolic-link loop")
-                        : err == ENOENT
-                            ? std::string(", which does not exist")
-                            : ", which cannot be followed: " + std::string(std::strerror(err))) +
-                       "): the output folder is replaced as a whole, so name the folder itself "
-                       "(or remove the link)");
-    }
+    // "synth --record" names its option; every other command's folder is its --output.
+    const auto at = command_.find(" --");
+    require_output_not_a_link(final_, at == std::string::npos ? std::string("--output")
+                                                              : command_.substr(at + 1));
   }
   long pid = static_cast<long>(::getpid());
   const bool parallel = mpi_parallel();

@@ -668,6 +668,14 @@ std::size_t ParameterHandler::parse_prm(const std::string& text, const std::stri
         if (current().subsections.count(name))
           msg += " (" + shown_value(full_name(name)) + " is a subsection: 'subsection " +
                  printable(name) + "' ... 'end')";
+        else if (const auto slash = name.rfind('/');
+                 slash != std::string::npos && slash > 0 && slash + 1 < name.size())
+          // "set Stop/Initial speed = 300": the --set path syntax inside a file (tenth probe:
+          // "no parameter 'Stop/Initial speed'" of a declared parameter).
+          msg += " (in a parameter file 'set' names an entry of the subsection it stands in; "
+                 "'Section/Entry' is the --set syntax: write 'subsection " +
+                 printable(name.substr(0, slash)) + "', 'set " + printable(name.substr(slash + 1)) +
+                 " = " + printable(value) + "', 'end')";
         else if (const auto c = current().closest(name); !c.empty())
           msg += " (did you mean '" + printable(full_name(c)) + "'?)";
         throw InputError(msg);

@@ -171,6 +171,18 @@ std::shared_ptr<ThicknessExcitation> make_excitation(const JudderRunParameters& 
     const auto runout = common::FaceRunout::read_csv(p.dtv0_file);
     warn_about_dtv0_file(runout, p, r_mm);
     e->set_dtv0_runout(runout, r_mm, p.dtv0_file_harmonics);
+    // The orders kept (Excitation/DTV0 file harmonics) against the file's own DTV0 at r: keeping
+    // order 1 of an order-2 file ran a zero excitation to exit 0 (tenth probe). Less than half
+    // of the file's peak-to-peak kept: the filter removed what drives the judder.
+    const auto [lo, hi] = runout.dtv_range_um(r_mm);
+    const double kept = e->dtv0_peak_to_peak_um();
+    if (hi - lo >= 1e-9 && kept < 0.5 * (hi - lo))
+      std::cerr << common::cat(
+          "[judder] warning: Excitation/DTV0 file harmonics = ", p.dtv0_file_harmonics, " keeps ",
+          kept, " um of the DTV0 file's ", hi - lo, " um peak-to-peak at r = ", r_mm,
+          " mm: its orders above ", p.dtv0_file_harmonics,
+          " carry the rest and are dropped; raise the entry (the default ",
+          default_dtv0_file_harmonics, ", at most 500)\n");
   }
   common::require(!(p.thermal_table && !p.thermal_file.empty()),
                   common::cat("judder: both an in-memory thermal table (thermal_table) and "

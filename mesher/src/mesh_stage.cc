@@ -4,6 +4,7 @@
 #include "common/dtv0_checks.h"
 #include "common/errors.h"
 #include "common/file_input_checks.h"
+#include "common/material_plausibility.h"
 #include "common/output_folder.h"
 #include "common/text.h"
 #include "mesher/disc_geometry.h"
@@ -349,6 +350,17 @@ MeshStage::Outputs MeshStage::run(const Inputs& in) {
   }
   // Everything is read and checked before the first output file is written.
   const DiscGeometry geometry = DiscGeometry::from_parameters(prm);
+  // The mesh report's mass: the thermal stage's plausibility band of a disc's metal (tenth
+  // probe: 7.2, in g/cm^3, gave 0.005 kg without a word).
+  if (const std::string w =
+          common::material_plausibility_warning("Disc", "Density", geometry.density);
+      !w.empty()) {
+    std::string text = w;
+    const std::string from = "Materials/Disc/Density";
+    if (const auto at = text.find(from); at != std::string::npos)
+      text.replace(at, from.size(), "Disc geometry/Density (the mesh report's mass only)");
+    std::cerr << "[mesh] warning: " << text << "\n";
+  }
   const common::FaceRunout runout = make_runout(prm, in.parameters.file.parent_path());
   const std::string shown_runout = runout_name(in, prm, in.parameters.file.parent_path());
   check_runout_orders(prm, geometry, runout, shown_runout);

@@ -17,11 +17,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace pipeline {
@@ -45,6 +46,18 @@ std::string read_text(const fs::path& file) {
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
+}
+
+// Every regular file of `folder` (not recursive) by name with its contents: the copies of a
+// run's input files (small: parameter files and a dtv0.csv). Empty for a missing folder.
+std::map<std::string, std::string> folder_texts(const fs::path& folder) {
+  std::map<std::string, std::string> texts;
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(folder, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec))
+    if (it->is_regular_file(ec))
+      texts[it->path().filename().string()] = read_text(it->path());
+  return texts;
 }
 
 // The parameters a stage runs with, as its fingerprint sees them: quiet or not is not an input.
@@ -180,7 +193,7 @@ std::string CaseRun::with_dtv0_setting(std::string m) const {
   return m;
 }
 
-// Each later stage's parameters resolved before the first stage runs: an unknown entry or a bad
+// Every stage's parameters resolved before the first stage runs: an unknown entry or a bad
 // value in Judder/, Thermal/ or Analysis/Overrides failed only when that stage started, after
 // the mesh (and the judder, and the FE) had run. The paths the stages will be given are named,
 // not read; the stages resolve their parameters again when they run, with the real ones.
@@ -193,6 +206,16 @@ void CaseRun::precheck_later_stages() const {
                                "' (its parameters, checked before any stage runs): " + e.what());
     }
   };
+  mesher::MeshStage::Inputs mesh_in;
+  mesh_in.parameters = mesh_;
+  mesh_in.brake = p_.brake;
+  mesh_in.dtv0 = dtv0_;
+  mesh_in.output = out_ / "mesh";
+  try {
+    check("mesh", [&] { (void)fingerprinted_parameters<mesher::MeshStage>(mesh_in); });
+  } catch (const common::InputError& e) {
+    throw common::InputError(with_dtv0_setting(e.what()));
+  }
   judder::JudderStage::Inputs j;
   j.parameters = judder_;
   j.stop = p_.stop;
@@ -230,20 +253,23 @@ void CaseRun::precheck_later_stages() const {
 // interrupted left the two side by side (ninth probe: parameters.prm said Judder order = 3 beside
 // the order-2 report). They go first, when the settings differ; the stage folders stay (each
 // holds its own parameters and is reused where its inputs match).
-void CaseRun::retire_results_of_other_settings(const common::ParameterHandler& used) const {
+void CaseRun::retire_results_of_other_settings(const common::ParameterHandler& used,
+                                               bool inputs_changed) const {
   const bool has_results = fs::exists(out_ / "summary.json") || fs::exists(out_ / "report");
   if (!has_results)
     return;
   std::ostringstream now;
   used.print_parameters(now, common::ParameterHandler::ShortPRM);
-  const bool same = fs::exists(out_ / "original.prm") && fs::exists(out_ / "parameters.prm") &&
+  const bool same = !inputs_changed && fs::exists(out_ / "original.prm") &&
+                    fs::exists(out_ / "parameters.prm") &&
                     read_text(out_ / "original.prm") == case_text_ &&
                     read_text(out_ / "parameters.prm") == now.str();
   if (same)
     return;
   // Said under --quiet too: results are removed.
   std::cerr
-      << "[run] the settings differ from those of the earlier run in " << out_.string()
+      << "[run] the settings " << (inputs_changed ? "or input files " : "")
+      << "differ from those of the earlier run in " << out_.string()
       << ": its summary.json and report/ are removed before the new settings are recorded (its "
          "finished stages are kept, and reused where their inputs match)\n";
   fs::remove(out_ / "summary.json");
@@ -258,9 +284,12 @@ nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
   // earlier run is touched: a command refused for its parameters leaves that run as it was
   // (tenth probe: a typo in Judder/Overrides removed a finished run's report). Then the earlier
   // results of other settings go, and the new settings are recorded.
+  const auto inputs_before = folder_texts(out_ / "inputs");
   prepare_inputs();
   precheck_later_stages();
-  retire_results_of_other_settings(used);
+  // An edited DTV0 file or stage parameter file, the settings' text unchanged, is another run
+  // too (tenth probe: an interrupted rerun left the new inputs/ and mesh/ beside the old report).
+  retire_results_of_other_settings(used, inputs_before != folder_texts(out_ / "inputs"));
   common::write_file_atomically(out_ / "original.prm", [&](std::ostream& os) { os << case_text_; });
   common::write_used_parameters(used, out_, "parameters");
 
@@ -431,7 +460,25 @@ nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
     StageSpec cmp = stage_spec<judder::analysis::CompareStage>("compare", cmp_in);
     cmp.input_files = files_of(analysis_, {cmp_in.without, cmp_in.with});
     cmp.outputs = {"comparison.json", "contribution_pressure.csv", "contribution_torque.csv"};
-    outcomes.push_back(runner_.run(cmp));
+    try {
+      outcomes.push_back(runner_.run(cmp));
+    } catch (const common::InputError& e) {
+      // Runs without excursions to relate: a DTV0 that is no zero the case check refuses (below
+      // 1e-9 um) but too small for the written series to vary (tenth probe: 2:1e-9:0 failed here
+      // naming no setting).
+      std::string m = e.what();
+      if (m.find("no grid point where the contribution is defined") != std::string::npos)
+        m += p_.dtv0_file.empty()
+                 ? common::cat(" [the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
+                               "' times Inputs/DTV0 scale = ", p_.dtv0_scale,
+                               ": a DTV0 too small to excite the judder? the judder warns below ",
+                               "0.1 um peak-to-peak]")
+                 : common::cat(" [the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
+                               "' times Inputs/DTV0 scale = ", p_.dtv0_scale,
+                               ": a DTV0 too small to excite the judder? the judder warns below ",
+                               "0.1 um peak-to-peak]");
+      throw common::InputError(m);
+    }
   }
 
   // 6. Report (always redone: cheap, and it reads every stage's current results).
@@ -609,6 +656,7 @@ int run_command(const std::vector<std::string>& args) {
   common::require_output_holds_no_input(
       out, "run --output",
       case_inputs(p, cl.positional().empty() ? fs::path() : fs::path(cl.positional()[0])));
+  common::require_output_not_a_link(out, "run --output");
   // One process per run folder: a second `run` into it stops here, naming the first one.
   const common::FolderLock lock(out, "run --output", "run");
   require_run_folder(out, "run --output");

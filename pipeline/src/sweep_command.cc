@@ -234,6 +234,7 @@ int sweep_command(const std::vector<std::string>& args) {
   // an earlier sweep's (its case folders are run folders).
   common::require_output_holds_no_input(out, "sweep --output", case_inputs(base, case_file));
   // One process per sweep folder: a second `sweep` into it stops here, naming the first one.
+  common::require_output_not_a_link(out, "sweep --output");
   const common::FolderLock lock(out, "sweep --output", "sweep");
   require_sweep_folder(out, "sweep --output");
 

@@ -296,7 +296,11 @@ TEST(PipelineRun, MalformedStageOverrideIsRejectedNamingTheList) {
 TEST(PipelineRun, BadMeshParameterFailsInTheMeshStageNamingTheEntry) {
   const Result r = run("bad-mesh", " --set 'Mesh/Overrides=Disc geometry/Outer radius=-5'");
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.log.find("stage 'mesh' failed"), std::string::npos) << r.log;
+  // Refused when the mesh stage's parameters are resolved, before any stage runs.
+  EXPECT_NE(r.log.find("stage 'mesh' (its parameters, checked before any stage runs)"),
+            std::string::npos)
+      << r.log;
+  EXPECT_FALSE(fs::exists(folder("bad-mesh") / "mesh"));
   EXPECT_NE(r.log.find("Outer radius"), std::string::npos) << r.log;
 }
 

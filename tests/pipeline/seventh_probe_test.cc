@@ -576,3 +576,113 @@ TEST(SeventhProbe, TenthProbeATeiMarginThatCannotBeComputedLeavesTheReport) {
   EXPECT_TRUE(fs::exists(d / "out/summary.json"));
   EXPECT_HAS(slurp(d / "out/report/report.md"), "The TEI margin could not be computed");
 }
+
+// run and sweep --output a link loop or a dangling link: "internal error: filesystem error" of
+// create_directories, exit 1; synth --record's link was named "--output".
+TEST(SeventhProbe, TenthProbeRunSweepAndSynthRecordRefuseALinkNamingTheirOption) {
+  const fs::path d = fresh("tenth_links");
+  fs::create_symlink("loopb", d / "loopa");
+  fs::create_symlink("loopa", d / "loopb");
+  fs::create_symlink("/nonexistent/x", d / "dangling");
+  for (const auto& [cmd, link, expected] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"run --quiet --set 'Stop/Initial speed=300' --output ", "loopa",
+            "run --output '" + (d / "loopa").string() +
+                "' is a symbolic link (to 'loopb', a symbolic-link loop)"},
+           {"run --quiet --set 'Stop/Initial speed=300' --output ", "dangling",
+            "run --output '" + (d / "dangling").string() +
+                "' is a symbolic link (to '/nonexistent/x', which does not exist)"},
+           {"sweep --values 30 --quiet --output ", "loopa",
+            "sweep --output '" + (d / "loopa").string() + "' is a symbolic link"},
+           {"synth --quiet --set 'Stop/Initial speed=300' --output " + q(d / "run") + " --record ",
+            "loopa", "--record '" + (d / "loopa").string() + "' is a symbolic link"}}) {
+    const Result r = run_command_line(cmd + q(d / link), "seventh_probe/tenth_links");
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.log;
+    EXPECT_HAS(r.log, expected);
+    EXPECT_EQ(r.log.find("internal error"), std::string::npos) << r.log;
+  }
+}
+
+// A mesher Density in g/cm^3 (7.2) gave the mesh report a mass 1000 times off without a word;
+// 'set Stop/Initial speed = 300' in a .prm was "no parameter 'Stop/Initial speed' is declared".
+TEST(SeventhProbe, TenthProbeMeshDensityWarnsAndAPathInAPrmFileIsExplained) {
+  const fs::path d = fresh("tenth_density");
+  const std::string coarse = q(fs::path(BRAKE_SOURCE_DIR) / "meshes/paper-disc-coarse.prm");
+  Result r = run_command_line("mesh " + coarse + " --quiet --set 'Disc geometry/Density=7.2' " +
+                                  "--output " + q(d / "mesh"),
+                              "seventh_probe/tenth_density");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[mesh] warning: Disc geometry/Density (the mesh report's mass only) = 7.2 "
+                    "kg/m^3");
+  EXPECT_HAS(r.log, "is it in g/cm^3? (7.2 g/cm^3 = 7200 kg/m^3)");
+  std::ofstream(d / "slash.prm") << "set Stop/Initial speed = 300\n";
+  r = run_command_line("judder " + q(d / "slash.prm") + " --quiet --output " + q(d / "j"),
+                       "seventh_probe/tenth_slash");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "'Section/Entry' is the --set syntax: write 'subsection Stop', 'set Initial "
+                    "speed = 300', 'end'");
+}
+
+// Excitation/DTV0 file harmonics = 1 on an order-2 file kept none of it: a zero excitation (BPV
+// 1e-13 bar) to exit 0 without a word.
+TEST(SeventhProbe, TenthProbeDtv0FileHarmonicsThatDropTheFilesDtvWarn) {
+  const fs::path d = fresh("tenth_file_harmonics");
+  {
+    std::ofstream os(d / "o2.csv");
+    os << "angle_deg,radius_mm,inner_um,outer_um\n";
+    for (int k = 0; k < 36; ++k)
+      os << 10 * k << ",95.7," << 10 * std::cos(2 * 10 * k * M_PI / 180) << ","
+         << 10 * std::cos(2 * 10 * k * M_PI / 180) << "\n";
+  }
+  Result r =
+      run_command_line("judder" + short_stop + " --dtv " + q(d / "o2.csv") +
+                           " --set 'Excitation/DTV0 file harmonics=1' --output " + q(d / "one"),
+                       "seventh_probe/tenth_file_harmonics");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[judder] warning: Excitation/DTV0 file harmonics = 1 keeps ");
+  EXPECT_HAS(r.log, "um of the DTV0 file's 40 um peak-to-peak at r = 95.7 mm");
+  r = run_command_line("judder" + short_stop + " --dtv " + q(d / "o2.csv") + " --output " +
+                           q(d / "default"),
+                       "seventh_probe/tenth_file_harmonics_default");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("file harmonics"), std::string::npos) << r.log;
+}
+
+// An edited input file (the case's DTV0 file), the settings' text unchanged, is another run: the
+// earlier report goes before the rerun (an interrupted one left the new inputs/ and mesh/ beside
+// the old report). A typo in Mesh/Overrides is refused before the folder is touched.
+TEST(SeventhProbe, TenthProbeARerunWithAnEditedInputFileOrABadMeshOverride) {
+  const fs::path d = fresh("tenth_inputs");
+  const auto write_dtv = [&](double a) {
+    std::ofstream os(d / "dtv0.csv");
+    os << "angle_deg,radius_mm,inner_um,outer_um\n";
+    for (int k = 0; k < 36; ++k)
+      os << 10 * k << ",95.7," << a * std::cos(2 * 10 * k * M_PI / 180) << ","
+         << a * std::cos(2 * 10 * k * M_PI / 180) << "\n";
+  };
+  write_dtv(10);
+  std::ofstream(d / "case.prm") << "subsection Chain\n  set Figures = false\n"
+                                << "  set Coupling = none\nend\n"
+                                << "subsection Inputs\n  set DTV0 file = "
+                                << (d / "dtv0.csv").string() << "\nend\n"
+                                << "subsection Stop\n  set Initial speed = 300\nend\n"
+                                << "subsection Mesh\n  set Parameter file = " << BRAKE_SOURCE_DIR
+                                << "/meshes/paper-disc-coarse.prm\nend\n";
+  const std::string run = "run " + q(d / "case.prm") + " --quiet --output " + q(d / "out");
+  Result r = run_command_line(run, "seventh_probe/tenth_inputs_first");
+  ASSERT_EQ(r.status, 0) << r.log;
+  r = run_command_line(run, "seventh_probe/tenth_inputs_same");
+  ASSERT_EQ(r.status, 0) << r.log;
+  EXPECT_EQ(r.log.find("differ from those of the earlier run"), std::string::npos) << r.log;
+  r = run_command_line(run + " --set 'Mesh/Overrides=Mesh resolution/Bogus=1'",
+                       "seventh_probe/tenth_inputs_mesh_typo");
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_HAS(r.log, "stage 'mesh' (its parameters, checked before any stage runs)");
+  EXPECT_TRUE(fs::exists(d / "out/summary.json"));
+  EXPECT_TRUE(fs::exists(d / "out/report"));
+  write_dtv(12);
+  r = run_command_line(run, "seventh_probe/tenth_inputs_edited");
+  EXPECT_EQ(r.status, 0) << r.log;
+  EXPECT_HAS(r.log, "[run] the settings or input files differ from those of the earlier run in " +
+                        (d / "out").string());
+}

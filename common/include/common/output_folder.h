@@ -46,6 +46,11 @@ std::filesystem::path output_folder_argument(const std::string& value, const std
 /// removed by the destructor and the interrupt handler, and a file left behind by a killed
 /// process is reused by the next owner (the ".tmp-" name is one the folder checks accept).
 /// A file system without flock support gives no lock (no error).
+/// InputError if `folder` is a symbolic link (a loop, dangling or not), naming `option`
+/// ("--output", "--record"), the link, its target and why: an output folder is replaced (or, for
+/// run and sweep, written) as a whole, and must be named itself.
+void require_output_not_a_link(const std::filesystem::path& folder, const std::string& option);
+
 class FolderLock {
 public:
   FolderLock(const std::filesystem::path& folder,

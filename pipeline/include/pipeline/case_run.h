@@ -58,7 +58,8 @@ private:
   void precheck_later_stages() const;
   /// Removes an earlier run's summary.json and report/ from the folder when `used` or the case
   /// text differ from the record it left (parameters.prm, original.prm).
-  void retire_results_of_other_settings(const common::ParameterHandler& used) const;
+  void retire_results_of_other_settings(const common::ParameterHandler& used,
+                                        bool inputs_changed) const;
 
   CaseParameters p_;
   std::string case_text_;
