@@ -160,8 +160,10 @@ BrakeMaterial brake_material_of(const std::string& part) {
   return part == "Lining" ? BrakeMaterial::friction_lining : BrakeMaterial::disc_or_backplate_metal;
 }
 
-std::string
-material_plausibility_warning(const std::string& part, const std::string& entry, double value) {
+std::string material_plausibility_warning(const std::string& part,
+                                          const std::string& entry,
+                                          double value,
+                                          const std::string& shown) {
   const BrakeMaterial material = brake_material_of(part);
   const Band* band = nullptr;
   for (const Band& b : material == BrakeMaterial::friction_lining ? lining_bands : metal_bands)
@@ -170,10 +172,10 @@ material_plausibility_warning(const std::string& part, const std::string& entry,
   if (!band || !std::isfinite(value) || (value >= band->low && value <= band->high))
     return "";
   const std::string unit = std::string(band->value_prefix) + band->unit;
-  std::string w = "Materials/" + part + "/" + entry + " = " + number(value) + " " + unit +
-                  " is outside the plausible band of " + material_name(material) + ", " +
-                  number(band->low) + " to " + number(band->high) + " " + unit + " (" +
-                  band->examples + ")";
+  std::string w = (shown.empty() ? "Materials/" + part + "/" + entry : shown) + " = " +
+                  number(value) + " " + unit + " is outside the plausible band of " +
+                  material_name(material) + ", " + number(band->low) + " to " + number(band->high) +
+                  " " + unit + " (" + band->examples + ")";
   const Slip& slip = value < band->low ? band->below : band->above;
   const double corrected = value * slip.factor;
   if (slip.factor > 0 && corrected >= band->low && corrected <= band->high)

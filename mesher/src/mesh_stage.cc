@@ -352,15 +352,11 @@ MeshStage::Outputs MeshStage::run(const Inputs& in) {
   const DiscGeometry geometry = DiscGeometry::from_parameters(prm);
   // The mesh report's mass: the thermal stage's plausibility band of a disc's metal (tenth
   // probe: 7.2, in g/cm^3, gave 0.005 kg without a word).
-  if (const std::string w =
-          common::material_plausibility_warning("Disc", "Density", geometry.density);
-      !w.empty()) {
-    std::string text = w;
-    const std::string from = "Materials/Disc/Density";
-    if (const auto at = text.find(from); at != std::string::npos)
-      text.replace(at, from.size(), "Disc geometry/Density (the mesh report's mass only)");
-    std::cerr << "[mesh] warning: " << text << "\n";
-  }
+  if (const std::string w = common::material_plausibility_warning(
+          "Disc", "Density", geometry.density,
+          "Disc geometry/Density (the mesh report's mass only)");
+      !w.empty())
+    std::cerr << "[mesh] warning: " << w << "\n";
   const common::FaceRunout runout = make_runout(prm, in.parameters.file.parent_path());
   const std::string shown_runout = runout_name(in, prm, in.parameters.file.parent_path());
   check_runout_orders(prm, geometry, runout, shown_runout);

@@ -186,11 +186,16 @@ std::string CaseRun::with_dtv0_setting(std::string m) const {
   if (m.find("Excitation/DTV0") != std::string::npos ||
       m.find("Face run-out") != std::string::npos ||
       (from_file && m.find(dtv0_.file.string()) != std::string::npos))
-    m += from_file ? common::cat(" [the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
-                                 "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]")
-                   : common::cat(" [the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
-                                 "' times Inputs/DTV0 scale = ", p_.dtv0_scale, "]");
+    m += " [" + case_dtv0_setting() + "]";
   return m;
+}
+
+std::string CaseRun::case_dtv0_setting() const {
+  return p_.dtv0_file.empty()
+             ? common::cat("the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
+                           "' times Inputs/DTV0 scale = ", p_.dtv0_scale)
+             : common::cat("the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
+                           "' times Inputs/DTV0 scale = ", p_.dtv0_scale);
 }
 
 // Every stage's parameters resolved before the first stage runs: an unknown entry or a bad
@@ -468,15 +473,9 @@ nlohmann::json CaseRun::run(const common::ParameterHandler& used) {
       // naming no setting).
       std::string m = e.what();
       if (m.find("no grid point where the contribution is defined") != std::string::npos)
-        m += p_.dtv0_file.empty()
-                 ? common::cat(" [the case's Inputs/DTV0 harmonics = '", p_.dtv0_harmonics,
-                               "' times Inputs/DTV0 scale = ", p_.dtv0_scale,
-                               ": a DTV0 too small to excite the judder? the judder warns below ",
-                               "0.1 um peak-to-peak]")
-                 : common::cat(" [the case's Inputs/DTV0 file = '", p_.dtv0_file.string(),
-                               "' times Inputs/DTV0 scale = ", p_.dtv0_scale,
-                               ": a DTV0 too small to excite the judder? the judder warns below ",
-                               "0.1 um peak-to-peak]");
+        m += " [" + case_dtv0_setting() +
+             ": a DTV0 too small to excite the judder? the judder warns below 0.1 um "
+             "peak-to-peak]";
       throw common::InputError(m);
     }
   }

@@ -30,8 +30,12 @@ BrakeMaterial brake_material_of(const std::string& part);
 /// as the parameter file writes it: entry one of "Density" [kg/m^3], "Young modulus" [GPa],
 /// "Specific heat" [J/(kg K)], "Thermal conductivity" [W/(m K)], "Thermal expansion" [1e-6/K];
 /// any other entry (Poisson ratio: dimensionless, no unit to slip) has no band.
-std::string
-material_plausibility_warning(const std::string& part, const std::string& entry, double value);
+/// `shown`: how the message names the entry (empty: "Materials/<part>/<entry>"), for an entry
+/// of another subsection with the same meaning (the mesher's Disc geometry/Density).
+std::string material_plausibility_warning(const std::string& part,
+                                          const std::string& entry,
+                                          double value,
+                                          const std::string& shown = "");
 
 /// The warnings for every Materials/<part> that prm declares (prm in the subsection holding
 /// "Materials"; the thermal stage declares Disc, Lining, Backplate, the TEI Disc and Lining),

@@ -53,6 +53,8 @@ private:
   StageOutcome run_dtv0_stage(const StageSpec& spec);
   /// A stage's message about its DTV0 entries, with the case setting they come from appended.
   std::string with_dtv0_setting(std::string message) const;
+  /// "the case's Inputs/DTV0 harmonics = '...' (or file = '...') times Inputs/DTV0 scale = s".
+  std::string case_dtv0_setting() const;
   /// Resolves the parameters of the stages after the mesh before any stage runs (InputError
   /// naming the stage and the entry).
   void precheck_later_stages() const;
